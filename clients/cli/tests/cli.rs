@@ -1,0 +1,139 @@
+//! The `grapheqa` binary as a user runs it: serve, health, version, config errors.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a failed step fails the test"
+)]
+
+use std::{
+    net::TcpListener,
+    process::{Child, Command, Output, Stdio},
+    thread::sleep,
+    time::{Duration, Instant},
+};
+
+const BIN: &str = env!("CARGO_BIN_EXE_grapheqa");
+
+fn grapheqa(args: &[&str]) -> Output {
+    Command::new(BIN).args(args).output().expect("run grapheqa")
+}
+
+/// A loopback port that was free a moment ago.
+fn free_port() -> u16 {
+    TcpListener::bind("127.0.0.1:0")
+        .and_then(|listener| listener.local_addr())
+        .expect("pick a free port")
+        .port()
+}
+
+/// Kills the server if a test fails before stopping it.
+struct Server(Child);
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+fn wait_healthy(url: &str) {
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while !grapheqa(&["health", url, "--timeout-s", "1"])
+        .status
+        .success()
+    {
+        assert!(Instant::now() < deadline, "{url} never became healthy");
+        sleep(Duration::from_millis(100));
+    }
+}
+
+#[test]
+fn serve_then_health_then_sigterm_exits_cleanly() {
+    let port = free_port();
+    let addr = format!("127.0.0.1:{port}");
+    let url = format!("http://{addr}");
+    let child = Command::new(BIN)
+        .args(["serve", "mapping", "--addr", &addr])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("start grapheqa serve");
+    let mut server = Server(child);
+    wait_healthy(&url);
+
+    let named = grapheqa(&["health", &url, "--service", "grapheqa.v1.MappingService"]);
+    assert!(named.status.success(), "{named:?}");
+    let other = grapheqa(&["health", &url, "--service", "grapheqa.v1.PlannerService"]);
+    assert_eq!(other.status.code(), Some(1), "{other:?}");
+    assert!(
+        String::from_utf8_lossy(&other.stderr).contains("NotFound"),
+        "{other:?}"
+    );
+
+    let term = Command::new("kill")
+        .args(["-TERM", &server.0.id().to_string()])
+        .status()
+        .expect("send SIGTERM");
+    assert!(term.success());
+    let deadline = Instant::now() + Duration::from_secs(10);
+    let status = loop {
+        if let Some(status) = server.0.try_wait().expect("wait for server") {
+            break status;
+        }
+        assert!(Instant::now() < deadline, "server ignored SIGTERM");
+        sleep(Duration::from_millis(50));
+    };
+    assert!(
+        status.success(),
+        "server exited with {status:?} after SIGTERM"
+    );
+    let after = grapheqa(&["health", &url, "--timeout-s", "1"]);
+    assert_eq!(after.status.code(), Some(1), "{after:?}");
+}
+
+#[test]
+fn health_of_nothing_exits_non_zero() {
+    let url = format!("http://127.0.0.1:{}", free_port());
+    let output = grapheqa(&["health", &url, "--timeout-s", "1"]);
+    assert_eq!(output.status.code(), Some(1), "{output:?}");
+    assert!(String::from_utf8_lossy(&output.stderr).contains("not reachable"));
+}
+
+#[test]
+fn version_prints_the_crate_version() {
+    let output = grapheqa(&["--version"]);
+    assert!(output.status.success());
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert_eq!(
+        stdout.trim(),
+        format!("grapheqa {}", env!("CARGO_PKG_VERSION"))
+    );
+}
+
+#[test]
+fn bad_config_key_is_named_and_nothing_is_served() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("grapheqa.toml");
+    std::fs::write(&path, "[mapping.server]\nadress = \"127.0.0.1:1\"\n").expect("write config");
+    let output = grapheqa(&[
+        "serve",
+        "mapping",
+        "--config",
+        path.to_str().expect("utf-8 path"),
+    ]);
+    assert!(!output.status.success());
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(stderr.contains("adress"), "{stderr}");
+    assert!(stderr.contains("[mapping]"), "{stderr}");
+}
+
+#[test]
+fn serve_help_says_which_services_are_not_implemented() {
+    let output = grapheqa(&["serve", "--help"]);
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    assert!(stdout.contains("UNIMPLEMENTED"), "{stdout}");
+    for service in ["mapping", "memory", "planner", "orchestrator", "sim"] {
+        assert!(stdout.contains(service), "{service} missing from {stdout}");
+    }
+}

@@ -1,0 +1,25 @@
+//! Compiles `grapheqa/v1/*.proto` with protox (pure Rust, no `protoc`) and writes the encoded
+//! file descriptor set next to the generated code, for server reflection.
+
+use std::{env, error::Error, fs, path::PathBuf};
+
+use protox::prost::Message as _;
+
+fn main() -> Result<(), Box<dyn Error>> {
+    let proto_dir = PathBuf::from("grapheqa/v1");
+    println!("cargo:rerun-if-changed={}", proto_dir.display());
+    let mut protos: Vec<PathBuf> = fs::read_dir(&proto_dir)?
+        .map(|entry| entry.map(|e| e.path()))
+        .collect::<Result<_, _>>()?;
+    protos.retain(|p| p.extension().is_some_and(|ext| ext == "proto"));
+    protos.sort();
+
+    let descriptors = protox::compile(&protos, ["."])?;
+    let out_dir = PathBuf::from(env::var("OUT_DIR")?);
+    fs::write(
+        out_dir.join("grapheqa_descriptor.bin"),
+        descriptors.encode_to_vec(),
+    )?;
+    tonic_prost_build::configure().compile_fds(descriptors)?;
+    Ok(())
+}

@@ -1,0 +1,69 @@
+//! The gRPC contracts of GraphEQA-rs: package `grapheqa.v1`, generated from `proto/grapheqa/v1`.
+//!
+//! Entry points: the message and service types in [`v1`], the encoded
+//! [`FILE_DESCRIPTOR_SET`] for server reflection, and [`MessageLimits`] to give every generated
+//! server and client the project's message size limit ([`MAX_MESSAGE_BYTES`]).
+
+/// Generated messages, servers (`*_server`) and clients (`*_client`) of `grapheqa.v1`.
+#[allow(
+    missing_debug_implementations,
+    unreachable_pub,
+    unused_qualifications,
+    clippy::all,
+    clippy::pedantic
+)]
+pub mod v1 {
+    tonic::include_proto!("grapheqa.v1");
+}
+
+/// The encoded `FileDescriptorSet` of every `grapheqa.v1` file, for server reflection.
+pub const FILE_DESCRIPTOR_SET: &[u8] =
+    include_bytes!(concat!(env!("OUT_DIR"), "/grapheqa_descriptor.bin"));
+
+/// Largest encoded message a server or client accepts or sends: 16 MiB, so full-resolution
+/// RGB-D-semantic frames (640×480 RGB + f32 depth + u32 ids ≈ 3.4 MB) and scene-graph
+/// snapshots pass, where tonic's default is 4 MiB.
+pub const MAX_MESSAGE_BYTES: usize = 16 * 1024 * 1024;
+
+/// Sets the decode and encode size limits on a generated server or client.
+pub trait MessageLimits {
+    /// Returns `self` accepting and sending messages up to `max_bytes`.
+    #[must_use]
+    fn with_message_limits(self, max_bytes: usize) -> Self;
+}
+
+macro_rules! impl_message_limits {
+    (servers: $($server:ident :: $sty:ident),+ ; clients: $($client:ident :: $cty:ident),+ $(,)?) => {
+        $(
+            impl<T> MessageLimits for v1::$server::$sty<T> {
+                fn with_message_limits(self, max_bytes: usize) -> Self {
+                    self.max_decoding_message_size(max_bytes)
+                        .max_encoding_message_size(max_bytes)
+                }
+            }
+        )+
+        $(
+            impl MessageLimits for v1::$client::$cty<tonic::transport::Channel> {
+                fn with_message_limits(self, max_bytes: usize) -> Self {
+                    self.max_decoding_message_size(max_bytes)
+                        .max_encoding_message_size(max_bytes)
+                }
+            }
+        )+
+    };
+}
+
+impl_message_limits!(
+    servers:
+    environment_service_server::EnvironmentServiceServer,
+    mapping_service_server::MappingServiceServer,
+    memory_service_server::MemoryServiceServer,
+    planner_service_server::PlannerServiceServer,
+    orchestrator_service_server::OrchestratorServiceServer;
+    clients:
+    environment_service_client::EnvironmentServiceClient,
+    mapping_service_client::MappingServiceClient,
+    memory_service_client::MemoryServiceClient,
+    planner_service_client::PlannerServiceClient,
+    orchestrator_service_client::OrchestratorServiceClient,
+);

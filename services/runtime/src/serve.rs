@@ -1,0 +1,150 @@
+//! Serving a set of gRPC services with the project's common surface.
+
+use std::{convert::Infallible, future::Future, net::SocketAddr};
+
+use grapheqa_proto::{FILE_DESCRIPTOR_SET, MAX_MESSAGE_BYTES, MessageLimits};
+use tokio::net::TcpListener;
+use tonic::{
+    body::Body,
+    codegen::{Service, http},
+    server::NamedService,
+    service::{Routes, RoutesBuilder},
+    transport::{Server, server::TcpIncoming},
+};
+use tonic_health::ServingStatus;
+
+/// Why a server could not start or stopped with an error.
+#[derive(Debug, thiserror::Error)]
+pub enum ServeError {
+    #[error("cannot listen on {addr}: {source}")]
+    Bind {
+        addr: SocketAddr,
+        source: std::io::Error,
+    },
+    #[error("cannot build the reflection service: {0}")]
+    Reflection(#[from] tonic_reflection::server::Error),
+    #[error("the gRPC server failed: {0}")]
+    Transport(#[from] tonic::transport::Error),
+}
+
+/// The application services one server hosts. Each gets the message limits on the way in and is
+/// reported `SERVING` by the health service under its full name.
+#[derive(Debug)]
+pub struct ServiceSet {
+    routes: RoutesBuilder,
+    names: Vec<&'static str>,
+    max_message_bytes: usize,
+}
+
+impl Default for ServiceSet {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl ServiceSet {
+    /// An empty set with the default message limit ([`MAX_MESSAGE_BYTES`]).
+    pub fn new() -> Self {
+        Self::with_max_message_bytes(MAX_MESSAGE_BYTES)
+    }
+
+    /// An empty set whose services accept and send messages up to `max_message_bytes`.
+    pub fn with_max_message_bytes(max_message_bytes: usize) -> Self {
+        Self {
+            routes: RoutesBuilder::default(),
+            names: Vec::new(),
+            max_message_bytes,
+        }
+    }
+
+    /// Adds a generated `*ServiceServer`.
+    #[must_use]
+    pub fn add_service<S>(mut self, service: S) -> Self
+    where
+        S: MessageLimits
+            + Service<http::Request<Body>, Response = http::Response<Body>, Error = Infallible>
+            + NamedService
+            + Clone
+            + Send
+            + Sync
+            + 'static,
+        S::Future: Send + 'static,
+    {
+        self.routes
+            .add_service(service.with_message_limits(self.max_message_bytes));
+        self.names.push(S::NAME);
+        self
+    }
+
+    /// Full names of the services added so far, e.g. `grapheqa.v1.MappingService`.
+    pub fn names(&self) -> &[&'static str] {
+        &self.names
+    }
+}
+
+/// Binds a TCP listener, with an error that names the address.
+pub async fn bind(addr: SocketAddr) -> Result<TcpListener, ServeError> {
+    TcpListener::bind(addr)
+        .await
+        .map_err(|source| ServeError::Bind { addr, source })
+}
+
+/// Serves `services` on `listener` until `shutdown` resolves, then reports every service
+/// `NOT_SERVING` and drains in-flight requests.
+///
+/// Besides the application services the server answers `grpc.health.v1.Health` (overall and
+/// per service) and server reflection v1 and v1alpha for the `grapheqa.v1` and health files.
+pub async fn serve(
+    listener: TcpListener,
+    services: ServiceSet,
+    shutdown: impl Future<Output = ()> + Send,
+) -> Result<(), ServeError> {
+    let (health, health_service) = tonic_health::server::health_reporter();
+    for name in &services.names {
+        health
+            .set_service_status(*name, ServingStatus::Serving)
+            .await;
+    }
+
+    let reflection = || {
+        let mut builder = tonic_reflection::server::Builder::configure()
+            .register_encoded_file_descriptor_set(FILE_DESCRIPTOR_SET)
+            .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+            .with_service_name("grpc.health.v1.Health");
+        for name in &services.names {
+            builder = builder.with_service_name(*name);
+        }
+        builder
+    };
+    let reflection_v1 = reflection().build_v1()?;
+    let reflection_v1alpha = reflection().build_v1alpha()?;
+
+    let names = services.names.clone();
+    let mut routes: Routes = services.routes.routes();
+    routes = routes
+        .add_service(health_service)
+        .add_service(reflection_v1)
+        .add_service(reflection_v1alpha);
+
+    let local_addr = listener.local_addr().ok();
+    tracing::info!(addr = ?local_addr, services = ?names, "serving");
+    let drain = async move {
+        shutdown.await;
+        tracing::info!("shutting down: draining in-flight requests");
+        for name in names {
+            health
+                .set_service_status(name, ServingStatus::NotServing)
+                .await;
+        }
+        health
+            .set_service_status("", ServingStatus::NotServing)
+            .await;
+    };
+
+    Server::builder()
+        .trace_fn(|request| tracing::info_span!("grpc", method = %request.uri().path()))
+        .add_routes(routes)
+        .serve_with_incoming_shutdown(TcpIncoming::from(listener), drain)
+        .await?;
+    Ok(())
+}
