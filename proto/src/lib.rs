@@ -1,8 +1,11 @@
 //! The gRPC contracts of GraphEQA-rs: package `grapheqa.v1`, generated from `proto/grapheqa/v1`.
 //!
-//! Entry points: the message and service types in [`v1`], the encoded
+//! Entry points: the message and service types in [`v1`], the wire ↔ glam conversions in
+//! [`geometry`], the encoded
 //! [`FILE_DESCRIPTOR_SET`] for server reflection, and [`MessageLimits`] to give every generated
 //! server and client the project's message size limit ([`MAX_MESSAGE_BYTES`]).
+
+pub mod geometry;
 
 /// Generated messages, servers (`*_server`) and clients (`*_client`) of `grapheqa.v1`.
 #[allow(
