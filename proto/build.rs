@@ -20,6 +20,10 @@ fn main() -> Result<(), Box<dyn Error>> {
         out_dir.join("grapheqa_descriptor.bin"),
         descriptors.encode_to_vec(),
     )?;
-    tonic_prost_build::configure().compile_fds(descriptors)?;
+    // `bytes` fields become `bytes::Bytes`: the orchestrator fans each frame out to mapping and
+    // memory, and a clone of a 3 MB frame must be a reference-count bump, not a copy.
+    tonic_prost_build::configure()
+        .bytes(".")
+        .compile_fds(descriptors)?;
     Ok(())
 }

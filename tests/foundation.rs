@@ -294,7 +294,7 @@ fn plan_request_of(image_bytes: usize) -> PlanRequest {
     PlanRequest {
         images: vec![EncodedImage {
             mime_type: "image/png".into(),
-            data: vec![7; image_bytes],
+            data: vec![7; image_bytes].into(),
             width: 1,
             height: 1,
         }],
