@@ -16,10 +16,12 @@ fn main() -> Result<(), Box<dyn Error>> {
 
     let descriptors = protox::compile(&protos, ["."])?;
     let out_dir = PathBuf::from(env::var("OUT_DIR")?);
-    fs::write(
-        out_dir.join("grapheqa_descriptor.bin"),
-        descriptors.encode_to_vec(),
-    )?;
+    let encoded = descriptors.encode_to_vec();
+    fs::write(out_dir.join("grapheqa_descriptor.bin"), &encoded)?;
+    // Canonical protobuf JSON (serde) for episode records, result files and other languages.
+    pbjson_build::Builder::new()
+        .register_descriptors(&encoded)?
+        .build(&[".grapheqa"])?;
     // `bytes` fields become `bytes::Bytes`: the orchestrator fans each frame out to mapping and
     // memory, and a clone of a 3 MB frame must be a reference-count bump, not a copy.
     tonic_prost_build::configure()

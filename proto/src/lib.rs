@@ -1,6 +1,7 @@
 //! The gRPC contracts of GraphEQA-rs: package `grapheqa.v1`, generated from `proto/grapheqa/v1`.
 //!
-//! Entry points: the message and service types in [`v1`], the wire ↔ glam conversions in
+//! Entry points: the message and service types in [`v1`] (with serde in the canonical protobuf
+//! JSON mapping), the wire ↔ glam conversions in
 //! [`geometry`], the encoded
 //! [`FILE_DESCRIPTOR_SET`] for server reflection, and [`MessageLimits`] to give every generated
 //! server and client the project's message size limit ([`MAX_MESSAGE_BYTES`]).
@@ -17,6 +18,7 @@ pub mod geometry;
 )]
 pub mod v1 {
     tonic::include_proto!("grapheqa.v1");
+    include!(concat!(env!("OUT_DIR"), "/grapheqa.v1.serde.rs"));
 }
 
 /// The encoded `FileDescriptorSet` of every `grapheqa.v1` file, for server reflection.
@@ -70,3 +72,27 @@ impl_message_limits!(
     planner_service_client::PlannerServiceClient,
     orchestrator_service_client::OrchestratorServiceClient,
 );
+
+#[cfg(test)]
+mod tests {
+    use super::v1;
+
+    #[test]
+    fn messages_round_trip_through_canonical_json() {
+        let frame = v1::SensorFrame {
+            index: 3,
+            rgb: Some(v1::RgbImage {
+                width: 1,
+                height: 1,
+                data: vec![1, 2, 3].into(),
+            }),
+            ..Default::default()
+        };
+        let json = serde_json::to_string(&frame).unwrap();
+        // Protobuf JSON: camelCase names, u64 as a string, bytes as base64.
+        assert!(json.contains(r#""index":"3""#), "{json}");
+        assert!(json.contains(r#""data":"AQID""#), "{json}");
+        let back: v1::SensorFrame = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, frame);
+    }
+}
