@@ -1,26 +1,206 @@
-//! Mapping service: fuses RGB-D-semantic frames into a TSDF, a 2D occupancy map with frontiers and the hierarchical scene graph, and plans paths on it.
+//! Mapping service: fuses RGB-D-semantic frames into a TSDF, derives a 2D occupancy map with
+//! frontiers from it, and plans paths on that map (issue #4); the scene graph (issue #5) builds
+//! on the same layers.
 //!
-//! Entry types: [`MappingConfig`] (the `[mapping]` table of the config file) and [`server::MappingGrpc`],
-//! the gRPC edge. The service's logic lands with issue #4 (TSDF, occupancy, frontiers, paths) and #5 (scene graph); until then every RPC
-//! answers `UNIMPLEMENTED` with a message saying so.
+//! The pipeline, one module per stage, run per frame by [`session::MapSession::integrate_frame`]:
+//!
+//! 1. [`frame`]: validates a wire `SensorFrame` into a [`frame::Frame`] (the only place bad
+//!    input is caught).
+//! 2. [`tsdf`]: [`tsdf::TsdfLayer::integrate_frame`] fuses depth, colour and semantic label
+//!    votes into block-hashed voxels.
+//! 3. [`occupancy`]: [`occupancy::OccupancyGrid::update_occupancy`] derives free / occupied /
+//!    unexplored cells and the navigable island from the TSDF.
+//! 4. [`frontiers`]: [`frontiers::FrontierLayer::update_frontiers`] clusters frontier cells into
+//!    frontiers whose ids persist.
+//! 5. [`paths`]: A* on the navigable grid, resampled into poses facing the target.
+//! 6. [`render`]: the top-down PNG.
+//!
+//! [`session::SessionStore`] keeps many maps at once; [`server::MappingGrpc`] is the thin gRPC
+//! edge; [`MappingConfig`] holds every parameter.
 
+pub mod error;
+pub mod frame;
+pub mod labels;
 pub mod server;
+pub mod tsdf;
+
+#[cfg(test)]
+mod test_scene;
+
+pub use error::MapError;
 
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
-/// Configuration of the mapping service.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// Configuration of the mapping service (`[mapping]`). Every parameter has its unit in its
+/// name; the defaults follow the paper's reference setup (DESIGN.md, "Reference facts").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct MappingConfig {
     /// `[mapping.server]`: listen address (default `0.0.0.0:50051`) and message limit.
     pub server: ServerConfig,
+    /// `[mapping.tsdf]`: voxel grid and depth integration.
+    pub tsdf: TsdfConfig,
+    /// `[mapping.occupancy]`: the 2D map and the robot's footprint.
+    pub occupancy: OccupancyConfig,
+    /// `[mapping.frontiers]`: frontier detection and clustering.
+    pub frontiers: FrontierConfig,
+    /// `[mapping.paths]`: path planning.
+    pub paths: PathConfig,
+    /// `[mapping.sessions]`: how many maps, how long, how big.
+    pub sessions: SessionConfig,
+}
+
+/// Voxel grid and projective integration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TsdfConfig {
+    /// Voxel edge, metres. Default 0.1: the reference's TSDF and frontier grid size, so one voxel
+    /// column is one occupancy cell; 8x fewer voxels than 0.05 m keeps a 640x480 frame well
+    /// inside the 10 ms budget on 2 cores, and house objects (>= 0.3 m) still span 3+ voxels.
+    pub voxel_size_m: f32,
+    /// Truncation distance, metres (reference 0.3-0.5). Default 0.3 = 3 voxels.
+    pub truncation_m: f32,
+    /// Depth readings nearer than this are ignored, metres. Default 0.1.
+    pub min_depth_m: f32,
+    /// Depth readings farther than this are ignored, metres. Default 6.0 (a large room).
+    pub max_depth_m: f32,
+    /// Voxel weights saturate here so the map can still change. Default 100.
+    pub max_weight: f32,
+}
+
+/// The 2D occupancy map derived from the TSDF (cell size = voxel size).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OccupancyConfig {
+    /// Height of the floor in the world frame, metres. Default 0.
+    pub floor_z_m: f32,
+    /// Surfaces below this height above the floor are floor, not obstacles, metres. Default 0.2
+    /// (rugs, thresholds, one TSDF voxel of floor noise).
+    pub obstacle_min_height_m: f32,
+    /// Surfaces above this height do not block the robot, metres. Default 1.6 (camera at 1.5 m).
+    pub obstacle_max_height_m: f32,
+    /// Clearance the robot needs from occupied cells, metres. Default 0.25 (paper's robot).
+    pub robot_radius_m: f32,
+}
+
+/// Frontier detection and clustering.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FrontierConfig {
+    /// A navigable cell is a frontier cell with at least this many unexplored 8-neighbours.
+    /// Default 2 (reference 2-3).
+    pub min_unexplored_neighbours: u8,
+    /// Connected frontier pieces with fewer cells are noise. Default 3.
+    pub min_cells: usize,
+    /// A connected frontier longer than this is split so that every cell is within this radius
+    /// of its cluster's centre, metres. Default 1.0.
+    pub cluster_radius_m: f32,
+    /// Frontiers closer than this to a larger kept one are dropped, metres (reference 1.0).
+    pub merge_distance_m: f32,
+    /// Frontiers nearer the agent than this are dropped, metres (reference 1.0).
+    pub min_agent_distance_m: f32,
+    /// Frontiers farther from the agent than this are dropped, metres (reference 10.0).
+    pub max_agent_distance_m: f32,
+    /// At most this many frontiers, largest first (reference samples 10).
+    pub max_count: usize,
+    /// A new frontier within this distance of an old one keeps the old id, metres. Default 1.0.
+    pub match_distance_m: f32,
+    /// Unexplored area behind a frontier is counted within this radius of it, metres. Default 2.0.
+    pub area_radius_m: f32,
+}
+
+/// Path planning on the navigable grid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PathConfig {
+    /// Spacing of the returned poses along the path, metres (paper: 0.2).
+    pub pose_spacing_m: f32,
+    /// Paths to objects (and to points that are not navigable) stop within this distance of the
+    /// target with a line of sight to it, metres. Default 1.0.
+    pub view_distance_m: f32,
+}
+
+/// Session bookkeeping.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SessionConfig {
+    /// Maps held at once; a new session beyond this is refused. Default 64.
+    pub max_sessions: usize,
+    /// A session untouched this long is deleted, seconds. Default 1800 (a long episode's pause).
+    pub idle_expiry_s: u64,
+    /// TSDF memory one session may use, MiB; frames that would exceed it are refused. Default
+    /// 512 (a 10-room house at 0.1 m needs about 20).
+    pub max_memory_mib: usize,
 }
 
 impl Default for MappingConfig {
     fn default() -> Self {
         Self {
             server: ServerConfig::on_port(50051),
+            tsdf: TsdfConfig::default(),
+            occupancy: OccupancyConfig::default(),
+            frontiers: FrontierConfig::default(),
+            paths: PathConfig::default(),
+            sessions: SessionConfig::default(),
+        }
+    }
+}
+
+impl Default for TsdfConfig {
+    fn default() -> Self {
+        Self {
+            voxel_size_m: 0.1,
+            truncation_m: 0.3,
+            min_depth_m: 0.1,
+            max_depth_m: 6.0,
+            max_weight: 100.0,
+        }
+    }
+}
+
+impl Default for OccupancyConfig {
+    fn default() -> Self {
+        Self {
+            floor_z_m: 0.0,
+            obstacle_min_height_m: 0.2,
+            obstacle_max_height_m: 1.6,
+            robot_radius_m: 0.25,
+        }
+    }
+}
+
+impl Default for FrontierConfig {
+    fn default() -> Self {
+        Self {
+            min_unexplored_neighbours: 2,
+            min_cells: 3,
+            cluster_radius_m: 1.0,
+            merge_distance_m: 1.0,
+            min_agent_distance_m: 1.0,
+            max_agent_distance_m: 10.0,
+            max_count: 10,
+            match_distance_m: 1.0,
+            area_radius_m: 2.0,
+        }
+    }
+}
+
+impl Default for PathConfig {
+    fn default() -> Self {
+        Self {
+            pose_spacing_m: 0.2,
+            view_distance_m: 1.0,
+        }
+    }
+}
+
+impl Default for SessionConfig {
+    fn default() -> Self {
+        Self {
+            max_sessions: 64,
+            idle_expiry_s: 1800,
+            max_memory_mib: 512,
         }
     }
 }
@@ -29,6 +209,62 @@ impl ServiceConfig for MappingConfig {
     const SECTION: &'static str = "mapping";
 
     fn validate(&self) -> Result<(), ConfigError> {
-        self.server.validate(Self::SECTION)
+        self.server.validate(Self::SECTION)?;
+        let positive = [
+            ("tsdf.voxel_size_m", self.tsdf.voxel_size_m),
+            ("tsdf.truncation_m", self.tsdf.truncation_m),
+            ("tsdf.max_depth_m", self.tsdf.max_depth_m),
+            ("tsdf.max_weight", self.tsdf.max_weight),
+            (
+                "occupancy.obstacle_max_height_m",
+                self.occupancy.obstacle_max_height_m,
+            ),
+            (
+                "frontiers.cluster_radius_m",
+                self.frontiers.cluster_radius_m,
+            ),
+            ("paths.pose_spacing_m", self.paths.pose_spacing_m),
+            ("paths.view_distance_m", self.paths.view_distance_m),
+        ];
+        for (name, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(invalid(name, "must be a positive number"));
+            }
+        }
+        if self.tsdf.min_depth_m < 0.0 || self.tsdf.min_depth_m >= self.tsdf.max_depth_m {
+            return Err(invalid(
+                "tsdf.min_depth_m",
+                "must be >= 0 and below tsdf.max_depth_m",
+            ));
+        }
+        if self.occupancy.robot_radius_m < 0.0 {
+            return Err(invalid("occupancy.robot_radius_m", "must be >= 0"));
+        }
+        if self.occupancy.obstacle_min_height_m >= self.occupancy.obstacle_max_height_m {
+            return Err(invalid(
+                "occupancy.obstacle_min_height_m",
+                "must be below occupancy.obstacle_max_height_m",
+            ));
+        }
+        if self.frontiers.min_agent_distance_m > self.frontiers.max_agent_distance_m {
+            return Err(invalid(
+                "frontiers.min_agent_distance_m",
+                "must not exceed frontiers.max_agent_distance_m",
+            ));
+        }
+        if self.sessions.max_sessions == 0 || self.sessions.max_memory_mib == 0 {
+            return Err(invalid(
+                "sessions",
+                "max_sessions and max_memory_mib must be > 0",
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn invalid(field: &str, reason: &str) -> ConfigError {
+    ConfigError::Invalid {
+        key: format!("{}.{field}", MappingConfig::SECTION),
+        message: reason.to_owned(),
     }
 }

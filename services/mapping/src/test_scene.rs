@@ -1,0 +1,189 @@
+//! Analytic ground truth for tests: boxes and a floor, rendered to depth frames by a tiny
+//! reference ray-caster (as nvblox's `primitives/scene.h` does).
+
+use glam::{Affine3A, Mat3, Vec3};
+use grapheqa_proto::v1;
+
+/// An axis-aligned box with an instance id and label.
+#[derive(Debug, Clone)]
+pub(crate) struct SceneBox {
+    pub(crate) min: Vec3,
+    pub(crate) max: Vec3,
+    pub(crate) instance_id: u32,
+    pub(crate) label: &'static str,
+}
+
+/// A floor at z = 0 (if `floor`) and boxes.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Scene {
+    pub(crate) floor: bool,
+    pub(crate) boxes: Vec<SceneBox>,
+}
+
+pub(crate) const WIDTH: u32 = 640;
+pub(crate) const HEIGHT: u32 = 480;
+
+/// The paper's camera: 640x480, HFOV 120 degrees, square pixels.
+pub(crate) fn intrinsics() -> v1::CameraIntrinsics {
+    let fx = f64::from(WIDTH) / 2.0 / (60f64.to_radians()).tan();
+    v1::CameraIntrinsics {
+        width: WIDTH,
+        height: HEIGHT,
+        fx,
+        fy: fx,
+        cx: f64::from(WIDTH) / 2.0,
+        cy: f64::from(HEIGHT) / 2.0,
+    }
+}
+
+/// A camera at `(x, y, height_m)` facing `yaw_rad`, pitched by `tilt_rad` (negative = down).
+pub(crate) fn camera(x: f32, y: f32, height_m: f32, yaw_rad: f32, tilt_rad: f32) -> Affine3A {
+    let forward = Vec3::new(
+        yaw_rad.cos() * tilt_rad.cos(),
+        yaw_rad.sin() * tilt_rad.cos(),
+        tilt_rad.sin(),
+    );
+    let right = Vec3::new(yaw_rad.sin(), -yaw_rad.cos(), 0.0);
+    let down = forward.cross(right);
+    Affine3A::from_mat3_translation(
+        Mat3::from_cols(right, down, forward),
+        Vec3::new(x, y, height_m),
+    )
+}
+
+/// The paper's mount: 1.5 m up, tilted 30 degrees down.
+pub(crate) fn robot_camera(x: f32, y: f32, yaw_rad: f32) -> Affine3A {
+    camera(x, y, 1.5, yaw_rad, -30f32.to_radians())
+}
+
+impl Scene {
+    /// A room `[0, size_x] x [0, size_y]` with 0.1 m thick walls of height 2.5 m and an optional
+    /// 1 m wide doorway in the wall at x = size_x, centred at y = `door_y`.
+    pub(crate) fn room(size_x: f32, size_y: f32, door_y: Option<f32>) -> Self {
+        let wall = |min: Vec3, max: Vec3| SceneBox {
+            min,
+            max,
+            instance_id: 1,
+            label: "wall",
+        };
+        let h = 2.5;
+        let mut boxes = vec![
+            wall(Vec3::new(-0.1, -0.1, 0.0), Vec3::new(0.0, size_y + 0.1, h)),
+            wall(Vec3::new(-0.1, -0.1, 0.0), Vec3::new(size_x + 0.1, 0.0, h)),
+            wall(
+                Vec3::new(-0.1, size_y, 0.0),
+                Vec3::new(size_x + 0.1, size_y + 0.1, h),
+            ),
+        ];
+        match door_y {
+            None => boxes.push(wall(
+                Vec3::new(size_x, -0.1, 0.0),
+                Vec3::new(size_x + 0.1, size_y + 0.1, h),
+            )),
+            Some(door_y) => {
+                boxes.push(wall(
+                    Vec3::new(size_x, -0.1, 0.0),
+                    Vec3::new(size_x + 0.1, door_y - 0.5, h),
+                ));
+                boxes.push(wall(
+                    Vec3::new(size_x, door_y + 0.5, 0.0),
+                    Vec3::new(size_x + 0.1, size_y + 0.1, h),
+                ));
+            }
+        }
+        Self { floor: true, boxes }
+    }
+
+    /// Distance along `direction` to the first hit, and the instance hit (0 = floor).
+    pub(crate) fn cast_ray(&self, origin: Vec3, direction: Vec3) -> Option<(f32, u32)> {
+        let mut best: Option<(f32, u32)> = None;
+        if self.floor && direction.z < 0.0 {
+            best = Some((-origin.z / direction.z, 0));
+        }
+        for b in &self.boxes {
+            let inv = direction.recip();
+            let t0 = (b.min - origin) * inv;
+            let t1 = (b.max - origin) * inv;
+            let near = t0.min(t1).max_element();
+            let far = t0.max(t1).min_element();
+            if near <= far && near > 0.0 && best.is_none_or(|(t, _)| near < t) {
+                best = Some((near, b.instance_id));
+            }
+        }
+        best
+    }
+
+    /// Renders depth (f32 metres), grey RGB and segmentation as the wire frame.
+    pub(crate) fn render(&self, index: u64, world_from_camera: Affine3A) -> v1::SensorFrame {
+        let k = intrinsics();
+        let pixels = (WIDTH * HEIGHT) as usize;
+        let mut depth = Vec::with_capacity(pixels * 4);
+        let mut rgb = Vec::with_capacity(pixels * 3);
+        let mut segmentation = Vec::with_capacity(pixels * 4);
+        for v in 0..HEIGHT {
+            for u in 0..WIDTH {
+                let ray_in_camera = Vec3::new(
+                    ((f64::from(u) - k.cx) / k.fx) as f32,
+                    ((f64::from(v) - k.cy) / k.fy) as f32,
+                    1.0,
+                );
+                let ray = world_from_camera.transform_vector3(ray_in_camera);
+                // `ray` has unit optical-axis length, so the hit distance is the depth.
+                let (depth_m, id) = self
+                    .cast_ray(world_from_camera.translation.into(), ray)
+                    .unwrap_or((0.0, 0));
+                depth.extend_from_slice(&depth_m.to_le_bytes());
+                let grey = if id == 0 { 80 } else { 200 };
+                rgb.extend_from_slice(&[grey, grey, grey]);
+                segmentation.extend_from_slice(&id.to_le_bytes());
+            }
+        }
+        let mut labels: Vec<v1::InstanceLabel> = self
+            .boxes
+            .iter()
+            .map(|b| v1::InstanceLabel {
+                instance_id: b.instance_id,
+                label: b.label.to_owned(),
+            })
+            .collect();
+        labels.dedup_by_key(|l| l.instance_id);
+        let translation = world_from_camera.translation;
+        let forward = world_from_camera.transform_vector3(Vec3::Z);
+        v1::SensorFrame {
+            index,
+            timestamp_ns: index as i64 * 100_000_000,
+            world_from_camera: Some(world_from_camera.into()),
+            intrinsics: Some(k),
+            rgb: Some(v1::RgbImage {
+                width: WIDTH,
+                height: HEIGHT,
+                data: rgb.into(),
+            }),
+            depth: Some(v1::DepthImage {
+                width: WIDTH,
+                height: HEIGHT,
+                encoding: v1::DepthEncoding::F32M.into(),
+                data: depth.into(),
+            }),
+            segmentation: Some(v1::SegmentationImage {
+                width: WIDTH,
+                height: HEIGHT,
+                data: segmentation.into(),
+                labels,
+            }),
+            agent_pose: Some(v1::Pose2D {
+                x: f64::from(translation.x),
+                y: f64::from(translation.y),
+                yaw_rad: f64::from(forward.y.atan2(forward.x)),
+            }),
+        }
+    }
+}
+
+/// Signed distance from `p` to the surface of the box `[min, max]`.
+pub(crate) fn box_distance_m(p: Vec3, min: Vec3, max: Vec3) -> f32 {
+    let centre = (min + max) / 2.0;
+    let half = (max - min) / 2.0;
+    let q = (p - centre).abs() - half;
+    q.max(Vec3::ZERO).length() + q.max_element().min(0.0)
+}
