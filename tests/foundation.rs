@@ -35,9 +35,10 @@ fn all_services() -> Vec<(&'static str, ServiceSet)> {
         ),
         (
             "grapheqa.v1.MemoryService",
-            ServiceSet::new().add_service(grapheqa_memory::server::MemoryGrpc::server(
-                &Default::default(),
-            )),
+            ServiceSet::new().add_service(
+                grapheqa_memory::server::MemoryGrpc::server(&Default::default())
+                    .expect("the default memory config needs no model"),
+            ),
         ),
         (
             "grapheqa.v1.PlannerService",

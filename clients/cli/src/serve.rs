@@ -65,7 +65,7 @@ pub(crate) async fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
         }
         Service::Memory => {
             let config: MemoryConfig = load(file)?;
-            let set = services(&config.server).add_service(MemoryGrpc::server(&config));
+            let set = services(&config.server).add_service(MemoryGrpc::server(&config)?);
             (config.server, set)
         }
         Service::Planner => {

@@ -1,4 +1,8 @@
-//! The gRPC edge of the memory service.
+//! The gRPC edge of the memory service: moves messages between the wire and
+//! [`MemoryStore`], runs the CPU work off the async threads, and maps [`MemoryError`] to
+//! status codes in one place.
+
+use std::sync::Arc;
 
 use grapheqa_proto::v1::{
     AddFramesRequest, AddFramesResponse, DeleteMemorySessionRequest, DeleteMemorySessionResponse,
@@ -7,50 +11,125 @@ use grapheqa_proto::v1::{
 };
 use tonic::{Request, Response, Status, Streaming};
 
-use crate::MemoryConfig;
+use crate::{MemoryConfig, MemoryError, store::MemoryStore};
 
 /// Implements `grapheqa.v1.MemoryService`.
-#[derive(Debug, Clone, Default)]
-pub struct MemoryGrpc;
+#[derive(Debug, Clone)]
+pub struct MemoryGrpc {
+    store: Arc<MemoryStore>,
+}
 
 impl MemoryGrpc {
-    /// The service for `config`, ready to add to a [`grapheqa_runtime::ServiceSet`].
-    pub fn server(_config: &MemoryConfig) -> MemoryServiceServer<Self> {
-        MemoryServiceServer::new(Self)
+    /// The service for `config`, ready to add to a [`grapheqa_runtime::ServiceSet`]. Fails when
+    /// the configured SigLIP model or ONNX Runtime cannot be loaded.
+    pub fn server(config: &MemoryConfig) -> Result<MemoryServiceServer<Self>, MemoryError> {
+        let store = MemoryStore::new(config.clone())?;
+        tracing::info!(scorer = store.scorer_name(), "memory service ready");
+        Ok(MemoryServiceServer::new(Self {
+            store: Arc::new(store),
+        }))
+    }
+
+    /// Runs `work` on the blocking pool: scoring and encoding are CPU-bound.
+    async fn blocking<T: Send + 'static>(
+        &self,
+        work: impl FnOnce(&MemoryStore) -> Result<T, MemoryError> + Send + 'static,
+    ) -> Result<T, Status> {
+        let store = self.store.clone();
+        tokio::task::spawn_blocking(move || work(&store))
+            .await
+            .map_err(|e| Status::internal(format!("memory worker failed: {e}")))?
+            .map_err(Status::from)
     }
 }
 
-fn not_yet(rpc: &str) -> Status {
-    Status::unimplemented(format!("{rpc} is not implemented yet (issue #6)"))
+/// The one mapping from memory errors to gRPC status codes.
+impl From<MemoryError> for Status {
+    fn from(error: MemoryError) -> Self {
+        let message = error.to_string();
+        match error {
+            MemoryError::InvalidField { .. } => Status::invalid_argument(message),
+            MemoryError::UnknownSession(_) => Status::not_found(message),
+            MemoryError::NotReady(_) | MemoryError::Model(_) => {
+                Status::failed_precondition(message)
+            }
+            MemoryError::Encode(_) => Status::internal(message),
+        }
+    }
 }
 
 #[tonic::async_trait]
 impl MemoryService for MemoryGrpc {
     async fn add_frames(
         &self,
-        _request: Request<Streaming<AddFramesRequest>>,
+        request: Request<Streaming<AddFramesRequest>>,
     ) -> Result<Response<AddFramesResponse>, Status> {
-        Err(not_yet("grapheqa.v1.MemoryService/AddFrames"))
+        let mut stream = request.into_inner();
+        let mut summary = AddFramesResponse::default();
+        let mut session_id: Option<String> = None;
+        let mut position = 0u32;
+        while let Some(message) = stream.message().await? {
+            match &session_id {
+                Some(id) if *id != message.session_id => {
+                    return Err(Status::invalid_argument(format!(
+                        "session_id: message {position} of the stream names {:?}, but the \
+                         stream started with {id:?}; one stream feeds one session",
+                        message.session_id
+                    )));
+                }
+                Some(_) => {}
+                None => session_id = Some(message.session_id.clone()),
+            }
+            let before = summary;
+            summary = self
+                .blocking(move |store| {
+                    let mut summary = before;
+                    store
+                        .add_frame(
+                            &message.session_id,
+                            message.frame.as_ref(),
+                            message.starts_trajectory,
+                            &mut summary,
+                        )
+                        .map(|()| summary)
+                })
+                .await
+                .map_err(|s| {
+                    Status::new(s.code(), format!("message {position}: {}", s.message()))
+                })?;
+            position += 1;
+        }
+        let Some(session_id) = session_id else {
+            return Err(Status::invalid_argument(
+                "the AddFrames stream carried no messages",
+            ));
+        };
+        self.blocking(move |store| store.finish_stream(&session_id))
+            .await?;
+        Ok(Response::new(summary))
     }
 
-    async fn top_k(
-        &self,
-        _request: Request<TopKRequest>,
-    ) -> Result<Response<TopKResponse>, Status> {
-        Err(not_yet("grapheqa.v1.MemoryService/TopK"))
+    async fn top_k(&self, request: Request<TopKRequest>) -> Result<Response<TopKResponse>, Status> {
+        let request = request.into_inner();
+        self.blocking(move |store| store.top_k(&request))
+            .await
+            .map(Response::new)
     }
 
     async fn list_memory_sessions(
         &self,
         _request: Request<ListMemorySessionsRequest>,
     ) -> Result<Response<ListMemorySessionsResponse>, Status> {
-        Err(not_yet("grapheqa.v1.MemoryService/ListMemorySessions"))
+        Ok(Response::new(ListMemorySessionsResponse {
+            session_ids: self.store.list(),
+        }))
     }
 
     async fn delete_memory_session(
         &self,
-        _request: Request<DeleteMemorySessionRequest>,
+        request: Request<DeleteMemorySessionRequest>,
     ) -> Result<Response<DeleteMemorySessionResponse>, Status> {
-        Err(not_yet("grapheqa.v1.MemoryService/DeleteMemorySession"))
+        self.store.delete(&request.into_inner().session_id)?;
+        Ok(Response::new(DeleteMemorySessionResponse::default()))
     }
 }

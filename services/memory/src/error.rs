@@ -1,0 +1,34 @@
+//! The memory service's one error type; [`crate::server`] maps it to gRPC codes.
+
+/// Why a memory request failed. Every variant says what was wrong; none touches another
+/// session's state.
+#[derive(Debug, thiserror::Error)]
+pub enum MemoryError {
+    /// A request field is malformed (maps to `InvalidArgument`).
+    #[error("{field}: {message}")]
+    InvalidField { field: String, message: String },
+    /// No session has this id (maps to `NotFound`).
+    #[error("memory session {0:?} does not exist")]
+    UnknownSession(String),
+    /// The request is well-formed but the service cannot serve it in its current state
+    /// (maps to `FailedPrecondition`): a session without frames, too many sessions.
+    #[error("{0}")]
+    NotReady(String),
+    /// The configured model cannot be loaded or is not a SigLIP pair (maps to
+    /// `FailedPrecondition`).
+    #[error("SigLIP model: {0}")]
+    Model(String),
+    /// Encoding a returned image failed (maps to `Internal`).
+    #[error("encoding an image: {0}")]
+    Encode(String),
+}
+
+impl MemoryError {
+    /// A malformed field, named as on the wire (`frame.rgb.data`).
+    pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::InvalidField {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}

@@ -1,0 +1,280 @@
+//! Intake: a wire `SensorFrame` checked and turned into the pieces memory uses (RGB pixels,
+//! camera pose, optional segmentation). Depth is not used by memory and is ignored.
+
+use std::collections::HashMap;
+
+use glam::Affine3A;
+use grapheqa_proto::{geometry::affine_from_proto, v1};
+use image::RgbImage;
+
+use crate::MemoryError;
+
+/// The largest accepted image side, pixels (16 MiB messages cannot carry more anyway).
+pub const MAX_IMAGE_SIDE_PX: u32 = 8192;
+
+/// A checked frame.
+#[derive(Debug, Clone)]
+pub struct Frame {
+    pub index: u64,
+    pub world_from_camera: Affine3A,
+    pub rgb: RgbImage,
+    pub segmentation: Option<Segmentation>,
+}
+
+/// Instance ids per pixel (same size as the RGB image) and their labels.
+#[derive(Debug, Clone)]
+pub struct Segmentation {
+    pub instance_ids: Vec<u32>,
+    pub labels: HashMap<u32, String>,
+}
+
+impl Frame {
+    /// Checks sizes, pose and labels; errors name the field (`frame.rgb.data`).
+    pub fn from_proto(frame: &v1::SensorFrame) -> Result<Self, MemoryError> {
+        let rgb = frame
+            .rgb
+            .as_ref()
+            .ok_or_else(|| MemoryError::invalid("frame.rgb", "is missing"))?;
+        let (width, height) = checked_size(rgb.width, rgb.height, "frame.rgb")?;
+        let expected = width as usize * height as usize * 3;
+        if rgb.data.len() != expected {
+            return Err(MemoryError::invalid(
+                "frame.rgb.data",
+                format!(
+                    "has {} bytes, expected {width}x{height}x3 = {expected} (8-bit RGB)",
+                    rgb.data.len()
+                ),
+            ));
+        }
+        let rgb_image = RgbImage::from_raw(width, height, rgb.data.to_vec())
+            .ok_or_else(|| MemoryError::invalid("frame.rgb.data", "does not fit the image size"))?;
+        let world_from_camera =
+            affine_from_proto(frame.world_from_camera.as_ref(), "frame.world_from_camera")
+                .map_err(|e| MemoryError::invalid("frame.world_from_camera", e.to_string()))?;
+        let segmentation = frame
+            .segmentation
+            .as_ref()
+            .map(|s| Segmentation::from_proto(s, width, height))
+            .transpose()?;
+        Ok(Self {
+            index: frame.index,
+            world_from_camera,
+            rgb: rgb_image,
+            segmentation,
+        })
+    }
+}
+
+impl Segmentation {
+    fn from_proto(s: &v1::SegmentationImage, width: u32, height: u32) -> Result<Self, MemoryError> {
+        if (s.width, s.height) != (width, height) {
+            return Err(MemoryError::invalid(
+                "frame.segmentation",
+                format!(
+                    "is {}x{}, but frame.rgb is {width}x{height}",
+                    s.width, s.height
+                ),
+            ));
+        }
+        let expected = width as usize * height as usize * 4;
+        if s.data.len() != expected {
+            return Err(MemoryError::invalid(
+                "frame.segmentation.data",
+                format!(
+                    "has {} bytes, expected {width}x{height}x4 = {expected} (u32 ids)",
+                    s.data.len()
+                ),
+            ));
+        }
+        let labels: HashMap<u32, String> = s
+            .labels
+            .iter()
+            .map(|l| (l.instance_id, l.label.trim().to_lowercase()))
+            .collect();
+        let instance_ids: Vec<u32> = s
+            .data
+            .chunks_exact(4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        if let Some(id) = instance_ids
+            .iter()
+            .find(|&&id| id != 0 && !labels.contains_key(&id))
+        {
+            return Err(MemoryError::invalid(
+                "frame.segmentation.labels",
+                format!("instance id {id} appears in the image but has no label"),
+            ));
+        }
+        Ok(Self {
+            instance_ids,
+            labels,
+        })
+    }
+
+    /// The share of all pixels covered by each label (unlabelled pixels count in the total).
+    pub fn label_shares(&self) -> HashMap<&str, f32> {
+        let mut counts: HashMap<u32, u32> = HashMap::new();
+        for &id in self.instance_ids.iter().filter(|&&id| id != 0) {
+            *counts.entry(id).or_default() += 1;
+        }
+        let total = self.instance_ids.len().max(1) as f32;
+        let mut shares: HashMap<&str, f32> = HashMap::new();
+        for (id, count) in counts {
+            if let Some(label) = self.labels.get(&id) {
+                *shares.entry(label.as_str()).or_default() += count as f32 / total;
+            }
+        }
+        shares
+    }
+}
+
+fn checked_size(width: u32, height: u32, field: &str) -> Result<(u32, u32), MemoryError> {
+    if width == 0 || height == 0 || width > MAX_IMAGE_SIDE_PX || height > MAX_IMAGE_SIDE_PX {
+        return Err(MemoryError::invalid(
+            field,
+            format!("size {width}x{height} is outside 1..={MAX_IMAGE_SIDE_PX} pixels per side"),
+        ));
+    }
+    Ok((width, height))
+}
+
+/// The share of pixels whose brightest channel is at most `max_intensity`.
+pub fn black_fraction(rgb: &RgbImage, max_intensity: u8) -> f32 {
+    let total = (rgb.width() as usize * rgb.height() as usize).max(1);
+    let black = rgb
+        .pixels()
+        .filter(|p| p.0.iter().all(|&c| c <= max_intensity))
+        .count();
+    black as f32 / total as f32
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// A frame message with a flat colour, a pose and optional one-label segmentation.
+    pub(crate) fn frame_message(
+        index: u64,
+        width: u32,
+        height: u32,
+        colour: [u8; 3],
+        x_m: f64,
+        yaw_rad: f64,
+        label: Option<&str>,
+    ) -> v1::SensorFrame {
+        let (s, c) = (yaw_rad / 2.0).sin_cos();
+        let pixels = (width * height) as usize;
+        v1::SensorFrame {
+            index,
+            world_from_camera: Some(v1::Pose {
+                translation: Some(v1::Vec3 {
+                    x: x_m,
+                    y: 0.0,
+                    z: 1.5,
+                }),
+                rotation: Some(v1::Quaternion {
+                    w: c,
+                    x: 0.0,
+                    y: 0.0,
+                    z: s,
+                }),
+            }),
+            rgb: Some(v1::RgbImage {
+                width,
+                height,
+                data: colour.repeat(pixels).into(),
+            }),
+            segmentation: label.map(|label| v1::SegmentationImage {
+                width,
+                height,
+                data: 1u32.to_le_bytes().repeat(pixels).into(),
+                labels: vec![v1::InstanceLabel {
+                    instance_id: 1,
+                    label: label.into(),
+                }],
+            }),
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn wrong_rgb_size_names_the_field() {
+        let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, None);
+        msg.rgb.as_mut().unwrap().data.truncate(10);
+        let err = Frame::from_proto(&msg).unwrap_err().to_string();
+        assert!(
+            err.contains("frame.rgb.data") && err.contains("expected 4x3x3 = 36"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn zero_size_and_missing_pieces_are_refused() {
+        let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, None);
+        msg.rgb.as_mut().unwrap().width = 0;
+        assert!(
+            Frame::from_proto(&msg)
+                .unwrap_err()
+                .to_string()
+                .contains("frame.rgb")
+        );
+        let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, None);
+        msg.world_from_camera = None;
+        assert!(
+            Frame::from_proto(&msg)
+                .unwrap_err()
+                .to_string()
+                .contains("frame.world_from_camera")
+        );
+    }
+
+    #[test]
+    fn segmentation_must_match_and_be_labelled() {
+        let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, Some("chair"));
+        msg.segmentation.as_mut().unwrap().width = 5;
+        assert!(
+            Frame::from_proto(&msg)
+                .unwrap_err()
+                .to_string()
+                .contains("is 5x3")
+        );
+        let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, Some("chair"));
+        msg.segmentation.as_mut().unwrap().labels.clear();
+        let err = Frame::from_proto(&msg).unwrap_err().to_string();
+        assert!(err.contains("instance id 1"), "{err}");
+    }
+
+    #[test]
+    fn label_shares_count_unlabelled_pixels_in_the_total() {
+        let mut msg = frame_message(0, 2, 2, [9, 9, 9], 0.0, 0.0, Some("Chair"));
+        let seg = msg.segmentation.as_mut().unwrap();
+        seg.data = [1u32, 1, 0, 2]
+            .iter()
+            .flat_map(|id| id.to_le_bytes())
+            .collect();
+        seg.labels.push(v1::InstanceLabel {
+            instance_id: 2,
+            label: "chair".into(),
+        });
+        let frame = Frame::from_proto(&msg).unwrap();
+        let shares = frame
+            .segmentation
+            .unwrap()
+            .label_shares()
+            .get("chair")
+            .copied();
+        assert_eq!(shares, Some(0.75));
+    }
+
+    #[test]
+    fn black_fraction_counts_dark_pixels() {
+        let mut img = RgbImage::from_pixel(10, 10, image::Rgb([200, 200, 200]));
+        for x in 0..3 {
+            for y in 0..10 {
+                img.put_pixel(x, y, image::Rgb([5, 0, 10]));
+            }
+        }
+        assert!((black_fraction(&img, 10) - 0.3).abs() < 1e-6);
+        assert_eq!(black_fraction(&img, 4), 0.0);
+    }
+}

@@ -1,0 +1,367 @@
+//! The sessions: one [`SessionBuffer`] per session id behind its own lock, so a slow or
+//! failing request on one session never blocks or touches another. Wire messages in, wire
+//! messages out; [`crate::server`] only moves them.
+
+use std::{
+    collections::HashMap,
+    sync::{Arc, Mutex, PoisonError},
+};
+
+use grapheqa_proto::v1::{
+    AddFramesResponse, ImageLayout, ScoredFrame, SensorFrame, TopKRequest, TopKResponse,
+};
+
+use crate::{
+    MemoryConfig, MemoryError,
+    buffer::{Intake, RankedFrame, SessionBuffer},
+    composite,
+    frame::Frame,
+    scorer::{Scorer, build_scorer},
+    task::Query,
+};
+
+type Session = Arc<Mutex<SessionBuffer>>;
+
+/// Every session of one memory service.
+#[derive(Debug)]
+pub struct MemoryStore {
+    config: MemoryConfig,
+    scorer: Arc<dyn Scorer>,
+    sessions: Mutex<HashMap<String, Session>>,
+}
+
+/// Counts of one `AddFrames` stream.
+pub type AddFramesSummary = AddFramesResponse;
+
+impl MemoryStore {
+    /// A store with the scorer `config` asks for (loading a SigLIP model can fail here).
+    pub fn new(config: MemoryConfig) -> Result<Self, MemoryError> {
+        let scorer = build_scorer(&config)?;
+        Ok(Self {
+            config,
+            scorer,
+            sessions: Mutex::new(HashMap::new()),
+        })
+    }
+
+    /// The scorer's config name.
+    pub fn scorer_name(&self) -> &'static str {
+        self.scorer.name()
+    }
+
+    fn session(&self, session_id: &str) -> Result<Session, MemoryError> {
+        self.sessions
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .get(session_id)
+            .cloned()
+            .ok_or_else(|| MemoryError::UnknownSession(session_id.to_owned()))
+    }
+
+    fn session_or_create(&self, session_id: &str) -> Result<Session, MemoryError> {
+        let mut sessions = self.sessions.lock().unwrap_or_else(PoisonError::into_inner);
+        if let Some(session) = sessions.get(session_id) {
+            return Ok(session.clone());
+        }
+        if sessions.len() >= self.config.max_sessions {
+            return Err(MemoryError::NotReady(format!(
+                "memory already holds max_sessions = {} sessions; delete one first",
+                self.config.max_sessions
+            )));
+        }
+        let session = Arc::new(Mutex::new(SessionBuffer::new(self.config.buffer.clone())));
+        sessions.insert(session_id.to_owned(), session.clone());
+        Ok(session)
+    }
+
+    /// Offers one streamed frame to its session (created by its first valid frame) and counts
+    /// the outcome in `summary`.
+    pub fn add_frame(
+        &self,
+        session_id: &str,
+        frame: Option<&SensorFrame>,
+        starts_trajectory: bool,
+        summary: &mut AddFramesSummary,
+    ) -> Result<(), MemoryError> {
+        check_session_id(session_id)?;
+        let frame =
+            Frame::from_proto(frame.ok_or_else(|| MemoryError::invalid("frame", "is missing"))?)?;
+        self.scorer.check_frame(&frame)?;
+        let session = self.session_or_create(session_id)?;
+        let mut buffer = session.lock().unwrap_or_else(PoisonError::into_inner);
+        summary.received += 1;
+        match buffer.offer(frame, starts_trajectory, &*self.scorer)? {
+            Intake::Kept => summary.kept += 1,
+            Intake::DroppedBySampling => summary.dropped_by_sampling += 1,
+            Intake::DroppedBlack => summary.dropped_black += 1,
+            Intake::DroppedDuplicate => summary.dropped_duplicate += 1,
+        }
+        Ok(())
+    }
+
+    /// Computes features of the frames a stream left waiting for a full batch.
+    pub fn finish_stream(&self, session_id: &str) -> Result<(), MemoryError> {
+        let session = self.session(session_id)?;
+        let mut buffer = session.lock().unwrap_or_else(PoisonError::into_inner);
+        buffer.flush(&*self.scorer)
+    }
+
+    /// The K most relevant frames and the current view, encoded as the request asks.
+    pub fn top_k(&self, request: &TopKRequest) -> Result<TopKResponse, MemoryError> {
+        check_session_id(&request.session_id)?;
+        let task = request
+            .task
+            .as_ref()
+            .ok_or_else(|| MemoryError::invalid("task", "is missing"))?;
+        let query = Query::from_task(&task.question, &task.choices, &task.keywords)?;
+        let budget = self.config.buffer.pixel_budget_frames;
+        let k = match request.k {
+            0 => self.config.top_k as usize,
+            k if k as usize > budget => {
+                return Err(MemoryError::invalid(
+                    "k",
+                    format!(
+                        "is {k}, but pixels are kept for at most buffer.pixel_budget_frames = {budget} frames"
+                    ),
+                ));
+            }
+            k => k as usize,
+        };
+        let layout = ImageLayout::try_from(request.layout).map_err(|_| {
+            MemoryError::invalid("layout", format!("unknown value {}", request.layout))
+        })?;
+        let session = self.session(&request.session_id)?;
+        let top = session
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .top_k(&query, k, &*self.scorer)?;
+
+        let (format, quality) = (self.config.image_format, self.config.jpeg_quality);
+        let separate = layout != ImageLayout::Composite;
+        let scored = |f: &RankedFrame| -> Result<ScoredFrame, MemoryError> {
+            Ok(ScoredFrame {
+                frame_index: f.frame_index,
+                score: f64::from(f.score),
+                world_from_camera: Some(f.world_from_camera.into()),
+                image: if separate {
+                    Some(composite::encode(&f.rgb, format, quality)?)
+                } else {
+                    None
+                },
+            })
+        };
+        let composite = if separate {
+            None
+        } else {
+            let images: Vec<_> = top
+                .frames
+                .iter()
+                .chain(std::iter::once(&top.current_view))
+                .map(|f| &f.rgb)
+                .collect();
+            Some(composite::encode(
+                &composite::compose(&images),
+                format,
+                quality,
+            )?)
+        };
+        Ok(TopKResponse {
+            frames: top.frames.iter().map(scored).collect::<Result<_, _>>()?,
+            current_view: Some(scored(&top.current_view)?),
+            composite,
+            query: query.text,
+        })
+    }
+
+    /// Live session ids, sorted.
+    pub fn list(&self) -> Vec<String> {
+        let mut ids: Vec<String> = self
+            .sessions
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .keys()
+            .cloned()
+            .collect();
+        ids.sort();
+        ids
+    }
+
+    /// Forgets a session.
+    pub fn delete(&self, session_id: &str) -> Result<(), MemoryError> {
+        check_session_id(session_id)?;
+        self.sessions
+            .lock()
+            .unwrap_or_else(PoisonError::into_inner)
+            .remove(session_id)
+            .map(|_| ())
+            .ok_or_else(|| MemoryError::UnknownSession(session_id.to_owned()))
+    }
+}
+
+fn check_session_id(session_id: &str) -> Result<(), MemoryError> {
+    if session_id.trim().is_empty() {
+        return Err(MemoryError::invalid("session_id", "is empty"));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use grapheqa_proto::v1::Task;
+
+    use super::*;
+    use crate::{BufferConfig, frame::tests::frame_message};
+
+    fn store() -> MemoryStore {
+        MemoryStore::new(MemoryConfig {
+            buffer: BufferConfig {
+                sample_every_n_frames: 1,
+                ..BufferConfig::default()
+            },
+            max_sessions: 2,
+            ..MemoryConfig::default()
+        })
+        .unwrap()
+    }
+
+    fn add(store: &MemoryStore, session: &str, index: u64, label: &str) -> Result<(), MemoryError> {
+        let msg = frame_message(index, 8, 6, [100, 100, 100], index as f64, 0.0, Some(label));
+        store.add_frame(session, Some(&msg), false, &mut AddFramesSummary::default())
+    }
+
+    fn request(session: &str, question: &str, layout: ImageLayout) -> TopKRequest {
+        TopKRequest {
+            session_id: session.into(),
+            task: Some(Task {
+                question: question.into(),
+                ..Task::default()
+            }),
+            k: 0,
+            layout: layout as i32,
+        }
+    }
+
+    #[test]
+    fn sessions_are_separate_and_bad_input_touches_nothing() {
+        let store = store();
+        add(&store, "a", 0, "sofa").unwrap();
+        add(&store, "a", 1, "bed").unwrap();
+        add(&store, "a", 2, "sink").unwrap();
+        add(&store, "b", 0, "bed").unwrap();
+        // A bad frame for session a: refused, a still answers as before.
+        let mut bad = frame_message(3, 8, 6, [1, 1, 1], 0.0, 0.0, Some("sofa"));
+        bad.rgb.as_mut().unwrap().height = 7;
+        let err = store
+            .add_frame("a", Some(&bad), false, &mut AddFramesSummary::default())
+            .unwrap_err();
+        assert!(
+            matches!(err, MemoryError::InvalidField { ref field, .. } if field == "frame.rgb.data")
+        );
+        let top = store
+            .top_k(&request("a", "Where is the couch?", ImageLayout::Separate))
+            .unwrap();
+        assert_eq!(top.query, "couch");
+        assert_eq!(top.frames[0].frame_index, 0);
+        assert_eq!(top.frames[0].score, 1.0);
+        assert_eq!(top.frames.len(), 2);
+        assert_eq!(top.current_view.as_ref().unwrap().frame_index, 2);
+        assert!(
+            top.frames
+                .iter()
+                .all(|f| f.image.as_ref().is_some_and(|i| i.width == 8))
+        );
+        assert!(top.composite.is_none());
+        // Session b only has its one frame, the current view.
+        let top = store
+            .top_k(&request("b", "Where is the couch?", ImageLayout::Composite))
+            .unwrap();
+        assert!(top.frames.is_empty());
+        assert_eq!(store.list(), ["a", "b"]);
+        // A third session exceeds max_sessions = 2.
+        assert!(matches!(
+            add(&store, "c", 0, "bed"),
+            Err(MemoryError::NotReady(_))
+        ));
+        store.delete("b").unwrap();
+        assert_eq!(store.list(), ["a"]);
+        assert!(matches!(
+            store.delete("b"),
+            Err(MemoryError::UnknownSession(_))
+        ));
+    }
+
+    #[test]
+    fn composite_holds_k_plus_one_tiles() {
+        let store = store();
+        for (i, label) in ["sofa", "bed", "sofa", "sink"].into_iter().enumerate() {
+            add(&store, "a", i as u64, label).unwrap();
+        }
+        let top = store
+            .top_k(&request("a", "Is the sofa grey?", ImageLayout::Composite))
+            .unwrap();
+        let composite = top.composite.unwrap();
+        assert_eq!(composite.mime_type, "image/jpeg");
+        assert_eq!(composite.width, 3 * 8 + 2 * composite::TILE_GAP_PX);
+        assert!(top.frames.iter().all(|f| f.image.is_none()));
+        let indices: Vec<u64> = top.frames.iter().map(|f| f.frame_index).collect();
+        assert_eq!(indices, [2, 0], "ties go to the newer frame");
+    }
+
+    #[test]
+    fn requests_name_what_is_wrong() {
+        let store = store();
+        add(&store, "a", 0, "sofa").unwrap();
+        let mut empty = request("a", "Is it?", ImageLayout::Separate);
+        assert!(
+            store
+                .top_k(&empty)
+                .unwrap_err()
+                .to_string()
+                .starts_with("task:")
+        );
+        empty.task = None;
+        assert_eq!(
+            store.top_k(&empty).unwrap_err().to_string(),
+            "task: is missing"
+        );
+        let mut big = request("a", "sofa", ImageLayout::Separate);
+        big.k = 99;
+        assert!(
+            store
+                .top_k(&big)
+                .unwrap_err()
+                .to_string()
+                .starts_with("k: is 99")
+        );
+        big.k = 1;
+        big.layout = 42;
+        assert!(
+            store
+                .top_k(&big)
+                .unwrap_err()
+                .to_string()
+                .starts_with("layout:")
+        );
+        assert!(matches!(
+            store.top_k(&request("zz", "sofa", ImageLayout::Separate)),
+            Err(MemoryError::UnknownSession(_))
+        ));
+        assert!(
+            store
+                .top_k(&request("", "sofa", ImageLayout::Separate))
+                .is_err()
+        );
+        // A frame without segmentation under label overlap: refused, and it creates no session.
+        let rgb_only = frame_message(0, 8, 6, [100, 100, 100], 0.0, 0.0, None);
+        let err = store
+            .add_frame(
+                "new",
+                Some(&rgb_only),
+                false,
+                &mut AddFramesSummary::default(),
+            )
+            .unwrap_err();
+        assert!(err.to_string().contains("frame.segmentation"), "{err}");
+        assert_eq!(store.list(), ["a"]);
+    }
+}
