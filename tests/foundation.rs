@@ -42,15 +42,17 @@ fn all_services() -> Vec<(&'static str, ServiceSet)> {
         ),
         (
             "grapheqa.v1.PlannerService",
-            ServiceSet::new().add_service(grapheqa_planner::server::PlannerGrpc::server(
-                &Default::default(),
-            )),
+            ServiceSet::new().add_service(
+                grapheqa_planner::server::PlannerGrpc::server(&Default::default())
+                    .expect("the default planner needs no files or keys"),
+            ),
         ),
         (
             "grapheqa.v1.OrchestratorService",
-            ServiceSet::new().add_service(grapheqa_orchestrator::server::OrchestratorGrpc::server(
-                &Default::default(),
-            )),
+            ServiceSet::new().add_service(
+                grapheqa_orchestrator::server::OrchestratorGrpc::server(&Default::default())
+                    .unwrap(),
+            ),
         ),
         (
             "grapheqa.v1.EnvironmentService",
@@ -310,14 +312,16 @@ async fn messages_up_to_16_mib_pass_and_larger_are_refused() {
     let mut client =
         PlannerServiceClient::new(server.channel().await).with_message_limits(MAX_MESSAGE_BYTES);
 
-    // 10 MiB: over tonic's 4 MiB default, under ours; the server decodes it and answers.
+    // 10 MiB: over tonic's 4 MiB default, under ours; the server decodes it and answers (the
+    // request has no question, which the handler names).
     let status = client.plan(plan_request_of(10 << 20)).await.unwrap_err();
-    assert_eq!(status.code(), Code::Unimplemented, "{status:?}");
+    assert_eq!(status.code(), Code::InvalidArgument, "{status:?}");
+    assert!(status.message().contains("question"), "{status:?}");
 
     // 20 MiB: the client refuses to encode it (tonic resets the stream), so the handler never
     // sees it.
     let status = client.plan(plan_request_of(20 << 20)).await.unwrap_err();
-    assert_ne!(status.code(), Code::Unimplemented, "{status:?}");
+    assert_ne!(status.code(), Code::InvalidArgument, "{status:?}");
 
     // A client without our limits sends it anyway; the server refuses to decode it.
     let mut unlimited =

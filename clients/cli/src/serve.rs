@@ -70,12 +70,13 @@ pub(crate) async fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
         }
         Service::Planner => {
             let config: PlannerConfig = load(file)?;
-            let set = services(&config.server).add_service(PlannerGrpc::server(&config));
+            let planner = PlannerGrpc::server(&config).context("building the planner")?;
+            let set = services(&config.server).add_service(planner);
             (config.server, set)
         }
         Service::Orchestrator => {
             let config: OrchestratorConfig = load(file)?;
-            let set = services(&config.server).add_service(OrchestratorGrpc::server(&config));
+            let set = services(&config.server).add_service(OrchestratorGrpc::server(&config)?);
             (config.server, set)
         }
         Service::Sim => {

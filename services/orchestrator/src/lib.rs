@@ -1,26 +1,114 @@
-//! Orchestrator: runs GraphEQA episodes across the environment, mapping, memory and planner services.
+//! Orchestrator: the GraphEQA episode loop (paper Fig. 2) across the environment, mapping,
+//! memory and planner services, all reached over gRPC.
 //!
-//! Entry types: [`OrchestratorConfig`] (the `[orchestrator]` table of the config file) and [`server::OrchestratorGrpc`],
-//! the gRPC edge. The service's logic lands with issue #8; until then every RPC
-//! answers `UNIMPLEMENTED` with a message saying so.
+//! Entry types: [`OrchestratorConfig`] (the `[orchestrator]` table), [`Orchestrator`] (runs
+//! episodes, keeps their records), and [`server::OrchestratorGrpc`], the gRPC edge.
+//!
+//! Pipeline stages, one module each: [`upstream`] (channels and deadlines to the other
+//! services), [`frames`] (fans an environment frame stream out to mapping and memory),
+//! [`episode`] (the loop: scene graph, room labels, memory, plan, path, execute, terminate),
+//! [`record`] (the episode directory, written atomically), [`registry`] (running and finished
+//! episodes for `GetEpisode`/`ListEpisodes`).
 
+pub mod episode;
+pub mod frames;
+pub mod record;
+pub mod registry;
 pub mod server;
+pub mod upstream;
+
+mod orchestrator;
+
+pub use episode::{EpisodeError, Stage};
+pub use orchestrator::{Orchestrator, RunError};
+
+use std::path::PathBuf;
 
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
-/// Configuration of the orchestrator service.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+/// Configuration of the orchestrator.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OrchestratorConfig {
     /// `[orchestrator.server]`: listen address (default `0.0.0.0:50050`) and message limit.
     pub server: ServerConfig,
+    /// `[orchestrator.services]`: where the other services are.
+    pub services: ServiceUrls,
+    /// `[orchestrator.episode]`: the loop's parameters (paper defaults).
+    pub episode: LoopConfig,
+    /// `[orchestrator.deadlines]`: every RPC has one, so a stuck stage fails instead of hanging.
+    pub deadlines: Deadlines,
+    /// Directory that receives one sub-directory per episode.
+    pub record_dir: PathBuf,
+    /// Episodes allowed to run at once; more get `RESOURCE_EXHAUSTED`.
+    pub max_running_episodes: usize,
+    /// Finished episodes kept in memory for `GetEpisode`/`ListEpisodes` (their directories stay).
+    pub max_kept_episodes: usize,
+}
+
+/// URLs of the services the orchestrator calls.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ServiceUrls {
+    /// The default `EnvironmentService` (the built-in simulator); a request may name another.
+    pub environment: String,
+    pub mapping: String,
+    pub memory: String,
+    pub planner: String,
+}
+
+/// The episode loop's parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LoopConfig {
+    /// T_max: planning steps before the episode ends unconfident (paper and reference: 20).
+    pub max_steps: u32,
+    /// The episode ends when the planner says `is_confident` or its confidence exceeds this
+    /// (paper: 0.9).
+    pub confidence_threshold: f64,
+    /// K: task-relevant frames shown to the planner besides the current view (paper: 2).
+    pub top_k: u32,
+    /// Frames of the initial turn in place; 0 leaves it to the environment.
+    pub look_around_frames: u32,
+}
+
+/// Per-call deadlines, seconds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Deadlines {
+    /// Unary calls to mapping, memory and the environment.
+    pub rpc_s: f64,
+    /// A whole frame stream (reset or one trajectory), rendering and integration included.
+    pub frames_s: f64,
+    /// One `Plan` or `LabelRooms` call, model retries included: VLM APIs are slow.
+    pub planner_s: f64,
 }
 
 impl Default for OrchestratorConfig {
     fn default() -> Self {
         Self {
             server: ServerConfig::on_port(50050),
+            services: ServiceUrls {
+                environment: "http://127.0.0.1:50054".into(),
+                mapping: "http://127.0.0.1:50051".into(),
+                memory: "http://127.0.0.1:50052".into(),
+                planner: "http://127.0.0.1:50053".into(),
+            },
+            episode: LoopConfig {
+                max_steps: 20,
+                confidence_threshold: 0.9,
+                top_k: 2,
+                look_around_frames: 0,
+            },
+            deadlines: Deadlines {
+                rpc_s: 30.0,
+                frames_s: 300.0,
+                planner_s: 300.0,
+            },
+            record_dir: PathBuf::from("episodes"),
+            max_running_episodes: 16,
+            max_kept_episodes: 1000,
         }
     }
 }
@@ -29,6 +117,48 @@ impl ServiceConfig for OrchestratorConfig {
     const SECTION: &'static str = "orchestrator";
 
     fn validate(&self) -> Result<(), ConfigError> {
-        self.server.validate(Self::SECTION)
+        self.server.validate(Self::SECTION)?;
+        let invalid = |key: &str, message: String| ConfigError::Invalid {
+            key: format!("orchestrator.{key}"),
+            message,
+        };
+        self.episode
+            .check()
+            .map_err(|(key, message)| invalid(&format!("episode.{key}"), message))?;
+        for (key, seconds) in [
+            ("deadlines.rpc_s", self.deadlines.rpc_s),
+            ("deadlines.frames_s", self.deadlines.frames_s),
+            ("deadlines.planner_s", self.deadlines.planner_s),
+        ] {
+            if !(seconds.is_finite() && seconds > 0.0) {
+                return Err(invalid(
+                    key,
+                    format!("must be a positive number of seconds, got {seconds}"),
+                ));
+            }
+        }
+        if self.max_running_episodes == 0 {
+            return Err(invalid("max_running_episodes", "must be at least 1".into()));
+        }
+        Ok(())
+    }
+}
+
+impl LoopConfig {
+    /// Checks the parameters; on error returns the offending key and why.
+    pub fn check(&self) -> Result<(), (&'static str, String)> {
+        if self.max_steps == 0 {
+            return Err(("max_steps", "must be at least 1".into()));
+        }
+        if !(self.confidence_threshold > 0.0 && self.confidence_threshold <= 1.0) {
+            return Err((
+                "confidence_threshold",
+                format!("must be in (0, 1], got {}", self.confidence_threshold),
+            ));
+        }
+        if self.top_k > 16 {
+            return Err(("top_k", format!("must be at most 16, got {}", self.top_k)));
+        }
+        Ok(())
     }
 }

@@ -1,28 +1,45 @@
-//! The gRPC edge of the orchestrator service.
+//! The gRPC edge of the orchestrator.
+
+use std::sync::Arc;
 
 use grapheqa_proto::v1::{
     GetEpisodeRequest, GetEpisodeResponse, ListEpisodesRequest, ListEpisodesResponse,
     RunEpisodeRequest, RunEpisodeResponse,
     orchestrator_service_server::{OrchestratorService, OrchestratorServiceServer},
 };
-use tonic::codegen::BoxStream;
-use tonic::{Request, Response, Status};
+use tokio_stream::{StreamExt as _, wrappers::ReceiverStream};
+use tonic::{Request, Response, Status, codegen::BoxStream};
 
-use crate::OrchestratorConfig;
+use crate::{Orchestrator, OrchestratorConfig, RunError, upstream::UrlError};
 
 /// Implements `grapheqa.v1.OrchestratorService`.
-#[derive(Debug, Clone, Default)]
-pub struct OrchestratorGrpc;
+#[derive(Debug, Clone)]
+pub struct OrchestratorGrpc {
+    orchestrator: Arc<Orchestrator>,
+}
 
 impl OrchestratorGrpc {
-    /// The service for `config`, ready to add to a [`grapheqa_runtime::ServiceSet`].
-    pub fn server(_config: &OrchestratorConfig) -> OrchestratorServiceServer<Self> {
-        OrchestratorServiceServer::new(Self)
+    /// The service for `config`, ready to add to a [`grapheqa_runtime::ServiceSet`]. Fails
+    /// only on unusable service URLs; the services themselves may start later.
+    pub fn server(
+        config: &OrchestratorConfig,
+    ) -> Result<OrchestratorServiceServer<Self>, UrlError> {
+        Ok(OrchestratorServiceServer::new(Self {
+            orchestrator: Arc::new(Orchestrator::new(config.clone())?),
+        }))
     }
 }
 
-fn not_yet(rpc: &str) -> Status {
-    Status::unimplemented(format!("{rpc} is not implemented yet (issue #8)"))
+impl From<RunError> for Status {
+    fn from(error: RunError) -> Self {
+        let message = error.to_string();
+        match error {
+            RunError::InvalidArgument(_) => Status::invalid_argument(message),
+            RunError::AlreadyExists(_) => Status::already_exists(message),
+            RunError::Busy(_) => Status::resource_exhausted(message),
+            RunError::Record(_) => Status::internal(message),
+        }
+    }
 }
 
 #[tonic::async_trait]
@@ -31,22 +48,34 @@ impl OrchestratorService for OrchestratorGrpc {
 
     async fn run_episode(
         &self,
-        _request: Request<RunEpisodeRequest>,
+        request: Request<RunEpisodeRequest>,
     ) -> Result<Response<Self::RunEpisodeStream>, Status> {
-        Err(not_yet("grapheqa.v1.OrchestratorService/RunEpisode"))
+        let (id, events) = self.orchestrator.run_episode(request.into_inner()).await?;
+        tracing::info!(episode = %id, "episode started");
+        Ok(Response::new(Box::pin(ReceiverStream::new(events).map(Ok))))
     }
 
     async fn get_episode(
         &self,
-        _request: Request<GetEpisodeRequest>,
+        request: Request<GetEpisodeRequest>,
     ) -> Result<Response<GetEpisodeResponse>, Status> {
-        Err(not_yet("grapheqa.v1.OrchestratorService/GetEpisode"))
+        let id = request.into_inner().episode_id;
+        let record = self
+            .orchestrator
+            .registry()
+            .get(&id)
+            .ok_or_else(|| Status::not_found(format!("episode_id {id:?}: no such episode")))?;
+        Ok(Response::new(GetEpisodeResponse {
+            record: Some(record),
+        }))
     }
 
     async fn list_episodes(
         &self,
         _request: Request<ListEpisodesRequest>,
     ) -> Result<Response<ListEpisodesResponse>, Status> {
-        Err(not_yet("grapheqa.v1.OrchestratorService/ListEpisodes"))
+        Ok(Response::new(ListEpisodesResponse {
+            records: self.orchestrator.registry().list(),
+        }))
     }
 }

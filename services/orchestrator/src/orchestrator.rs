@@ -1,0 +1,319 @@
+//! Starting episodes: request validation, ids, the concurrency bound, and the task that runs
+//! an episode to its end (finished, failed or cancelled) and always frees its sessions.
+
+use std::{
+    sync::{
+        Arc,
+        atomic::{AtomicU64, Ordering},
+    },
+    time::{SystemTime, UNIX_EPOCH},
+};
+
+use grapheqa_proto::v1::{
+    EpisodeFailed, EpisodeFinished, EpisodeState, RunEpisodeRequest, RunEpisodeResponse,
+    run_episode_response::Event,
+};
+use tokio::sync::{Semaphore, mpsc};
+
+use crate::{
+    LoopConfig, OrchestratorConfig,
+    episode::{Episode, EventSink},
+    record::RecordWriter,
+    registry::{Registry, check_episode_id},
+    upstream::{Upstream, UrlError},
+};
+
+/// Events buffered per client before the episode waits for it to read.
+const EVENT_BUFFER: usize = 64;
+
+/// Why an episode could not start.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error("{0}")]
+    InvalidArgument(String),
+    #[error("episode {0} already exists")]
+    AlreadyExists(String),
+    #[error("{0} episodes are running, the configured maximum (orchestrator.max_running_episodes)")]
+    Busy(usize),
+    #[error("cannot create the episode record: {0}")]
+    Record(std::io::Error),
+}
+
+/// Runs episodes and keeps their records.
+#[derive(Debug)]
+pub struct Orchestrator {
+    config: OrchestratorConfig,
+    upstream: Upstream,
+    registry: Arc<Registry>,
+    running: Arc<Semaphore>,
+    next_id: AtomicU64,
+}
+
+fn now_ns() -> i64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |d| i64::try_from(d.as_nanos()).unwrap_or(i64::MAX))
+}
+
+/// The loop parameters of one episode: the configured ones with the request's overrides.
+fn loop_params(config: &LoopConfig, request: &RunEpisodeRequest) -> Result<LoopConfig, RunError> {
+    let mut params = config.clone();
+    if let Some(overrides) = &request.overrides {
+        if let Some(max_steps) = overrides.max_steps {
+            params.max_steps = max_steps;
+        }
+        if let Some(threshold) = overrides.confidence_threshold {
+            params.confidence_threshold = threshold;
+        }
+        if let Some(top_k) = overrides.top_k {
+            params.top_k = top_k;
+        }
+    }
+    params.check().map_err(|(key, message)| {
+        RunError::InvalidArgument(format!("overrides.{key} {message}"))
+    })?;
+    Ok(params)
+}
+
+fn check_request(request: &RunEpisodeRequest) -> Result<(), RunError> {
+    let invalid = |message: String| Err(RunError::InvalidArgument(message));
+    if request.question.trim().is_empty() {
+        return invalid("question is empty".into());
+    }
+    if request.choices.len() > 26 {
+        return invalid(format!(
+            "choices has {} entries; at most 26 (A-Z)",
+            request.choices.len()
+        ));
+    }
+    if let Some(i) = request.choices.iter().position(|c| c.trim().is_empty()) {
+        return invalid(format!("choices[{i}] is empty"));
+    }
+    let Some(environment) = &request.environment else {
+        return invalid("environment is missing: give a scene (house seed, house JSON or scene id) or an address".into());
+    };
+    let has_scene = environment
+        .scene
+        .as_ref()
+        .is_some_and(|s| s.scene.is_some());
+    if !has_scene && environment.address.is_empty() {
+        return invalid(
+            "environment.scene is missing: give a house seed, house JSON or scene id".into(),
+        );
+    }
+    if !request.episode_id.is_empty() {
+        check_episode_id(&request.episode_id).map_err(RunError::InvalidArgument)?;
+    }
+    Ok(())
+}
+
+impl Orchestrator {
+    pub fn new(config: OrchestratorConfig) -> Result<Self, UrlError> {
+        let upstream = Upstream::connect_lazy(&config.services, config.server.max_message_bytes)?;
+        Ok(Self {
+            registry: Arc::new(Registry::new(config.max_kept_episodes)),
+            running: Arc::new(Semaphore::new(config.max_running_episodes)),
+            next_id: AtomicU64::new(0),
+            upstream,
+            config,
+        })
+    }
+
+    pub fn registry(&self) -> &Registry {
+        &self.registry
+    }
+
+    /// Starts an episode and returns its id and event stream. The episode runs in its own task;
+    /// dropping the stream cancels it, and its sessions are freed however it ends.
+    pub async fn run_episode(
+        &self,
+        request: RunEpisodeRequest,
+    ) -> Result<(String, mpsc::Receiver<RunEpisodeResponse>), RunError> {
+        check_request(&request)?;
+        let params = loop_params(&self.config.episode, &request)?;
+        let address = request
+            .environment
+            .as_ref()
+            .map(|e| e.address.clone())
+            .unwrap_or_default();
+        let environment = self
+            .upstream
+            .environment(&address)
+            .map_err(|e| RunError::InvalidArgument(e.to_string()))?;
+        let permit = Arc::clone(&self.running)
+            .try_acquire_owned()
+            .map_err(|_| RunError::Busy(self.config.max_running_episodes))?;
+
+        let id = if request.episode_id.is_empty() {
+            let n = self.next_id.fetch_add(1, Ordering::Relaxed);
+            format!("ep-{:x}-{n}", now_ns())
+        } else {
+            request.episode_id.clone()
+        };
+        if !self.registry.start(&id, request.clone(), now_ns()) {
+            return Err(RunError::AlreadyExists(id));
+        }
+        let record = match RecordWriter::create(&self.config.record_dir, &id).await {
+            Ok(record) => record,
+            Err(error) => {
+                self.registry
+                    .end(&id, EpisodeState::Failed, Default::default());
+                return Err(match error.kind() {
+                    std::io::ErrorKind::AlreadyExists => RunError::AlreadyExists(id),
+                    _ => RunError::Record(error),
+                });
+            }
+        };
+        if let Ok(json) = serde_json::to_vec_pretty(&request) {
+            record
+                .write("request.json", &json)
+                .await
+                .map_err(RunError::Record)?;
+        }
+
+        let (client, events) = mpsc::channel(EVENT_BUFFER);
+        let sink = EventSink::new(id.clone(), client, Arc::clone(&self.registry));
+        let mut episode = Episode::new(
+            id.clone(),
+            request,
+            params,
+            self.config.deadlines.clone(),
+            self.upstream.clone(),
+            environment,
+            record,
+            sink.clone(),
+        );
+        let registry = Arc::clone(&self.registry);
+        tokio::spawn(async move {
+            let _permit = permit;
+            let outcome = tokio::select! {
+                outcome = episode.run() => Some(outcome),
+                () = sink.closed() => None,
+            };
+            let result = episode.result();
+            let record = episode.finish().await;
+            let (state, event, failure) = match outcome {
+                Some(Ok(())) => (
+                    EpisodeState::Finished,
+                    Some(Event::Finished(EpisodeFinished {
+                        result: Some(result.clone()),
+                    })),
+                    None,
+                ),
+                Some(Err(error)) => {
+                    tracing::warn!(episode = %episode.id, %error, "episode failed");
+                    (
+                        EpisodeState::Failed,
+                        Some(Event::Failed(EpisodeFailed {
+                            stage: error.stage.as_str().into(),
+                            message: error.message.clone(),
+                            partial: Some(result.clone()),
+                        })),
+                        Some(error),
+                    )
+                }
+                None => {
+                    tracing::info!(episode = %episode.id, "client cancelled the episode");
+                    (EpisodeState::Cancelled, None, None)
+                }
+            };
+            let summary = serde_json::json!({
+                "episode_id": episode.id,
+                "state": state.as_str_name(),
+                "result": result,
+                "failure": failure.map(|e| serde_json::json!({
+                    "stage": e.stage.as_str(),
+                    "message": e.message,
+                })),
+            });
+            let written = match serde_json::to_vec_pretty(&summary) {
+                Ok(json) => record.write("result.json", &json).await,
+                Err(error) => Err(std::io::Error::other(error)),
+            };
+            if let Err(error) = written.and(record.finish().await.map(|_| ())) {
+                tracing::warn!(episode = %episode.id, %error, "cannot complete the episode record");
+            }
+            registry.end(&episode.id, state, result);
+            if let Some(event) = event {
+                sink.emit(event).await;
+            }
+        });
+        Ok((id, events))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use grapheqa_proto::v1::{EnvironmentTarget, LoopOverrides, SceneSpec, scene_spec};
+
+    use super::*;
+
+    fn valid() -> RunEpisodeRequest {
+        RunEpisodeRequest {
+            question: "How many chairs are in the dining room?".into(),
+            choices: vec!["2".into(), "4".into()],
+            environment: Some(EnvironmentTarget {
+                scene: Some(SceneSpec {
+                    scene: Some(scene_spec::Scene::HouseSeed(3)),
+                    floor: 0,
+                }),
+                ..Default::default()
+            }),
+            ..Default::default()
+        }
+    }
+
+    fn message(result: Result<(), RunError>) -> String {
+        result.unwrap_err().to_string()
+    }
+
+    #[test]
+    fn requests_are_checked_field_by_field() {
+        assert!(check_request(&valid()).is_ok());
+        let mut request = valid();
+        request.question = "  ".into();
+        assert_eq!(message(check_request(&request)), "question is empty");
+        let mut request = valid();
+        request.choices[1] = String::new();
+        assert_eq!(message(check_request(&request)), "choices[1] is empty");
+        let mut request = valid();
+        request.environment = None;
+        assert!(message(check_request(&request)).starts_with("environment is missing"));
+        let mut request = valid();
+        request.environment = Some(EnvironmentTarget::default());
+        assert!(message(check_request(&request)).starts_with("environment.scene is missing"));
+        let mut request = valid();
+        request.episode_id = "../../etc".into();
+        assert!(message(check_request(&request)).starts_with("episode_id"));
+        // An external environment may pick its own scene.
+        let mut request = valid();
+        request.environment = Some(EnvironmentTarget {
+            address: "http://robot:50054".into(),
+            ..Default::default()
+        });
+        assert!(check_request(&request).is_ok());
+    }
+
+    #[test]
+    fn overrides_replace_the_configured_loop_and_are_checked() {
+        let config = OrchestratorConfig::default().episode;
+        let mut request = valid();
+        request.overrides = Some(LoopOverrides {
+            max_steps: Some(3),
+            confidence_threshold: None,
+            top_k: Some(4),
+        });
+        let params = loop_params(&config, &request).unwrap();
+        assert_eq!((params.max_steps, params.top_k), (3, 4));
+        assert_eq!(params.confidence_threshold, 0.9);
+        request.overrides = Some(LoopOverrides {
+            confidence_threshold: Some(1.5),
+            ..Default::default()
+        });
+        let error = loop_params(&config, &request).unwrap_err().to_string();
+        assert!(
+            error.starts_with("overrides.confidence_threshold"),
+            "{error}"
+        );
+    }
+}
