@@ -1,0 +1,163 @@
+//! The agent's base pose and the camera mounted on it: intrinsics from the field of view and
+//! the one conversion from a base pose to `world_from_camera` (optical convention: x right,
+//! y down, z forward; world z-up).
+
+use glam::{Affine3A, Mat3, Vec3};
+use grapheqa_proto::v1;
+use serde::{Deserialize, Serialize};
+
+use crate::SimError;
+
+/// The agent's base on the floor: metres, yaw about +z (0 faces +x).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BasePose {
+    pub x: f32,
+    pub y: f32,
+    pub yaw_rad: f32,
+}
+
+impl BasePose {
+    pub fn new(x: f32, y: f32, yaw_rad: f32) -> Self {
+        Self { x, y, yaw_rad }
+    }
+
+    pub fn position(&self) -> glam::Vec2 {
+        glam::Vec2::new(self.x, self.y)
+    }
+
+    /// Reads a wire pose, refusing missing or non-finite values; `field` names it in errors.
+    pub fn from_proto(pose: Option<&v1::Pose2D>, field: &str) -> Result<Self, SimError> {
+        let pose = pose.ok_or_else(|| SimError::InvalidPose {
+            field: field.into(),
+            reason: "is missing".into(),
+        })?;
+        if ![pose.x, pose.y, pose.yaw_rad].iter().all(|v| v.is_finite()) {
+            return Err(SimError::InvalidPose {
+                field: field.into(),
+                reason: "is not finite".into(),
+            });
+        }
+        Ok(Self::new(pose.x as f32, pose.y as f32, pose.yaw_rad as f32))
+    }
+}
+
+impl From<BasePose> for v1::Pose2D {
+    fn from(p: BasePose) -> Self {
+        Self {
+            x: f64::from(p.x),
+            y: f64::from(p.y),
+            yaw_rad: f64::from(p.yaw_rad),
+        }
+    }
+}
+
+/// Pinhole intrinsics in pixels; pixel `(u, v)` has its centre at `(u + 0.5, v + 0.5)`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Intrinsics {
+    pub width: u32,
+    pub height: u32,
+    pub fx: f32,
+    pub fy: f32,
+    pub cx: f32,
+    pub cy: f32,
+}
+
+impl From<Intrinsics> for v1::CameraIntrinsics {
+    fn from(k: Intrinsics) -> Self {
+        Self {
+            width: k.width,
+            height: k.height,
+            fx: f64::from(k.fx),
+            fy: f64::from(k.fy),
+            cx: f64::from(k.cx),
+            cy: f64::from(k.cy),
+        }
+    }
+}
+
+/// The camera and its mount. Defaults are the paper's Habitat setup.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CameraConfig {
+    /// Image width, pixels.
+    pub width: u32,
+    /// Image height, pixels.
+    pub height: u32,
+    /// Horizontal field of view, radians (120 degrees).
+    pub hfov_rad: f32,
+    /// Camera height above the floor, metres.
+    pub height_m: f32,
+    /// Pitch of the optical axis, radians; negative looks down (-30 degrees).
+    pub tilt_rad: f32,
+    /// Depth beyond this reads 0 (no measurement), metres.
+    pub max_depth_m: f32,
+}
+
+impl Default for CameraConfig {
+    fn default() -> Self {
+        Self {
+            width: 640,
+            height: 480,
+            hfov_rad: 120_f32.to_radians(),
+            height_m: 1.5,
+            tilt_rad: (-30_f32).to_radians(),
+            max_depth_m: 10.0,
+        }
+    }
+}
+
+impl CameraConfig {
+    /// Checks sizes and angles, naming the field.
+    pub fn validate(&self) -> Result<(), SimError> {
+        let bad = |field: &str, reason: &str| {
+            Err(SimError::Config {
+                field: field.into(),
+                reason: reason.into(),
+            })
+        };
+        if self.width == 0 || self.height == 0 || self.width > 4096 || self.height > 4096 {
+            return bad("camera.width/height", "must be 1..=4096 pixels");
+        }
+        if self.hfov_rad.is_nan() || self.hfov_rad <= 0.0 || self.hfov_rad >= std::f32::consts::PI {
+            return bad("camera.hfov_rad", "must be in (0, pi)");
+        }
+        if self.tilt_rad.is_nan() || self.tilt_rad.abs() >= std::f32::consts::FRAC_PI_2 {
+            return bad("camera.tilt_rad", "must be in (-pi/2, pi/2)");
+        }
+        if self.height_m.is_nan()
+            || self.max_depth_m.is_nan()
+            || self.height_m <= 0.0
+            || self.max_depth_m <= 0.0
+        {
+            return bad("camera.height_m/max_depth_m", "must be positive");
+        }
+        Ok(())
+    }
+
+    /// Square pixels, principal point at the image centre.
+    pub fn intrinsics(&self) -> Intrinsics {
+        let fx = self.width as f32 / 2.0 / (self.hfov_rad / 2.0).tan();
+        Intrinsics {
+            width: self.width,
+            height: self.height,
+            fx,
+            fy: fx,
+            cx: self.width as f32 / 2.0,
+            cy: self.height as f32 / 2.0,
+        }
+    }
+
+    /// `world_from_camera` for a base pose: the camera `height_m` above the base, looking along
+    /// the yaw, pitched by `tilt_rad`.
+    pub fn world_from_camera(&self, pose: BasePose) -> Affine3A {
+        let (sy, cy) = pose.yaw_rad.sin_cos();
+        let (st, ct) = self.tilt_rad.sin_cos();
+        let forward = Vec3::new(cy * ct, sy * ct, st);
+        let right = Vec3::new(sy, -cy, 0.0);
+        let down = forward.cross(right);
+        Affine3A::from_mat3_translation(
+            Mat3::from_cols(right, down, forward),
+            Vec3::new(pose.x, pose.y, self.height_m),
+        )
+    }
+}

@@ -1,0 +1,406 @@
+//! The RGB-D-semantic renderer: one parry3d BVH over every box of the house, one ray per
+//! pixel, rows in parallel with rayon.
+
+use std::collections::BTreeMap;
+
+use glam::{Affine3A, Vec3};
+use grapheqa_proto::v1;
+use parry3d::bounding_volume::Aabb;
+use parry3d::partitioning::{Bvh, BvhBuildStrategy};
+use parry3d::query::{Ray, RayCast};
+use rayon::prelude::*;
+
+use crate::SimError;
+use crate::camera::{BasePose, CameraConfig, Intrinsics};
+use crate::house::{House, Part, StructureKind};
+
+/// Segmentation id of every wall piece.
+pub const WALL_ID: u32 = 1_000_000;
+/// Segmentation id of every floor slab.
+pub const FLOOR_ID: u32 = 1_000_001;
+/// Segmentation id of every ceiling slab.
+pub const CEILING_ID: u32 = 1_000_002;
+
+/// One rendered observation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    pub agent_pose: BasePose,
+    /// Optical convention (x right, y down, z forward), z-up world.
+    pub world_from_camera: Affine3A,
+    pub intrinsics: Intrinsics,
+    /// Row-major RGB8, top row first.
+    pub rgb: Vec<u8>,
+    /// Depth along the optical axis (z, not ray length), metres; 0 = no measurement.
+    pub depth_m: Vec<f32>,
+    /// Instance id per pixel: object ids ([`crate::Object::id`]) or [`WALL_ID`],
+    /// [`FLOOR_ID`], [`CEILING_ID`]; 0 = nothing.
+    pub instance_ids: Vec<u32>,
+    /// Category label of every id present in `instance_ids`.
+    pub labels: BTreeMap<u32, String>,
+}
+
+impl Frame {
+    /// The wire form, with depth as f32 metres.
+    pub fn to_proto(&self, index: u64, timestamp_ns: i64) -> v1::SensorFrame {
+        let (width, height) = (self.intrinsics.width, self.intrinsics.height);
+        v1::SensorFrame {
+            index,
+            timestamp_ns,
+            world_from_camera: Some(self.world_from_camera.into()),
+            intrinsics: Some(self.intrinsics.into()),
+            rgb: Some(v1::RgbImage {
+                width,
+                height,
+                data: self.rgb.clone().into(),
+            }),
+            depth: Some(v1::DepthImage {
+                width,
+                height,
+                encoding: v1::DepthEncoding::F32M.into(),
+                data: self
+                    .depth_m
+                    .iter()
+                    .flat_map(|d| d.to_le_bytes())
+                    .collect::<Vec<u8>>()
+                    .into(),
+            }),
+            segmentation: Some(v1::SegmentationImage {
+                width,
+                height,
+                data: self
+                    .instance_ids
+                    .iter()
+                    .flat_map(|d| d.to_le_bytes())
+                    .collect::<Vec<u8>>()
+                    .into(),
+                labels: self
+                    .labels
+                    .iter()
+                    .map(|(&instance_id, label)| v1::InstanceLabel {
+                        instance_id,
+                        label: label.clone(),
+                    })
+                    .collect(),
+            }),
+            agent_pose: Some(self.agent_pose.into()),
+        }
+    }
+
+    /// Depth as u16 millimetres (0 = no measurement), as 16-bit depth PNGs store it.
+    pub fn depth_mm(&self) -> Vec<u16> {
+        self.depth_m
+            .iter()
+            .map(|&d| (d * 1000.0).round().clamp(0.0, f32::from(u16::MAX)) as u16)
+            .collect()
+    }
+}
+
+/// A box to render.
+#[derive(Debug, Clone, Copy)]
+struct Prim {
+    aabb: Aabb,
+    rgb: [f32; 3],
+    emissive: bool,
+    id: u32,
+}
+
+/// Renders frames of one house. Cheap to share across threads (`&self` rendering).
+#[derive(Debug)]
+pub struct Renderer {
+    camera: CameraConfig,
+    prims: Vec<Prim>,
+    bvh: Bvh,
+    labels: BTreeMap<u32, String>,
+}
+
+/// Brightness by the axis a face looks along (+x, -x, +y, -y, +z, -z): a fixed key light from
+/// above, so every box shows distinct faces and colours stay close to their names.
+const FACE_LIGHT: [f32; 6] = [0.88, 0.74, 0.81, 0.68, 1.0, 0.8];
+
+impl Renderer {
+    pub fn new(house: &House, camera: CameraConfig) -> Result<Self, SimError> {
+        camera.validate()?;
+        let prim = |part: &Part, id: u32| Prim {
+            aabb: Aabb::new(part.bounds.min, part.bounds.max),
+            rgb: part.rgb.map(f32::from),
+            emissive: part.emissive,
+            id,
+        };
+        let mut prims = Vec::new();
+        let mut labels = BTreeMap::new();
+        for s in &house.structure {
+            let id = match s.kind {
+                StructureKind::Wall => WALL_ID,
+                StructureKind::Floor => FLOOR_ID,
+                StructureKind::Ceiling => CEILING_ID,
+            };
+            labels.insert(id, s.kind.label().to_owned());
+            prims.push(prim(&s.part, id));
+        }
+        for o in &house.objects {
+            labels.insert(o.id, o.category.label().to_owned());
+            prims.extend(o.parts.iter().map(|p| prim(p, o.id)));
+        }
+        let aabbs: Vec<Aabb> = prims.iter().map(|p| p.aabb).collect();
+        let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
+        Ok(Self {
+            camera,
+            prims,
+            bvh,
+            labels,
+        })
+    }
+
+    pub fn camera(&self) -> &CameraConfig {
+        &self.camera
+    }
+
+    /// The label of instance id `id` (an object category, "wall", "floor" or "ceiling").
+    pub fn label(&self, id: u32) -> Option<&str> {
+        self.labels.get(&id).map(String::as_str)
+    }
+
+    /// The nearest surface along a world ray: (ray parameter, primitive index). With `dir`
+    /// scaled to unit optical z, the parameter is the z-depth.
+    fn cast(&self, origin: Vec3, dir: Vec3, max_t: f32) -> Option<(f32, usize)> {
+        let ray = Ray::new(origin, dir);
+        self.bvh
+            .cast_ray(&ray, max_t, |leaf, best| {
+                self.prims[leaf as usize]
+                    .aabb
+                    .cast_local_ray(&ray, best, true)
+            })
+            .map(|(leaf, t)| (t, leaf as usize))
+    }
+
+    /// The colour seen along a ray hitting primitive `index` at parameter `t`.
+    fn shade(&self, origin: Vec3, dir: Vec3, t: f32, index: usize) -> [u8; 3] {
+        let prim = &self.prims[index];
+        if prim.emissive {
+            return prim.rgb.map(|c| c as u8);
+        }
+        let p = origin + dir * t;
+        let (lo, hi) = (prim.aabb.mins, prim.aabb.maxs);
+        // The face whose plane the hit point lies closest to.
+        let gaps = [
+            (hi.x - p.x).abs(),
+            (p.x - lo.x).abs(),
+            (hi.y - p.y).abs(),
+            (p.y - lo.y).abs(),
+            (hi.z - p.z).abs(),
+            (p.z - lo.z).abs(),
+        ];
+        let mut face = 0;
+        for k in 1..6 {
+            if gaps[k] < gaps[face] {
+                face = k;
+            }
+        }
+        let distance = (dir * t).length();
+        let light = FACE_LIGHT[face] / (1.0 + 0.035 * distance);
+        prim.rgb.map(|c| (c * light).min(255.0) as u8)
+    }
+
+    /// Renders the view from base pose `pose`.
+    pub fn render(&self, pose: BasePose) -> Frame {
+        let k = self.camera.intrinsics();
+        let world_from_camera = self.camera.world_from_camera(pose);
+        let (w, h) = (k.width as usize, k.height as usize);
+        let mut rgb = vec![0u8; w * h * 3];
+        let mut depth_m = vec![0f32; w * h];
+        let mut instance_ids = vec![0u32; w * h];
+        let origin = Vec3::from(world_from_camera.translation);
+        let rotation = world_from_camera.matrix3;
+        let x_step = Vec3::from(rotation.x_axis) / k.fx;
+        let max_depth = self.camera.max_depth_m;
+        // Rays reach surfaces past the depth limit so far walls still show colour.
+        let max_t = max_depth * 3.0;
+        rgb.par_chunks_mut(w * 3)
+            .zip(depth_m.par_chunks_mut(w))
+            .zip(instance_ids.par_chunks_mut(w))
+            .enumerate()
+            .for_each(|(v, ((rgb_row, depth_row), id_row))| {
+                let yc = (v as f32 + 0.5 - k.cy) / k.fy;
+                let row = Vec3::from(rotation * glam::Vec3A::new(-k.cx / k.fx, yc, 1.0));
+                for u in 0..w {
+                    let dir = row + x_step * (u as f32 + 0.5);
+                    if let Some((t, index)) = self.cast(origin, dir, max_t) {
+                        let colour = self.shade(origin, dir, t, index);
+                        rgb_row[u * 3..u * 3 + 3].copy_from_slice(&colour);
+                        depth_row[u] = if t <= max_depth { t } else { 0.0 };
+                        id_row[u] = self.prims[index].id;
+                    }
+                }
+            });
+        let mut labels = BTreeMap::new();
+        for &id in &instance_ids {
+            if id != 0 && !labels.contains_key(&id) {
+                labels.insert(id, self.labels.get(&id).cloned().unwrap_or_default());
+            }
+        }
+        Frame {
+            agent_pose: pose,
+            world_from_camera,
+            intrinsics: k,
+            rgb,
+            depth_m,
+            instance_ids,
+            labels,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::{Vec2, Vec3};
+
+    use super::*;
+    use crate::catalog::{Category, ColourName, RoomType};
+    use crate::house::{Box3, Object, Room, StructurePart};
+
+    /// One 6 m room with two red cubes: one straight ahead of (1, 3) facing +x, one to its
+    /// right (world -y).
+    fn two_cubes() -> House {
+        let slab = |kind, z0: f32, z1: f32| StructurePart {
+            kind,
+            part: Part {
+                bounds: Box3 {
+                    min: Vec3::new(0.0, 0.0, z0),
+                    max: Vec3::new(6.0, 6.0, z1),
+                },
+                rgb: [200, 200, 200],
+                emissive: false,
+            },
+        };
+        let cube = |id: u32, centre: Vec3| Object {
+            id,
+            category: Category::TrashCan,
+            colour: ColourName::Red,
+            state: None,
+            room: 0,
+            support: None,
+            parts: vec![Part {
+                bounds: Box3 {
+                    min: centre - 0.2,
+                    max: centre + 0.2,
+                },
+                rgb: ColourName::Red.rgb(),
+                emissive: false,
+            }],
+        };
+        House {
+            seed: 0,
+            wall_height_m: 2.6,
+            rooms: vec![Room {
+                id: 0,
+                room_type: RoomType::LivingRoom,
+                min: Vec2::ZERO,
+                max: Vec2::splat(6.0),
+            }],
+            openings: Vec::new(),
+            structure: vec![
+                slab(StructureKind::Floor, -0.1, 0.0),
+                slab(StructureKind::Ceiling, 2.6, 2.7),
+            ],
+            objects: vec![
+                cube(1, Vec3::new(4.0, 3.0, 0.4)),
+                cube(2, Vec3::new(4.0, 2.0, 0.4)),
+            ],
+        }
+    }
+
+    #[test]
+    fn a_known_object_projects_where_the_camera_convention_says() {
+        let house = two_cubes();
+        let renderer = Renderer::new(&house, CameraConfig::default()).unwrap();
+        let pose = BasePose::new(1.0, 3.0, 0.0);
+        let frame = renderer.render(pose);
+        let k = frame.intrinsics;
+        let camera_from_world = frame.world_from_camera.inverse();
+        for (id, front_face_centre) in
+            [(1, Vec3::new(3.8, 3.0, 0.4)), (2, Vec3::new(3.8, 2.0, 0.4))]
+        {
+            let p = camera_from_world.transform_point3(front_face_centre);
+            assert!(p.z > 0.0, "in front of the camera: {p}");
+            let (u, v) = (k.fx * p.x / p.z + k.cx, k.fy * p.y / p.z + k.cy);
+            let pixel = v as usize * k.width as usize + u as usize;
+            assert_eq!(frame.instance_ids[pixel], id, "object {id} at ({u}, {v})");
+            assert!(
+                (frame.depth_m[pixel] - p.z).abs() < 0.02,
+                "{} vs {}",
+                frame.depth_m[pixel],
+                p.z
+            );
+            // Worked by hand: the face centre is 2.8 m ahead and 1.1 m below the camera (and
+            // 1 m to the right for cube 2); with the -30 degree tilt that is z = 2.975 m,
+            // y = -0.447 m (above the optical axis), x = 0 or 1 m.
+            let (x_c, y_c, z_c) = (if id == 2 { 1.0 } else { 0.0 }, -0.4474, 2.9749);
+            assert!((u - (k.cx + k.fx * x_c / z_c)).abs() < 0.5, "{u}");
+            assert!((v - (k.cy + k.fy * y_c / z_c)).abs() < 0.5, "{v}");
+        }
+        assert_eq!(frame.labels.get(&1).map(String::as_str), Some("trash can"));
+        assert_eq!(
+            frame.labels.get(&FLOOR_ID).map(String::as_str),
+            Some("floor")
+        );
+        // The optical axis points along the yaw, pitched down by the tilt.
+        let forward = frame.world_from_camera.transform_vector3(Vec3::Z);
+        assert!(forward.distance(Vec3::new(30_f32.to_radians().cos(), 0.0, -0.5)) < 1e-5);
+        let down = frame.world_from_camera.transform_vector3(Vec3::Y);
+        assert!(down.z < -0.8, "{down}");
+    }
+
+    #[test]
+    fn depth_is_along_the_optical_axis_not_the_ray() {
+        // Looking straight at a wall of floor: every pixel of a flat plane facing the camera
+        // has the same z-depth.
+        let mut house = two_cubes();
+        house.objects.clear();
+        house.structure.push(StructurePart {
+            kind: StructureKind::Wall,
+            part: Part {
+                bounds: Box3 {
+                    min: Vec3::new(4.0, 0.0, 0.0),
+                    max: Vec3::new(4.1, 6.0, 2.6),
+                },
+                rgb: [220, 220, 220],
+                emissive: false,
+            },
+        });
+        let camera = CameraConfig {
+            tilt_rad: 0.0,
+            width: 64,
+            height: 48,
+            ..CameraConfig::default()
+        };
+        let frame = Renderer::new(&house, camera)
+            .unwrap()
+            .render(BasePose::new(1.0, 3.0, 0.0));
+        let centre_row = &frame.depth_m[24 * 64..25 * 64];
+        for &d in &centre_row[20..44] {
+            assert!((d - 3.0).abs() < 1e-3, "{d}");
+        }
+    }
+
+    #[test]
+    fn the_same_house_and_pose_render_identical_bytes() {
+        let house = House::generate(11);
+        let camera = CameraConfig {
+            width: 160,
+            height: 120,
+            ..CameraConfig::default()
+        };
+        let pose = house.coverage_route()[3];
+        let a = Renderer::new(&house, camera.clone()).unwrap().render(pose);
+        let b = Renderer::new(&House::generate(11), camera)
+            .unwrap()
+            .render(pose);
+        assert_eq!(a, b);
+        assert!(a.labels.len() > 2, "{:?}", a.labels);
+        let wire = a.to_proto(4, 9);
+        assert_eq!(wire.rgb.map(|i| i.data.len()), Some(160 * 120 * 3));
+        assert_eq!(wire.depth.map(|i| i.data.len()), Some(160 * 120 * 4));
+        let seg = wire.segmentation.unwrap();
+        assert_eq!(seg.labels.len(), a.labels.len());
+    }
+}
