@@ -1,0 +1,157 @@
+//! Every parameter of the scene-graph stages, with its unit and default. The mapping service
+//! embeds this as its `[mapping.scene_graph]` table.
+
+use serde::{Deserialize, Serialize};
+
+use crate::SceneGraphError;
+
+/// Scene-graph parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SceneGraphConfig {
+    /// Voxel edge of an object's point set, metres.
+    pub object_voxel_size_m: f32,
+    /// Back-project every n-th pixel of a segment in each direction.
+    pub object_pixel_stride: u32,
+    /// Segment pixels farther than this are ignored (depth gets noisy), metres.
+    pub object_max_depth_m: f32,
+    /// A segment with fewer back-projected points than this is ignored.
+    pub object_min_segment_points: u32,
+    /// Boxes are grown by this much on every side before overlap tests, metres.
+    pub object_box_margin_m: f32,
+    /// Same-label association: intersection of the grown boxes over the smaller box's volume.
+    pub object_association_overlap: f32,
+    /// Association across labels (label noise): the fraction of a segment's voxels that must
+    /// lie within one voxel of the object's.
+    pub object_relabel_overlap: f32,
+    /// Two same-label objects whose grown boxes overlap this much (over the smaller) merge.
+    pub object_merge_overlap: f32,
+    /// Objects with fewer voxels than this are left out of the graph as too small.
+    pub object_min_voxels: u32,
+    /// Labels that are structure, not objects.
+    pub object_ignored_labels: Vec<String>,
+    /// Spacing of regions along the free-space skeleton, metres.
+    pub region_spacing_m: f32,
+    /// Skeleton cells with less clearance than this carry no region, metres.
+    pub region_min_clearance_m: f32,
+    /// Lowest clearance threshold of the room sweep, metres (Hydra: 0.5).
+    pub room_clearance_min_m: f32,
+    /// Highest clearance threshold of the room sweep, metres (Hydra: 1.2).
+    pub room_clearance_max_m: f32,
+    /// Step of the room sweep, metres.
+    pub room_clearance_step_m: f32,
+    /// A thresholded free-space component smaller than this seeds no room, square metres.
+    pub room_min_seed_area_m2: f32,
+    /// j: each frontier links to its j nearest objects (0 = every object within the distance).
+    pub frontier_object_count: u32,
+    /// d: frontier–object links only within this floor distance, metres.
+    pub frontier_object_distance_m: f32,
+    /// Places and rooms are recomputed after this many frames (and whenever a snapshot asks).
+    pub layout_period_frames: u32,
+}
+
+impl Default for SceneGraphConfig {
+    fn default() -> Self {
+        Self {
+            object_voxel_size_m: 0.05,
+            object_pixel_stride: 2,
+            object_max_depth_m: 6.0,
+            object_min_segment_points: 20,
+            object_box_margin_m: 0.1,
+            object_association_overlap: 0.15,
+            object_relabel_overlap: 0.6,
+            object_merge_overlap: 0.4,
+            object_min_voxels: 8,
+            object_ignored_labels: ["wall", "floor", "ceiling", "door", "window"]
+                .map(String::from)
+                .to_vec(),
+            region_spacing_m: 1.0,
+            region_min_clearance_m: 0.2,
+            room_clearance_min_m: 0.5,
+            room_clearance_max_m: 1.2,
+            room_clearance_step_m: 0.1,
+            room_min_seed_area_m2: 0.5,
+            frontier_object_count: 3,
+            frontier_object_distance_m: 2.0,
+            layout_period_frames: 5,
+        }
+    }
+}
+
+impl SceneGraphConfig {
+    /// Refuses values that parse but make no sense, naming the key.
+    pub fn validate(&self) -> Result<(), SceneGraphError> {
+        let positive = [
+            ("object_voxel_size_m", self.object_voxel_size_m),
+            ("object_max_depth_m", self.object_max_depth_m),
+            ("region_spacing_m", self.region_spacing_m),
+            ("room_clearance_min_m", self.room_clearance_min_m),
+            ("room_clearance_step_m", self.room_clearance_step_m),
+        ];
+        for (field, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(SceneGraphError::invalid(
+                    field,
+                    format!("must be positive, got {value}"),
+                ));
+            }
+        }
+        let fractions = [
+            (
+                "object_association_overlap",
+                self.object_association_overlap,
+            ),
+            ("object_relabel_overlap", self.object_relabel_overlap),
+            ("object_merge_overlap", self.object_merge_overlap),
+        ];
+        for (field, value) in fractions {
+            if !(0.0..=1.0).contains(&value) {
+                return Err(SceneGraphError::invalid(
+                    field,
+                    format!("must be in 0..=1, got {value}"),
+                ));
+            }
+        }
+        if self.room_clearance_max_m < self.room_clearance_min_m {
+            return Err(SceneGraphError::invalid(
+                "room_clearance_max_m",
+                "must not be below room_clearance_min_m",
+            ));
+        }
+        if self.object_pixel_stride == 0 {
+            return Err(SceneGraphError::invalid(
+                "object_pixel_stride",
+                "must be at least 1",
+            ));
+        }
+        let non_negative = [
+            ("object_box_margin_m", self.object_box_margin_m),
+            ("region_min_clearance_m", self.region_min_clearance_m),
+            ("room_min_seed_area_m2", self.room_min_seed_area_m2),
+            (
+                "frontier_object_distance_m",
+                self.frontier_object_distance_m,
+            ),
+        ];
+        for (field, value) in non_negative {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(SceneGraphError::invalid(
+                    field,
+                    format!("must be finite and not negative, got {value}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The sweep's clearance thresholds, lowest first.
+    pub(crate) fn room_thresholds_m(&self) -> Vec<f32> {
+        let steps = ((self.room_clearance_max_m - self.room_clearance_min_m)
+            / self.room_clearance_step_m
+            + 1e-3)
+            .floor() as usize;
+        (0..=steps)
+            .map(|i| self.room_clearance_min_m + i as f32 * self.room_clearance_step_m)
+            .collect()
+    }
+}

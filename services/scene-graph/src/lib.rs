@@ -1,0 +1,63 @@
+//! The hierarchical 3D scene graph of GraphEQA (Hydra's layers): objects and the agent (layer 2),
+//! regions and frontiers (layer 3), rooms (layer 4) and the building (layer 5), derived from
+//! segmented RGB-D frames and the mapping service's 2D free-space grid.
+//!
+//! Pipeline stages, one module each: [`frame`] (the per-frame input), [`objects`] (segments to
+//! tracked objects), [`places`] (sparse regions over free space), [`rooms`] (Hydra's room
+//! segmentation), [`enrichment`] (frontier–object links, default room labels), [`snapshot`]
+//! (assembly of a consistent [`grapheqa_proto::v1::SceneGraph`]), and the forms the graph is
+//! read in: [`prompt_form`], [`spark_dsg`], [`topdown`]. [`synthetic`] renders analytic scenes
+//! for tests and benchmarks.
+//!
+//! [`SceneGraphBuilder`] is the entry point: the mapping service feeds it frames (cheap, every
+//! frame), free-space grids, frontiers and the agent pose, and asks it for snapshots; the
+//! expensive layout stages (places, rooms) run every `layout_period_frames` or on demand.
+
+pub mod config;
+pub mod enrichment;
+pub mod error;
+pub mod frame;
+pub mod grid;
+pub mod objects;
+pub mod places;
+pub mod prompt_form;
+pub mod rooms;
+pub mod snapshot;
+pub mod spark_dsg;
+pub mod synthetic;
+pub mod topdown;
+
+pub use config::SceneGraphConfig;
+pub use error::SceneGraphError;
+pub use frame::{DecodedFrame, FrameView, Intrinsics};
+pub use grid::{Cell, FreeSpaceGrid};
+pub use snapshot::{AgentPose, Frontier, SceneGraphBuilder, UpdateCounts};
+
+/// DESIGN.md's node ids: short, stable, one prefix per kind.
+pub mod ids {
+    /// `object_7`
+    pub fn object(id: u32) -> String {
+        format!("object_{id}")
+    }
+    /// `region_12`
+    pub fn region(id: u32) -> String {
+        format!("region_{id}")
+    }
+    /// `room_3`
+    pub fn room(id: u32) -> String {
+        format!("room_{id}")
+    }
+    /// `frontier_2`
+    pub fn frontier(id: u32) -> String {
+        format!("frontier_{id}")
+    }
+    /// The one building.
+    pub const BUILDING: &str = "building_0";
+    /// The one agent.
+    pub const AGENT: &str = "agent";
+
+    /// The number of an id made by one of the functions above (`"room_3"` -> 3 with `"room_"`).
+    pub fn number(id: &str, prefix: &str) -> Option<u32> {
+        id.strip_prefix(prefix)?.parse().ok()
+    }
+}

@@ -1,0 +1,377 @@
+//! Rooms stage, Hydra's method on the 2D free space: threshold the clearance field at each
+//! value of a sweep (0.5–1.2 m), count the connected components big enough to be a room, take
+//! the lowest threshold of the longest plateau of that curve, seed one room per component and
+//! grow the rooms geodesically over the remaining free cells. Rooms keep their ids across
+//! updates by cell overlap with the previous segmentation.
+
+use std::collections::{BTreeSet, HashMap};
+
+use glam::Vec2;
+
+use crate::grid::{NONE, labelled, spread_labels};
+use crate::{FreeSpaceGrid, SceneGraphConfig};
+
+/// One room.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Room {
+    /// The number in `room_<id>`.
+    pub id: u32,
+    /// Its free cells.
+    pub cells: Vec<usize>,
+    /// Mean of its cell centres, floor metres.
+    pub centroid_m: Vec2,
+    /// Convex hull of its cells, counter-clockwise, floor metres.
+    pub polygon_m: Vec<Vec2>,
+    /// Rooms whose free cells touch this one's (through a doorway).
+    pub neighbour_ids: Vec<u32>,
+}
+
+/// The rooms of one free-space grid.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Rooms {
+    pub rooms: Vec<Room>,
+    /// The room id of every cell: free cells by geodesic growth, the rest by spreading on
+    /// from them (objects stand on occupied cells). [`NONE`] if none.
+    pub room_of_cell: Vec<u32>,
+    /// The threshold the seeds came from, metres (`None`: no thresholded component was big
+    /// enough, so each free-space component seeded a room, a fallback for tiny maps).
+    pub threshold_m: Option<f32>,
+    /// The sweep: (threshold m, components big enough to be rooms).
+    pub component_counts: Vec<(f32, usize)>,
+}
+
+/// Remembers which world cells belonged to which room, for stable ids.
+#[derive(Debug, Clone, Default)]
+pub struct RoomTracker {
+    previous: HashMap<(i32, i32), u32>,
+    next_id: u32,
+}
+
+impl RoomTracker {
+    /// Segments `grid` into rooms.
+    pub fn update(
+        &mut self,
+        grid: &FreeSpaceGrid,
+        clearance_m: &[f32],
+        config: &SceneGraphConfig,
+    ) -> Rooms {
+        let cell_area_m2 = grid.cell_size_m * grid.cell_size_m;
+        let min_cells = (config.room_min_seed_area_m2 / cell_area_m2).ceil() as usize;
+        let mut sweep = Vec::new();
+        for threshold_m in config.room_thresholds_m() {
+            let components = components(grid, |c| grid.is_free(c) && clearance_m[c] >= threshold_m);
+            let count = components
+                .iter()
+                .filter(|c| c.len() >= min_cells.max(1))
+                .count();
+            sweep.push((threshold_m, count, components));
+        }
+        let counts: Vec<(f32, usize)> = sweep.iter().map(|(t, n, _)| (*t, *n)).collect();
+        let chosen = longest_plateau_start(&counts);
+        let (threshold_m, seeds) = match chosen {
+            Some(i) => {
+                let (t, _, components) = sweep.swap_remove(i);
+                let seeds = components
+                    .into_iter()
+                    .filter(|c| c.len() >= min_cells.max(1))
+                    .collect();
+                (Some(t), seeds)
+            }
+            None => (None, components(grid, |c| grid.is_free(c))),
+        };
+
+        let mut labels = vec![NONE; grid.cells.len()];
+        for (i, seed) in seeds.iter().enumerate() {
+            for &c in seed {
+                labels[c] = i as u32;
+            }
+        }
+        let seed_cells = labelled(&labels);
+        spread_labels(grid, &mut labels, seed_cells, |c| grid.is_free(c));
+        let mut cells_of: Vec<Vec<usize>> = vec![Vec::new(); seeds.len()];
+        for (cell, &label) in labels.iter().enumerate() {
+            if label != NONE {
+                cells_of[label as usize].push(cell);
+            }
+        }
+
+        let ids = self.assign_ids(grid, &cells_of);
+        for label in labels.iter_mut().filter(|l| **l != NONE) {
+            *label = ids[*label as usize];
+        }
+        let mut neighbours: HashMap<u32, BTreeSet<u32>> = HashMap::new();
+        for cell in (0..labels.len()).filter(|&c| labels[c] != NONE) {
+            for n in grid.neighbours4(cell) {
+                let (a, b) = (labels[cell], labels[n]);
+                if b != NONE && a != b {
+                    neighbours.entry(a).or_default().insert(b);
+                }
+            }
+        }
+        let mut rooms: Vec<Room> = cells_of
+            .into_iter()
+            .zip(&ids)
+            .filter(|(cells, _)| !cells.is_empty())
+            .map(|(cells, &id)| {
+                let centroid_m =
+                    cells.iter().map(|&c| grid.center_of(c)).sum::<Vec2>() / cells.len() as f32;
+                Room {
+                    id,
+                    polygon_m: hull_of_cells(grid, &cells),
+                    centroid_m,
+                    neighbour_ids: neighbours
+                        .remove(&id)
+                        .map(|s| s.into_iter().collect())
+                        .unwrap_or_default(),
+                    cells,
+                }
+            })
+            .collect();
+        rooms.sort_by_key(|r| r.id);
+        let seeds = labelled(&labels);
+        spread_labels(grid, &mut labels, seeds, |_| true);
+        Rooms {
+            rooms,
+            room_of_cell: labels,
+            threshold_m,
+            component_counts: counts,
+        }
+    }
+
+    /// Each new room takes the id of the previous room it overlaps most (largest overlaps
+    /// first, each id once); the rest get new ids.
+    fn assign_ids(&mut self, grid: &FreeSpaceGrid, cells_of: &[Vec<usize>]) -> Vec<u32> {
+        let mut overlaps: Vec<(usize, usize, u32)> = Vec::new();
+        for (room, cells) in cells_of.iter().enumerate() {
+            let mut counts: HashMap<u32, usize> = HashMap::new();
+            for &c in cells {
+                if let Some(&id) = self.previous.get(&grid.world_key(c)) {
+                    *counts.entry(id).or_default() += 1;
+                }
+            }
+            overlaps.extend(counts.into_iter().map(|(id, n)| (n, room, id)));
+        }
+        overlaps.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+        let mut ids = vec![None; cells_of.len()];
+        let mut used = BTreeSet::new();
+        for (_, room, id) in overlaps {
+            if ids[room].is_none() && used.insert(id) {
+                ids[room] = Some(id);
+            }
+        }
+        let ids: Vec<u32> = ids
+            .into_iter()
+            .map(|id| {
+                id.unwrap_or_else(|| {
+                    self.next_id += 1;
+                    self.next_id - 1
+                })
+            })
+            .collect();
+        self.previous = cells_of
+            .iter()
+            .zip(&ids)
+            .flat_map(|(cells, &id)| cells.iter().map(move |&c| (grid.world_key(c), id)))
+            .collect();
+        ids
+    }
+}
+
+/// The index of the first threshold of the longest run of equal, non-zero component counts.
+fn longest_plateau_start(counts: &[(f32, usize)]) -> Option<usize> {
+    let mut best: Option<(usize, usize)> = None;
+    let mut start = 0;
+    for i in 0..=counts.len() {
+        if i == counts.len() || counts[i].1 != counts[start].1 {
+            let length = i - start;
+            if counts.get(start).is_some_and(|c| c.1 > 0) && best.is_none_or(|(_, l)| length > l) {
+                best = Some((start, length));
+            }
+            start = i;
+        }
+    }
+    best.map(|(start, _)| start)
+}
+
+/// 8-connected components of the cells `inside` admits.
+fn components(grid: &FreeSpaceGrid, inside: impl Fn(usize) -> bool) -> Vec<Vec<usize>> {
+    let mut seen = vec![false; grid.cells.len()];
+    let mut out = Vec::new();
+    for start in 0..grid.cells.len() {
+        if seen[start] || !inside(start) {
+            continue;
+        }
+        seen[start] = true;
+        let mut component = vec![start];
+        let mut next = 0;
+        while next < component.len() {
+            let cell = component[next];
+            next += 1;
+            for n in grid.neighbours8(cell) {
+                if !seen[n] && inside(n) {
+                    seen[n] = true;
+                    component.push(n);
+                }
+            }
+        }
+        out.push(component);
+    }
+    out
+}
+
+/// Convex hull (Andrew's monotone chain) of the outer corners of each row's extreme cells.
+fn hull_of_cells(grid: &FreeSpaceGrid, cells: &[usize]) -> Vec<Vec2> {
+    let mut rows: HashMap<usize, (usize, usize)> = HashMap::new();
+    for &c in cells {
+        let (x, y) = (c % grid.width, c / grid.width);
+        let e = rows.entry(y).or_insert((x, x));
+        e.0 = e.0.min(x);
+        e.1 = e.1.max(x);
+    }
+    let s = grid.cell_size_m;
+    let mut points: Vec<Vec2> = rows
+        .into_iter()
+        .flat_map(|(y, (x0, x1))| {
+            let (y0, y1) = (y as f32 * s, (y + 1) as f32 * s);
+            let (xa, xb) = (x0 as f32 * s, (x1 + 1) as f32 * s);
+            [
+                Vec2::new(xa, y0),
+                Vec2::new(xa, y1),
+                Vec2::new(xb, y0),
+                Vec2::new(xb, y1),
+            ]
+        })
+        .map(|p| p + grid.origin_m)
+        .collect();
+    points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    points.dedup();
+    if points.len() < 3 {
+        return points;
+    }
+    let cross = |o: Vec2, a: Vec2, b: Vec2| (a - o).perp_dot(b - o);
+    let mut hull: Vec<Vec2> = Vec::with_capacity(points.len() * 2);
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &Vec2>> = if pass == 0 {
+            Box::new(points.iter())
+        } else {
+            Box::new(points.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2
+                && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0
+            {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Cell;
+    use crate::places::clearance_m;
+    use crate::synthetic::floor_plan;
+
+    fn two_rooms() -> FreeSpaceGrid {
+        floor_plan(
+            0.1,
+            Vec2::new(7.4, 7.4),
+            &[
+                (Vec2::new(0.2, 0.2), Vec2::new(4.0, 4.0)),
+                (Vec2::new(4.2, 0.2), Vec2::new(7.0, 7.0)),
+                (Vec2::new(4.0, 1.5), Vec2::new(4.2, 2.5)),
+            ],
+        )
+    }
+
+    fn iou(grid: &FreeSpaceGrid, cells: &[usize], lo: Vec2, hi: Vec2) -> f32 {
+        let inside = |c: usize| {
+            let p = grid.center_of(c);
+            p.cmpge(lo).all() && p.cmple(hi).all()
+        };
+        let truth: Vec<usize> = (0..grid.cells.len())
+            .filter(|&c| grid.is_free(c) && inside(c))
+            .collect();
+        let inter = cells.iter().filter(|&&c| inside(c)).count();
+        inter as f32 / (cells.len() + truth.len() - inter) as f32
+    }
+
+    #[test]
+    fn an_l_shaped_pair_of_rooms_with_a_doorway_is_two_rooms() {
+        let grid = two_rooms();
+        let rooms =
+            RoomTracker::default().update(&grid, &clearance_m(&grid), &SceneGraphConfig::default());
+        assert_eq!(rooms.rooms.len(), 2, "{:?}", rooms.component_counts);
+        let threshold = rooms.threshold_m.unwrap_or_default();
+        assert!(
+            threshold > 0.5,
+            "the doorway joins the rooms at 0.5 m: {threshold}"
+        );
+        let (a, b) = (&rooms.rooms[0], &rooms.rooms[1]);
+        let (a, b) = if a.centroid_m.x < b.centroid_m.x {
+            (a, b)
+        } else {
+            (b, a)
+        };
+        assert!(iou(&grid, &a.cells, Vec2::new(0.2, 0.2), Vec2::new(4.0, 4.0)) > 0.9);
+        assert!(iou(&grid, &b.cells, Vec2::new(4.2, 0.2), Vec2::new(7.0, 7.0)) > 0.9);
+        assert_eq!(a.neighbour_ids, vec![b.id]);
+        assert_eq!(b.neighbour_ids, vec![a.id]);
+        // Every free cell is in a room; hulls are counter-clockwise.
+        for c in (0..grid.cells.len()).filter(|&c| grid.is_free(c)) {
+            assert_ne!(rooms.room_of_cell[c], NONE);
+        }
+        for room in &rooms.rooms {
+            let p = &room.polygon_m;
+            let area2: f32 = (0..p.len())
+                .map(|i| p[i].perp_dot(p[(i + 1) % p.len()]))
+                .sum();
+            assert!(area2 > 0.0);
+        }
+    }
+
+    #[test]
+    fn the_plateau_is_the_longest_run_of_equal_non_zero_counts() {
+        let counts = |v: &[usize]| -> Vec<(f32, usize)> {
+            v.iter()
+                .enumerate()
+                .map(|(i, &n)| (0.5 + 0.1 * i as f32, n))
+                .collect()
+        };
+        assert_eq!(
+            longest_plateau_start(&counts(&[1, 2, 2, 2, 3, 3, 1, 0])),
+            Some(1)
+        );
+        assert_eq!(longest_plateau_start(&counts(&[0, 0, 0, 1])), Some(3));
+        assert_eq!(longest_plateau_start(&counts(&[0, 0])), None);
+    }
+
+    #[test]
+    fn room_ids_are_stable_while_the_map_grows() {
+        let full = two_rooms();
+        // First only the left room is explored.
+        let mut partial = full.clone();
+        for c in 0..partial.cells.len() {
+            if partial.center_of(c).x > 4.1 {
+                partial.cells[c] = Cell::Unexplored;
+                partial.navigable[c] = false;
+            }
+        }
+        let config = SceneGraphConfig::default();
+        let mut tracker = RoomTracker::default();
+        let first = tracker.update(&partial, &clearance_m(&partial), &config);
+        assert_eq!(first.rooms.len(), 1);
+        let left_id = first.rooms[0].id;
+        let second = tracker.update(&full, &clearance_m(&full), &config);
+        assert_eq!(second.rooms.len(), 2);
+        let left = second.rooms.iter().find(|r| r.centroid_m.x < 4.0);
+        assert_eq!(left.map(|r| r.id), Some(left_id));
+        let again = tracker.update(&full, &clearance_m(&full), &config);
+        assert_eq!(again.rooms, second.rooms);
+    }
+}

@@ -1,0 +1,388 @@
+//! Snapshot assembly and the session's scene-graph state. [`SceneGraphBuilder`] runs the cheap
+//! objects stage on every frame and the expensive layout stages (places, rooms) every
+//! `layout_period_frames` frames or when a snapshot needs them; a snapshot is assembled from
+//! one state at one instant (memberships and enrichment recomputed together), so it is always
+//! consistent, and it is cached until something changes.
+
+use std::collections::BTreeMap;
+use std::sync::Arc;
+
+use glam::{Vec2, Vec3};
+use grapheqa_proto::v1;
+
+use crate::grid::NONE;
+use crate::objects::{ObjectMap, ObjectsUpdate, color_name};
+use crate::places::{PlaceTracker, Places, clearance_m};
+use crate::rooms::{RoomTracker, Rooms};
+use crate::{FrameView, FreeSpaceGrid, SceneGraphConfig, SceneGraphError, enrichment, ids};
+
+/// A frontier from the mapping service; `id` persists while the frontier does.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frontier {
+    pub id: u32,
+    pub position_m: Vec3,
+    pub unexplored_area_m2: f32,
+}
+
+/// The agent's base pose, world frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AgentPose {
+    pub position_m: Vec3,
+    pub yaw_rad: f32,
+}
+
+/// Layer sizes, for the mapping service's `MapCounts`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct UpdateCounts {
+    pub objects: usize,
+    pub regions: usize,
+    pub rooms: usize,
+    pub frontiers: usize,
+}
+
+/// The places and rooms of the last free-space grid they were computed from.
+#[derive(Debug, Clone)]
+struct Layout {
+    grid: FreeSpaceGrid,
+    places: Places,
+    rooms: Rooms,
+}
+
+/// One session's scene graph.
+#[derive(Debug)]
+pub struct SceneGraphBuilder {
+    config: SceneGraphConfig,
+    objects: ObjectMap,
+    place_tracker: PlaceTracker,
+    room_tracker: RoomTracker,
+    layout: Option<Layout>,
+    /// A grid newer than `layout`'s, waiting for the layout stages.
+    pending_grid: Option<FreeSpaceGrid>,
+    frames_since_layout: u32,
+    frontiers: Vec<Frontier>,
+    agent: Option<AgentPose>,
+    trajectory_m: Vec<Vec2>,
+    room_labels: BTreeMap<u32, String>,
+    version: u64,
+    cached: Option<Arc<v1::SceneGraph>>,
+}
+
+/// Trajectory points closer than this to the previous one are not kept, metres.
+const TRAJECTORY_SPACING_M: f32 = 0.1;
+
+impl SceneGraphBuilder {
+    pub fn new(config: SceneGraphConfig) -> Result<Self, SceneGraphError> {
+        config.validate()?;
+        Ok(Self {
+            config,
+            objects: ObjectMap::default(),
+            place_tracker: PlaceTracker::default(),
+            room_tracker: RoomTracker::default(),
+            layout: None,
+            pending_grid: None,
+            frames_since_layout: 0,
+            frontiers: Vec::new(),
+            agent: None,
+            trajectory_m: Vec::new(),
+            room_labels: BTreeMap::new(),
+            version: 0,
+            cached: None,
+        })
+    }
+
+    pub fn config(&self) -> &SceneGraphConfig {
+        &self.config
+    }
+
+    /// Objects stage for one frame (cheap; every frame).
+    pub fn integrate_frame(
+        &mut self,
+        frame: &FrameView<'_>,
+    ) -> Result<ObjectsUpdate, SceneGraphError> {
+        frame.validate()?;
+        let update = self.objects.integrate(frame, &self.config);
+        self.frames_since_layout += 1;
+        self.cached = None;
+        Ok(update)
+    }
+
+    /// Hands over the latest free-space grid; the layout stages run on it when due.
+    pub fn set_free_space(&mut self, grid: FreeSpaceGrid) {
+        self.pending_grid = Some(grid);
+        self.cached = None;
+    }
+
+    /// Replaces the frontier list.
+    pub fn set_frontiers(&mut self, frontiers: Vec<Frontier>) {
+        self.frontiers = frontiers;
+        self.cached = None;
+    }
+
+    /// Moves the agent and extends its trajectory.
+    pub fn set_agent(&mut self, pose: AgentPose) {
+        let p = pose.position_m.truncate();
+        if self
+            .trajectory_m
+            .last()
+            .is_none_or(|q| q.distance(p) >= TRAJECTORY_SPACING_M)
+        {
+            self.trajectory_m.push(p);
+        }
+        self.agent = Some(pose);
+        self.cached = None;
+    }
+
+    /// Runs the layout stages if a new grid is waiting and `layout_period_frames` have passed
+    /// since they last ran. Returns whether they ran. Call after every frame.
+    pub fn update_layout_if_due(&mut self) -> bool {
+        let due = self.pending_grid.is_some()
+            && (self.layout.is_none()
+                || self.frames_since_layout >= self.config.layout_period_frames);
+        if due {
+            self.update_layout();
+        }
+        due
+    }
+
+    /// Runs the layout stages (places, rooms) now on the newest grid, if there is one.
+    pub fn update_layout(&mut self) {
+        let Some(grid) = self.pending_grid.take() else {
+            return;
+        };
+        let clearance = clearance_m(&grid);
+        let places = self.place_tracker.update(&grid, &clearance, &self.config);
+        let rooms = self.room_tracker.update(&grid, &clearance, &self.config);
+        self.layout = Some(Layout {
+            grid,
+            places,
+            rooms,
+        });
+        self.frames_since_layout = 0;
+        self.cached = None;
+    }
+
+    /// Sets room labels (the planner's room labelling); they outlive re-segmentation because
+    /// room ids are stable. Unknown ids are refused and nothing is changed.
+    pub fn set_room_labels(&mut self, labels: &[(String, String)]) -> Result<(), SceneGraphError> {
+        self.update_layout();
+        let known: Vec<u32> = self
+            .layout
+            .as_ref()
+            .map(|l| l.rooms.rooms.iter().map(|r| r.id).collect())
+            .unwrap_or_default();
+        let mut parsed = Vec::with_capacity(labels.len());
+        for (room_id, label) in labels {
+            match ids::number(room_id, "room_") {
+                Some(n) if known.contains(&n) => parsed.push((n, label.trim().to_string())),
+                _ => {
+                    return Err(SceneGraphError::UnknownRoom {
+                        room_id: room_id.clone(),
+                    });
+                }
+            }
+        }
+        self.room_labels.extend(parsed);
+        self.cached = None;
+        Ok(())
+    }
+
+    /// Layer sizes of the current snapshot.
+    pub fn counts(&mut self) -> UpdateCounts {
+        let graph = self.snapshot();
+        UpdateCounts {
+            objects: graph.objects.len(),
+            regions: graph.regions.len(),
+            rooms: graph.rooms.len(),
+            frontiers: graph.frontiers.len(),
+        }
+    }
+
+    /// The agent positions so far, floor metres, at least 0.1 m apart.
+    pub fn trajectory_m(&self) -> &[Vec2] {
+        &self.trajectory_m
+    }
+
+    /// The free-space grid and the room of each of its cells, from the last layout update.
+    pub fn room_cells(&self) -> Option<(&FreeSpaceGrid, &[u32])> {
+        self.layout
+            .as_ref()
+            .map(|l| (&l.grid, l.rooms.room_of_cell.as_slice()))
+    }
+
+    /// The rooms of the last layout update (with the clearance sweep that produced them).
+    pub fn rooms(&self) -> Option<&Rooms> {
+        self.layout.as_ref().map(|l| &l.rooms)
+    }
+
+    /// A consistent snapshot, running pending layout stages first (on demand).
+    pub fn snapshot(&mut self) -> Arc<v1::SceneGraph> {
+        if self.pending_grid.is_some() {
+            self.update_layout();
+        }
+        if let Some(graph) = &self.cached {
+            return Arc::clone(graph);
+        }
+        self.version += 1;
+        let graph = Arc::new(self.assemble());
+        self.cached = Some(Arc::clone(&graph));
+        graph
+    }
+
+    fn assemble(&self) -> v1::SceneGraph {
+        let layout = self.layout.as_ref();
+        let lookup = |cells: fn(&Layout) -> &[u32], p: Vec2, prefix: fn(u32) -> String| {
+            layout
+                .and_then(|l| {
+                    let cell = l.grid.cell_at(p)?;
+                    let id = cells(l)[cell];
+                    (id != NONE).then(|| prefix(id))
+                })
+                .unwrap_or_default()
+        };
+        let room_of = |p: Vec2| lookup(|l| &l.rooms.room_of_cell, p, ids::room);
+        let region_of = |p: Vec2| lookup(|l| &l.places.region_of_cell, p, ids::region);
+
+        let objects: Vec<v1::ObjectNode> = self
+            .objects
+            .visible(&self.config)
+            .map(|o| {
+                let centroid = o.centroid();
+                let bounds = o.bounds();
+                let [r, g, b] = o.mean_color();
+                v1::ObjectNode {
+                    id: ids::object(o.id),
+                    label: o.label().to_string(),
+                    centroid: Some(centroid.into()),
+                    bounding_box: Some(v1::Box3 {
+                        min: Some(bounds.min.into()),
+                        max: Some(bounds.max.into()),
+                    }),
+                    color_r: u32::from(r),
+                    color_g: u32::from(g),
+                    color_b: u32::from(b),
+                    color_name: color_name([r, g, b]).to_string(),
+                    observation_count: o.observation_count,
+                    closest_view_m: f64::from(o.closest_view_m),
+                    region_id: region_of(centroid.truncate()),
+                    room_id: room_of(centroid.truncate()),
+                }
+            })
+            .collect();
+
+        let regions: Vec<v1::RegionNode> = layout
+            .map(|l| {
+                let mut neighbours: BTreeMap<u32, Vec<String>> = BTreeMap::new();
+                for &(a, b) in &l.places.edges {
+                    neighbours.entry(a).or_default().push(ids::region(b));
+                    neighbours.entry(b).or_default().push(ids::region(a));
+                }
+                let mut regions: Vec<v1::RegionNode> = l
+                    .places
+                    .regions
+                    .iter()
+                    .map(|r| v1::RegionNode {
+                        id: ids::region(r.id),
+                        position: Some(r.position_m.extend(0.0).into()),
+                        clearance_m: f64::from(r.clearance_m.min(1e3)),
+                        room_id: room_of(r.position_m),
+                        neighbour_ids: neighbours.remove(&r.id).unwrap_or_default(),
+                    })
+                    .collect();
+                regions.sort_by_key(|r| ids::number(&r.id, "region_"));
+                regions
+            })
+            .unwrap_or_default();
+
+        let object_positions: Vec<(u32, Vec2)> = objects
+            .iter()
+            .filter_map(|o| {
+                let id = ids::number(&o.id, "object_")?;
+                let c = o.centroid.as_ref()?;
+                Some((id, Vec2::new(c.x as f32, c.y as f32)))
+            })
+            .collect();
+        let mut frontiers: Vec<v1::FrontierNode> = self
+            .frontiers
+            .iter()
+            .map(|f| v1::FrontierNode {
+                id: ids::frontier(f.id),
+                position: Some(f.position_m.into()),
+                unexplored_area_m2: f64::from(f.unexplored_area_m2),
+                room_id: room_of(f.position_m.truncate()),
+                object_ids: enrichment::nearest_objects(
+                    f.position_m.truncate(),
+                    &object_positions,
+                    self.config.frontier_object_count,
+                    self.config.frontier_object_distance_m,
+                )
+                .into_iter()
+                .map(ids::object)
+                .collect(),
+            })
+            .collect();
+        frontiers.sort_by_key(|f| ids::number(&f.id, "frontier_"));
+
+        let rooms: Vec<v1::RoomNode> = layout
+            .map(|l| {
+                l.rooms
+                    .rooms
+                    .iter()
+                    .map(|r| {
+                        let id = ids::room(r.id);
+                        let label = match self.room_labels.get(&r.id) {
+                            Some(label) => label.clone(),
+                            None => enrichment::room_label_from_objects(
+                                objects
+                                    .iter()
+                                    .filter(|o| o.room_id == id)
+                                    .map(|o| o.label.as_str()),
+                            )
+                            .unwrap_or_default()
+                            .to_string(),
+                        };
+                        v1::RoomNode {
+                            id,
+                            label,
+                            centroid: Some(r.centroid_m.extend(0.0).into()),
+                            polygon: r
+                                .polygon_m
+                                .iter()
+                                .map(|p| v1::Vec2 {
+                                    x: f64::from(p.x),
+                                    y: f64::from(p.y),
+                                })
+                                .collect(),
+                            neighbour_ids: r.neighbour_ids.iter().map(|&n| ids::room(n)).collect(),
+                        }
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+
+        let building_m = layout
+            .filter(|l| !l.rooms.rooms.is_empty())
+            .map(|l| {
+                l.rooms.rooms.iter().map(|r| r.centroid_m).sum::<Vec2>()
+                    / l.rooms.rooms.len() as f32
+            })
+            .unwrap_or(Vec2::ZERO);
+
+        v1::SceneGraph {
+            version: self.version,
+            objects,
+            regions,
+            frontiers,
+            rooms,
+            building: Some(v1::BuildingNode {
+                id: ids::BUILDING.to_string(),
+                position: Some(building_m.extend(0.0).into()),
+            }),
+            agent: self.agent.map(|a| v1::AgentNode {
+                position: Some(a.position_m.into()),
+                yaw_rad: f64::from(a.yaw_rad),
+                region_id: region_of(a.position_m.truncate()),
+                room_id: room_of(a.position_m.truncate()),
+            }),
+        }
+    }
+}
