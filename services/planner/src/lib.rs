@@ -1,34 +1,28 @@
-//! Planner service: the hierarchical vision-language planner with schema-validated output.
+//! Planner service: the hierarchical vision-language planner of GraphEQA (paper Section 3.4,
+//! Appendix B) with schema-validated output. Stateless: every `Plan` call carries the question,
+//! the scene graph, the images, the history and the step.
 //!
-//! Entry types: [`PlannerConfig`] (the `[planner]` table of the config file) and [`server::PlannerGrpc`],
-//! the gRPC edge. The service's logic lands with issue #7; until then every RPC
-//! answers `UNIMPLEMENTED` with a message saying so.
+//! Pipeline of one step: [`prompt`] assembles the prompt from the text files of `prompts/`;
+//! [`schema`] builds the reply's JSON Schema from the graph's ids; a backend answers — the
+//! [`heuristic`] baseline offline, or a model over HTTP ([`openai`], [`anthropic`], both on
+//! [`http`]'s timeouts and retries); [`validate`] checks the reply and [`planner::Planner`] retries
+//! with the error fed back. Entry types: [`PlannerConfig`] (the `[planner]` table),
+//! [`planner::Planner`] (the logic) and [`server::PlannerGrpc`] (the gRPC edge).
 
+pub mod anthropic;
+pub mod config;
+pub mod error;
+pub mod fixture;
+pub mod heuristic;
+pub mod http;
+pub mod model;
+pub mod openai;
+pub mod planner;
+pub mod prompt;
+pub mod schema;
 pub mod server;
+pub mod validate;
 
-use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
-use serde::{Deserialize, Serialize};
-
-/// Configuration of the planner service.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PlannerConfig {
-    /// `[planner.server]`: listen address (default `0.0.0.0:50053`) and message limit.
-    pub server: ServerConfig,
-}
-
-impl Default for PlannerConfig {
-    fn default() -> Self {
-        Self {
-            server: ServerConfig::on_port(50053),
-        }
-    }
-}
-
-impl ServiceConfig for PlannerConfig {
-    const SECTION: &'static str = "planner";
-
-    fn validate(&self) -> Result<(), ConfigError> {
-        self.server.validate(Self::SECTION)
-    }
-}
+pub use config::{BackendKind, PlannerConfig};
+pub use error::{BackendError, PlanError, ReplyError, SetupError};
+pub use planner::Planner;

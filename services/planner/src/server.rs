@@ -1,4 +1,6 @@
-//! The gRPC edge of the planner service.
+//! The gRPC edge of the planner service: decode, call [`Planner`], map errors once.
+
+use std::sync::Arc;
 
 use grapheqa_proto::v1::{
     LabelRoomsRequest, LabelRoomsResponse, PlanRequest, PlanResponse,
@@ -6,33 +8,58 @@ use grapheqa_proto::v1::{
 };
 use tonic::{Request, Response, Status};
 
-use crate::PlannerConfig;
+use crate::{BackendError, PlanError, Planner, PlannerConfig, SetupError};
 
 /// Implements `grapheqa.v1.PlannerService`.
-#[derive(Debug, Clone, Default)]
-pub struct PlannerGrpc;
+#[derive(Debug, Clone)]
+pub struct PlannerGrpc {
+    planner: Arc<Planner>,
+}
 
 impl PlannerGrpc {
-    /// The service for `config`, ready to add to a [`grapheqa_runtime::ServiceSet`].
-    pub fn server(_config: &PlannerConfig) -> PlannerServiceServer<Self> {
-        PlannerServiceServer::new(Self)
+    /// The service for `config`, ready to add to a [`grapheqa_runtime::ServiceSet`]. Fails when
+    /// a prompt file or the configured API key variable is missing.
+    pub fn server(config: &PlannerConfig) -> Result<PlannerServiceServer<Self>, SetupError> {
+        Ok(PlannerServiceServer::new(Self {
+            planner: Arc::new(Planner::new(config)?),
+        }))
     }
 }
 
-fn not_yet(rpc: &str) -> Status {
-    Status::unimplemented(format!("{rpc} is not implemented yet (issue #7)"))
+/// The one mapping from planner errors to gRPC codes.
+fn status(error: &PlanError) -> Status {
+    let message = error.to_string();
+    match error {
+        PlanError::InvalidArgument { .. } => Status::invalid_argument(message),
+        PlanError::Backend(BackendError::Timeout { .. }) => Status::deadline_exceeded(message),
+        PlanError::Backend(BackendError::RateLimited { .. }) => Status::resource_exhausted(message),
+        // A key, model or schema the API refuses: fix the configuration.
+        PlanError::Backend(BackendError::Rejected { .. }) => Status::failed_precondition(message),
+        PlanError::Backend(BackendError::Unavailable { .. } | BackendError::Decode(_))
+        | PlanError::NoValidReply { .. } => Status::unavailable(message),
+    }
 }
 
 #[tonic::async_trait]
 impl PlannerService for PlannerGrpc {
-    async fn plan(&self, _request: Request<PlanRequest>) -> Result<Response<PlanResponse>, Status> {
-        Err(not_yet("grapheqa.v1.PlannerService/Plan"))
+    async fn plan(&self, request: Request<PlanRequest>) -> Result<Response<PlanResponse>, Status> {
+        let response = self
+            .planner
+            .plan(request.get_ref())
+            .await
+            .map_err(|e| status(&e))?;
+        Ok(Response::new(response))
     }
 
     async fn label_rooms(
         &self,
-        _request: Request<LabelRoomsRequest>,
+        request: Request<LabelRoomsRequest>,
     ) -> Result<Response<LabelRoomsResponse>, Status> {
-        Err(not_yet("grapheqa.v1.PlannerService/LabelRooms"))
+        let response = self
+            .planner
+            .label_rooms(request.get_ref())
+            .await
+            .map_err(|e| status(&e))?;
+        Ok(Response::new(response))
     }
 }

@@ -1,0 +1,157 @@
+//! The Anthropic messages backend: the schema becomes the input schema of one tool, and
+//! `tool_choice` forces the model to call it, so the tool input is the structured reply. A
+//! rejected reply is answered with an error `tool_result` carrying the validation message.
+
+use base64::Engine as _;
+use reqwest::header::{HeaderMap, HeaderName, HeaderValue};
+use serde::Serialize;
+use serde_json::{Value, json, value::RawValue};
+
+use crate::{
+    config::{AnthropicConfig, HttpConfig},
+    error::{BackendError, ReplyError, SetupError},
+    http::{ApiKey, Env, HttpClient},
+    model::{Conversation, ModelReply, usage_field},
+};
+
+/// A messages request; the tool's schema is embedded verbatim to keep its key order.
+#[derive(Debug, Serialize)]
+pub(crate) struct MessagesBody<'c> {
+    #[serde(flatten)]
+    fields: Value,
+    tools: [ToolBody<'c>; 1],
+}
+
+#[derive(Debug, Serialize)]
+struct ToolBody<'c> {
+    name: &'c str,
+    description: &'c str,
+    input_schema: &'c RawValue,
+}
+
+/// The client of the Anthropic messages API.
+#[derive(Debug)]
+pub struct AnthropicClient {
+    http: HttpClient,
+    config: AnthropicConfig,
+    url: String,
+    headers: HeaderMap,
+}
+
+impl AnthropicClient {
+    /// Reads the API key from `config.api_key_env` (unless empty).
+    pub fn new(
+        config: &AnthropicConfig,
+        http: &HttpConfig,
+        env: &Env<'_>,
+    ) -> Result<Self, SetupError> {
+        let mut headers = HeaderMap::new();
+        if let Some(key) = ApiKey::from_env(&config.api_key_env, env)? {
+            headers.insert(HeaderName::from_static("x-api-key"), key.header("")?);
+        }
+        let version = HeaderValue::from_str(&config.api_version).map_err(|_| {
+            SetupError::Http("planner.anthropic.api_version is not a valid header value".into())
+        })?;
+        headers.insert(HeaderName::from_static("anthropic-version"), version);
+        Ok(Self {
+            http: HttpClient::new(http)?,
+            config: config.clone(),
+            url: format!("{}/messages", config.base_url.trim_end_matches('/')),
+            headers,
+        })
+    }
+
+    pub(crate) fn body<'c>(&self, conversation: &'c Conversation<'_>) -> MessagesBody<'c> {
+        let mut user = vec![json!({"type": "text", "text": conversation.user})];
+        user.extend(conversation.images.iter().map(|image| {
+            json!({"type": "image", "source": {
+                "type": "base64",
+                "media_type": image.mime_type,
+                "data": base64::engine::general_purpose::STANDARD.encode(&image.data),
+            }})
+        }));
+        let mut messages = vec![json!({"role": "user", "content": user})];
+        for retry in &conversation.retries {
+            match &retry.tool_use_id {
+                Some(id) => {
+                    let input: Value =
+                        serde_json::from_str(&retry.reply).unwrap_or_else(|_| json!({}));
+                    messages.push(json!({"role": "assistant", "content": [
+                        {"type": "tool_use", "id": id, "name": conversation.schema_name, "input": input}
+                    ]}));
+                    messages.push(json!({"role": "user", "content": [
+                        {"type": "tool_result", "tool_use_id": id, "is_error": true, "content": retry.feedback}
+                    ]}));
+                }
+                None => {
+                    messages.push(json!({"role": "assistant", "content": retry.reply}));
+                    messages.push(json!({"role": "user", "content": retry.feedback}));
+                }
+            }
+        }
+        MessagesBody {
+            fields: json!({
+                "model": self.config.model,
+                "max_tokens": self.config.max_output_tokens,
+                "system": conversation.system,
+                "messages": messages,
+                "tool_choice": {"type": "tool", "name": conversation.schema_name},
+            }),
+            tools: [ToolBody {
+                name: conversation.schema_name,
+                description: "Submit the reply. Its input is the whole structured reply.",
+                input_schema: &conversation.schema,
+            }],
+        }
+    }
+
+    pub async fn complete(
+        &self,
+        conversation: &Conversation<'_>,
+    ) -> Result<ModelReply, BackendError> {
+        let reply = self
+            .http
+            .post_json(&self.url, &self.headers, &self.body(conversation))
+            .await?;
+        parse_reply(
+            &reply.body,
+            reply.requests,
+            &self.config.model,
+            conversation.schema_name,
+        )
+    }
+}
+
+fn parse_reply(
+    body: &Value,
+    requests: u32,
+    configured_model: &str,
+    tool: &str,
+) -> Result<ModelReply, BackendError> {
+    let content = body["content"]
+        .as_array()
+        .ok_or_else(|| BackendError::Decode("no `content` array in the reply".into()))?;
+    let call = content
+        .iter()
+        .find(|block| block["type"] == "tool_use" && block["name"] == tool);
+    let status = match body["stop_reason"].as_str() {
+        Some("max_tokens") => Err(ReplyError::Truncated),
+        Some("refusal") => Err(ReplyError::Refused("stop_reason refusal".into())),
+        _ if call.is_none() => Err(ReplyError::Invalid(format!(
+            "the reply does not call the `{tool}` tool"
+        ))),
+        _ => Ok(()),
+    };
+    Ok(ModelReply {
+        text: call.map(|c| c["input"].to_string()).unwrap_or_default(),
+        tool_use_id: call.and_then(|c| c["id"].as_str()).map(String::from),
+        status,
+        prompt_tokens: usage_field(body, "input_tokens"),
+        completion_tokens: usage_field(body, "output_tokens"),
+        requests,
+        model: body["model"]
+            .as_str()
+            .unwrap_or(configured_model)
+            .to_owned(),
+    })
+}

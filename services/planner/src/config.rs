@@ -1,0 +1,313 @@
+//! The `[planner]` configuration table: which backend answers, its endpoint and quirks, HTTP
+//! robustness, validation retries, the heuristic's thresholds and the room-label vocabulary.
+
+use std::path::PathBuf;
+
+use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
+use serde::{Deserialize, Serialize};
+
+/// Configuration of the planner service.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PlannerConfig {
+    /// `[planner.server]`: listen address (default `0.0.0.0:50053`) and message limit.
+    pub server: ServerConfig,
+    /// Which backend plans: `heuristic` (offline default), `openai` (any OpenAI-compatible chat
+    /// completions server) or `anthropic`.
+    pub backend: BackendKind,
+    /// Directory holding the prompt text files (see `prompts/README.md`); unset means the copies
+    /// of `prompts/` built into the binary.
+    pub prompts_dir: Option<PathBuf>,
+    /// Model replies tried per request, the first included; each retry feeds the validation
+    /// error back to the model (default 3).
+    pub max_attempts: u32,
+    /// Room labels `LabelRooms` chooses from when a request names none (the reference's 15).
+    pub room_labels: Vec<String>,
+    /// Room-label results kept, keyed by a room's object set (default 4096).
+    pub room_label_cache_entries: usize,
+    /// `[planner.openai]`: the OpenAI-compatible backend.
+    pub openai: OpenAiConfig,
+    /// `[planner.anthropic]`: the Anthropic messages backend.
+    pub anthropic: AnthropicConfig,
+    /// `[planner.http]`: timeouts and retries of every HTTP backend.
+    pub http: HttpConfig,
+    /// `[planner.heuristic]`: the rule-based baseline.
+    pub heuristic: HeuristicConfig,
+}
+
+/// The planning backend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BackendKind {
+    /// The rule-based baseline: no network, no model.
+    Heuristic,
+    /// OpenAI-compatible `POST {base_url}/chat/completions` with a JSON-schema response format.
+    Openai,
+    /// Anthropic `POST {base_url}/messages` with a forced tool whose input schema is the plan.
+    Anthropic,
+}
+
+/// How the response schema reaches an OpenAI-compatible server.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ResponseFormat {
+    /// `response_format: {type: "json_schema", json_schema: {name, strict, schema}}`.
+    JsonSchema,
+    /// `response_format: {type: "json_object"}` with the schema written into the system prompt,
+    /// for servers that reject `json_schema`. Our validation still enforces the schema.
+    JsonObject,
+}
+
+/// The OpenAI-compatible backend (OpenAI, Gemini's `/v1beta/openai`, vLLM, Ollama's `/v1`,
+/// llama.cpp's server, Together).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OpenAiConfig {
+    /// API root without the `/chat/completions` suffix.
+    pub base_url: String,
+    /// Model name sent in every request.
+    pub model: String,
+    /// Environment variable holding the API key, sent as `Authorization: Bearer`; empty sends no
+    /// key (local servers).
+    pub api_key_env: String,
+    /// How the schema is sent (server quirk).
+    pub response_format: ResponseFormat,
+    /// `strict: true` in `json_schema` (OpenAI's constrained decoding); some servers reject it.
+    pub strict: bool,
+    /// Name of the output-length field: `max_completion_tokens` (OpenAI) or `max_tokens` (most
+    /// other servers).
+    pub max_tokens_field: String,
+    /// Largest reply, tokens.
+    pub max_output_tokens: u32,
+    /// Sampling temperature; unset leaves the server's default (some models accept only it).
+    pub temperature: Option<f64>,
+}
+
+/// The Anthropic messages backend.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct AnthropicConfig {
+    /// API root without the `/messages` suffix.
+    pub base_url: String,
+    /// Model name sent in every request.
+    pub model: String,
+    /// Environment variable holding the API key, sent as `x-api-key`.
+    pub api_key_env: String,
+    /// The `anthropic-version` header.
+    pub api_version: String,
+    /// Largest reply, tokens.
+    pub max_output_tokens: u32,
+}
+
+/// Timeouts and retries of the HTTP backends.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct HttpConfig {
+    /// TCP + TLS connect timeout, seconds.
+    pub connect_timeout_s: f64,
+    /// Whole-request timeout (send to last byte), seconds.
+    pub request_timeout_s: f64,
+    /// Retries after the first request on 429, 5xx, timeouts and connection errors.
+    pub max_retries: u32,
+    /// First backoff delay, milliseconds; doubles per retry, with jitter.
+    pub backoff_initial_ms: u64,
+    /// Longest backoff delay, milliseconds.
+    pub backoff_max_ms: u64,
+    /// Longest `Retry-After` honoured, seconds; a longer one fails the call instead of waiting.
+    pub retry_after_max_s: f64,
+}
+
+/// The rule-based baseline's thresholds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct HeuristicConfig {
+    /// An object counts as verified once seen from at most this distance, metres.
+    pub close_view_m: f64,
+    /// Confidence once every object the answer rests on is verified.
+    pub verified_confidence: f64,
+    /// Confidence when the answer rests on objects seen only from afar.
+    pub distant_confidence: f64,
+    /// Confidence when the graph does not hold the answer yet.
+    pub unseen_confidence: f64,
+}
+
+/// The reference implementation's room vocabulary.
+pub const REFERENCE_ROOM_LABELS: [&str; 15] = [
+    "bedroom",
+    "bathroom",
+    "living room",
+    "kitchen",
+    "lobby",
+    "dining room",
+    "patio",
+    "closet",
+    "study room",
+    "staircase",
+    "porch",
+    "laboratory",
+    "office",
+    "workshop",
+    "garage",
+];
+
+impl Default for PlannerConfig {
+    fn default() -> Self {
+        Self {
+            server: ServerConfig::on_port(50053),
+            backend: BackendKind::Heuristic,
+            prompts_dir: None,
+            max_attempts: 3,
+            room_labels: REFERENCE_ROOM_LABELS.map(String::from).to_vec(),
+            room_label_cache_entries: 4096,
+            openai: OpenAiConfig::default(),
+            anthropic: AnthropicConfig::default(),
+            http: HttpConfig::default(),
+            heuristic: HeuristicConfig::default(),
+        }
+    }
+}
+
+impl Default for OpenAiConfig {
+    fn default() -> Self {
+        Self {
+            base_url: "https://api.openai.com/v1".into(),
+            model: "gpt-4o".into(),
+            api_key_env: "OPENAI_API_KEY".into(),
+            response_format: ResponseFormat::JsonSchema,
+            strict: true,
+            max_tokens_field: "max_completion_tokens".into(),
+            max_output_tokens: 4096,
+            temperature: None,
+        }
+    }
+}
+
+impl Default for AnthropicConfig {
+    fn default() -> Self {
+        Self {
+            base_url: "https://api.anthropic.com/v1".into(),
+            model: "claude-sonnet-4-5".into(),
+            api_key_env: "ANTHROPIC_API_KEY".into(),
+            api_version: "2023-06-01".into(),
+            max_output_tokens: 4096,
+        }
+    }
+}
+
+impl Default for HttpConfig {
+    fn default() -> Self {
+        Self {
+            connect_timeout_s: 10.0,
+            request_timeout_s: 120.0,
+            max_retries: 4,
+            backoff_initial_ms: 500,
+            backoff_max_ms: 20_000,
+            retry_after_max_s: 60.0,
+        }
+    }
+}
+
+impl Default for HeuristicConfig {
+    fn default() -> Self {
+        Self {
+            close_view_m: 1.5,
+            verified_confidence: 0.95,
+            distant_confidence: 0.6,
+            unseen_confidence: 0.2,
+        }
+    }
+}
+
+fn invalid(key: &str, message: impl Into<String>) -> ConfigError {
+    ConfigError::Invalid {
+        key: format!("planner.{key}"),
+        message: message.into(),
+    }
+}
+
+fn positive(key: &str, value: f64) -> Result<(), ConfigError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(key, format!("must be positive, got {value}")))
+    }
+}
+
+fn unit_interval(key: &str, value: f64) -> Result<(), ConfigError> {
+    if (0.0..=1.0).contains(&value) {
+        Ok(())
+    } else {
+        Err(invalid(key, format!("must lie in [0, 1], got {value}")))
+    }
+}
+
+impl ServiceConfig for PlannerConfig {
+    const SECTION: &'static str = "planner";
+
+    fn validate(&self) -> Result<(), ConfigError> {
+        self.server.validate(Self::SECTION)?;
+        if self.max_attempts == 0 {
+            return Err(invalid("max_attempts", "must be at least 1"));
+        }
+        if self.room_labels.is_empty() || self.room_labels.iter().any(|l| l.trim().is_empty()) {
+            return Err(invalid(
+                "room_labels",
+                "must be a non-empty list of non-empty labels",
+            ));
+        }
+        if self.room_label_cache_entries == 0 {
+            return Err(invalid("room_label_cache_entries", "must be at least 1"));
+        }
+        for (key, url) in [
+            ("openai.base_url", &self.openai.base_url),
+            ("anthropic.base_url", &self.anthropic.base_url),
+        ] {
+            if !(url.starts_with("http://") || url.starts_with("https://")) {
+                return Err(invalid(
+                    key,
+                    format!("must start with http:// or https://, got {url:?}"),
+                ));
+            }
+        }
+        if !["max_completion_tokens", "max_tokens"].contains(&self.openai.max_tokens_field.as_str())
+        {
+            return Err(invalid(
+                "openai.max_tokens_field",
+                "must be \"max_completion_tokens\" or \"max_tokens\"",
+            ));
+        }
+        if let Some(t) = self.openai.temperature
+            && !(0.0..=2.0).contains(&t)
+        {
+            return Err(invalid(
+                "openai.temperature",
+                format!("must lie in [0, 2], got {t}"),
+            ));
+        }
+        positive("http.connect_timeout_s", self.http.connect_timeout_s)?;
+        positive("http.request_timeout_s", self.http.request_timeout_s)?;
+        if self.http.retry_after_max_s.is_nan() || self.http.retry_after_max_s < 0.0 {
+            return Err(invalid("http.retry_after_max_s", "must not be negative"));
+        }
+        if self.http.backoff_max_ms < self.http.backoff_initial_ms {
+            return Err(invalid(
+                "http.backoff_max_ms",
+                "must be at least http.backoff_initial_ms",
+            ));
+        }
+        positive("heuristic.close_view_m", self.heuristic.close_view_m)?;
+        unit_interval(
+            "heuristic.verified_confidence",
+            self.heuristic.verified_confidence,
+        )?;
+        unit_interval(
+            "heuristic.distant_confidence",
+            self.heuristic.distant_confidence,
+        )?;
+        unit_interval(
+            "heuristic.unseen_confidence",
+            self.heuristic.unseen_confidence,
+        )?;
+        Ok(())
+    }
+}

@@ -1,0 +1,251 @@
+//! The HTTP layer under every model backend: connect and request timeouts, and bounded retries
+//! with exponential backoff and jitter on 429, 5xx, timeouts and connection errors, honouring
+//! `Retry-After` (delta-seconds). Other 4xx fail at once. Header values are never logged, and
+//! API keys travel in headers marked sensitive.
+
+use std::time::Duration;
+
+use rand::RngExt as _;
+use reqwest::{
+    StatusCode,
+    header::{HeaderMap, HeaderValue, RETRY_AFTER},
+};
+use serde_json::Value;
+
+use crate::{
+    config::HttpConfig,
+    error::{BackendError, SetupError},
+};
+
+/// Looks up an environment variable.
+pub type Env<'a> = dyn Fn(&str) -> Option<String> + 'a;
+
+/// An API key read from the environment. Its `Debug` never shows it.
+#[derive(Clone)]
+pub struct ApiKey(String);
+
+impl std::fmt::Debug for ApiKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("ApiKey([redacted])")
+    }
+}
+
+impl ApiKey {
+    /// Reads `env_var` through `env` (the process environment in production); `None` when
+    /// `env_var` is empty (servers without keys).
+    pub fn from_env(env_var: &str, env: &Env<'_>) -> Result<Option<Self>, SetupError> {
+        if env_var.is_empty() {
+            return Ok(None);
+        }
+        match env(env_var) {
+            Some(key) if !key.trim().is_empty() => Ok(Some(Self(key.trim().to_owned()))),
+            _ => Err(SetupError::MissingApiKey(env_var.to_owned())),
+        }
+    }
+
+    /// A header value carrying `prefix` + the key, marked sensitive so it is never printed.
+    pub fn header(&self, prefix: &str) -> Result<HeaderValue, SetupError> {
+        let mut value = HeaderValue::from_str(&format!("{prefix}{}", self.0)).map_err(|_| {
+            SetupError::Http("the API key holds characters not allowed in a header".into())
+        })?;
+        value.set_sensitive(true);
+        Ok(value)
+    }
+}
+
+/// A JSON-over-HTTP client with the configured timeouts and retry policy.
+#[derive(Debug, Clone)]
+pub struct HttpClient {
+    client: reqwest::Client,
+    config: HttpConfig,
+}
+
+/// A successful reply and how many HTTP requests it took.
+#[derive(Debug)]
+pub struct HttpReply {
+    pub body: Value,
+    pub requests: u32,
+}
+
+/// The first 500 characters of an error body, for messages.
+fn snippet(text: &str) -> String {
+    let mut s: String = text.chars().take(500).collect();
+    if s.len() < text.len() {
+        s.push('…');
+    }
+    s
+}
+
+/// `Retry-After` as delta-seconds; the HTTP-date form falls back to our own backoff.
+fn retry_after(headers: &HeaderMap) -> Option<Duration> {
+    let value = headers
+        .get(RETRY_AFTER)?
+        .to_str()
+        .ok()?
+        .trim()
+        .parse::<f64>()
+        .ok()?;
+    (value.is_finite() && value >= 0.0).then(|| Duration::from_secs_f64(value))
+}
+
+impl HttpClient {
+    pub fn new(config: &HttpConfig) -> Result<Self, SetupError> {
+        let client = reqwest::Client::builder()
+            .connect_timeout(Duration::from_secs_f64(config.connect_timeout_s))
+            .timeout(Duration::from_secs_f64(config.request_timeout_s))
+            .build()
+            .map_err(|e| SetupError::Http(e.to_string()))?;
+        Ok(Self {
+            client,
+            config: config.clone(),
+        })
+    }
+
+    /// The delay before retry number `retry` (1-based): exponential, capped, with equal jitter
+    /// (half fixed, half uniform) so concurrent clients spread out.
+    fn backoff(&self, retry: u32) -> Duration {
+        let exponent = retry.saturating_sub(1).min(30);
+        let base_ms = self
+            .config
+            .backoff_initial_ms
+            .saturating_mul(1u64 << exponent)
+            .min(self.config.backoff_max_ms);
+        let half = base_ms / 2;
+        Duration::from_millis(half + rand::rng().random_range(0..=base_ms - half))
+    }
+
+    /// POSTs `body` to `url` and parses the JSON reply, retrying transient failures.
+    pub async fn post_json(
+        &self,
+        url: &str,
+        headers: &HeaderMap,
+        body: &impl serde::Serialize,
+    ) -> Result<HttpReply, BackendError> {
+        let mut requests = 0;
+        loop {
+            requests += 1;
+            let (failure, wait) = match self
+                .client
+                .post(url)
+                .headers(headers.clone())
+                .json(body)
+                .send()
+                .await
+            {
+                Ok(response) => {
+                    let status = response.status();
+                    let wait = retry_after(response.headers());
+                    match response.bytes().await {
+                        Ok(bytes) if status.is_success() => {
+                            let body = serde_json::from_slice(&bytes).map_err(|e| {
+                                BackendError::Decode(format!(
+                                    "{e}: {}",
+                                    snippet(&String::from_utf8_lossy(&bytes))
+                                ))
+                            })?;
+                            return Ok(HttpReply { body, requests });
+                        }
+                        Ok(bytes) => {
+                            let message = snippet(&String::from_utf8_lossy(&bytes));
+                            if status == StatusCode::TOO_MANY_REQUESTS {
+                                (BackendError::RateLimited { attempts: requests }, wait)
+                            } else if status.is_server_error() {
+                                (
+                                    BackendError::Unavailable {
+                                        attempts: requests,
+                                        message: format!("HTTP {status}: {message}"),
+                                    },
+                                    wait,
+                                )
+                            } else {
+                                return Err(BackendError::Rejected {
+                                    status: status.as_u16(),
+                                    message,
+                                });
+                            }
+                        }
+                        Err(e) if e.is_timeout() => {
+                            (BackendError::Timeout { attempts: requests }, None)
+                        }
+                        Err(e) => (
+                            BackendError::Unavailable {
+                                attempts: requests,
+                                message: e.to_string(),
+                            },
+                            None,
+                        ),
+                    }
+                }
+                Err(e) if e.is_timeout() => (BackendError::Timeout { attempts: requests }, None),
+                Err(e) => (
+                    BackendError::Unavailable {
+                        attempts: requests,
+                        message: e.without_url().to_string(),
+                    },
+                    None,
+                ),
+            };
+            if requests > self.config.max_retries {
+                return Err(failure);
+            }
+            let delay = match wait {
+                Some(wait) if wait.as_secs_f64() > self.config.retry_after_max_s => {
+                    return Err(failure);
+                }
+                Some(wait) => wait,
+                None => self.backoff(requests),
+            };
+            tracing::warn!(
+                url,
+                requests,
+                delay_ms = delay.as_millis() as u64,
+                "retrying model API call: {failure}"
+            );
+            tokio::time::sleep(delay).await;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn backoff_grows_is_capped_and_jittered() {
+        let client = HttpClient::new(&HttpConfig {
+            backoff_initial_ms: 100,
+            backoff_max_ms: 1000,
+            ..HttpConfig::default()
+        })
+        .unwrap();
+        for _ in 0..50 {
+            let first = client.backoff(1).as_millis();
+            assert!((50..=100).contains(&first), "{first}");
+            let third = client.backoff(3).as_millis();
+            assert!((200..=400).contains(&third), "{third}");
+            let tenth = client.backoff(10).as_millis();
+            assert!((500..=1000).contains(&tenth), "{tenth}");
+        }
+    }
+
+    #[test]
+    fn retry_after_reads_delta_seconds_only() {
+        let mut headers = HeaderMap::new();
+        headers.insert(RETRY_AFTER, HeaderValue::from_static("2"));
+        assert_eq!(retry_after(&headers), Some(Duration::from_secs(2)));
+        headers.insert(
+            RETRY_AFTER,
+            HeaderValue::from_static("Wed, 21 Oct 2015 07:28:00 GMT"),
+        );
+        assert_eq!(retry_after(&headers), None);
+    }
+
+    #[test]
+    fn api_keys_are_redacted() {
+        let key = ApiKey("sk-secret-123".into());
+        assert!(!format!("{key:?}").contains("secret"));
+        let header = key.header("Bearer ").unwrap();
+        assert!(header.is_sensitive());
+        assert!(!format!("{header:?}").contains("secret"));
+    }
+}

@@ -1,0 +1,75 @@
+//! What every model backend receives and returns, independent of its wire format.
+
+use grapheqa_proto::v1::EncodedImage;
+use serde_json::{Value, value::RawValue};
+
+use crate::{
+    anthropic::AnthropicClient,
+    error::{BackendError, ReplyError},
+    openai::OpenAiClient,
+};
+
+/// One structured-output exchange: the first user turn, then each rejected reply with the
+/// feedback the model reads before trying again.
+#[derive(Debug, Clone)]
+pub struct Conversation<'a> {
+    pub system: String,
+    pub user: String,
+    /// Sent with the first user turn, in order.
+    pub images: &'a [EncodedImage],
+    /// Name of the schema or tool (`plan`, `room_label`).
+    pub schema_name: &'static str,
+    /// The reply's JSON Schema, key order kept ([`crate::schema::Schema::to_raw`]).
+    pub schema: Box<RawValue>,
+    pub retries: Vec<Retry>,
+}
+
+/// A rejected reply and the feedback sent after it.
+#[derive(Debug, Clone)]
+pub struct Retry {
+    pub reply: String,
+    /// The Anthropic tool call the reply came in, answered with an error result.
+    pub tool_use_id: Option<String>,
+    pub feedback: String,
+}
+
+/// One model reply.
+#[derive(Debug, Clone)]
+pub struct ModelReply {
+    /// The JSON text (a tool call's input, re-serialised).
+    pub text: String,
+    pub tool_use_id: Option<String>,
+    /// `Err` when the reply was cut off or refused.
+    pub status: Result<(), ReplyError>,
+    pub prompt_tokens: u32,
+    pub completion_tokens: u32,
+    /// HTTP requests this reply took, retries included.
+    pub requests: u32,
+    pub model: String,
+}
+
+/// A remote structured-output model.
+#[derive(Debug)]
+pub enum Model {
+    OpenAi(OpenAiClient),
+    Anthropic(AnthropicClient),
+}
+
+impl Model {
+    pub async fn complete(
+        &self,
+        conversation: &Conversation<'_>,
+    ) -> Result<ModelReply, BackendError> {
+        match self {
+            Self::OpenAi(client) => client.complete(conversation).await,
+            Self::Anthropic(client) => client.complete(conversation).await,
+        }
+    }
+}
+
+/// `usage.<field>` of a reply as u32, 0 when absent.
+pub(crate) fn usage_field(body: &Value, field: &str) -> u32 {
+    body["usage"][field]
+        .as_u64()
+        .map_or(0, |n| u32::try_from(n).unwrap_or(u32::MAX))
+}

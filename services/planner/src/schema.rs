@@ -1,0 +1,410 @@
+//! The per-request response schema: the graph's ids become the enums a model must choose from.
+//!
+//! [`ActionSpace`] gathers what a step may name (frontier ids, room ids, the object ids of each
+//! room, answer letters) from a [`SceneGraph`]; [`plan_schema`] turns it into a JSON Schema that
+//! satisfies OpenAI's strict mode: every object has `additionalProperties: false` and lists all
+//! its properties as required, a step is an `anyOf` of the two action objects, and nothing has a
+//! `default`. An action type with nothing to choose is left out of the schema.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use grapheqa_proto::v1::SceneGraph;
+use serde::{Serialize, ser::SerializeMap as _, ser::SerializeSeq as _};
+use serde_json::{Value, json, value::RawValue};
+
+use crate::error::PlanError;
+
+/// Answer letters, in order: choice `i` is `LETTERS[i]`.
+const LETTERS: &str = "ABCDEFGHIJKLMNOPQRSTUVWXYZ";
+
+/// What the model may name in its reply to one request.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ActionSpace {
+    /// Frontier ids, in graph order.
+    pub frontier_ids: Vec<String>,
+    /// Room id → ids of the objects in that room, for rooms holding at least one object.
+    pub objects_by_room: BTreeMap<String, Vec<String>>,
+    /// `A`, `B`, … one per choice; empty for open-vocabulary questions.
+    pub answer_letters: Vec<String>,
+}
+
+impl ActionSpace {
+    /// Collects the ids of `graph` and the letters of `choices`, rejecting graphs whose ids are
+    /// empty or repeated (the model could not tell such nodes apart).
+    pub fn new(graph: &SceneGraph, choices: &[String]) -> Result<Self, PlanError> {
+        if choices.len() > LETTERS.len() {
+            return Err(PlanError::invalid(
+                "choices",
+                format!("at most {} choices, got {}", LETTERS.len(), choices.len()),
+            ));
+        }
+        let mut seen = BTreeSet::new();
+        let mut check = |field: &str, index: usize, id: &str| -> Result<(), PlanError> {
+            if id.is_empty() {
+                return Err(PlanError::invalid(
+                    format!("scene_graph.{field}[{index}].id"),
+                    "empty id",
+                ));
+            }
+            if !seen.insert(id.to_owned()) {
+                return Err(PlanError::invalid(
+                    format!("scene_graph.{field}[{index}].id"),
+                    format!("duplicate id {id:?}"),
+                ));
+            }
+            Ok(())
+        };
+        for (i, room) in graph.rooms.iter().enumerate() {
+            check("rooms", i, &room.id)?;
+        }
+        for (i, frontier) in graph.frontiers.iter().enumerate() {
+            check("frontiers", i, &frontier.id)?;
+        }
+        for (i, region) in graph.regions.iter().enumerate() {
+            check("regions", i, &region.id)?;
+        }
+        for (i, object) in graph.objects.iter().enumerate() {
+            check("objects", i, &object.id)?;
+        }
+        let room_ids: BTreeSet<&str> = graph.rooms.iter().map(|r| r.id.as_str()).collect();
+        let mut objects_by_room: BTreeMap<String, Vec<String>> = BTreeMap::new();
+        // Objects outside every known room cannot be reached room-first, so they are not offered.
+        for object in graph
+            .objects
+            .iter()
+            .filter(|o| room_ids.contains(o.room_id.as_str()))
+        {
+            objects_by_room
+                .entry(object.room_id.clone())
+                .or_default()
+                .push(object.id.clone());
+        }
+        Ok(Self {
+            frontier_ids: graph.frontiers.iter().map(|f| f.id.clone()).collect(),
+            objects_by_room,
+            answer_letters: LETTERS
+                .chars()
+                .take(choices.len())
+                .map(String::from)
+                .collect(),
+        })
+    }
+
+    /// Whether `GotoObjectStep` is offered.
+    pub fn offers_objects(&self) -> bool {
+        !self.objects_by_room.is_empty()
+    }
+
+    /// Whether `GotoFrontierStep` is offered.
+    pub fn offers_frontiers(&self) -> bool {
+        !self.frontier_ids.is_empty()
+    }
+
+    /// The room holding `object_id`, when it is offered.
+    pub fn room_of(&self, object_id: &str) -> Option<&str> {
+        self.objects_by_room
+            .iter()
+            .find(|(_, objects)| objects.iter().any(|o| o == object_id))
+            .map(|(room, _)| room.as_str())
+    }
+
+    /// The letter of choice `index`.
+    pub fn letter(index: usize) -> Option<char> {
+        LETTERS.chars().nth(index)
+    }
+}
+
+/// A JSON Schema node that keeps its keys in insertion order. Models fill properties in the
+/// order the schema lists them, so reasoning comes before ids and the room before the object;
+/// `serde_json::Value` would sort them alphabetically.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Schema {
+    Leaf(Value),
+    Object(Vec<(String, Schema)>),
+    List(Vec<Schema>),
+}
+
+impl Serialize for Schema {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Self::Leaf(value) => value.serialize(serializer),
+            Self::Object(entries) => {
+                let mut map = serializer.serialize_map(Some(entries.len()))?;
+                for (key, value) in entries {
+                    map.serialize_entry(key, value)?;
+                }
+                map.end()
+            }
+            Self::List(items) => {
+                let mut seq = serializer.serialize_seq(Some(items.len()))?;
+                for item in items {
+                    seq.serialize_element(item)?;
+                }
+                seq.end()
+            }
+        }
+    }
+}
+
+impl Schema {
+    /// The schema as compact JSON text, key order kept, for embedding in request bodies.
+    pub fn to_raw(&self) -> Box<RawValue> {
+        // Serialising a tree of maps, strings and booleans cannot fail.
+        serde_json::value::to_raw_value(self).unwrap_or_else(|_| RawValue::NULL.to_owned())
+    }
+}
+
+fn string() -> Schema {
+    Schema::Leaf(json!({"type": "string"}))
+}
+
+fn enum_of<'a>(values: impl IntoIterator<Item = &'a String>) -> Schema {
+    Schema::Leaf(json!({"type": "string", "enum": values.into_iter().collect::<Vec<_>>()}))
+}
+
+/// A strict-mode object: every property required, nothing else allowed.
+fn object(properties: Vec<(&str, Schema)>) -> Schema {
+    let required: Vec<&str> = properties.iter().map(|(name, _)| *name).collect();
+    Schema::Object(vec![
+        ("type".into(), Schema::Leaf(json!("object"))),
+        (
+            "properties".into(),
+            Schema::Object(
+                properties
+                    .into_iter()
+                    .map(|(name, value)| (name.to_owned(), value))
+                    .collect(),
+            ),
+        ),
+        ("required".into(), Schema::Leaf(json!(required))),
+        ("additionalProperties".into(), Schema::Leaf(json!(false))),
+    ])
+}
+
+/// The schema of one planner reply for `space`. Property order is the order of reasoning:
+/// descriptions, the answer and its confidence, then the steps.
+pub fn plan_schema(space: &ActionSpace) -> Schema {
+    let mut actions = Vec::new();
+    if space.offers_objects() {
+        let object_ids: Vec<&String> = space.objects_by_room.values().flatten().collect();
+        actions.push(object(vec![
+            ("explanation_room", string()),
+            ("room_id", enum_of(space.objects_by_room.keys())),
+            ("explanation_object", string()),
+            ("object_id", enum_of(object_ids)),
+        ]));
+    }
+    if space.offers_frontiers() {
+        actions.push(object(vec![
+            ("explanation_frontier", string()),
+            ("frontier_id", enum_of(&space.frontier_ids)),
+        ]));
+    }
+    let answer = if space.answer_letters.is_empty() {
+        string()
+    } else {
+        enum_of(&space.answer_letters)
+    };
+    let mut properties = vec![
+        ("image_description", string()),
+        ("scene_graph_description", string()),
+        (
+            "answer",
+            object(vec![
+                ("explanation_answer", string()),
+                ("answer", answer),
+                ("explanation_confidence", string()),
+                ("confidence_level", Schema::Leaf(json!({"type": "number"}))),
+                ("is_confident", Schema::Leaf(json!({"type": "boolean"}))),
+            ]),
+        ),
+    ];
+    if !actions.is_empty() {
+        let item = if actions.len() == 1 {
+            actions.remove(0)
+        } else {
+            Schema::Object(vec![("anyOf".into(), Schema::List(actions))])
+        };
+        properties.push((
+            "steps",
+            Schema::Object(vec![
+                ("type".into(), Schema::Leaf(json!("array"))),
+                ("items".into(), item),
+            ]),
+        ));
+    }
+    object(properties)
+}
+
+/// The schema of one room-labelling reply.
+pub fn room_label_schema(vocabulary: &[String]) -> Schema {
+    object(vec![
+        ("reasoning", string()),
+        ("label", enum_of(vocabulary)),
+    ])
+}
+
+#[cfg(test)]
+mod tests {
+    use grapheqa_proto::v1::{FrontierNode, ObjectNode, RoomNode};
+
+    use super::*;
+
+    fn graph(frontiers: usize, objects: usize) -> SceneGraph {
+        SceneGraph {
+            rooms: vec![
+                RoomNode {
+                    id: "room_0".into(),
+                    label: "kitchen".into(),
+                    ..Default::default()
+                },
+                RoomNode {
+                    id: "room_1".into(),
+                    ..Default::default()
+                },
+            ],
+            frontiers: (0..frontiers)
+                .map(|i| FrontierNode {
+                    id: format!("frontier_{i}"),
+                    object_ids: vec!["object_0".into()],
+                    ..Default::default()
+                })
+                .collect(),
+            objects: (0..objects)
+                .map(|i| ObjectNode {
+                    id: format!("object_{i}"),
+                    label: "chair".into(),
+                    room_id: format!("room_{}", i % 2),
+                    ..Default::default()
+                })
+                .collect(),
+            ..Default::default()
+        }
+    }
+
+    fn choices() -> Vec<String> {
+        vec!["one".into(), "two".into(), "three".into()]
+    }
+
+    fn schema_of(frontiers: usize, objects: usize) -> Value {
+        serde_json::to_value(plan_schema(
+            &ActionSpace::new(&graph(frontiers, objects), &choices()).unwrap(),
+        ))
+        .unwrap()
+    }
+
+    /// Pretty JSON in the schema's own key order: what the model sees.
+    fn snapshot_of(frontiers: usize, objects: usize) -> String {
+        let schema =
+            plan_schema(&ActionSpace::new(&graph(frontiers, objects), &choices()).unwrap());
+        serde_json::to_string_pretty(&schema).unwrap()
+    }
+
+    #[test]
+    fn snapshot_with_frontiers_and_objects() {
+        insta::assert_snapshot!(snapshot_of(2, 3));
+    }
+
+    #[test]
+    fn snapshot_without_frontiers() {
+        insta::assert_snapshot!(snapshot_of(0, 3));
+    }
+
+    #[test]
+    fn snapshot_without_objects() {
+        insta::assert_snapshot!(snapshot_of(2, 0));
+    }
+
+    #[test]
+    fn snapshot_of_empty_graph_offers_no_steps() {
+        insta::assert_snapshot!(snapshot_of(0, 0));
+    }
+
+    /// OpenAI strict mode: every object closed and fully required, no `default` anywhere.
+    fn assert_strict(value: &Value) {
+        match value {
+            Value::Object(map) => {
+                assert!(!map.contains_key("default"), "{value}");
+                if map.get("type") == Some(&json!("object")) {
+                    assert_eq!(
+                        map.get("additionalProperties"),
+                        Some(&json!(false)),
+                        "{value}"
+                    );
+                    let properties: BTreeSet<&String> =
+                        map["properties"].as_object().unwrap().keys().collect();
+                    let required: BTreeSet<&String> = map["required"]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .map(|v| match v {
+                            Value::String(s) => s,
+                            other => panic!("required entry {other}"),
+                        })
+                        .collect();
+                    assert_eq!(properties, required, "{value}");
+                }
+                map.values().for_each(assert_strict);
+            }
+            Value::Array(items) => items.iter().for_each(assert_strict),
+            _ => {}
+        }
+    }
+
+    #[test]
+    fn every_variant_is_strict_mode_compatible() {
+        for (f, o) in [(2, 3), (0, 3), (2, 0), (0, 0)] {
+            assert_strict(&schema_of(f, o));
+        }
+        assert_strict(&serde_json::to_value(room_label_schema(&["kitchen".into()])).unwrap());
+    }
+
+    #[test]
+    fn raw_form_keeps_reasoning_before_ids() {
+        let raw = plan_schema(&ActionSpace::new(&graph(1, 1), &choices()).unwrap()).to_raw();
+        let text = raw.get();
+        let at = |needle: &str| text.find(needle).unwrap();
+        assert!(at("\"explanation_room\"") < at("\"room_id\""));
+        assert!(at("\"room_id\"") < at("\"explanation_object\""));
+        assert!(at("\"explanation_object\"") < at("\"object_id\""));
+        assert!(at("\"explanation_answer\"") < at("\"steps\""));
+    }
+
+    #[test]
+    fn enums_hold_ids_not_labels() {
+        let schema = schema_of(1, 3);
+        let object = &schema["properties"]["steps"]["items"]["anyOf"][0]["properties"];
+        // Three chairs stay three distinct choices.
+        assert_eq!(
+            object["object_id"]["enum"],
+            json!(["object_0", "object_2", "object_1"])
+        );
+        assert_eq!(object["room_id"]["enum"], json!(["room_0", "room_1"]));
+        assert_eq!(
+            schema["properties"]["answer"]["properties"]["answer"]["enum"],
+            json!(["A", "B", "C"])
+        );
+    }
+
+    #[test]
+    fn objects_outside_known_rooms_are_not_offered() {
+        let mut g = graph(0, 2);
+        g.objects[1].room_id = "room_9".into();
+        let space = ActionSpace::new(&g, &[]).unwrap();
+        assert_eq!(space.room_of("object_0"), Some("room_0"));
+        assert_eq!(space.room_of("object_1"), None);
+        assert!(space.answer_letters.is_empty());
+    }
+
+    #[test]
+    fn duplicate_and_empty_ids_name_the_field() {
+        let mut g = graph(0, 2);
+        g.objects[1].id = "object_0".into();
+        let error = ActionSpace::new(&g, &[]).unwrap_err().to_string();
+        assert!(error.contains("scene_graph.objects[1].id"), "{error}");
+        let mut g = graph(1, 0);
+        g.frontiers[0].id.clear();
+        let error = ActionSpace::new(&g, &[]).unwrap_err().to_string();
+        assert!(error.contains("scene_graph.frontiers[0].id"), "{error}");
+    }
+}
