@@ -12,6 +12,7 @@ use std::{
 };
 
 use ort::{
+    environment::Environment,
     session::Session,
     value::{Tensor, TensorElementType, ValueType},
 };
@@ -112,21 +113,34 @@ fn normalise(mut v: Vec<f32>) -> Vec<f32> {
     v
 }
 
+/// ONNX Runtime allows one environment per process: the first SigLIP model creates it from
+/// its library path, later ones share it.
+fn environment(dylib: &Path) -> Result<Environment, MemoryError> {
+    static ENVIRONMENT: Mutex<Option<Environment>> = Mutex::new(None);
+    let mut slot = ENVIRONMENT.lock().unwrap_or_else(PoisonError::into_inner);
+    if let Some(environment) = slot.as_ref() {
+        return Ok(environment.clone());
+    }
+    let environment = ort::init_from(dylib)
+        .map_err(|e| {
+            model_error(format!(
+                "loading ONNX Runtime from {}: {e}; {ORT_INSTALL_HINT}",
+                dylib.display()
+            ))
+        })?
+        .with_name("grapheqa-memory")
+        .build()
+        .map_err(|e| model_error(format!("creating the ONNX Runtime environment: {e}")))?;
+    *slot = Some(environment.clone());
+    Ok(environment)
+}
+
 impl SigLip {
     /// Loads `vision_model.onnx`, `text_model.onnx`, `tokenizer.json` and `siglip.json` from
     /// `config.model_dir`, checking they are a SigLIP pair.
     pub fn load(config: &SigLipConfig) -> Result<Self, MemoryError> {
         let dylib = ort_dylib_path(config)?;
-        let environment = ort::init_from(&dylib)
-            .map_err(|e| {
-                model_error(format!(
-                    "loading ONNX Runtime from {}: {e}; {ORT_INSTALL_HINT}",
-                    dylib.display()
-                ))
-            })?
-            .with_name("grapheqa-memory")
-            .build()
-            .map_err(|e| model_error(format!("creating the ONNX Runtime environment: {e}")))?;
+        let environment = environment(&dylib)?;
         let dir = &config.model_dir;
         let file = |name: &str| -> Result<PathBuf, MemoryError> {
             let path = dir.join(name);
