@@ -20,8 +20,12 @@
 
 pub mod error;
 pub mod frame;
+pub mod frontiers;
 pub mod labels;
+pub mod occupancy;
+pub mod paths;
 pub mod server;
+pub mod session;
 pub mod tsdf;
 
 #[cfg(test)]

@@ -187,3 +187,62 @@ pub(crate) fn box_distance_m(p: Vec3, min: Vec3, max: Vec3) -> f32 {
     let q = (p - centre).abs() - half;
     q.max(Vec3::ZERO).length() + q.max_element().min(0.0)
 }
+
+/// Two rooms side by side, `[0, 5] x [0, 4]` and `[5.1, 10] x [0, 4]`, joined by a 1 m doorway
+/// at y = 2 in the wall x = 5 .. 5.1, with a cabinet near the first room's south wall.
+pub(crate) fn two_rooms() -> Scene {
+    let wall = |min: Vec3, max: Vec3| SceneBox {
+        min,
+        max,
+        instance_id: 1,
+        label: "wall",
+    };
+    let h = 2.5;
+    Scene {
+        floor: true,
+        boxes: vec![
+            wall(Vec3::new(-0.1, -0.1, 0.0), Vec3::new(10.1, 0.0, h)),
+            wall(Vec3::new(-0.1, 4.0, 0.0), Vec3::new(10.1, 4.1, h)),
+            wall(Vec3::new(-0.1, -0.1, 0.0), Vec3::new(0.0, 4.1, h)),
+            wall(Vec3::new(10.0, -0.1, 0.0), Vec3::new(10.1, 4.1, h)),
+            wall(Vec3::new(5.0, -0.1, 0.0), Vec3::new(5.1, 1.5, h)),
+            wall(Vec3::new(5.0, 2.5, 0.0), Vec3::new(5.1, 4.1, h)),
+            SceneBox {
+                min: Vec3::new(2.6, 0.4, 0.0),
+                max: Vec3::new(3.2, 1.2, 0.9),
+                instance_id: 2,
+                label: "cabinet",
+            },
+        ],
+    }
+}
+
+/// Integrates `views` frames turning on the spot at `(x, y)`; returns the next frame index.
+pub(crate) fn spin(
+    session: &mut crate::session::MapSession,
+    scene: &Scene,
+    x: f32,
+    y: f32,
+    views: usize,
+    first_index: u64,
+) -> u64 {
+    let config = crate::MappingConfig::default();
+    for view in 0..views {
+        let yaw = view as f32 * std::f32::consts::TAU / views as f32;
+        let index = first_index + view as u64;
+        let frame =
+            crate::frame::Frame::from_proto(Some(&scene.render(index, robot_camera(x, y, yaw))))
+                .unwrap_or_else(|e| panic!("test frame invalid: {e}"));
+        session
+            .integrate_frame(&frame, &config)
+            .unwrap_or_else(|e| panic!("integration failed: {e}"));
+    }
+    first_index + views as u64
+}
+
+/// Whether the scene has an obstacle in the robot's height band over the cell centred at `p`.
+pub(crate) fn occupied_at(scene: &Scene, p: glam::Vec2) -> bool {
+    scene.boxes.iter().any(|b| {
+        p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y && b.max.z > 0.2
+    })
+}

@@ -1,0 +1,326 @@
+//! Stage 0: sessions. One [`MapSession`] per episode runs the pipeline per frame;
+//! [`SessionStore`] holds many, with deletion, idle expiry and a memory bound each.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+use glam::{Vec2, Vec3};
+
+use crate::MappingConfig;
+use crate::error::MapError;
+use crate::frame::{Frame, Pose2};
+use crate::frontiers::{FrontierChanges, FrontierId, FrontierLayer};
+use crate::labels::LabelVocabulary;
+use crate::occupancy::{OccupancyGrid, OccupancyUpdate};
+use crate::paths::{self, Goal, PathOutcome};
+use crate::tsdf::{DepthView, IntegrationStats, TsdfLayer};
+
+/// What integrating one frame did and how long it took.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct FrameReport {
+    pub frame_index: u64,
+    /// TSDF integration, milliseconds.
+    pub integrate_ms: f64,
+    /// Occupancy and frontier update, milliseconds.
+    pub update_ms: f64,
+    pub integration: IntegrationStats,
+    pub occupancy: OccupancyUpdate,
+    pub frontiers: FrontierChanges,
+    pub blocks: usize,
+    pub frontier_count: usize,
+}
+
+/// A path target, resolved by the session.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PathTarget {
+    /// A node id (`frontier_3`; objects and rooms come with the scene graph).
+    Node(String),
+    Point(Vec3),
+}
+
+/// The map of one episode.
+#[derive(Debug)]
+pub struct MapSession {
+    id: String,
+    tsdf: TsdfLayer,
+    occupancy: OccupancyGrid,
+    frontiers: FrontierLayer,
+    labels: LabelVocabulary,
+    trajectory: Vec<Pose2>,
+    frames: u64,
+}
+
+impl MapSession {
+    pub fn new(id: impl Into<String>, config: &MappingConfig) -> Self {
+        Self {
+            id: id.into(),
+            tsdf: TsdfLayer::new(config.tsdf.voxel_size_m, config.tsdf.truncation_m),
+            occupancy: OccupancyGrid::new(config.tsdf.voxel_size_m),
+            frontiers: FrontierLayer::default(),
+            labels: LabelVocabulary::default(),
+            trajectory: Vec::new(),
+            frames: 0,
+        }
+    }
+
+    pub fn id(&self) -> &str {
+        &self.id
+    }
+
+    pub fn tsdf(&self) -> &TsdfLayer {
+        &self.tsdf
+    }
+
+    pub fn occupancy(&self) -> &OccupancyGrid {
+        &self.occupancy
+    }
+
+    pub fn frontiers(&self) -> &FrontierLayer {
+        &self.frontiers
+    }
+
+    pub fn labels(&self) -> &LabelVocabulary {
+        &self.labels
+    }
+
+    /// Base poses of every integrated frame, oldest first.
+    pub fn trajectory(&self) -> &[Pose2] {
+        &self.trajectory
+    }
+
+    pub fn agent_pose(&self) -> Option<Pose2> {
+        self.trajectory.last().copied()
+    }
+
+    pub fn frames_integrated(&self) -> u64 {
+        self.frames
+    }
+
+    /// Runs the pipeline on one validated frame. Refusals (memory bound, label vocabulary full)
+    /// happen before anything changes.
+    pub fn integrate_frame(
+        &mut self,
+        frame: &Frame,
+        config: &MappingConfig,
+    ) -> Result<FrameReport, MapError> {
+        let started = Instant::now();
+        let probe = DepthView {
+            world_from_camera: frame.world_from_camera,
+            intrinsics: frame.intrinsics,
+            depth_m: &frame.depth_m,
+            rgb: None,
+            labels: None,
+        };
+        let band = self.tsdf.block_band(&probe, &config.tsdf);
+        let needed = (self.tsdf.block_count() + band.new_blocks) * TsdfLayer::bytes_per_block();
+        let bound = config.sessions.max_memory_mib * 1024 * 1024;
+        if needed > bound {
+            return Err(MapError::MemoryBound {
+                session_id: self.id.clone(),
+                needed_mib: needed as f64 / (1024.0 * 1024.0),
+                bound_mib: config.sessions.max_memory_mib,
+            });
+        }
+        if self.labels.new_names_in(frame) > self.labels.capacity_left() {
+            return Err(MapError::InvalidRequest {
+                field: "frame.segmentation.labels".into(),
+                reason: "more distinct labels than one map can hold (65535)".into(),
+            });
+        }
+
+        let pixel_labels = self.labels.pixel_labels(frame);
+        let view = DepthView {
+            rgb: frame.rgb.as_deref(),
+            labels: pixel_labels.as_deref(),
+            ..probe
+        };
+        let integration = self.tsdf.integrate_frame(&view, &band, &config.tsdf);
+        let integrated = Instant::now();
+
+        let agent_m = frame.agent_pose.position_m;
+        self.trajectory.push(frame.agent_pose);
+        self.frames += 1;
+        let occupancy =
+            self.occupancy
+                .update_occupancy(&self.tsdf, &band.blocks, agent_m, &config.occupancy);
+        let frontiers =
+            self.frontiers
+                .update_frontiers(&self.occupancy, agent_m, &config.frontiers);
+        let updated = Instant::now();
+        Ok(FrameReport {
+            frame_index: frame.index,
+            integrate_ms: (integrated - started).as_secs_f64() * 1e3,
+            update_ms: (updated - integrated).as_secs_f64() * 1e3,
+            integration,
+            occupancy,
+            frontiers,
+            blocks: self.tsdf.block_count(),
+            frontier_count: self.frontiers.frontiers().len(),
+        })
+    }
+
+    /// Plans from the agent's latest pose to `target`.
+    pub fn plan_path(
+        &self,
+        target: &PathTarget,
+        config: &MappingConfig,
+    ) -> Result<PathOutcome, MapError> {
+        let goal = match target {
+            PathTarget::Node(id) => {
+                let frontier = FrontierId::parse(id)
+                    .and_then(|id| self.frontiers.get(id))
+                    .ok_or_else(|| MapError::NodeNotFound(id.clone()))?;
+                Goal::Reach(frontier.position_m)
+            }
+            PathTarget::Point(point) => {
+                if !point.is_finite() {
+                    return Err(MapError::InvalidRequest {
+                        field: "target.point".into(),
+                        reason: "not finite".into(),
+                    });
+                }
+                let point_m = Vec2::new(point.x, point.y);
+                match self.occupancy.cell_at(point_m) {
+                    Some(cell) if self.occupancy.is_navigable(cell) => Goal::Reach(point_m),
+                    _ => Goal::View {
+                        target_m: point_m,
+                        clear_radius_m: 0.5 * self.occupancy.cell_size_m(),
+                    },
+                }
+            }
+        };
+        let Some(agent) = self.agent_pose() else {
+            return Ok(PathOutcome::Unreachable);
+        };
+        Ok(paths::plan_path(
+            &self.occupancy,
+            agent.position_m,
+            &goal,
+            &config.paths,
+        ))
+    }
+}
+
+/// Every live session, behind one lock for the table and one per session.
+#[derive(Debug)]
+pub struct SessionStore {
+    config: Arc<MappingConfig>,
+    sessions: Mutex<HashMap<String, Entry>>,
+}
+
+#[derive(Debug)]
+struct Entry {
+    session: Arc<Mutex<MapSession>>,
+    last_used: Instant,
+}
+
+/// Locks a mutex, recovering the data if a panicking holder poisoned it (a map is still
+/// consistent: every mutation is validated before it starts).
+pub fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
+    mutex
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+impl SessionStore {
+    pub fn new(config: Arc<MappingConfig>) -> Self {
+        Self {
+            config,
+            sessions: Mutex::new(HashMap::new()),
+        }
+    }
+
+    pub fn config(&self) -> &MappingConfig {
+        &self.config
+    }
+
+    /// The session for a frame: existing, or new when `frame_index` is 0 (the start of an
+    /// environment session). A later frame of an unknown session is refused: it means the map
+    /// was deleted or expired mid-episode, and a silently fresh map would mislead the planner.
+    pub fn session_for_frame(
+        &self,
+        session_id: &str,
+        frame_index: u64,
+    ) -> Result<Arc<Mutex<MapSession>>, MapError> {
+        check_id(session_id)?;
+        let now = Instant::now();
+        let mut sessions = lock(&self.sessions);
+        self.expire(&mut sessions, now);
+        if let Some(entry) = sessions.get_mut(session_id) {
+            entry.last_used = now;
+            return Ok(entry.session.clone());
+        }
+        if frame_index != 0 {
+            return Err(MapError::UnknownSessionForFrame {
+                session_id: session_id.to_owned(),
+                frame_index,
+            });
+        }
+        if sessions.len() >= self.config.sessions.max_sessions {
+            return Err(MapError::TooManySessions(sessions.len()));
+        }
+        let session = Arc::new(Mutex::new(MapSession::new(session_id, &self.config)));
+        sessions.insert(
+            session_id.to_owned(),
+            Entry {
+                session: session.clone(),
+                last_used: now,
+            },
+        );
+        Ok(session)
+    }
+
+    /// An existing session.
+    pub fn get(&self, session_id: &str) -> Result<Arc<Mutex<MapSession>>, MapError> {
+        check_id(session_id)?;
+        let now = Instant::now();
+        let mut sessions = lock(&self.sessions);
+        self.expire(&mut sessions, now);
+        let entry = sessions
+            .get_mut(session_id)
+            .ok_or_else(|| MapError::SessionNotFound(session_id.to_owned()))?;
+        entry.last_used = now;
+        Ok(entry.session.clone())
+    }
+
+    pub fn delete(&self, session_id: &str) -> Result<(), MapError> {
+        check_id(session_id)?;
+        lock(&self.sessions)
+            .remove(session_id)
+            .map(|_| ())
+            .ok_or_else(|| MapError::SessionNotFound(session_id.to_owned()))
+    }
+
+    /// Live session ids, sorted.
+    pub fn list(&self) -> Vec<String> {
+        let mut sessions = lock(&self.sessions);
+        self.expire(&mut sessions, Instant::now());
+        let mut ids: Vec<String> = sessions.keys().cloned().collect();
+        ids.sort();
+        ids
+    }
+
+    /// Drops sessions idle longer than `sessions.idle_expiry_s` (run on every store access,
+    /// so no timer thread is needed).
+    fn expire(&self, sessions: &mut HashMap<String, Entry>, now: Instant) {
+        let idle = Duration::from_secs(self.config.sessions.idle_expiry_s);
+        sessions.retain(|id, entry| {
+            let keep = now.duration_since(entry.last_used) < idle;
+            if !keep {
+                tracing::info!(session_id = %id, "map session expired");
+            }
+            keep
+        });
+    }
+}
+
+fn check_id(session_id: &str) -> Result<(), MapError> {
+    if session_id.is_empty() {
+        return Err(MapError::InvalidRequest {
+            field: "session_id".into(),
+            reason: "is empty".into(),
+        });
+    }
+    Ok(())
+}
