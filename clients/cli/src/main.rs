@@ -1,5 +1,6 @@
 //! `grapheqa`: one binary for every GraphEQA-rs service and tool.
 
+mod ask;
 mod health;
 mod serve;
 
@@ -20,6 +21,7 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    Ask(ask::AskArgs),
     Serve(serve::ServeArgs),
     Health(health::HealthArgs),
 }
@@ -28,6 +30,7 @@ enum Command {
 async fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Ask(args) => ask::run(args).await,
         Command::Serve(args) => serve::run(args).await,
         Command::Health(args) => health::run(args).await,
     };

@@ -1,0 +1,218 @@
+//! `grapheqa ask`: the main job. Starts every service in this process (or uses a deployed
+//! orchestrator), runs one episode in a simulator house and prints each step as it happens.
+
+use std::{io::Write as _, path::PathBuf, process::ExitCode, time::Duration};
+
+use anyhow::Context as _;
+use clap::Args;
+use grapheqa_cli::stack::{LocalStack, StackConfig};
+use grapheqa_proto::{
+    MAX_MESSAGE_BYTES, MessageLimits,
+    v1::{
+        EnvironmentTarget, EpisodeResult, LoopOverrides, PlannerDecided, RunEpisodeRequest,
+        SceneSpec, orchestrator_service_client::OrchestratorServiceClient, planner_step,
+        run_episode_response::Event, scene_spec,
+    },
+};
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// Ask a question about a simulator house and watch the agent explore to answer it.
+///
+/// With no configuration it needs no network and no model: the built-in simulator, the
+/// label-overlap memory scorer and the heuristic planner (a rule-based baseline, not a VLM).
+/// Point the planner at a VLM API in the config file to run the real thing.
+#[derive(Debug, Args)]
+pub(crate) struct AskArgs {
+    /// The question, e.g. "How many chairs are in the dining room?".
+    pub(crate) question: String,
+    /// Answer choices separated by ';' (lettered A, B, ...); none for an open question.
+    #[arg(long, value_delimiter = ';')]
+    pub(crate) choices: Vec<String>,
+    /// Simulator house seed.
+    #[arg(long, default_value_t = 0)]
+    pub(crate) seed: u64,
+    /// The correct answer letter, when known, so the result reports success.
+    #[arg(long)]
+    pub(crate) answer_key: Option<String>,
+    /// Planning step budget (T_max); default from the config (20).
+    #[arg(long)]
+    pub(crate) max_steps: Option<u32>,
+    /// TOML config file with a table per service (`[planner]`, `[memory]`, ...).
+    #[arg(long, env = "GRAPHEQA_CONFIG")]
+    pub(crate) config: Option<PathBuf>,
+    /// Where episode records go (default `episodes/`).
+    #[arg(long)]
+    pub(crate) record_dir: Option<PathBuf>,
+    /// Use a deployed orchestrator at this URL instead of starting the services here.
+    #[arg(long)]
+    pub(crate) orchestrator: Option<String>,
+}
+
+pub(crate) async fn run(args: AskArgs) -> anyhow::Result<ExitCode> {
+    let result = ask(&args).await?;
+    Ok(match result.confident {
+        true => ExitCode::SUCCESS,
+        false => ExitCode::from(2),
+    })
+}
+
+/// Runs the episode and prints it; returns its result.
+pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
+    let mut stack = None;
+    let url = match &args.orchestrator {
+        Some(url) => url.clone(),
+        None => {
+            let mut config = StackConfig::load(args.config.as_deref())?;
+            if let Some(dir) = &args.record_dir {
+                config.orchestrator.record_dir = dir.clone();
+            }
+            let started = LocalStack::start(config).await?;
+            let url = started.orchestrator_url.clone();
+            stack = Some(started);
+            url
+        }
+    };
+    let channel = tonic::transport::Endpoint::from_shared(url.clone())
+        .with_context(|| format!("orchestrator URL {url:?}"))?
+        .connect_timeout(Duration::from_secs(10))
+        .connect()
+        .await
+        .with_context(|| format!("connecting to the orchestrator at {url}"))?;
+    let mut client = OrchestratorServiceClient::new(channel).with_message_limits(MAX_MESSAGE_BYTES);
+    let request = RunEpisodeRequest {
+        question: args.question.clone(),
+        choices: args.choices.clone(),
+        environment: Some(EnvironmentTarget {
+            scene: Some(SceneSpec {
+                scene: Some(scene_spec::Scene::HouseSeed(args.seed)),
+                floor: 0,
+            }),
+            ..Default::default()
+        }),
+        overrides: Some(LoopOverrides {
+            max_steps: args.max_steps,
+            ..Default::default()
+        }),
+        answer_key: args.answer_key.clone().unwrap_or_default(),
+        episode_id: String::new(),
+    };
+    let mut events = client.run_episode(request).await?.into_inner();
+
+    let progress = ProgressBar::new(u64::from(args.max_steps.unwrap_or(20)));
+    progress.set_style(
+        ProgressStyle::with_template("{spinner} step {pos}/{len} {elapsed} {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+    );
+    progress.enable_steady_tick(Duration::from_millis(120));
+    let mut episode_id = String::new();
+    let mut outcome = None;
+    while let Some(event) = events.message().await? {
+        episode_id = event.episode_id;
+        match event.event {
+            Some(Event::StepStarted(started)) => {
+                progress.set_position(u64::from(started.step));
+                progress.set_message("mapping, remembering, planning…");
+            }
+            Some(Event::MapUpdated(map)) => {
+                let counts = map.counts.unwrap_or_default();
+                progress.set_message(format!(
+                    "{} objects, {} rooms, {} frontiers; planning…",
+                    counts.objects, counts.rooms, counts.frontiers
+                ));
+            }
+            Some(Event::PlannerDecided(decided)) => progress.println(describe_decision(&decided)),
+            Some(Event::TrajectoryExecuted(trajectory)) => progress.println(format!(
+                "         walked {:.1} m to {} ({} frames)",
+                trajectory.length_m, trajectory.target_id, trajectory.frames
+            )),
+            Some(Event::Finished(finished)) => {
+                outcome = Some(Ok(finished.result.unwrap_or_default()));
+            }
+            Some(Event::Failed(failed)) => {
+                outcome = Some(Err(anyhow::anyhow!(
+                    "the episode failed in {}: {}",
+                    failed.stage,
+                    failed.message
+                )));
+            }
+            None => {}
+        }
+    }
+    progress.finish_and_clear();
+    if let Some(stack) = stack {
+        stack.stop().await?;
+    }
+    let result = outcome.context("the orchestrator ended the stream without a result")??;
+    let mut stdout = std::io::stdout().lock();
+    let choice = answer_text(&args.choices, &result.answer);
+    writeln!(
+        stdout,
+        "answer: {}{} ({}) after {} planning steps, {:.1} m",
+        result.answer,
+        choice,
+        if result.confident {
+            "confident"
+        } else {
+            "not confident: step budget reached"
+        },
+        result.planning_steps,
+        result.trajectory_length_m,
+    )?;
+    if let Some(success) = result.success {
+        writeln!(stdout, "correct: {}", if success { "yes" } else { "no" })?;
+    }
+    if args.orchestrator.is_none() {
+        let dir = args
+            .record_dir
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("episodes"));
+        writeln!(stdout, "record: {}", dir.join(&episode_id).display())?;
+    }
+    Ok(result)
+}
+
+/// " — <choice text>" for a letter answer.
+fn answer_text(choices: &[String], answer: &str) -> String {
+    let mut letters = answer.trim().chars();
+    match (letters.next(), letters.next()) {
+        (Some(letter), None) if letter.is_ascii_uppercase() => {
+            let index = usize::from(letter as u8 - b'A');
+            choices
+                .get(index)
+                .map(|text| format!(" — {text}"))
+                .unwrap_or_default()
+        }
+        _ => String::new(),
+    }
+}
+
+fn describe_decision(decided: &PlannerDecided) -> String {
+    let decision = decided.decision.clone().unwrap_or_default();
+    let action = match decision.steps.first().and_then(|s| s.step.as_ref()) {
+        Some(planner_step::Step::GotoObject(object)) => format!(
+            "go to {} in {}: {}",
+            object.object_id, object.room_id, object.explanation_object
+        ),
+        Some(planner_step::Step::GotoFrontier(frontier)) => format!(
+            "explore {}: {}",
+            frontier.frontier_id, frontier.explanation_frontier
+        ),
+        None => "no further step".into(),
+    };
+    let room = if decided.agent_room_id.is_empty() {
+        "?"
+    } else {
+        &decided.agent_room_id
+    };
+    format!(
+        "step {:>2} in {room}: answer {} at confidence {:.2}{}\n         {action}",
+        decided.step + 1,
+        decision.answer,
+        decision.confidence_level,
+        if decision.is_confident {
+            " (confident)"
+        } else {
+            ""
+        },
+    )
+}

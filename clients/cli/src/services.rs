@@ -1,0 +1,89 @@
+//! Building each service's gRPC server set from its configuration: the one place that knows
+//! how, used by `grapheqa serve` (one service per process) and by [`crate::stack`] (all of them).
+
+use std::path::Path;
+
+use anyhow::Context as _;
+use clap::ValueEnum;
+use grapheqa_mapping::{MappingConfig, server::MappingGrpc};
+use grapheqa_memory::{MemoryConfig, server::MemoryGrpc};
+use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
+use grapheqa_planner::{PlannerConfig, server::PlannerGrpc};
+use grapheqa_runtime::{ServerConfig, ServiceConfig, ServiceSet, config};
+use grapheqa_sim::{SimConfig, server::SimGrpc};
+
+/// A service `grapheqa serve` can run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Service {
+    /// grapheqa.v1.MappingService (default port 50051)
+    Mapping,
+    /// grapheqa.v1.MemoryService (default port 50052)
+    Memory,
+    /// grapheqa.v1.PlannerService (default port 50053)
+    Planner,
+    /// grapheqa.v1.OrchestratorService (default port 50050)
+    Orchestrator,
+    /// grapheqa.v1.EnvironmentService, the built-in simulator (default port 50054)
+    Sim,
+}
+
+/// Loads one service's configuration, naming its table in errors.
+pub fn load<C: ServiceConfig>(file: Option<&Path>) -> anyhow::Result<C> {
+    config::load(file).with_context(|| format!("loading the [{}] configuration", C::SECTION))
+}
+
+fn set(server: &ServerConfig) -> ServiceSet {
+    ServiceSet::with_max_message_bytes(server.max_message_bytes)
+}
+
+pub fn mapping(config: &MappingConfig) -> anyhow::Result<ServiceSet> {
+    Ok(set(&config.server).add_service(MappingGrpc::server(config)))
+}
+
+pub fn memory(config: &MemoryConfig) -> anyhow::Result<ServiceSet> {
+    let service = MemoryGrpc::server(config).context("building the memory service")?;
+    Ok(set(&config.server).add_service(service))
+}
+
+pub fn planner(config: &PlannerConfig) -> anyhow::Result<ServiceSet> {
+    let service = PlannerGrpc::server(config).context("building the planner")?;
+    Ok(set(&config.server).add_service(service))
+}
+
+pub fn orchestrator(config: &OrchestratorConfig) -> anyhow::Result<ServiceSet> {
+    let service = OrchestratorGrpc::server(config).context("building the orchestrator")?;
+    Ok(set(&config.server).add_service(service))
+}
+
+pub fn sim(config: &SimConfig) -> anyhow::Result<ServiceSet> {
+    Ok(set(&config.server).add_service(SimGrpc::server(config)))
+}
+
+/// The configured listen address and server set of `service`, from `file` and the environment.
+pub fn load_service(
+    service: Service,
+    file: Option<&Path>,
+) -> anyhow::Result<(ServerConfig, ServiceSet)> {
+    Ok(match service {
+        Service::Mapping => {
+            let config: MappingConfig = load(file)?;
+            (config.server.clone(), mapping(&config)?)
+        }
+        Service::Memory => {
+            let config: MemoryConfig = load(file)?;
+            (config.server.clone(), memory(&config)?)
+        }
+        Service::Planner => {
+            let config: PlannerConfig = load(file)?;
+            (config.server.clone(), planner(&config)?)
+        }
+        Service::Orchestrator => {
+            let config: OrchestratorConfig = load(file)?;
+            (config.server.clone(), orchestrator(&config)?)
+        }
+        Service::Sim => {
+            let config: SimConfig = load(file)?;
+            (config.server.clone(), sim(&config)?)
+        }
+    })
+}

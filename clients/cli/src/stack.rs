@@ -1,0 +1,93 @@
+//! Every service in this process, each on its own loopback port and still talking gRPC: the
+//! embedded default behind `grapheqa ask`, `grapheqa demo` and the end-to-end tests. The same
+//! servers run one per container in production.
+
+use std::{net::SocketAddr, path::Path};
+
+use grapheqa_mapping::MappingConfig;
+use grapheqa_memory::MemoryConfig;
+use grapheqa_orchestrator::{OrchestratorConfig, ServiceUrls};
+use grapheqa_planner::PlannerConfig;
+use grapheqa_runtime::{ServeError, ServiceSet};
+use grapheqa_sim::SimConfig;
+use tokio::{sync::watch, task::JoinHandle};
+
+use crate::services;
+
+/// The configuration of every service, each from its own table of one file.
+#[derive(Debug, Clone, Default)]
+pub struct StackConfig {
+    pub mapping: MappingConfig,
+    pub memory: MemoryConfig,
+    pub planner: PlannerConfig,
+    pub sim: SimConfig,
+    pub orchestrator: OrchestratorConfig,
+}
+
+impl StackConfig {
+    pub fn load(file: Option<&Path>) -> anyhow::Result<Self> {
+        Ok(Self {
+            mapping: services::load(file)?,
+            memory: services::load(file)?,
+            planner: services::load(file)?,
+            sim: services::load(file)?,
+            orchestrator: services::load(file)?,
+        })
+    }
+}
+
+/// Running services and their loopback URLs.
+#[derive(Debug)]
+pub struct LocalStack {
+    /// Where the orchestrator is, e.g. `http://127.0.0.1:41234`.
+    pub orchestrator_url: String,
+    /// Where the orchestrator finds the others.
+    pub urls: ServiceUrls,
+    shutdown: watch::Sender<bool>,
+    servers: Vec<JoinHandle<Result<(), ServeError>>>,
+}
+
+impl LocalStack {
+    /// Starts the simulator, mapping, memory and planner on ports the OS picks on 127.0.0.1,
+    /// then the orchestrator pointed at them. Listen addresses in `config` are ignored.
+    pub async fn start(mut config: StackConfig) -> anyhow::Result<Self> {
+        let (shutdown, stopped) = watch::channel(false);
+        let mut servers = Vec::new();
+        let mut start = async |set: ServiceSet| -> anyhow::Result<String> {
+            let listener = grapheqa_runtime::bind(SocketAddr::from(([127, 0, 0, 1], 0))).await?;
+            let url = format!("http://{}", listener.local_addr()?);
+            let mut stopped = stopped.clone();
+            servers.push(tokio::spawn(grapheqa_runtime::serve(
+                listener,
+                set,
+                async move {
+                    let _ = stopped.wait_for(|stop| *stop).await;
+                },
+            )));
+            Ok(url)
+        };
+        let urls = ServiceUrls {
+            environment: start(services::sim(&config.sim)?).await?,
+            mapping: start(services::mapping(&config.mapping)?).await?,
+            memory: start(services::memory(&config.memory)?).await?,
+            planner: start(services::planner(&config.planner)?).await?,
+        };
+        config.orchestrator.services = urls.clone();
+        let orchestrator_url = start(services::orchestrator(&config.orchestrator)?).await?;
+        Ok(Self {
+            orchestrator_url,
+            urls,
+            shutdown,
+            servers,
+        })
+    }
+
+    /// Stops every server and waits for them to drain.
+    pub async fn stop(self) -> anyhow::Result<()> {
+        let _ = self.shutdown.send(true);
+        for server in self.servers {
+            server.await??;
+        }
+        Ok(())
+    }
+}
