@@ -222,3 +222,32 @@ impl ServiceConfig for MemoryConfig {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_readme_config_loads_and_bad_values_are_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("grapheqa.toml");
+        std::fs::write(
+            &file,
+            "[memory]\nscorer = \"siglip\"\ntop_k = 2\n\n[memory.siglip]\n\
+             model_dir = \"models/siglip-base-patch16-224\"\nbatch_size = 8\n\n\
+             [memory.buffer]\npolicy = \"trajectory\"\nsample_every_n_frames = 2\n\
+             black_fraction_max = 0.3\n",
+        )
+        .unwrap();
+        let config: MemoryConfig = grapheqa_runtime::config::load(Some(&file)).unwrap();
+        assert_eq!(config.scorer, ScorerKind::Siglip);
+        assert_eq!(config.buffer.policy, BufferPolicy::Trajectory);
+        assert_eq!(config.buffer.pixel_budget_frames, 8, "unset keys keep their defaults");
+
+        let bad = MemoryConfig {
+            top_k: 9,
+            ..MemoryConfig::default()
+        };
+        assert!(bad.validate().unwrap_err().to_string().contains("memory.top_k"));
+    }
+}
