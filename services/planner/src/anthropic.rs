@@ -143,7 +143,11 @@ fn parse_reply(
         _ => Ok(()),
     };
     Ok(ModelReply {
-        text: call.map(|c| c["input"].to_string()).unwrap_or_default(),
+        // Without a tool call, the text blocks, so the feedback turn quotes what was said.
+        text: call.map_or_else(
+            || content.iter().filter_map(|b| b["text"].as_str()).collect(),
+            |c| c["input"].to_string(),
+        ),
         tool_use_id: call.and_then(|c| c["id"].as_str()).map(String::from),
         status,
         prompt_tokens: usage_field(body, "input_tokens"),
