@@ -12,7 +12,9 @@ use tonic_health::pb::{
 /// Ask a server's grpc.health.v1.Health whether it is serving. Exits 0 when it is, 1 otherwise.
 #[derive(Debug, Args)]
 pub(crate) struct HealthArgs {
-    /// Server URL, e.g. http://127.0.0.1:50051.
+    /// Server URL, e.g. http://127.0.0.1:50051 (containers set GRAPHEQA_HEALTH_URL to their own
+    /// port, so the image's HEALTHCHECK needs no argument).
+    #[arg(env = "GRAPHEQA_HEALTH_URL")]
     url: String,
     /// A service's full name (e.g. grapheqa.v1.MappingService); empty asks about the server.
     #[arg(long, default_value = "")]
