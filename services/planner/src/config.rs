@@ -311,3 +311,93 @@ impl ServiceConfig for PlannerConfig {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+
+    /// The ```toml blocks of the README's planner section.
+    fn readme_blocks() -> Vec<String> {
+        let readme =
+            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md"))
+                .unwrap();
+        let start = readme
+            .find("## Planner: heuristic baseline")
+            .expect("planner section");
+        let section = &readme[start..];
+        let section = &section[..section[3..]
+            .find("\n## ")
+            .map_or(section.len(), |end| end + 3)];
+        section
+            .split("```toml\n")
+            .skip(1)
+            .map(|block| block.split("```").next().unwrap().to_owned())
+            .collect()
+    }
+
+    fn load(toml: &str) -> PlannerConfig {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("grapheqa.toml");
+        std::fs::write(&path, toml).unwrap();
+        grapheqa_runtime::config::load::<PlannerConfig>(Some(&path))
+            .unwrap_or_else(|e| panic!("{e}\n{toml}"))
+    }
+
+    #[test]
+    fn the_readme_config_blocks_load_and_build() {
+        let blocks = readme_blocks();
+        assert_eq!(blocks.len(), 5, "{blocks:?}");
+        for block in &blocks[..4] {
+            let config = load(block);
+            assert_eq!(config.backend, BackendKind::Openai, "{block}");
+            crate::Planner::with_env(&config, &|_| Some("key".into())).unwrap();
+        }
+        // The shared-settings block lists the defaults.
+        let shared = load(&blocks[4]);
+        assert_eq!(shared.prompts_dir.as_deref(), Some(Path::new("prompts")));
+        assert_eq!(
+            PlannerConfig {
+                prompts_dir: None,
+                ..shared
+            },
+            PlannerConfig::default()
+        );
+    }
+
+    #[test]
+    fn nonsense_values_name_their_key() {
+        let error = grapheqa_runtime::config::load::<PlannerConfig>(None).map(|_| ());
+        assert!(error.is_ok());
+        let cases = [
+            ("[planner]\nmax_attempts = 0\n", "planner.max_attempts"),
+            (
+                "[planner.openai]\nbase_url = \"api.openai.com\"\n",
+                "planner.openai.base_url",
+            ),
+            (
+                "[planner.openai]\nmax_tokens_field = \"tokens\"\n",
+                "planner.openai.max_tokens_field",
+            ),
+            (
+                "[planner.http]\nrequest_timeout_s = 0.0\n",
+                "planner.http.request_timeout_s",
+            ),
+            (
+                "[planner.heuristic]\nverified_confidence = 1.5\n",
+                "planner.heuristic.verified_confidence",
+            ),
+            ("[planner]\nbackend = \"gpt\"\n", "backend"),
+        ];
+        for (toml, key) in cases {
+            let dir = tempfile::tempdir().unwrap();
+            let path = dir.path().join("grapheqa.toml");
+            std::fs::write(&path, toml).unwrap();
+            let error = grapheqa_runtime::config::load::<PlannerConfig>(Some(&path))
+                .unwrap_err()
+                .to_string();
+            assert!(error.contains(key), "{key}: {error}");
+        }
+    }
+}

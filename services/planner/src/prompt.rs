@@ -69,94 +69,90 @@ impl Prompts {
     }
 }
 
-fn round2(value: f64) -> f64 {
-    (value * 100.0).round() / 100.0
+/// Rounds to the map's 0.1 m resolution: finer digits cost tokens and carry no information.
+fn round_dm(value: f64) -> f64 {
+    (value * 10.0).round() / 10.0
 }
 
 fn position(v: Option<&Vec3>) -> Value {
     let v = v.copied().unwrap_or_default();
-    json!([round2(v.x), round2(v.y), round2(v.z)])
+    json!([round_dm(v.x), round_dm(v.y), round_dm(v.z)])
 }
 
-/// The graph's prompt form when the request carries none: compact JSON grouped by layer, ids as
-/// DESIGN.md names them, hierarchy as parent ids, positions rounded to centimetres, empty
-/// fields left out.
+/// One JSON object with its keys in the given order, empty strings and lists left out.
+fn node(fields: &[(&str, Value)]) -> String {
+    let body: Vec<String> = fields
+        .iter()
+        .filter(|(_, value)| !matches!(value, Value::String(s) if s.is_empty()))
+        .filter(|(_, value)| !matches!(value, Value::Array(a) if a.is_empty()))
+        .map(|(key, value)| format!("\"{key}\":{value}"))
+        .collect();
+    format!("{{{}}}", body.join(","))
+}
+
+fn list(nodes: impl Iterator<Item = String>) -> String {
+    format!("[{}]", nodes.collect::<Vec<_>>().join(",\n"))
+}
+
+/// The graph's prompt form when the request carries none: compact JSON grouped by layer, one
+/// node per line, ids as DESIGN.md names them and first in each node, hierarchy as parent ids,
+/// positions rounded to 0.1 m, empty fields left out.
 pub fn render_scene_graph(graph: &SceneGraph) -> String {
-    fn put(node: &mut serde_json::Map<String, Value>, key: &str, value: &str) {
-        if !value.is_empty() {
-            node.insert(key.into(), value.into());
-        }
-    }
-    let rooms: Vec<Value> = graph
-        .rooms
-        .iter()
-        .map(|room| {
-            let mut node = serde_json::Map::new();
-            put(&mut node, "id", &room.id);
-            put(&mut node, "name", &room.label);
-            node.insert("pos".into(), position(room.centroid.as_ref()));
-            if !room.neighbour_ids.is_empty() {
-                node.insert("connects".into(), json!(room.neighbour_ids));
-            }
-            Value::Object(node)
-        })
-        .collect();
-    let regions: Vec<Value> = graph
-        .regions
-        .iter()
-        .map(|region| {
-            let mut node = serde_json::Map::new();
-            put(&mut node, "id", &region.id);
-            put(&mut node, "room", &region.room_id);
-            node.insert("pos".into(), position(region.position.as_ref()));
-            if !region.neighbour_ids.is_empty() {
-                node.insert("connects".into(), json!(region.neighbour_ids));
-            }
-            Value::Object(node)
-        })
-        .collect();
-    let frontiers: Vec<Value> = graph
-        .frontiers
-        .iter()
-        .map(|frontier| {
-            let mut node = serde_json::Map::new();
-            put(&mut node, "id", &frontier.id);
-            put(&mut node, "room", &frontier.room_id);
-            node.insert("pos".into(), position(frontier.position.as_ref()));
-            node.insert("objects".into(), json!(frontier.object_ids));
-            Value::Object(node)
-        })
-        .collect();
-    let objects: Vec<Value> = graph
-        .objects
-        .iter()
-        .map(|object| {
-            let mut node = serde_json::Map::new();
-            put(&mut node, "id", &object.id);
-            put(&mut node, "name", &object.label);
-            put(&mut node, "color", &object.color_name);
-            put(&mut node, "room", &object.room_id);
-            put(&mut node, "region", &object.region_id);
-            node.insert("pos".into(), position(object.centroid.as_ref()));
-            Value::Object(node)
-        })
-        .collect();
-    let mut out = serde_json::Map::new();
+    let rooms = list(graph.rooms.iter().map(|room| {
+        node(&[
+            ("id", json!(room.id)),
+            ("name", json!(room.label)),
+            ("pos", position(room.centroid.as_ref())),
+            ("connects", json!(room.neighbour_ids)),
+        ])
+    }));
+    let regions = list(graph.regions.iter().map(|region| {
+        node(&[
+            ("id", json!(region.id)),
+            ("room", json!(region.room_id)),
+            ("pos", position(region.position.as_ref())),
+            ("connects", json!(region.neighbour_ids)),
+        ])
+    }));
+    let frontiers = list(graph.frontiers.iter().map(|frontier| {
+        node(&[
+            ("id", json!(frontier.id)),
+            ("room", json!(frontier.room_id)),
+            ("pos", position(frontier.position.as_ref())),
+            ("objects", json!(frontier.object_ids)),
+        ])
+    }));
+    let objects = list(graph.objects.iter().map(|object| {
+        node(&[
+            ("id", json!(object.id)),
+            ("name", json!(object.label)),
+            ("color", json!(object.color_name)),
+            ("room", json!(object.room_id)),
+            ("region", json!(object.region_id)),
+            ("pos", position(object.centroid.as_ref())),
+        ])
+    }));
+    let mut layers = Vec::new();
     if let Some(building) = &graph.building {
-        out.insert("building".into(), json!({"id": building.id}));
+        layers.push(format!(
+            "\"building\":{}",
+            node(&[("id", json!(building.id))])
+        ));
     }
-    out.insert("rooms".into(), rooms.into());
-    out.insert("regions".into(), regions.into());
-    out.insert("frontiers".into(), frontiers.into());
-    out.insert("objects".into(), objects.into());
+    layers.push(format!("\"rooms\":{rooms}"));
+    layers.push(format!("\"regions\":{regions}"));
+    layers.push(format!("\"frontiers\":{frontiers}"));
+    layers.push(format!("\"objects\":{objects}"));
     if let Some(agent) = &graph.agent {
-        out.insert(
-            "agent".into(),
-            json!({"id": "agent", "room": agent.room_id, "region": agent.region_id,
-                   "pos": position(agent.position.as_ref())}),
-        );
+        let agent = node(&[
+            ("id", json!("agent")),
+            ("room", json!(agent.room_id)),
+            ("region", json!(agent.region_id)),
+            ("pos", position(agent.position.as_ref())),
+        ]);
+        layers.push(format!("\"agent\":{agent}"));
     }
-    Value::Object(out).to_string()
+    format!("{{{}}}", layers.join(",\n"))
 }
 
 /// `X_t`: "The agent is currently at node agent at position (x, y, z) in room room_3 kitchen".
@@ -274,6 +270,30 @@ mod tests {
         std::fs::write(dir.path().join("agent_role.txt"), "role").unwrap();
         let error = Prompts::load(dir.path()).unwrap_err().to_string();
         assert!(error.contains("scene_graph.txt"), "{error}");
+    }
+
+    #[test]
+    fn snapshot_of_the_small_house_user_message() {
+        let graph = crate::fixture::small_house();
+        let request = PlanRequest {
+            question: "How many chairs are at the dining table?".into(),
+            choices: vec!["3".into(), "4".into()],
+            scene_graph: Some(graph.clone()),
+            step: 1,
+            ..Default::default()
+        };
+        insta::assert_snapshot!(plan_user(&request, &graph));
+    }
+
+    #[test]
+    fn the_rendered_graph_is_json() {
+        let text = render_scene_graph(&crate::fixture::large_house());
+        let value: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(value["objects"].as_array().unwrap().len(), 120);
+        assert_eq!(
+            value["frontiers"][0]["objects"].as_array().unwrap().len(),
+            3
+        );
     }
 
     #[test]
