@@ -33,10 +33,14 @@ enum LogFormatArg {
 }
 
 pub(crate) async fn run(args: ServeArgs) -> anyhow::Result<ExitCode> {
-    grapheqa_runtime::init_tracing(match args.log_format {
-        LogFormatArg::Text => LogFormat::Text,
-        LogFormatArg::Json => LogFormat::Json,
-    });
+    let service_name = format!("grapheqa-{}", args.service.name());
+    let _telemetry = grapheqa_runtime::init_tracing(
+        &service_name,
+        match args.log_format {
+            LogFormatArg::Text => LogFormat::Text,
+            LogFormatArg::Json => LogFormat::Json,
+        },
+    );
     let (server, services) = load_service(args.service, args.config.as_deref())?;
     let addr = args.addr.unwrap_or(server.addr);
     let listener = grapheqa_runtime::bind(addr).await?;

@@ -27,6 +27,19 @@ pub enum Service {
     Sim,
 }
 
+impl Service {
+    /// The lower-case name, as on the command line and in config tables.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Mapping => "mapping",
+            Self::Memory => "memory",
+            Self::Planner => "planner",
+            Self::Orchestrator => "orchestrator",
+            Self::Sim => "sim",
+        }
+    }
+}
+
 /// Loads one service's configuration, naming its table in errors.
 pub fn load<C: ServiceConfig>(file: Option<&Path>) -> anyhow::Result<C> {
     config::load(file).with_context(|| format!("loading the [{}] configuration", C::SECTION))

@@ -14,6 +14,7 @@ use grapheqa_proto::v1::{
     run_episode_response::Event,
 };
 use tokio::sync::{Semaphore, mpsc};
+use tracing::Instrument as _;
 
 use crate::{
     LoopConfig, OrchestratorConfig,
@@ -184,7 +185,10 @@ impl Orchestrator {
             sink.clone(),
         );
         let registry = Arc::clone(&self.registry);
-        tokio::spawn(async move {
+        // The episode's span is a child of the RunEpisode request's, so every call it makes
+        // belongs to the client's trace and every log line names the episode.
+        let span = tracing::info_span!("episode", episode_id = %id);
+        let episode_task = async move {
             let _permit = permit;
             let outcome = tokio::select! {
                 outcome = episode.run() => Some(outcome),
@@ -237,7 +241,8 @@ impl Orchestrator {
             if let Some(event) = event {
                 sink.emit(event).await;
             }
-        });
+        };
+        tokio::spawn(episode_task.instrument(span));
         Ok((id, events))
     }
 }

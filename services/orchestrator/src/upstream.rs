@@ -102,10 +102,12 @@ impl Upstream {
     }
 }
 
-/// `message` as a request that the server abandons after `deadline` (sent as `grpc-timeout`).
+/// `message` as a request that the server abandons after `deadline` (sent as `grpc-timeout`),
+/// carrying the current trace context so the callee's spans join the episode's trace.
 pub fn with_deadline<T>(message: T, deadline: Duration) -> Request<T> {
     let mut request = Request::new(message);
     request.set_timeout(deadline);
+    grapheqa_runtime::inject_trace_metadata(&mut request);
     request
 }
 

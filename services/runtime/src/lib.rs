@@ -4,7 +4,9 @@
 //!   and v1alpha), the 16 MiB message limit, a tracing span per request and graceful shutdown.
 //! * [`config`] loads a service's typed configuration from its table of a TOML file with
 //!   environment overrides.
-//! * [`init_tracing`] sets up logs; [`shutdown_signal`] resolves on Ctrl-C or SIGTERM.
+//! * [`init_tracing`] sets up logs and, when `OTEL_EXPORTER_OTLP_ENDPOINT` is set, OTLP trace
+//!   export; [`continue_trace`], [`inject_trace_metadata`] and [`inject_trace_headers`] carry
+//!   W3C trace context across calls; [`shutdown_signal`] resolves on Ctrl-C or SIGTERM.
 
 pub mod config;
 mod serve;
@@ -12,4 +14,7 @@ mod telemetry;
 
 pub use config::{ConfigError, ServerConfig, ServiceConfig};
 pub use serve::{ServeError, ServiceSet, bind, serve};
-pub use telemetry::{LogFormat, init_tracing, shutdown_signal};
+pub use telemetry::{
+    LogFormat, Telemetry, continue_trace, init_tracing, inject_trace_headers,
+    inject_trace_metadata, shutdown_signal,
+};

@@ -142,7 +142,16 @@ pub async fn serve(
     };
 
     Server::builder()
-        .trace_fn(|request| tracing::info_span!("grpc", method = %request.uri().path()))
+        .trace_fn(|request| {
+            let span = tracing::info_span!(
+                "grpc",
+                otel.kind = "server",
+                otel.name = %request.uri().path(),
+                method = %request.uri().path(),
+            );
+            crate::continue_trace(&span, request.headers());
+            span
+        })
         .add_routes(routes)
         .serve_with_incoming_shutdown(TcpIncoming::from(listener), drain)
         .await?;
