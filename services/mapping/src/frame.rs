@@ -7,7 +7,8 @@ use glam::{Affine3A, Vec2, Vec3};
 use grapheqa_proto::geometry::{GeometryError, affine_from_proto};
 use grapheqa_proto::v1::{self, DepthEncoding};
 
-/// Pinhole intrinsics of a validated frame.
+/// Pinhole intrinsics of a validated frame; pixel `(u, v)` spans `[u, u + 1) x [v, v + 1)`
+/// (centre at `+0.5`), as the simulator renders.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Intrinsics {
     pub width: usize,
@@ -273,4 +274,73 @@ fn decode_segmentation(
         previous = id;
     }
     Ok((ids, labels))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_scene::{Scene, robot_camera};
+
+    fn good() -> v1::SensorFrame {
+        Scene::room(4.0, 3.0, None).render(0, robot_camera(1.0, 1.5, 0.0))
+    }
+
+    fn error_of(frame: &v1::SensorFrame) -> String {
+        Frame::from_proto(Some(frame)).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn a_rendered_frame_is_valid() {
+        let frame = Frame::from_proto(Some(&good())).unwrap();
+        assert_eq!(frame.depth_m.len(), 640 * 480);
+        assert!(frame.agent_pose.position_m.distance(Vec2::new(1.0, 1.5)) < 1e-5);
+    }
+
+    #[test]
+    fn bad_frames_name_the_field() {
+        let mut frame = good();
+        frame.rgb.as_mut().unwrap().width = 320;
+        assert!(error_of(&frame).starts_with("frame.rgb: 320x480 does not match"));
+
+        let mut frame = good();
+        let depth = frame.depth.as_mut().unwrap();
+        let mut data = depth.data.to_vec();
+        data[400..404].copy_from_slice(&f32::NAN.to_le_bytes());
+        depth.data = data.into();
+        assert!(error_of(&frame).starts_with("frame.depth.data: pixel 100 is NaN"));
+
+        let mut frame = good();
+        let depth = frame.depth.as_mut().unwrap();
+        let mut data = depth.data.to_vec();
+        data[0..4].copy_from_slice(&(-1.0f32).to_le_bytes());
+        depth.data = data.into();
+        assert!(error_of(&frame).starts_with("frame.depth.data: pixel 0 is -1"));
+
+        let mut frame = good();
+        frame
+            .world_from_camera
+            .as_mut()
+            .unwrap()
+            .rotation
+            .as_mut()
+            .unwrap()
+            .w *= 2.0;
+        assert!(
+            error_of(&frame)
+                .starts_with("frame.world_from_camera.rotation is not a unit quaternion")
+        );
+
+        let mut frame = good();
+        frame.segmentation.as_mut().unwrap().labels.clear();
+        assert!(error_of(&frame).starts_with("frame.segmentation.labels: instance id 1"));
+
+        let mut frame = good();
+        frame.depth.as_mut().unwrap().encoding = 0;
+        assert!(error_of(&frame).starts_with("frame.depth.encoding"));
+
+        assert_eq!(
+            Frame::from_proto(None).unwrap_err().to_string(),
+            "frame is missing"
+        );
+    }
 }

@@ -24,6 +24,7 @@ pub mod frontiers;
 pub mod labels;
 pub mod occupancy;
 pub mod paths;
+pub mod render;
 pub mod server;
 pub mod session;
 pub mod tsdf;
@@ -121,8 +122,11 @@ pub struct PathConfig {
     /// Spacing of the returned poses along the path, metres (paper: 0.2).
     pub pose_spacing_m: f32,
     /// Paths to objects (and to points that are not navigable) stop within this distance of the
-    /// target with a line of sight to it, metres. Default 1.0.
+    /// target's footprint with a line of sight to it, metres. Default 1.0.
     pub view_distance_m: f32,
+    /// Footprint radius of a point target that is not navigable (a point on an object), metres:
+    /// occupied cells this close to it are the object itself. Default 0.4.
+    pub point_target_radius_m: f32,
 }
 
 /// Session bookkeeping.
@@ -195,6 +199,7 @@ impl Default for PathConfig {
         Self {
             pose_spacing_m: 0.2,
             view_distance_m: 1.0,
+            point_target_radius_m: 0.4,
         }
     }
 }

@@ -16,8 +16,9 @@ use crate::occupancy::{CellState, NEIGHBOURS_8, OccupancyGrid, line_cells};
 pub enum Goal {
     /// At this point (a frontier, a navigable point).
     Reach(Vec2),
-    /// Within `view_distance_m` of `target_m` with a line of sight to it; occupied cells within
-    /// `clear_radius_m` of the target are the target itself and do not block the view.
+    /// Within `view_distance_m` of the target's footprint (a disc of `clear_radius_m` around
+    /// `target_m`) with a line of sight to it; occupied cells in the footprint are the target
+    /// itself and do not block the view.
     View { target_m: Vec2, clear_radius_m: f32 },
 }
 
@@ -54,7 +55,13 @@ pub fn plan_path(
     let cell_size_m = grid.cell_size_m();
     let (target_m, reach_cells) = match *goal {
         Goal::Reach(point) => (point, 0.0),
-        Goal::View { target_m, .. } => (target_m, config.view_distance_m / cell_size_m),
+        Goal::View {
+            target_m,
+            clear_radius_m,
+        } => (
+            target_m,
+            (config.view_distance_m + clear_radius_m) / cell_size_m,
+        ),
     };
     let target_cell = grid.grid_coordinates(target_m);
     if let Goal::Reach(_) = goal
@@ -182,4 +189,155 @@ fn resample(points: &[Vec2], target_m: Vec2, spacing_m: f32) -> PlannedPath {
         })
         .collect();
     PlannedPath { poses, length_m }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::Vec3;
+
+    use super::*;
+    use crate::MappingConfig;
+    use crate::session::{MapSession, PathTarget};
+    use crate::test_scene::{spin, two_rooms};
+
+    /// A map of the first room seen from beside the cabinet, agent at (4.0, 0.8).
+    fn session_east_of_cabinet() -> MapSession {
+        let scene = two_rooms();
+        let mut session = MapSession::new("s", &MappingConfig::default());
+        let next = spin(&mut session, &scene, 1.5, 2.0, 8, 0);
+        spin(&mut session, &scene, 4.0, 0.8, 8, next);
+        session
+    }
+
+    fn found(outcome: PathOutcome) -> PlannedPath {
+        match outcome {
+            PathOutcome::Found(path) => path,
+            PathOutcome::Unreachable => panic!("no path"),
+        }
+    }
+
+    /// Every pose on a navigable cell, segments through no occupied cell, spacing <= 0.2 m.
+    fn assert_collision_free(session: &MapSession, path: &PlannedPath) {
+        let grid = session.occupancy();
+        for pose in &path.poses {
+            let cell = grid.grid_coordinates(pose.position_m);
+            assert!(
+                grid.is_navigable(cell),
+                "pose {:?} is not navigable",
+                pose.position_m
+            );
+        }
+        for pair in path.poses.windows(2) {
+            let (a, b) = (pair[0].position_m, pair[1].position_m);
+            assert!(
+                a.distance(b) <= 0.2 + 1e-4,
+                "poses {a} and {b} too far apart"
+            );
+            for s in 0..=20 {
+                let p = a + (b - a) * (s as f32 / 20.0);
+                assert_ne!(
+                    grid.state(grid.grid_coordinates(p)),
+                    CellState::Occupied,
+                    "{p} is occupied"
+                );
+            }
+        }
+    }
+
+    fn assert_faces(path: &PlannedPath, target: Vec2) {
+        for pose in &path.poses {
+            let to_target = target - pose.position_m;
+            if to_target.length() < 0.05 {
+                continue;
+            }
+            let facing = Vec2::from_angle(pose.yaw_rad);
+            assert!(
+                facing.dot(to_target.normalize()) > 0.999,
+                "pose {pose:?} does not face {target}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_path_goes_around_the_cabinet_and_faces_the_target() {
+        let session = session_east_of_cabinet();
+        let config = MappingConfig::default();
+        let target = Vec2::new(2.0, 0.8);
+        let path = found(
+            session
+                .plan_path(&PathTarget::Point(target.extend(0.0)), &config)
+                .unwrap(),
+        );
+        assert_collision_free(&session, &path);
+        assert_faces(&path, target);
+        let start = path.poses[0].position_m;
+        assert!(start.distance(Vec2::new(4.0, 0.8)) < 1e-4);
+        let end = path.poses.last().unwrap().position_m;
+        assert!(end.distance(target) < 1e-4, "ends at {end}");
+        // The straight line runs through the cabinet; the detour is longer, but not absurdly.
+        assert!(
+            path.length_m > 2.2 && path.length_m < 4.5,
+            "length {}",
+            path.length_m
+        );
+    }
+
+    #[test]
+    fn an_object_is_approached_to_a_viewing_distance_with_line_of_sight() {
+        let session = session_east_of_cabinet();
+        let config = MappingConfig::default();
+        let cabinet = Vec3::new(2.9, 0.8, 0.45);
+        let path = found(
+            session
+                .plan_path(&PathTarget::Point(cabinet), &config)
+                .unwrap(),
+        );
+        assert_collision_free(&session, &path);
+        assert_faces(&path, cabinet.truncate());
+        let end = path.poses.last().unwrap().position_m;
+        let distance = end.distance(cabinet.truncate());
+        let reach = config.paths.view_distance_m + config.paths.point_target_radius_m;
+        assert!(distance <= reach + 0.1, "stops {distance} m away");
+        let grid = session.occupancy();
+        let (from, to) = (
+            grid.grid_coordinates(end),
+            grid.grid_coordinates(cabinet.truncate()),
+        );
+        let radius_cells = config.paths.point_target_radius_m / grid.cell_size_m();
+        assert!(has_line_of_sight(grid, from, to, radius_cells));
+        // Without the footprint allowance the cabinet's own faces would hide it.
+        assert!(!has_line_of_sight(grid, from, to, 0.0));
+    }
+
+    #[test]
+    fn a_frontier_is_reached_and_unknown_targets_are_refused() {
+        let session = session_east_of_cabinet();
+        let config = MappingConfig::default();
+        let frontier = session.frontiers().frontiers()[0].clone();
+        let path = found(
+            session
+                .plan_path(&PathTarget::Node(frontier.id.to_string()), &config)
+                .unwrap(),
+        );
+        assert_collision_free(&session, &path);
+        assert!(
+            path.poses
+                .last()
+                .unwrap()
+                .position_m
+                .distance(frontier.position_m)
+                < 1e-4
+        );
+
+        let outside = session
+            .plan_path(&PathTarget::Point(Vec3::new(12.0, 2.0, 0.0)), &config)
+            .unwrap();
+        assert_eq!(outside, PathOutcome::Unreachable);
+        for unknown in ["frontier_999", "object_1", "nonsense"] {
+            let error = session
+                .plan_path(&PathTarget::Node(unknown.into()), &config)
+                .unwrap_err();
+            assert_eq!(error, crate::MapError::NodeNotFound(unknown.into()));
+        }
+    }
 }

@@ -185,7 +185,7 @@ impl MapSession {
                     Some(cell) if self.occupancy.is_navigable(cell) => Goal::Reach(point_m),
                     _ => Goal::View {
                         target_m: point_m,
-                        clear_radius_m: 0.5 * self.occupancy.cell_size_m(),
+                        clear_radius_m: config.paths.point_target_radius_m,
                     },
                 }
             }
@@ -323,4 +323,87 @@ fn check_id(session_id: &str) -> Result<(), MapError> {
         });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_scene::{robot_camera, spin, two_rooms};
+
+    fn frame(index: u64, x: f32) -> Frame {
+        Frame::from_proto(Some(&two_rooms().render(index, robot_camera(x, 2.0, 0.0)))).unwrap()
+    }
+
+    #[test]
+    fn a_frame_over_the_memory_bound_is_refused_and_changes_nothing() {
+        let mut config = MappingConfig::default();
+        config.sessions.max_memory_mib = 1;
+        let mut session = MapSession::new("s", &config);
+        let error = session
+            .integrate_frame(&frame(0, 1.5), &config)
+            .unwrap_err();
+        assert!(
+            matches!(error, MapError::MemoryBound { bound_mib: 1, .. }),
+            "{error}"
+        );
+        assert_eq!(session.tsdf().block_count(), 0);
+        assert_eq!(session.frames_integrated(), 0);
+        assert!(session.trajectory().is_empty());
+    }
+
+    #[test]
+    fn the_store_creates_on_frame_zero_expires_lists_and_deletes() {
+        let mut config = MappingConfig::default();
+        config.sessions.max_sessions = 2;
+        let store = SessionStore::new(Arc::new(config.clone()));
+        assert_eq!(
+            store.session_for_frame("late", 5).unwrap_err(),
+            MapError::UnknownSessionForFrame {
+                session_id: "late".into(),
+                frame_index: 5
+            }
+        );
+        let a = store.session_for_frame("a", 0).unwrap();
+        lock(&a).integrate_frame(&frame(0, 1.5), &config).unwrap();
+        store.session_for_frame("b", 0).unwrap();
+        assert_eq!(
+            store.session_for_frame("c", 0).unwrap_err(),
+            MapError::TooManySessions(2)
+        );
+        assert_eq!(store.list(), ["a", "b"]);
+        // The same id continues the same map.
+        let again = store.session_for_frame("a", 1).unwrap();
+        assert_eq!(lock(&again).frames_integrated(), 1);
+        store.delete("b").unwrap();
+        assert_eq!(
+            store.delete("b").unwrap_err(),
+            MapError::SessionNotFound("b".into())
+        );
+        assert_eq!(store.list(), ["a"]);
+        assert!(matches!(
+            store.get(""),
+            Err(MapError::InvalidRequest { .. })
+        ));
+
+        config.sessions.idle_expiry_s = 0;
+        let expiring = SessionStore::new(Arc::new(config));
+        expiring.session_for_frame("a", 0).unwrap();
+        assert!(expiring.list().is_empty());
+        assert_eq!(
+            expiring.get("a").unwrap_err(),
+            MapError::SessionNotFound("a".into())
+        );
+    }
+
+    #[test]
+    fn sessions_do_not_share_state() {
+        let config = MappingConfig::default();
+        let scene = two_rooms();
+        let mut a = MapSession::new("a", &config);
+        let b = MapSession::new("b", &config);
+        spin(&mut a, &scene, 1.5, 2.0, 2, 0);
+        assert!(a.tsdf().block_count() > 0);
+        assert_eq!(b.tsdf().block_count(), 0);
+        assert!(b.frontiers().frontiers().is_empty());
+    }
 }

@@ -123,8 +123,8 @@ impl Scene {
         for v in 0..HEIGHT {
             for u in 0..WIDTH {
                 let ray_in_camera = Vec3::new(
-                    ((f64::from(u) - k.cx) / k.fx) as f32,
-                    ((f64::from(v) - k.cy) / k.fy) as f32,
+                    ((f64::from(u) + 0.5 - k.cx) / k.fx) as f32,
+                    ((f64::from(v) + 0.5 - k.cy) / k.fy) as f32,
                     1.0,
                 );
                 let ray = world_from_camera.transform_vector3(ray_in_camera);

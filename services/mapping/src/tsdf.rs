@@ -210,7 +210,11 @@ impl TsdfLayer {
                 if depth_m < config.min_depth_m || depth_m > config.max_depth_m {
                     continue;
                 }
-                let ray = Vec3::new((u as f32 - k.cx) / k.fx, (v as f32 - k.cy) / k.fy, 1.0);
+                let ray = Vec3::new(
+                    (u as f32 + 0.5 - k.cx) / k.fx,
+                    (v as f32 + 0.5 - k.cy) / k.fy,
+                    1.0,
+                );
                 let mut last = None;
                 for step in steps {
                     let z = (depth_m + step).max(config.min_depth_m);
@@ -370,8 +374,9 @@ impl<'a> BlockIntegrator<'a> {
                         continue;
                     }
                     let inv_z = 1.0 / z_m;
-                    let u = k.fx * point_in_camera.x * inv_z + k.cx + 0.5;
-                    let v = k.fy * point_in_camera.y * inv_z + k.cy + 0.5;
+                    // Pixel (u, v) spans [u, u + 1) x [v, v + 1), centre at +0.5.
+                    let u = k.fx * point_in_camera.x * inv_z + k.cx;
+                    let v = k.fy * point_in_camera.y * inv_z + k.cy;
                     if !(u >= 0.0 && v >= 0.0 && u < width && v < height) {
                         continue;
                     }
