@@ -55,7 +55,7 @@ fn main() -> anyhow::Result<()> {
         let user = tokens(&prompt::plan_user(&request, &graph));
         let scene = tokens(&prompt::render_scene_graph(&graph));
         let space = ActionSpace::new(&graph, &request.choices)?;
-        let schema = tokens(plan_schema(&space).to_raw().get());
+        let schema = tokens(plan_schema(&space, 1000).to_raw().get());
         println!(
             "| {name} | {} | {} | {} | {} | {system} | {scene} | {} | {schema} | {} |",
             graph.rooms.len(),

@@ -21,6 +21,9 @@ pub struct PlannerConfig {
     /// Model replies tried per request, the first included; each retry feeds the validation
     /// error back to the model (default 3).
     pub max_attempts: u32,
+    /// Most enum values one reply schema may hold (OpenAI strict mode allows 1,000); past it
+    /// object ids, then frontier ids, are left to our validation alone.
+    pub max_enum_values: usize,
     /// Room labels `LabelRooms` chooses from when a request names none (the reference's 15).
     pub room_labels: Vec<String>,
     /// Room-label results kept, keyed by a room's object set (default 4096).
@@ -157,6 +160,7 @@ impl Default for PlannerConfig {
             backend: BackendKind::Heuristic,
             prompts_dir: None,
             max_attempts: 3,
+            max_enum_values: 1000,
             room_labels: REFERENCE_ROOM_LABELS.map(String::from).to_vec(),
             room_label_cache_entries: 4096,
             openai: OpenAiConfig::default(),
@@ -248,6 +252,9 @@ impl ServiceConfig for PlannerConfig {
         self.server.validate(Self::SECTION)?;
         if self.max_attempts == 0 {
             return Err(invalid("max_attempts", "must be at least 1"));
+        }
+        if self.max_enum_values == 0 {
+            return Err(invalid("max_enum_values", "must be at least 1"));
         }
         if self.room_labels.is_empty() || self.room_labels.iter().any(|l| l.trim().is_empty()) {
             return Err(invalid(

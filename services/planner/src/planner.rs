@@ -64,6 +64,7 @@ pub struct Planner {
     backend: Backend,
     prompts: Prompts,
     max_attempts: u32,
+    max_enum_values: usize,
     room_labels: Vec<String>,
     cache_entries: usize,
     cache: Mutex<LabelCache>,
@@ -126,6 +127,7 @@ impl Planner {
             backend,
             prompts,
             max_attempts: config.max_attempts,
+            max_enum_values: config.max_enum_values,
             room_labels: config.room_labels.clone(),
             cache_entries: config.room_label_cache_entries,
             cache: Mutex::new(LabelCache::default()),
@@ -229,7 +231,7 @@ impl Planner {
                     user,
                     images: &request.images,
                     schema_name: "plan",
-                    schema: schema::plan_schema(&space).to_raw(),
+                    schema: schema::plan_schema(&space, self.max_enum_values).to_raw(),
                     retries: Vec::new(),
                 };
                 let (decision, raw, usage) = self

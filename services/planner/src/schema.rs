@@ -183,21 +183,42 @@ fn object(properties: Vec<(&str, Schema)>) -> Schema {
 
 /// The schema of one planner reply for `space`. Property order is the order of reasoning:
 /// descriptions, the answer and its confidence, then the steps.
-pub fn plan_schema(space: &ActionSpace) -> Schema {
+///
+/// Servers cap the enum values of one schema (OpenAI strict mode: 1,000). Past
+/// `max_enum_values` the object ids, then the frontier ids, become plain strings; our
+/// validation still rejects any id that was not offered.
+pub fn plan_schema(space: &ActionSpace, max_enum_values: usize) -> Schema {
+    let object_ids: Vec<&String> = space.objects_by_room.values().flatten().collect();
+    let small = space.objects_by_room.len() + space.answer_letters.len();
+    let enum_objects = small + object_ids.len() + space.frontier_ids.len() <= max_enum_values;
+    let enum_frontiers = enum_objects || small + space.frontier_ids.len() <= max_enum_values;
     let mut actions = Vec::new();
     if space.offers_objects() {
-        let object_ids: Vec<&String> = space.objects_by_room.values().flatten().collect();
         actions.push(object(vec![
             ("explanation_room", string()),
             ("room_id", enum_of(space.objects_by_room.keys())),
             ("explanation_object", string()),
-            ("object_id", enum_of(object_ids)),
+            (
+                "object_id",
+                if enum_objects {
+                    enum_of(object_ids)
+                } else {
+                    string()
+                },
+            ),
         ]));
     }
     if space.offers_frontiers() {
         actions.push(object(vec![
             ("explanation_frontier", string()),
-            ("frontier_id", enum_of(&space.frontier_ids)),
+            (
+                "frontier_id",
+                if enum_frontiers {
+                    enum_of(&space.frontier_ids)
+                } else {
+                    string()
+                },
+            ),
         ]));
     }
     let answer = if space.answer_letters.is_empty() {
@@ -289,14 +310,17 @@ mod tests {
     fn schema_of(frontiers: usize, objects: usize) -> Value {
         serde_json::to_value(plan_schema(
             &ActionSpace::new(&graph(frontiers, objects), &choices()).unwrap(),
+            1000,
         ))
         .unwrap()
     }
 
     /// Pretty JSON in the schema's own key order: what the model sees.
     fn snapshot_of(frontiers: usize, objects: usize) -> String {
-        let schema =
-            plan_schema(&ActionSpace::new(&graph(frontiers, objects), &choices()).unwrap());
+        let schema = plan_schema(
+            &ActionSpace::new(&graph(frontiers, objects), &choices()).unwrap(),
+            1000,
+        );
         serde_json::to_string_pretty(&schema).unwrap()
     }
 
@@ -361,13 +385,30 @@ mod tests {
 
     #[test]
     fn raw_form_keeps_reasoning_before_ids() {
-        let raw = plan_schema(&ActionSpace::new(&graph(1, 1), &choices()).unwrap()).to_raw();
+        let raw = plan_schema(&ActionSpace::new(&graph(1, 1), &choices()).unwrap(), 1000).to_raw();
         let text = raw.get();
         let at = |needle: &str| text.find(needle).unwrap();
         assert!(at("\"explanation_room\"") < at("\"room_id\""));
         assert!(at("\"room_id\"") < at("\"explanation_object\""));
         assert!(at("\"explanation_object\"") < at("\"object_id\""));
         assert!(at("\"explanation_answer\"") < at("\"steps\""));
+    }
+
+    #[test]
+    fn past_the_enum_cap_object_then_frontier_ids_become_strings() {
+        let space = ActionSpace::new(&graph(2, 3), &choices()).unwrap();
+        let ids = |max: usize| {
+            let schema = serde_json::to_value(plan_schema(&space, max)).unwrap();
+            let items = &schema["properties"]["steps"]["items"]["anyOf"];
+            (
+                items[0]["properties"]["object_id"].get("enum").is_some(),
+                items[1]["properties"]["frontier_id"].get("enum").is_some(),
+            )
+        };
+        // 2 rooms + 3 letters + 3 objects + 2 frontiers = 10 enum values.
+        assert_eq!(ids(10), (true, true));
+        assert_eq!(ids(9), (false, true));
+        assert_eq!(ids(6), (false, false));
     }
 
     #[test]

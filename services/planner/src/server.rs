@@ -63,3 +63,57 @@ impl PlannerService for PlannerGrpc {
         Ok(Response::new(response))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use tonic::Code;
+
+    use super::*;
+    use crate::ReplyError;
+
+    #[test]
+    fn each_error_has_one_code() {
+        let cases = [
+            (
+                PlanError::invalid("question", "empty"),
+                Code::InvalidArgument,
+            ),
+            (
+                BackendError::Timeout { attempts: 3 }.into(),
+                Code::DeadlineExceeded,
+            ),
+            (
+                BackendError::RateLimited { attempts: 3 }.into(),
+                Code::ResourceExhausted,
+            ),
+            (
+                BackendError::Rejected {
+                    status: 401,
+                    message: "bad key".into(),
+                }
+                .into(),
+                Code::FailedPrecondition,
+            ),
+            (
+                BackendError::Unavailable {
+                    attempts: 5,
+                    message: "HTTP 503".into(),
+                }
+                .into(),
+                Code::Unavailable,
+            ),
+            (
+                PlanError::NoValidReply {
+                    attempts: 3,
+                    last: ReplyError::Truncated,
+                },
+                Code::Unavailable,
+            ),
+        ];
+        for (error, code) in cases {
+            let status = status(&error);
+            assert_eq!(status.code(), code, "{error}");
+            assert_eq!(status.message(), error.to_string());
+        }
+    }
+}

@@ -98,7 +98,7 @@ async fn the_schema_is_a_forced_tool_and_images_are_base64_blocks() {
     let space = ActionSpace::new(&graph(), &request().choices).unwrap();
     assert_eq!(
         body["tools"][0]["input_schema"],
-        serde_json::to_value(plan_schema(&space)).unwrap()
+        serde_json::to_value(plan_schema(&space, 1000)).unwrap()
     );
     assert_eq!(body["tools"][0]["name"], "plan");
     assert_eq!(body["tool_choice"], json!({"type": "tool", "name": "plan"}));

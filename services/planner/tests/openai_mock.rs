@@ -146,7 +146,7 @@ async fn the_request_carries_schema_images_and_key() {
     let space = ActionSpace::new(&graph(), &choices()).unwrap();
     assert_eq!(
         format["json_schema"]["schema"],
-        serde_json::to_value(plan_schema(&space)).unwrap()
+        serde_json::to_value(plan_schema(&space, 1000)).unwrap()
     );
 
     let system = body["messages"][0]["content"].as_str().unwrap();
