@@ -65,7 +65,7 @@ impl Default for SceneGraphConfig {
             object_ignored_labels: ["wall", "floor", "ceiling", "door", "window"]
                 .map(String::from)
                 .to_vec(),
-            region_spacing_m: 1.0,
+            region_spacing_m: 1.5,
             region_min_clearance_m: 0.2,
             room_clearance_min_m: 0.5,
             room_clearance_max_m: 1.2,

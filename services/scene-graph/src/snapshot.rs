@@ -386,3 +386,166 @@ impl SceneGraphBuilder {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::synthetic::{GridHouse, intrinsics};
+
+    /// A 2 x 1 house (bedroom, kitchen) seen from every view, with two frontiers.
+    fn built_house() -> (GridHouse, SceneGraphBuilder) {
+        let house = GridHouse::new(2, 1, 4.0, 0.1);
+        let mut builder = house
+            .build(SceneGraphConfig::default(), intrinsics(128, 96))
+            .unwrap();
+        builder.set_frontiers(vec![
+            Frontier {
+                id: 4,
+                position_m: Vec3::new(1.6, 3.0, 0.0),
+                unexplored_area_m2: 2.5,
+            },
+            Frontier {
+                id: 9,
+                position_m: Vec3::new(7.5, 1.0, 0.0),
+                unexplored_area_m2: 1.25,
+            },
+        ]);
+        (house, builder)
+    }
+
+    fn room_index_of(house: &GridHouse, p: Vec2) -> Option<usize> {
+        house
+            .rooms_m
+            .iter()
+            .position(|(lo, hi)| p.cmpge(*lo).all() && p.cmple(*hi).all())
+    }
+
+    #[test]
+    fn every_box_becomes_an_object_in_its_room() {
+        let (house, mut builder) = built_house();
+        let graph = builder.snapshot();
+        assert_eq!(
+            graph.objects.len(),
+            house.boxes.len(),
+            "{:#?}",
+            graph.objects
+        );
+        assert_eq!(graph.rooms.len(), 2);
+        // Rooms are identified by the room their centroid lies in.
+        let room_of_id: BTreeMap<String, usize> = graph
+            .rooms
+            .iter()
+            .map(|r| {
+                let c = r.centroid.unwrap_or_default();
+                let p = Vec2::new(c.x as f32, c.y as f32);
+                (r.id.clone(), room_index_of(&house, p).unwrap())
+            })
+            .collect();
+        for b in &house.boxes {
+            let truth = b.bounds.center();
+            let o = graph
+                .objects
+                .iter()
+                .find(|o| {
+                    let c = o.centroid.unwrap_or_default();
+                    o.label == b.label
+                        && Vec3::new(c.x as f32, c.y as f32, c.z as f32).distance(truth) < 0.25
+                })
+                .unwrap_or_else(|| panic!("no {} near {truth}", b.label));
+            assert_eq!(
+                room_of_id.get(&o.room_id).copied(),
+                room_index_of(&house, truth.truncate()),
+                "{} in the wrong room",
+                o.id
+            );
+            assert!(!o.region_id.is_empty());
+            assert!(o.observation_count >= 1);
+        }
+        // Offline default labels from the objects.
+        let mut labels: Vec<&str> = graph.rooms.iter().map(|r| r.label.as_str()).collect();
+        labels.sort_unstable();
+        assert_eq!(labels, ["bedroom", "kitchen"]);
+    }
+
+    #[test]
+    fn frontiers_link_to_their_nearest_objects_and_the_agent_is_placed() {
+        let (_, mut builder) = built_house();
+        let graph = builder.snapshot();
+        let by_id = |id: &str| graph.objects.iter().find(|o| o.id == id).unwrap();
+        let f4 = &graph.frontiers[0];
+        assert_eq!(f4.id, "frontier_4");
+        assert!(!f4.object_ids.is_empty() && f4.object_ids.len() <= 3);
+        let mut last = 0.0;
+        for id in &f4.object_ids {
+            let c = by_id(id).centroid.unwrap();
+            let d = ((c.x - 1.6).powi(2) + (c.y - 3.0).powi(2)).sqrt();
+            assert!(d <= 2.0 && d >= last, "{id} at {d}");
+            last = d;
+        }
+        assert!(!f4.room_id.is_empty());
+        let agent = graph.agent.clone().unwrap();
+        assert!(!agent.room_id.is_empty() && !agent.region_id.is_empty());
+        assert_eq!(
+            graph.building.as_ref().map(|b| b.id.as_str()),
+            Some("building_0")
+        );
+        for region in &graph.regions {
+            assert!(!region.room_id.is_empty(), "{} has no room", region.id);
+        }
+    }
+
+    #[test]
+    fn snapshots_are_cached_until_something_changes() {
+        let (_, mut builder) = built_house();
+        let a = builder.snapshot();
+        let b = builder.snapshot();
+        assert!(Arc::ptr_eq(&a, &b));
+        builder.set_agent(AgentPose {
+            position_m: Vec3::new(1.0, 1.0, 0.0),
+            yaw_rad: 1.0,
+        });
+        let c = builder.snapshot();
+        assert_eq!(c.version, a.version + 1);
+    }
+
+    #[test]
+    fn room_labels_from_the_api_override_the_default_and_unknown_ids_are_refused() {
+        let (_, mut builder) = built_house();
+        let room = builder.snapshot().rooms[0].id.clone();
+        builder
+            .set_room_labels(&[(room.clone(), "master bedroom".into())])
+            .unwrap();
+        let graph = builder.snapshot();
+        assert_eq!(graph.rooms[0].label, "master bedroom");
+        let err = builder
+            .set_room_labels(&[(room, "x".into()), ("room_99".into(), "attic".into())])
+            .unwrap_err();
+        assert_eq!(
+            err,
+            SceneGraphError::UnknownRoom {
+                room_id: "room_99".into()
+            }
+        );
+        assert_eq!(
+            builder.snapshot().rooms[0].label,
+            "master bedroom",
+            "nothing changed"
+        );
+    }
+
+    #[test]
+    fn bad_frames_are_refused_naming_the_field() {
+        let mut builder = SceneGraphBuilder::new(SceneGraphConfig::default()).unwrap();
+        let labels = std::collections::HashMap::new();
+        let frame = FrameView {
+            world_from_camera: glam::Affine3A::IDENTITY,
+            intrinsics: intrinsics(4, 4),
+            depth_m: &[1.0; 15],
+            instance_ids: &[0; 16],
+            instance_labels: &labels,
+            rgb: None,
+        };
+        let err = builder.integrate_frame(&frame).unwrap_err();
+        assert!(err.to_string().starts_with("frame.depth"), "{err}");
+    }
+}

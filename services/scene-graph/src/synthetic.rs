@@ -7,7 +7,10 @@ use std::collections::HashMap;
 use glam::{Affine3A, Mat3, Quat, Vec2, Vec3};
 
 use crate::objects::Aabb;
-use crate::{Cell, DecodedFrame, FreeSpaceGrid, Intrinsics};
+use crate::{
+    AgentPose, Cell, DecodedFrame, FreeSpaceGrid, Frontier, Intrinsics, SceneGraphBuilder,
+    SceneGraphConfig, SceneGraphError,
+};
 
 /// A box-shaped object.
 #[derive(Debug, Clone, PartialEq)]
@@ -144,5 +147,176 @@ pub fn floor_plan(cell_size_m: f32, size_m: Vec2, free_rects_m: &[(Vec2, Vec2)])
         height,
         cells,
         navigable,
+    }
+}
+
+/// A house of `cols` x `rows` square rooms with doorways between neighbours, a few furniture
+/// boxes per room, and camera poses that look at every box.
+#[derive(Debug, Clone)]
+pub struct GridHouse {
+    pub grid: FreeSpaceGrid,
+    pub boxes: Vec<BoxObject>,
+    /// Each room's free rectangle (min, max corner), floor metres.
+    pub rooms_m: Vec<(Vec2, Vec2)>,
+    /// The room type of each room, as a person would name it.
+    pub room_kinds: Vec<&'static str>,
+    /// (eye, target) camera poses, world metres.
+    pub views_m: Vec<(Vec3, Vec3)>,
+}
+
+const WALL_M: f32 = 0.2;
+const DOOR_M: f32 = 1.0;
+
+/// Room types and their furniture: (label, footprint x, footprint y, height), metres.
+/// (label, [footprint x, footprint y, height] metres).
+type Furniture = (&'static str, [f32; 3]);
+
+const KINDS: &[(&str, [Furniture; 3])] = &[
+    (
+        "bedroom",
+        [
+            ("bed", [2.0, 1.6, 0.6]),
+            ("nightstand", [0.5, 0.4, 0.6]),
+            ("lamp", [0.3, 0.3, 1.4]),
+        ],
+    ),
+    (
+        "kitchen",
+        [
+            ("refrigerator", [0.8, 0.7, 1.8]),
+            ("stove", [0.7, 0.6, 0.9]),
+            ("table", [1.2, 0.8, 0.75]),
+        ],
+    ),
+    (
+        "living room",
+        [
+            ("couch", [2.0, 0.9, 0.8]),
+            ("tv", [1.0, 0.3, 0.7]),
+            ("coffee table", [1.0, 0.6, 0.45]),
+        ],
+    ),
+    (
+        "bathroom",
+        [
+            ("toilet", [0.5, 0.7, 0.8]),
+            ("bathtub", [1.6, 0.8, 0.6]),
+            ("towel", [0.5, 0.2, 0.8]),
+        ],
+    ),
+    (
+        "office",
+        [
+            ("desk", [1.4, 0.7, 0.75]),
+            ("office chair", [0.6, 0.6, 1.0]),
+            ("plant", [0.4, 0.4, 1.0]),
+        ],
+    ),
+];
+
+/// Where each of a room's three boxes goes, as a fraction of the room.
+const SPOTS: [[f32; 2]; 3] = [[0.3, 0.28], [0.78, 0.3], [0.5, 0.78]];
+
+impl GridHouse {
+    pub fn new(cols: usize, rows: usize, room_size_m: f32, cell_size_m: f32) -> Self {
+        let pitch = room_size_m + WALL_M;
+        let size = Vec2::new(cols as f32, rows as f32) * pitch + WALL_M;
+        let mut free = Vec::new();
+        let mut rooms_m = Vec::new();
+        let mut room_kinds = Vec::new();
+        let mut boxes = Vec::new();
+        let mut views_m = Vec::new();
+        for row in 0..rows {
+            for col in 0..cols {
+                let lo = Vec2::new(col as f32, row as f32) * pitch + WALL_M;
+                let hi = lo + room_size_m;
+                free.push((lo, hi));
+                rooms_m.push((lo, hi));
+                let mid = (lo + hi) * 0.5;
+                if col + 1 < cols {
+                    free.push((
+                        Vec2::new(hi.x, mid.y - DOOR_M / 2.0),
+                        Vec2::new(hi.x + WALL_M, mid.y + DOOR_M / 2.0),
+                    ));
+                }
+                if row + 1 < rows {
+                    free.push((
+                        Vec2::new(mid.x - DOOR_M / 2.0, hi.y),
+                        Vec2::new(mid.x + DOOR_M / 2.0, hi.y + WALL_M),
+                    ));
+                }
+                let (kind, furniture) = KINDS[(row * cols + col) % KINDS.len()];
+                room_kinds.push(kind);
+                for (i, (label, [sx, sy, sz])) in furniture.iter().enumerate() {
+                    let c = lo + Vec2::from(SPOTS[i]) * room_size_m;
+                    let half = Vec2::new(*sx, *sy) * 0.5;
+                    let rgb = [[236, 236, 232], [134, 86, 48], [44, 84, 196]][i];
+                    boxes.push(BoxObject::new(
+                        (c - half).extend(0.0),
+                        (c + half).extend(*sz),
+                        label,
+                        rgb,
+                    ));
+                    let target = c.extend(sz * 0.5);
+                    // Two views per box, from either side of the room centre.
+                    for side in [-0.6f32, 0.6] {
+                        let eye = (mid + (mid - c).perp().normalize_or_zero() * side).extend(1.5);
+                        views_m.push((eye, target));
+                    }
+                }
+            }
+        }
+        let grid = floor_plan(cell_size_m, size, &free);
+        Self {
+            grid,
+            boxes,
+            rooms_m,
+            room_kinds,
+            views_m,
+        }
+    }
+
+    /// One frontier per room, near its far corner, ids counting up from 1.
+    pub fn frontiers(&self) -> Vec<Frontier> {
+        self.rooms_m
+            .iter()
+            .enumerate()
+            .map(|(i, (lo, hi))| Frontier {
+                id: i as u32 + 1,
+                position_m: Vec3::new(lo.x + 0.4, hi.y - 0.4, 0.0),
+                unexplored_area_m2: 2.0,
+            })
+            .collect()
+    }
+
+    /// Feeds every view to a new builder (the agent standing under each camera in turn, the
+    /// layout updated when due), then the frontiers.
+    pub fn build(
+        &self,
+        config: SceneGraphConfig,
+        k: Intrinsics,
+    ) -> Result<SceneGraphBuilder, SceneGraphError> {
+        let mut builder = SceneGraphBuilder::new(config)?;
+        for i in 0..self.views_m.len() {
+            let frame = self.render_view(i, k);
+            builder.integrate_frame(&frame.view())?;
+            builder.set_agent(AgentPose {
+                position_m: self.views_m[i].0.truncate().extend(0.0),
+                yaw_rad: 0.0,
+            });
+            builder.set_free_space(self.grid.clone());
+            builder.update_layout_if_due();
+        }
+        builder.set_frontiers(self.frontiers());
+        Ok(builder)
+    }
+
+    /// Renders view `i` with instance ids reshuffled per frame.
+    pub fn render_view(&self, i: usize, k: Intrinsics) -> DecodedFrame {
+        let (eye, target) = self.views_m[i];
+        let offset = (i as u32).wrapping_mul(2_654_435_761) % 1000;
+        render(&self.boxes, look_at(eye, target), k, |b| {
+            b as u32 * 7 + offset + 1
+        })
     }
 }
