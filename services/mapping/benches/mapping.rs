@@ -1,0 +1,97 @@
+//! Mapping speed on simulator frames of a 10-room house (640x480, HFOV 120 degrees, the
+//! paper's camera): TSDF integration per frame, and the occupancy + frontier update per frame.
+//!
+//! `cargo bench -p grapheqa-mapping --bench mapping`. The goals (2 cores) are <= 10 ms for
+//! each. Frames come from the coverage route, every 4th pose, validated before timing.
+
+#![allow(clippy::expect_used, reason = "benchmark setup fails loudly")]
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use grapheqa_mapping::MappingConfig;
+use grapheqa_mapping::frame::Frame;
+use grapheqa_mapping::frontiers::FrontierLayer;
+use grapheqa_mapping::occupancy::OccupancyGrid;
+use grapheqa_mapping::session::MapSession;
+use grapheqa_mapping::tsdf::{BlockBand, DepthView, TsdfLayer};
+use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer};
+
+/// Seed of the benchmark house.
+const SEED: u64 = 3;
+
+fn simulator_frames() -> Vec<Frame> {
+    let house = House::generate_with(SEED, &HouseConfig::with_rooms(10));
+    let renderer = Renderer::new(&house, CameraConfig::default()).expect("renderer");
+    house
+        .coverage_route()
+        .into_iter()
+        .step_by(4)
+        .take(120)
+        .enumerate()
+        .map(|(index, pose)| {
+            let proto = renderer.render(pose).to_proto(index as u64, 0);
+            Frame::from_proto(Some(&proto)).expect("simulator frames are valid")
+        })
+        .collect()
+}
+
+fn view(frame: &Frame) -> DepthView<'_> {
+    DepthView {
+        world_from_camera: frame.world_from_camera,
+        intrinsics: frame.intrinsics,
+        depth_m: &frame.depth_m,
+        rgb: frame.rgb.as_deref(),
+        labels: None,
+    }
+}
+
+fn bench_mapping(c: &mut Criterion) {
+    let config = MappingConfig::default();
+    let frames = simulator_frames();
+    let mut group = c.benchmark_group("mapping_10_room_house");
+    group.sample_size(30);
+
+    // TSDF integration into the growing map of the whole route (band search included).
+    let mut tsdf = TsdfLayer::new(config.tsdf.voxel_size_m, config.tsdf.truncation_m);
+    let mut next = 0;
+    group.bench_function("tsdf_integrate_640x480", |b| {
+        b.iter(|| {
+            let frame = &frames[next % frames.len()];
+            next += 1;
+            let view = view(frame);
+            let band = tsdf.block_band(&view, &config.tsdf);
+            tsdf.integrate_frame(&view, &band, &config.tsdf)
+        });
+    });
+
+    // Occupancy + frontiers over the complete map, for each frame's blocks and agent pose.
+    let mut session = MapSession::new("bench", &config);
+    for frame in &frames {
+        session.integrate_frame(frame, &config).expect("integrates");
+    }
+    let bands: Vec<BlockBand> = frames
+        .iter()
+        .map(|frame| session.tsdf().block_band(&view(frame), &config.tsdf))
+        .collect();
+    let mut grid: OccupancyGrid = session.occupancy().clone();
+    let mut frontiers = FrontierLayer::default();
+    let mut next = 0;
+    group.bench_function("occupancy_and_frontiers_update", |b| {
+        b.iter(|| {
+            let index = next % frames.len();
+            next += 1;
+            let agent_m = frames[index].agent_pose.position_m;
+            let occupancy = grid.update_occupancy(
+                session.tsdf(),
+                &bands[index].blocks,
+                agent_m,
+                &config.occupancy,
+            );
+            let changes = frontiers.update_frontiers(&grid, agent_m, &config.frontiers);
+            (occupancy, changes)
+        });
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_mapping);
+criterion_main!(benches);
