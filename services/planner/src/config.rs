@@ -77,6 +77,9 @@ pub struct OpenAiConfig {
     pub response_format: ResponseFormat,
     /// `strict: true` in `json_schema` (OpenAI's constrained decoding); some servers reject it.
     pub strict: bool,
+    /// Keep `additionalProperties: false` in the schema; some servers (some Gemini versions)
+    /// reject the keyword. Our validation refuses unknown fields either way.
+    pub additional_properties: bool,
     /// Name of the output-length field: `max_completion_tokens` (OpenAI) or `max_tokens` (most
     /// other servers).
     pub max_tokens_field: String,
@@ -179,6 +182,7 @@ impl Default for OpenAiConfig {
             api_key_env: "OPENAI_API_KEY".into(),
             response_format: ResponseFormat::JsonSchema,
             strict: true,
+            additional_properties: true,
             max_tokens_field: "max_completion_tokens".into(),
             max_output_tokens: 4096,
             temperature: None,

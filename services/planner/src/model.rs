@@ -7,6 +7,7 @@ use crate::{
     anthropic::AnthropicClient,
     error::{BackendError, ReplyError},
     openai::OpenAiClient,
+    schema::Schema,
 };
 
 /// One structured-output exchange: the first user turn, then each rejected reply with the
@@ -56,6 +57,16 @@ pub enum Model {
 }
 
 impl Model {
+    /// The schema in the form this server accepts.
+    pub fn prepare(&self, schema: Schema) -> Box<RawValue> {
+        match self {
+            Self::OpenAi(client) if !client.sends_additional_properties() => {
+                schema.without("additionalProperties").to_raw()
+            }
+            Self::OpenAi(_) | Self::Anthropic(_) => schema.to_raw(),
+        }
+    }
+
     pub async fn complete(
         &self,
         conversation: &Conversation<'_>,

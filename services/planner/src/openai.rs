@@ -74,6 +74,11 @@ impl OpenAiClient {
         })
     }
 
+    /// Whether schemas keep `additionalProperties` (config quirk).
+    pub fn sends_additional_properties(&self) -> bool {
+        self.config.additional_properties
+    }
+
     /// The request body for `conversation`.
     pub(crate) fn body<'c>(&self, conversation: &'c Conversation<'_>) -> ChatBody<'c> {
         let mut system = conversation.system.clone();

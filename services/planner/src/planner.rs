@@ -231,7 +231,7 @@ impl Planner {
                     user,
                     images: &request.images,
                     schema_name: "plan",
-                    schema: schema::plan_schema(&space, self.max_enum_values).to_raw(),
+                    schema: model.prepare(schema::plan_schema(&space, self.max_enum_values)),
                     retries: Vec::new(),
                 };
                 let (decision, raw, usage) = self
@@ -353,7 +353,7 @@ impl Planner {
                     user: prompt::label_user(objects, vocabulary),
                     images: &[],
                     schema_name: "room_label",
-                    schema: schema::room_label_schema(vocabulary).to_raw(),
+                    schema: model.prepare(schema::room_label_schema(vocabulary)),
                     retries: Vec::new(),
                 };
                 let (label, _, usage) = self
@@ -372,5 +372,116 @@ impl Planner {
         self.cache
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use grapheqa_proto::v1::RoomObjects;
+
+    use super::*;
+    use crate::fixture;
+
+    fn request() -> PlanRequest {
+        PlanRequest {
+            question: "Where is the kettle?".into(),
+            choices: vec!["kitchen".into(), "garage".into()],
+            scene_graph: Some(fixture::small_house()),
+            ..Default::default()
+        }
+    }
+
+    #[tokio::test]
+    async fn prompts_dir_replaces_the_built_in_prompts() {
+        let dir = tempfile::tempdir().unwrap();
+        for name in [
+            "agent_role.txt",
+            "scene_graph.txt",
+            "agent_state.txt",
+            "instructions.txt",
+            "images.txt",
+            "room_labelling.txt",
+        ] {
+            std::fs::write(dir.path().join(name), format!("CUSTOM {name}")).unwrap();
+        }
+        let config = PlannerConfig {
+            prompts_dir: Some(dir.path().to_owned()),
+            ..PlannerConfig::default()
+        };
+        let response = Planner::new(&config)
+            .unwrap()
+            .plan(&request())
+            .await
+            .unwrap();
+        assert!(
+            response.prompt.starts_with("CUSTOM agent_role.txt"),
+            "{}",
+            response.prompt
+        );
+        assert!(
+            !response.prompt.contains("CUSTOM images.txt"),
+            "no images, no image note"
+        );
+    }
+
+    #[tokio::test]
+    async fn the_mapping_services_prompt_form_is_used_verbatim() {
+        let planner = Planner::new(&PlannerConfig::default()).unwrap();
+        let request = PlanRequest {
+            scene_graph_prompt: "{\"from\": \"mapping\"}".into(),
+            ..request()
+        };
+        let response = planner.plan(&request).await.unwrap();
+        assert!(
+            response
+                .prompt
+                .contains("SCENE GRAPH:\n{\"from\": \"mapping\"}\n")
+        );
+        assert!(!response.prompt.contains("\"rooms\":["));
+        // The graph itself still defines what may be chosen.
+        assert_eq!(response.decision.unwrap().answer, "A");
+    }
+
+    #[tokio::test]
+    async fn label_rooms_checks_its_input_and_uses_the_request_vocabulary() {
+        let planner = Planner::new(&PlannerConfig::default()).unwrap();
+        let room = |id: &str, objects: &[&str]| RoomObjects {
+            room_id: id.into(),
+            object_labels: objects.iter().map(|o| (*o).to_owned()).collect(),
+        };
+        let duplicate = LabelRoomsRequest {
+            rooms: vec![room("room_0", &["bed"]), room("room_0", &["sink"])],
+            vocabulary: Vec::new(),
+        };
+        let error = planner.label_rooms(&duplicate).await.unwrap_err();
+        assert!(error.to_string().contains("rooms[1].room_id"), "{error}");
+        let request = LabelRoomsRequest {
+            rooms: vec![
+                room("room_0", &["car", "bicycle"]),
+                room("room_1", &["bed"]),
+            ],
+            vocabulary: vec!["kitchen".into(), "garage".into()],
+        };
+        let response = planner.label_rooms(&request).await.unwrap();
+        // A bed is no evidence for a kitchen or a garage: room_1 stays unlabelled.
+        assert_eq!(response.labels.len(), 1);
+        assert_eq!(
+            (
+                response.labels[0].room_id.as_str(),
+                response.labels[0].label.as_str()
+            ),
+            ("room_0", "garage")
+        );
+    }
+
+    #[test]
+    fn the_label_cache_evicts_the_oldest_entry() {
+        let mut cache = LabelCache::default();
+        for key in ["a", "b", "c"] {
+            cache.insert(key.into(), Some(key.to_uppercase()), 2);
+        }
+        assert!(!cache.labels.contains_key("a"));
+        assert_eq!(cache.labels.get("c"), Some(&Some("C".into())));
+        assert_eq!(cache.order.len(), 2);
     }
 }

@@ -147,6 +147,23 @@ impl Serialize for Schema {
 }
 
 impl Schema {
+    /// The schema without `key` anywhere (a server quirk: some reject `additionalProperties`).
+    pub fn without(self, key: &str) -> Self {
+        match self {
+            Self::Leaf(value) => Self::Leaf(value),
+            Self::Object(entries) => Self::Object(
+                entries
+                    .into_iter()
+                    .filter(|(k, _)| k != key)
+                    .map(|(k, v)| (k, v.without(key)))
+                    .collect(),
+            ),
+            Self::List(items) => {
+                Self::List(items.into_iter().map(|item| item.without(key)).collect())
+            }
+        }
+    }
+
     /// The schema as compact JSON text, key order kept, for embedding in request bodies.
     pub fn to_raw(&self) -> Box<RawValue> {
         // Serialising a tree of maps, strings and booleans cannot fail.
@@ -409,6 +426,16 @@ mod tests {
         assert_eq!(ids(10), (true, true));
         assert_eq!(ids(9), (false, true));
         assert_eq!(ids(6), (false, false));
+    }
+
+    #[test]
+    fn a_key_can_be_stripped_everywhere() {
+        let space = ActionSpace::new(&graph(2, 3), &choices()).unwrap();
+        let raw = plan_schema(&space, 1000)
+            .without("additionalProperties")
+            .to_raw();
+        assert!(!raw.get().contains("additionalProperties"));
+        assert!(raw.get().contains("\"required\""));
     }
 
     #[test]

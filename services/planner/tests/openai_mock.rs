@@ -553,3 +553,16 @@ async fn room_labels_are_structured_and_cached_by_object_set() {
     assert_eq!(again.usage.unwrap().attempts, 0);
     assert_eq!(mock.requests().len(), 3);
 }
+
+#[tokio::test]
+async fn additional_properties_can_be_left_out_for_servers_that_reject_it() {
+    let mock = MockApi::start(vec![Canned::json(&chat(&valid(), "stop"))]).await;
+    let mut config = config(&mock);
+    config.openai.additional_properties = false;
+    planner(&config).plan(&request()).await.unwrap();
+    let schema = mock.requests()[0].body["response_format"]["json_schema"]["schema"].to_string();
+    assert!(
+        !schema.contains("additionalProperties") && schema.contains("object_id"),
+        "{schema}"
+    );
+}
