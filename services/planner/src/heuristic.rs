@@ -228,7 +228,11 @@ fn classify(question: &str, choices: &[String]) -> Kind {
         Kind::Counting
     } else if q.contains("what color") || q.contains("what colour") || q.contains("which color") {
         Kind::Colour
-    } else if q.starts_with("where") || q.contains("which room") || q.contains("what room") {
+    } else if q.starts_with("where")
+        || q.contains("which room")
+        || q.contains("what room")
+        || places(choices)
+    {
         Kind::Location
     } else if [
         "is there",
@@ -269,7 +273,25 @@ fn number_of(choice: &str) -> Option<usize> {
         w.parse()
             .ok()
             .or_else(|| NUMBER_WORDS.iter().position(|n| w.eq_ignore_ascii_case(n)))
+            .or_else(|| w.eq_ignore_ascii_case("none").then_some(0))
     })
+}
+
+/// Whether the options are places ("In the bathroom", "Next to the TV"), as in HM-EQA's
+/// "Where did I leave …" and "Did you see the … anywhere?".
+fn places(choices: &[String]) -> bool {
+    const PREPOSITIONS: [&str; 8] = [
+        "in the", "on the", "by the", "next to", "above", "under", "between", "it is",
+    ];
+    let usable: Vec<String> = choices
+        .iter()
+        .filter(|c| usable(c))
+        .map(|c| c.trim().to_lowercase())
+        .collect();
+    usable.len() >= 2
+        && usable
+            .iter()
+            .all(|c| PREPOSITIONS.iter().any(|p| c.starts_with(p)))
 }
 
 /// What the baseline concluded: the chosen choice, why, and the objects it rests on.
@@ -281,6 +303,38 @@ struct Conclusion<'g> {
     needs_complete_map: bool,
     /// Whether the answer can be read from the graph at all.
     observable: bool,
+}
+
+/// The usable option naming the object nearest to `target` (within 3 m), with that object and
+/// its distance.
+fn nearest_named<'g>(
+    choices: &[String],
+    graph: &'g SceneGraph,
+    target: &ObjectNode,
+) -> Option<(usize, &'g ObjectNode, f64)> {
+    const LANDMARK_RANGE_M: f64 = 3.0;
+    let at = target.centroid.unwrap_or_default();
+    choices
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| usable(c))
+        .flat_map(|(i, c)| {
+            let text = words(c);
+            graph
+                .objects
+                .iter()
+                .filter(move |o| o.id != target.id && mentions(&text, &normalise(&o.label)))
+                .map(move |o| {
+                    let p = o.centroid.unwrap_or_default();
+                    (
+                        i,
+                        o,
+                        ((p.x - at.x).powi(2) + (p.y - at.y).powi(2) + (p.z - at.z).powi(2)).sqrt(),
+                    )
+                })
+        })
+        .filter(|(_, _, d)| *d <= LANDMARK_RANGE_M)
+        .min_by(|a, b| a.2.total_cmp(&b.2))
 }
 
 /// The rule-based planner.
@@ -494,6 +548,18 @@ impl Heuristic {
                         .then(|| find(&|c| mentions(&words(c), &room) || text(c) == room))
                         .flatten();
                     conclusion.evidence = vec![object];
+                    // "Next to the TV": the option naming the object nearest the target.
+                    if conclusion.choice.is_none()
+                        && let Some((i, landmark, d)) = nearest_named(choices, graph, object)
+                    {
+                        conclusion.choice = Some(i);
+                        conclusion.evidence.push(landmark);
+                        conclusion.explanation = format!(
+                            "{} is {d:.1} m from {} ({})",
+                            object.id, landmark.id, landmark.label
+                        );
+                        return conclusion;
+                    }
                     conclusion.explanation = format!(
                         "{} is in {} ({})",
                         object.id,
@@ -749,6 +815,7 @@ mod tests {
     fn numbers_are_read_from_digits_and_words() {
         assert_eq!(number_of("3"), Some(3));
         assert_eq!(number_of("Two chairs"), Some(2));
+        assert_eq!(number_of("None"), Some(0));
         assert_eq!(number_of("many"), None);
     }
 

@@ -349,3 +349,50 @@ async fn does_not_repeat_an_action_from_the_history() {
         decision.steps
     );
 }
+
+#[tokio::test]
+async fn locates_by_the_nearest_named_object_when_no_option_names_a_room() {
+    let planner = planner();
+    let graph = fixture::small_house();
+    let kettle = graph
+        .objects
+        .iter()
+        .find(|o| o.label == "kettle")
+        .unwrap()
+        .centroid
+        .unwrap();
+    let distance = |label: &str| {
+        let p = graph
+            .objects
+            .iter()
+            .find(|o| o.label == label)
+            .unwrap()
+            .centroid
+            .unwrap();
+        ((p.x - kettle.x).powi(2) + (p.y - kettle.y).powi(2)).sqrt()
+    };
+    // Ground truth from the fixture: which of the stove and the refrigerator is nearer.
+    let nearer = if distance("stove") < distance("refrigerator") {
+        "B"
+    } else {
+        "C"
+    };
+    let choices = [
+        "Next to the bed",
+        "Next to the stove",
+        "Next to the refrigerator",
+        "(Do not choose this option)",
+    ]
+    .map(String::from)
+    .to_vec();
+    let decision = decide(
+        &planner,
+        &graph,
+        "Where did I leave the kettle?",
+        &choices,
+        Vec::new(),
+    )
+    .await;
+    assert_eq!(decision.answer, nearer, "{}", decision.explanation_answer);
+    assert!(decision.is_confident);
+}
