@@ -148,3 +148,26 @@ pub fn topdown_png(house: &House, px_per_m: f32) -> Result<Vec<u8>, SimError> {
     }
     encode(&image)
 }
+
+/// The files `grapheqa sim render` writes for one frame: `rgb.png`, `depth.png` (16-bit, mm),
+/// `segmentation.png` and `pose.json` (base pose, `world_from_camera` as a column-major 4x4,
+/// intrinsics and the id -> label table).
+pub fn frame_files(frame: &Frame) -> Result<Vec<(&'static str, Vec<u8>)>, SimError> {
+    let m = glam::Mat4::from(frame.world_from_camera);
+    let pose = serde_json::json!({
+        "agent_pose": frame.agent_pose,
+        "world_from_camera_col_major": m.to_cols_array(),
+        "intrinsics": frame.intrinsics,
+        "depth_png": "uint16 millimetres along the optical axis, 0 = no measurement",
+        "labels": frame.labels,
+    });
+    Ok(vec![
+        ("rgb.png", rgb_png(frame)?),
+        ("depth.png", depth_png(frame)?),
+        ("segmentation.png", segmentation_png(frame)?),
+        (
+            "pose.json",
+            serde_json::to_vec_pretty(&pose).map_err(|e| SimError::Image(e.to_string()))?,
+        ),
+    ])
+}

@@ -17,15 +17,24 @@
 //!   [`Frame::to_proto`] gives a `grapheqa_proto::v1::SensorFrame`. Object ids are
 //!   [`Object::id`]; walls, floors and ceilings are [`WALL_ID`], [`FLOOR_ID`], [`CEILING_ID`].
 //!
+//! * Questions: [`generate_questions`] writes HM-EQA rows ([`dataset::EqaQuestion`]) and a
+//!   start pose ([`dataset::StartPose`]); [`dataset::read_questions`] /
+//!   [`dataset::read_start_poses`] load the real HM-EQA files and the synthetic ones alike.
+//!
 //! Entry types for the service: [`SimConfig`] (the `[sim]` table) and [`server::SimGrpc`].
 
+pub mod bench;
 pub mod camera;
 pub mod catalog;
+pub mod dataset;
+pub mod environment;
 pub mod freespace;
 mod furniture;
 mod generate;
 pub mod house;
 pub mod images;
+pub mod noise;
+pub mod questions;
 pub mod render;
 pub mod server;
 
@@ -34,6 +43,8 @@ pub use catalog::{Category, ColourName, RoomType};
 pub use freespace::FreeSpace;
 pub use generate::HouseConfig;
 pub use house::{Box3, House, Object, ObjectState, Opening, Part, Room};
+pub use noise::SensorNoiseConfig;
+pub use questions::{QuestionConfig, generate_questions};
 pub use render::{CEILING_ID, FLOOR_ID, Frame, Renderer, WALL_ID};
 
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
@@ -52,18 +63,43 @@ pub enum SimError {
     Image(String),
 }
 
-/// Configuration of the sim service.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// Configuration of the sim service (the `[sim]` table).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct SimConfig {
     /// `[sim.server]`: listen address (default `0.0.0.0:50054`) and message limit.
     pub server: ServerConfig,
+    /// `[sim.camera]`: image size, field of view, mount height and tilt.
+    pub camera: CameraConfig,
+    /// `[sim.house]`: how houses are generated from a seed.
+    pub house: HouseConfig,
+    /// `[sim.noise]`: optional sensor realism (off by default).
+    pub noise: SensorNoiseConfig,
+    /// Frames of the in-place turn streamed by `Reset` when the request asks for 0.
+    pub look_around_frames: u32,
+    /// Radius of the agent's base for collision checks, metres.
+    pub agent_radius_m: f32,
+    /// Most sessions open at once.
+    pub max_sessions: usize,
+    /// Most poses one `Execute` may ask for.
+    pub max_poses_per_execute: usize,
+    /// Simulated time between frames, milliseconds (frame timestamps are index x period, so
+    /// runs are reproducible).
+    pub frame_period_ms: u64,
 }
 
 impl Default for SimConfig {
     fn default() -> Self {
         Self {
             server: ServerConfig::on_port(50054),
+            camera: CameraConfig::default(),
+            house: HouseConfig::default(),
+            noise: SensorNoiseConfig::default(),
+            look_around_frames: 8,
+            agent_radius_m: house::AGENT_RADIUS_M,
+            max_sessions: 64,
+            max_poses_per_execute: 2000,
+            frame_period_ms: 100,
         }
     }
 }
@@ -72,6 +108,44 @@ impl ServiceConfig for SimConfig {
     const SECTION: &'static str = "sim";
 
     fn validate(&self) -> Result<(), ConfigError> {
-        self.server.validate(Self::SECTION)
+        self.server.validate(Self::SECTION)?;
+        let invalid = |e: SimError| match e {
+            SimError::Config { field, reason } => ConfigError::Invalid {
+                key: format!("{}.{field}", Self::SECTION),
+                message: reason,
+            },
+            other => ConfigError::Invalid {
+                key: Self::SECTION.into(),
+                message: other.to_string(),
+            },
+        };
+        self.camera.validate().map_err(invalid)?;
+        self.noise.validate().map_err(invalid)?;
+        let bad = |field: &str, reason: &str| {
+            invalid(SimError::Config {
+                field: field.into(),
+                reason: reason.into(),
+            })
+        };
+        if self.house.min_rooms > self.house.max_rooms || self.house.max_rooms > 16 {
+            return Err(bad(
+                "house.min_rooms/max_rooms",
+                "must satisfy min <= max <= 16",
+            ));
+        }
+        if !(self.agent_radius_m > 0.0 && self.agent_radius_m < 0.44) {
+            return Err(bad(
+                "agent_radius_m",
+                "must be in (0, 0.44) so doors stay passable",
+            ));
+        }
+        if self.look_around_frames == 0 || self.max_sessions == 0 || self.max_poses_per_execute == 0
+        {
+            return Err(bad(
+                "look_around_frames/max_sessions/max_poses_per_execute",
+                "must be at least 1",
+            ));
+        }
+        Ok(())
     }
 }

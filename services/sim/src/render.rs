@@ -7,7 +7,7 @@ use glam::{Affine3A, Vec3};
 use grapheqa_proto::v1;
 use parry3d::bounding_volume::Aabb;
 use parry3d::partitioning::{Bvh, BvhBuildStrategy};
-use parry3d::query::{Ray, RayCast};
+use parry3d::query::Ray;
 use rayon::prelude::*;
 
 use crate::SimError;
@@ -105,12 +105,38 @@ struct Prim {
 }
 
 /// Renders frames of one house. Cheap to share across threads (`&self` rendering).
+///
+/// Floors and ceilings are flat at z = 0 and z = wall height, so they are intersected as
+/// planes (then looked up by room) and bound the BVH query; walls and objects are in the BVH.
 #[derive(Debug)]
 pub struct Renderer {
     camera: CameraConfig,
+    /// Walls and object parts, indexed by BVH leaf.
     prims: Vec<Prim>,
     bvh: Bvh,
+    floors: Vec<Prim>,
+    ceilings: Vec<Prim>,
+    ceiling_z_m: f32,
     labels: BTreeMap<u32, String>,
+}
+
+/// What a ray hit.
+#[derive(Debug, Clone, Copy)]
+enum Hit<'a> {
+    /// A wall or object part, by BVH leaf index.
+    Leaf(usize),
+    Slab(&'a Prim),
+}
+
+/// Ray-box slab test with a precomputed inverse direction; the entry parameter if the ray
+/// enters the box before `max_t`.
+#[inline]
+fn slab_entry(aabb: &Aabb, origin: Vec3, inv_dir: Vec3, max_t: f32) -> Option<f32> {
+    let t0 = (aabb.mins - origin) * inv_dir;
+    let t1 = (aabb.maxs - origin) * inv_dir;
+    let t_enter = t0.min(t1).max_element().max(0.0);
+    let t_exit = t0.max(t1).min_element().min(max_t);
+    (t_enter <= t_exit && t_enter < max_t).then_some(t_enter)
 }
 
 /// Brightness by the axis a face looks along (+x, -x, +y, -y, +z, -z): a fixed key light from
@@ -127,15 +153,16 @@ impl Renderer {
             id,
         };
         let mut prims = Vec::new();
+        let (mut floors, mut ceilings) = (Vec::new(), Vec::new());
         let mut labels = BTreeMap::new();
         for s in &house.structure {
-            let id = match s.kind {
-                StructureKind::Wall => WALL_ID,
-                StructureKind::Floor => FLOOR_ID,
-                StructureKind::Ceiling => CEILING_ID,
+            let (id, list) = match s.kind {
+                StructureKind::Wall => (WALL_ID, &mut prims),
+                StructureKind::Floor => (FLOOR_ID, &mut floors),
+                StructureKind::Ceiling => (CEILING_ID, &mut ceilings),
             };
             labels.insert(id, s.kind.label().to_owned());
-            prims.push(prim(&s.part, id));
+            list.push(prim(&s.part, id));
         }
         for o in &house.objects {
             labels.insert(o.id, o.category.label().to_owned());
@@ -147,6 +174,9 @@ impl Renderer {
             camera,
             prims,
             bvh,
+            floors,
+            ceilings,
+            ceiling_z_m: house.wall_height_m,
             labels,
         })
     }
@@ -160,22 +190,48 @@ impl Renderer {
         self.labels.get(&id).map(String::as_str)
     }
 
-    /// The nearest surface along a world ray: (ray parameter, primitive index). With `dir`
-    /// scaled to unit optical z, the parameter is the z-depth.
-    fn cast(&self, origin: Vec3, dir: Vec3, max_t: f32) -> Option<(f32, usize)> {
+    /// The nearest surface along a world ray and its ray parameter (with `dir` scaled to unit
+    /// optical z, the parameter is the z-depth). `hint` is a leaf to try first (the previous
+    /// pixel's): coherent rays usually hit it, and its distance then prunes the BVH query.
+    fn cast(&self, origin: Vec3, dir: Vec3, hint: Option<usize>) -> Option<(f32, Hit<'_>)> {
+        let mut best: Option<(f32, Hit<'_>)> = None;
+        let plane = if dir.z < 0.0 {
+            Some((-origin.z / dir.z, &self.floors))
+        } else if dir.z > 0.0 {
+            Some(((self.ceiling_z_m - origin.z) / dir.z, &self.ceilings))
+        } else {
+            None
+        };
+        if let Some((t, slabs)) = plane {
+            let p = origin + dir * t;
+            if let Some(slab) = slabs.iter().find(|s| {
+                p.x >= s.aabb.mins.x
+                    && p.x <= s.aabb.maxs.x
+                    && p.y >= s.aabb.mins.y
+                    && p.y <= s.aabb.maxs.y
+            }) {
+                best = Some((t, Hit::Slab(slab)));
+            }
+        }
+        let inv_dir = dir.recip();
+        let mut max_t = best.map_or(self.camera.max_depth_m * 3.0, |(t, _)| t);
+        if let Some(leaf) = hint
+            && let Some(t) = slab_entry(&self.prims[leaf].aabb, origin, inv_dir, max_t)
+        {
+            max_t = t;
+            best = Some((t, Hit::Leaf(leaf)));
+        }
         let ray = Ray::new(origin, dir);
-        self.bvh
-            .cast_ray(&ray, max_t, |leaf, best| {
-                self.prims[leaf as usize]
-                    .aabb
-                    .cast_local_ray(&ray, best, true)
-            })
-            .map(|(leaf, t)| (t, leaf as usize))
+        if let Some((leaf, t)) = self.bvh.cast_ray(&ray, max_t, |leaf, bound| {
+            slab_entry(&self.prims[leaf as usize].aabb, origin, inv_dir, bound)
+        }) {
+            best = Some((t, Hit::Leaf(leaf as usize)));
+        }
+        best
     }
 
-    /// The colour seen along a ray hitting primitive `index` at parameter `t`.
-    fn shade(&self, origin: Vec3, dir: Vec3, t: f32, index: usize) -> [u8; 3] {
-        let prim = &self.prims[index];
+    /// The colour seen along a ray hitting `prim` at parameter `t`.
+    fn shade(prim: &Prim, origin: Vec3, dir: Vec3, t: f32) -> [u8; 3] {
         if prim.emissive {
             return prim.rgb.map(|c| c as u8);
         }
@@ -213,8 +269,6 @@ impl Renderer {
         let rotation = world_from_camera.matrix3;
         let x_step = Vec3::from(rotation.x_axis) / k.fx;
         let max_depth = self.camera.max_depth_m;
-        // Rays reach surfaces past the depth limit so far walls still show colour.
-        let max_t = max_depth * 3.0;
         rgb.par_chunks_mut(w * 3)
             .zip(depth_m.par_chunks_mut(w))
             .zip(instance_ids.par_chunks_mut(w))
@@ -222,20 +276,32 @@ impl Renderer {
             .for_each(|(v, ((rgb_row, depth_row), id_row))| {
                 let yc = (v as f32 + 0.5 - k.cy) / k.fy;
                 let row = Vec3::from(rotation * glam::Vec3A::new(-k.cx / k.fx, yc, 1.0));
+                let mut hint = None;
                 for u in 0..w {
                     let dir = row + x_step * (u as f32 + 0.5);
-                    if let Some((t, index)) = self.cast(origin, dir, max_t) {
-                        let colour = self.shade(origin, dir, t, index);
+                    if let Some((t, hit)) = self.cast(origin, dir, hint) {
+                        let prim = match hit {
+                            Hit::Leaf(leaf) => {
+                                hint = Some(leaf);
+                                &self.prims[leaf]
+                            }
+                            Hit::Slab(slab) => slab,
+                        };
+                        let colour = Self::shade(prim, origin, dir, t);
                         rgb_row[u * 3..u * 3 + 3].copy_from_slice(&colour);
                         depth_row[u] = if t <= max_depth { t } else { 0.0 };
-                        id_row[u] = self.prims[index].id;
+                        id_row[u] = prim.id;
                     }
                 }
             });
         let mut labels = BTreeMap::new();
+        let mut last = 0;
         for &id in &instance_ids {
-            if id != 0 && !labels.contains_key(&id) {
-                labels.insert(id, self.labels.get(&id).cloned().unwrap_or_default());
+            if id != 0 && id != last {
+                last = id;
+                labels
+                    .entry(id)
+                    .or_insert_with(|| self.labels.get(&id).cloned().unwrap_or_default());
             }
         }
         Frame {

@@ -1,28 +1,82 @@
-//! The gRPC edge of the sim service.
+//! The gRPC edge of the sim service: converts messages, maps [`EnvironmentError`] to status
+//! codes once, and streams frames rendered off the async runtime.
+
+use std::sync::Arc;
 
 use grapheqa_proto::v1::{
     CloseEnvironmentSessionRequest, CloseEnvironmentSessionResponse, ExecuteRequest,
     ExecuteResponse, ResetRequest, ResetResponse,
     environment_service_server::{EnvironmentService, EnvironmentServiceServer},
+    scene_spec,
 };
+use tokio::sync::mpsc;
+use tokio_stream::wrappers::ReceiverStream;
 use tonic::codegen::BoxStream;
 use tonic::{Request, Response, Status};
 
 use crate::SimConfig;
+use crate::camera::BasePose;
+use crate::environment::{EnvironmentError, Environments, Plan, Scene};
 
-/// Implements `grapheqa.v1.EnvironmentService`.
-#[derive(Debug, Clone, Default)]
-pub struct SimGrpc;
+/// Implements `grapheqa.v1.EnvironmentService` over [`Environments`].
+#[derive(Debug, Clone)]
+pub struct SimGrpc {
+    environments: Arc<Environments>,
+}
 
 impl SimGrpc {
     /// The service for `config`, ready to add to a [`grapheqa_runtime::ServiceSet`].
-    pub fn server(_config: &SimConfig) -> EnvironmentServiceServer<Self> {
-        EnvironmentServiceServer::new(Self)
+    pub fn server(config: &SimConfig) -> EnvironmentServiceServer<Self> {
+        EnvironmentServiceServer::new(Self {
+            environments: Arc::new(Environments::new(config.clone())),
+        })
     }
 }
 
-fn not_yet(rpc: &str) -> Status {
-    Status::unimplemented(format!("{rpc} is not implemented yet (issue #3)"))
+fn status(error: &EnvironmentError) -> Status {
+    match error {
+        EnvironmentError::UnknownSession(_) => Status::not_found(error.to_string()),
+        EnvironmentError::TooManySessions(_) => Status::failed_precondition(error.to_string()),
+        EnvironmentError::Invalid(_)
+        | EnvironmentError::Blocked { .. }
+        | EnvironmentError::TooManyPoses { .. } => Status::invalid_argument(error.to_string()),
+    }
+}
+
+/// Frames buffered ahead of a slow client.
+const FRAMES_IN_FLIGHT: usize = 2;
+
+/// Renders `plan`'s poses on a blocking thread and streams them as `make(frame, distance)`.
+fn stream<T: Send + 'static>(
+    plan: Plan,
+    config: &SimConfig,
+    make: impl Fn(&str, grapheqa_proto::v1::SensorFrame, f64) -> T + Send + 'static,
+) -> BoxStream<T> {
+    let (sender, receiver) = mpsc::channel::<Result<T, Status>>(FRAMES_IN_FLIGHT);
+    let noise = config.noise.clone();
+    let period_ns = i64::try_from(config.frame_period_ms)
+        .unwrap_or(i64::MAX / 1_000_000)
+        .saturating_mul(1_000_000);
+    tokio::task::spawn_blocking(move || {
+        for (k, (pose, distance)) in plan.poses.iter().zip(&plan.distance_m).enumerate() {
+            let index = plan.first_frame + k as u64;
+            let mut frame = plan.world.renderer.render(*pose);
+            noise.apply(&mut frame, index);
+            let timestamp = i64::try_from(index)
+                .unwrap_or(i64::MAX)
+                .saturating_mul(period_ns);
+            let message = make(
+                &plan.session_id,
+                frame.to_proto(index, timestamp),
+                *distance,
+            );
+            // The client went away: stop rendering.
+            if sender.blocking_send(Ok(message)).is_err() {
+                break;
+            }
+        }
+    });
+    Box::pin(ReceiverStream::new(receiver))
 }
 
 #[tonic::async_trait]
@@ -31,26 +85,91 @@ impl EnvironmentService for SimGrpc {
 
     async fn reset(
         &self,
-        _request: Request<ResetRequest>,
+        request: Request<ResetRequest>,
     ) -> Result<Response<Self::ResetStream>, Status> {
-        Err(not_yet("grapheqa.v1.EnvironmentService/Reset"))
+        let request = request.into_inner();
+        let spec = request
+            .scene
+            .ok_or_else(|| Status::invalid_argument("scene is missing"))?;
+        if spec.floor != 0 {
+            return Err(Status::invalid_argument(format!(
+                "scene.floor is {}: simulator houses have one floor (0)",
+                spec.floor
+            )));
+        }
+        let scene = match spec.scene {
+            Some(scene_spec::Scene::HouseSeed(seed)) => Scene::Seed(seed),
+            Some(scene_spec::Scene::HouseJson(json)) => Scene::Json(json),
+            Some(scene_spec::Scene::SceneId(id)) => {
+                return Err(Status::invalid_argument(format!(
+                    "scene.scene_id {id:?}: the simulator has no named scenes; use house_seed or house_json"
+                )));
+            }
+            None => return Err(Status::invalid_argument("scene.scene is missing")),
+        };
+        let start = request
+            .start_pose
+            .as_ref()
+            .map(|p| BasePose::from_proto(Some(p), "start_pose"))
+            .transpose()
+            .map_err(|e| status(&e.into()))?;
+        let session_id = (!request.session_id.is_empty()).then_some(request.session_id);
+        let environments = self.environments.clone();
+        let look = request.look_around_frames;
+        let plan =
+            tokio::task::spawn_blocking(move || environments.reset(scene, start, look, session_id))
+                .await
+                .map_err(|e| Status::internal(format!("reset task failed: {e}")))?
+                .map_err(|e| status(&e))?;
+        Ok(Response::new(stream(
+            plan,
+            self.environments.config(),
+            |id, frame, _| ResetResponse {
+                session_id: id.to_owned(),
+                frame: Some(frame),
+            },
+        )))
     }
 
     type ExecuteStream = BoxStream<ExecuteResponse>;
 
     async fn execute(
         &self,
-        _request: Request<ExecuteRequest>,
+        request: Request<ExecuteRequest>,
     ) -> Result<Response<Self::ExecuteStream>, Status> {
-        Err(not_yet("grapheqa.v1.EnvironmentService/Execute"))
+        let request = request.into_inner();
+        if request.session_id.is_empty() {
+            return Err(Status::invalid_argument("session_id is empty"));
+        }
+        let poses: Vec<_> = request
+            .poses
+            .iter()
+            .enumerate()
+            .map(|(i, p)| BasePose::from_proto(Some(p), &format!("poses[{i}]")))
+            .collect();
+        let environments = self.environments.clone();
+        let plan =
+            tokio::task::spawn_blocking(move || environments.execute(&request.session_id, &poses))
+                .await
+                .map_err(|e| Status::internal(format!("execute task failed: {e}")))?
+                .map_err(|e| status(&e))?;
+        Ok(Response::new(stream(
+            plan,
+            self.environments.config(),
+            |_, frame, distance_m| ExecuteResponse {
+                frame: Some(frame),
+                distance_m,
+            },
+        )))
     }
 
     async fn close_environment_session(
         &self,
-        _request: Request<CloseEnvironmentSessionRequest>,
+        request: Request<CloseEnvironmentSessionRequest>,
     ) -> Result<Response<CloseEnvironmentSessionResponse>, Status> {
-        Err(not_yet(
-            "grapheqa.v1.EnvironmentService/CloseEnvironmentSession",
-        ))
+        self.environments
+            .close(&request.into_inner().session_id)
+            .map_err(|e| status(&e))?;
+        Ok(Response::new(CloseEnvironmentSessionResponse {}))
     }
 }

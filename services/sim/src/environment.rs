@@ -1,0 +1,285 @@
+//! Environment sessions: open a house, validate the poses an agent asks for against the ground
+//! truth before moving, and hand back what to render. The gRPC edge ([`crate::server`]) only
+//! converts messages and streams the frames.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
+
+use glam::Vec2;
+
+use crate::camera::BasePose;
+use crate::freespace::look_around;
+use crate::house::House;
+use crate::render::Renderer;
+use crate::{SimConfig, SimError};
+
+/// Which house a session explores.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Scene {
+    Seed(u64),
+    Json(String),
+}
+
+/// A bad request or a missing session, each naming the field or id at fault.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum EnvironmentError {
+    #[error("{0}")]
+    Invalid(#[from] SimError),
+    #[error("{field}: pose ({x:.2}, {y:.2}) {reason}")]
+    Blocked {
+        field: String,
+        x: f32,
+        y: f32,
+        reason: String,
+    },
+    #[error("session {0:?} is not open")]
+    UnknownSession(String),
+    #[error("{0} sessions are open, the configured maximum; close one first")]
+    TooManySessions(usize),
+    #[error("poses has {given} entries, more than the {max} allowed per call")]
+    TooManyPoses { given: usize, max: usize },
+}
+
+/// A house with its renderer, shared by the sessions in it.
+#[derive(Debug)]
+pub struct World {
+    pub house: House,
+    pub renderer: Renderer,
+}
+
+#[derive(Debug)]
+struct Session {
+    world: Arc<World>,
+    pose: BasePose,
+    next_frame: u64,
+}
+
+/// Frames to render for one call: the poses in order, the first frame's session index, and the
+/// ground-truth distance travelled up to and including each pose.
+#[derive(Debug)]
+pub struct Plan {
+    pub session_id: String,
+    pub world: Arc<World>,
+    pub first_frame: u64,
+    pub poses: Vec<BasePose>,
+    pub distance_m: Vec<f64>,
+}
+
+/// Every open session of one server.
+#[derive(Debug)]
+pub struct Environments {
+    config: SimConfig,
+    sessions: Mutex<HashMap<String, Session>>,
+    next_id: Mutex<u64>,
+}
+
+/// Spacing of collision checks along a step between poses, metres.
+const SEGMENT_CHECK_M: f32 = 0.05;
+
+impl Environments {
+    pub fn new(config: SimConfig) -> Self {
+        Self {
+            config,
+            sessions: Mutex::new(HashMap::new()),
+            next_id: Mutex::new(0),
+        }
+    }
+
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    fn sessions(&self) -> std::sync::MutexGuard<'_, HashMap<String, Session>> {
+        // A panic while holding the lock cannot leave the map half-updated (every update is a
+        // single insert or remove), so a poisoned lock is still consistent.
+        self.sessions
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    /// Opens (or reopens) a session in `scene` at `start` (or the house's first coverage
+    /// viewpoint) and plans the look-around turn.
+    pub fn reset(
+        &self,
+        scene: Scene,
+        start: Option<BasePose>,
+        look_around_frames: u32,
+        session_id: Option<String>,
+    ) -> Result<Plan, EnvironmentError> {
+        let house = match scene {
+            Scene::Seed(seed) => House::generate_with(seed, &self.config.house),
+            Scene::Json(json) => House::from_json(&json)?,
+        };
+        let start = match start {
+            Some(pose) => {
+                self.check_pose(&house, pose, "start_pose")?;
+                pose
+            }
+            None => house.coverage_route().first().copied().ok_or_else(|| {
+                EnvironmentError::Invalid(SimError::HouseJson(
+                    "the house has no free floor to start on".into(),
+                ))
+            })?,
+        };
+        let renderer = Renderer::new(&house, self.config.camera.clone())?;
+        let world = Arc::new(World { house, renderer });
+        let turns = if look_around_frames == 0 {
+            self.config.look_around_frames
+        } else {
+            look_around_frames.min(360)
+        };
+        let mut sessions = self.sessions();
+        let id = match session_id {
+            Some(id) => id,
+            None => {
+                let mut next = self
+                    .next_id
+                    .lock()
+                    .unwrap_or_else(std::sync::PoisonError::into_inner);
+                *next += 1;
+                format!("sim-{}", *next)
+            }
+        };
+        if !sessions.contains_key(&id) && sessions.len() >= self.config.max_sessions {
+            return Err(EnvironmentError::TooManySessions(sessions.len()));
+        }
+        let mut poses = vec![start];
+        // The turn ends where it began, facing the start yaw.
+        poses.extend(
+            look_around(start, turns as usize)
+                .into_iter()
+                .take(turns as usize - 1),
+        );
+        let frames = poses.len() as u64;
+        sessions.insert(
+            id.clone(),
+            Session {
+                world: world.clone(),
+                pose: start,
+                next_frame: frames,
+            },
+        );
+        Ok(Plan {
+            session_id: id,
+            world,
+            first_frame: 0,
+            distance_m: vec![0.0; poses.len()],
+            poses,
+        })
+    }
+
+    /// Validates every pose (inside the house, clear of walls and furniture, and reachable by
+    /// a straight step from the one before) and only then moves the session to the last.
+    pub fn execute(
+        &self,
+        session_id: &str,
+        poses: &[Result<BasePose, SimError>],
+    ) -> Result<Plan, EnvironmentError> {
+        if poses.len() > self.config.max_poses_per_execute {
+            return Err(EnvironmentError::TooManyPoses {
+                given: poses.len(),
+                max: self.config.max_poses_per_execute,
+            });
+        }
+        let (world, mut at, first_frame) = {
+            let sessions = self.sessions();
+            let s = sessions
+                .get(session_id)
+                .ok_or_else(|| EnvironmentError::UnknownSession(session_id.into()))?;
+            (s.world.clone(), s.pose, s.next_frame)
+        };
+        let mut checked = Vec::with_capacity(poses.len());
+        let mut distance_m = Vec::with_capacity(poses.len());
+        let mut travelled = 0.0_f64;
+        for (i, pose) in poses.iter().enumerate() {
+            let field = format!("poses[{i}]");
+            let pose = pose.clone()?;
+            self.check_pose(&world.house, pose, &field)?;
+            check_step(&world.house, at.position(), pose.position(), &field)?;
+            travelled += f64::from(at.position().distance(pose.position()));
+            distance_m.push(travelled);
+            checked.push(pose);
+            at = pose;
+        }
+        let mut sessions = self.sessions();
+        let s = sessions
+            .get_mut(session_id)
+            .ok_or_else(|| EnvironmentError::UnknownSession(session_id.into()))?;
+        // A concurrent Reset of the same id replaced the world: refuse rather than mix houses.
+        if !Arc::ptr_eq(&s.world, &world) {
+            return Err(EnvironmentError::UnknownSession(session_id.into()));
+        }
+        s.pose = at;
+        s.next_frame = first_frame + checked.len() as u64;
+        Ok(Plan {
+            session_id: session_id.into(),
+            world,
+            first_frame,
+            poses: checked,
+            distance_m,
+        })
+    }
+
+    pub fn close(&self, session_id: &str) -> Result<(), EnvironmentError> {
+        self.sessions()
+            .remove(session_id)
+            .map(|_| ())
+            .ok_or_else(|| EnvironmentError::UnknownSession(session_id.into()))
+    }
+
+    /// The current base pose of a session.
+    pub fn pose(&self, session_id: &str) -> Option<BasePose> {
+        self.sessions().get(session_id).map(|s| s.pose)
+    }
+
+    fn check_pose(
+        &self,
+        house: &House,
+        pose: BasePose,
+        field: &str,
+    ) -> Result<(), EnvironmentError> {
+        let p = pose.position();
+        let blocked = |reason: &str| EnvironmentError::Blocked {
+            field: field.into(),
+            x: p.x,
+            y: p.y,
+            reason: reason.into(),
+        };
+        if !house.is_inside(p) {
+            let (lo, hi) = house.bounds_xy();
+            let in_footprint = p.cmpge(lo).all() && p.cmple(hi).all();
+            return Err(blocked(if in_footprint {
+                "collides with a wall"
+            } else {
+                "is outside the house"
+            }));
+        }
+        if house.clearance_m(p) <= self.config.agent_radius_m {
+            return Err(blocked(&format!(
+                "collides with a wall or furniture (agent radius {} m)",
+                self.config.agent_radius_m
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// A straight step must not pass through a wall or an object (teleports through walls).
+fn check_step(house: &House, from: Vec2, to: Vec2, field: &str) -> Result<(), EnvironmentError> {
+    let steps = (from.distance(to) / SEGMENT_CHECK_M).ceil() as usize;
+    for k in 1..steps {
+        let p = from.lerp(to, k as f32 / steps as f32);
+        if house.clearance_m(p) <= 0.0 {
+            return Err(EnvironmentError::Blocked {
+                field: field.into(),
+                x: to.x,
+                y: to.y,
+                reason: format!(
+                    "cannot be reached in a straight step: the way passes through ({:.2}, {:.2})",
+                    p.x, p.y
+                ),
+            });
+        }
+    }
+    Ok(())
+}
