@@ -5,7 +5,10 @@ use std::{io::Write as _, path::PathBuf, process::ExitCode, time::Duration};
 
 use anyhow::Context as _;
 use clap::Args;
-use grapheqa_cli::stack::{LocalStack, StackConfig};
+use grapheqa_cli::{
+    client::ClientArgs,
+    stack::{LocalStack, StackConfig},
+};
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
     v1::{
@@ -14,6 +17,7 @@ use grapheqa_proto::{
         run_episode_response::Event, scene_spec,
     },
 };
+use grapheqa_runtime::security::{ClientSecurity, authorize};
 use indicatif::{ProgressBar, ProgressStyle};
 
 /// Ask a question about a simulator house and watch the agent explore to answer it.
@@ -46,6 +50,8 @@ pub(crate) struct AskArgs {
     /// Use a deployed orchestrator at this URL instead of starting the services here.
     #[arg(long)]
     pub(crate) orchestrator: Option<String>,
+    #[command(flatten)]
+    pub(crate) client: ClientArgs,
 }
 
 pub(crate) async fn run(args: AskArgs) -> anyhow::Result<ExitCode> {
@@ -72,8 +78,10 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
             url
         }
     };
-    let channel = tonic::transport::Endpoint::from_shared(url.clone())
-        .with_context(|| format!("orchestrator URL {url:?}"))?
+    let security = ClientSecurity::from(&args.client);
+    let bearer = security.bearer()?;
+    let channel = security
+        .endpoint(&url)?
         .connect_timeout(Duration::from_secs(10))
         .connect()
         .await
@@ -96,6 +104,8 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
         answer_key: args.answer_key.clone().unwrap_or_default(),
         episode_id: String::new(),
     };
+    let mut request = tonic::Request::new(request);
+    authorize(&mut request, bearer.as_ref());
     let mut events = client.run_episode(request).await?.into_inner();
 
     let progress = ProgressBar::new(u64::from(args.max_steps.unwrap_or(20)));

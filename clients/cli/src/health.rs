@@ -4,7 +4,8 @@ use std::{process::ExitCode, time::Duration};
 
 use anyhow::Context as _;
 use clap::Args;
-use tonic::transport::Endpoint;
+use grapheqa_cli::client::ClientArgs;
+use grapheqa_runtime::security::ClientSecurity;
 use tonic_health::pb::{
     HealthCheckRequest, health_check_response::ServingStatus, health_client::HealthClient,
 };
@@ -22,12 +23,14 @@ pub(crate) struct HealthArgs {
     /// Give up after this many seconds.
     #[arg(long, default_value_t = 5.0)]
     timeout_s: f64,
+    #[command(flatten)]
+    client: ClientArgs,
 }
 
 pub(crate) async fn run(args: HealthArgs) -> anyhow::Result<ExitCode> {
     let timeout = Duration::try_from_secs_f64(args.timeout_s).context("--timeout-s")?;
-    let endpoint = Endpoint::from_shared(args.url.clone())
-        .with_context(|| format!("invalid server URL {:?}", args.url))?
+    let endpoint = ClientSecurity::from(&args.client)
+        .endpoint(&args.url)?
         .connect_timeout(timeout)
         .timeout(timeout);
     let target = if args.service.is_empty() {

@@ -2,5 +2,6 @@
 //! configuration ([`services`]) and how all of them run in one process on loopback ports
 //! ([`stack`]), shared by `grapheqa serve`, `ask`, `demo` and the cross-service tests.
 
+pub mod client;
 pub mod services;
 pub mod stack;

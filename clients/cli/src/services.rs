@@ -45,31 +45,31 @@ pub fn load<C: ServiceConfig>(file: Option<&Path>) -> anyhow::Result<C> {
     config::load(file).with_context(|| format!("loading the [{}] configuration", C::SECTION))
 }
 
-fn set(server: &ServerConfig) -> ServiceSet {
-    ServiceSet::with_max_message_bytes(server.max_message_bytes)
+fn set(server: &ServerConfig) -> anyhow::Result<ServiceSet> {
+    Ok(ServiceSet::for_server(server)?)
 }
 
 pub fn mapping(config: &MappingConfig) -> anyhow::Result<ServiceSet> {
-    Ok(set(&config.server).add_service(MappingGrpc::server(config)))
+    Ok(set(&config.server)?.add_service(MappingGrpc::server(config)))
 }
 
 pub fn memory(config: &MemoryConfig) -> anyhow::Result<ServiceSet> {
     let service = MemoryGrpc::server(config).context("building the memory service")?;
-    Ok(set(&config.server).add_service(service))
+    Ok(set(&config.server)?.add_service(service))
 }
 
 pub fn planner(config: &PlannerConfig) -> anyhow::Result<ServiceSet> {
     let service = PlannerGrpc::server(config).context("building the planner")?;
-    Ok(set(&config.server).add_service(service))
+    Ok(set(&config.server)?.add_service(service))
 }
 
 pub fn orchestrator(config: &OrchestratorConfig) -> anyhow::Result<ServiceSet> {
     let service = OrchestratorGrpc::server(config).context("building the orchestrator")?;
-    Ok(set(&config.server).add_service(service))
+    Ok(set(&config.server)?.add_service(service))
 }
 
 pub fn sim(config: &SimConfig) -> anyhow::Result<ServiceSet> {
-    Ok(set(&config.server).add_service(SimGrpc::server(config)))
+    Ok(set(&config.server)?.add_service(SimGrpc::server(config)))
 }
 
 /// The configured listen address and server set of `service`, from `file` and the environment.

@@ -49,8 +49,21 @@ pub struct LocalStack {
 
 impl LocalStack {
     /// Starts the simulator, mapping, memory and planner on ports the OS picks on 127.0.0.1,
-    /// then the orchestrator pointed at them. Listen addresses in `config` are ignored.
+    /// then the orchestrator pointed at them. Listen addresses, TLS and auth settings in
+    /// `config` are ignored.
     pub async fn start(mut config: StackConfig) -> anyhow::Result<Self> {
+        // Loopback inside one process: TLS and tokens protect nothing here, so they are off.
+        for server in [
+            &mut config.mapping.server,
+            &mut config.memory.server,
+            &mut config.planner.server,
+            &mut config.sim.server,
+            &mut config.orchestrator.server,
+        ] {
+            server.tls = None;
+            server.auth = None;
+        }
+        config.orchestrator.client = Default::default();
         let (shutdown, stopped) = watch::channel(false);
         let mut servers = Vec::new();
         let mut start = async |set: ServiceSet| -> anyhow::Result<String> {

@@ -28,7 +28,7 @@ use crate::{
     frames::{self, FanoutSummary},
     record::RecordWriter,
     registry::Registry,
-    upstream::{Upstream, with_deadline},
+    upstream::Upstream,
 };
 
 /// The pipeline stage an episode failed in.
@@ -329,7 +329,7 @@ impl Episode {
         let deadline = Duration::from_secs_f64(self.deadlines.frames_s);
         let frames = self
             .environment
-            .reset(with_deadline(reset, deadline))
+            .reset(self.upstream.request(reset, deadline))
             .await
             .map_err(|s| EpisodeError::status(Stage::Environment, &s))?
             .into_inner();
@@ -376,7 +376,7 @@ impl Episode {
         let response = self
             .upstream
             .mapping
-            .get_scene_graph(with_deadline(request, self.rpc_deadline()))
+            .get_scene_graph(self.upstream.request(request, self.rpc_deadline()))
             .await
             .map_err(|s| EpisodeError::status(Stage::Mapping, &s))?
             .into_inner();
@@ -396,7 +396,7 @@ impl Episode {
             let labelled = self
                 .upstream
                 .planner
-                .label_rooms(with_deadline(
+                .label_rooms(self.upstream.request(
                     LabelRoomsRequest {
                         rooms: rooms.clone(),
                         vocabulary: Vec::new(),
@@ -411,7 +411,7 @@ impl Episode {
             let started = Instant::now();
             self.upstream
                 .mapping
-                .set_room_labels(with_deadline(
+                .set_room_labels(self.upstream.request(
                     SetRoomLabelsRequest {
                         session_id: self.id.clone(),
                         labels: labelled.labels,
@@ -470,7 +470,7 @@ impl Episode {
         let response = self
             .upstream
             .memory
-            .top_k(with_deadline(request, self.rpc_deadline()))
+            .top_k(self.upstream.request(request, self.rpc_deadline()))
             .await
             .map_err(|s| EpisodeError::status(Stage::Memory, &s))?
             .into_inner();
@@ -509,7 +509,7 @@ impl Episode {
         let response = self
             .upstream
             .planner
-            .plan(with_deadline(request, deadline))
+            .plan(self.upstream.request(request, deadline))
             .await
             .map_err(|s| EpisodeError::status(Stage::Planner, &s))?
             .into_inner();
@@ -554,7 +554,7 @@ impl Episode {
             let result = self
                 .upstream
                 .mapping
-                .plan_path(with_deadline(request, self.rpc_deadline()))
+                .plan_path(self.upstream.request(request, self.rpc_deadline()))
                 .await;
             self.state.time("mapping.plan_path", started);
             match result {
@@ -592,7 +592,7 @@ impl Episode {
         let deadline = Duration::from_secs_f64(self.deadlines.frames_s);
         let frames = self
             .environment
-            .execute(with_deadline(request, deadline))
+            .execute(self.upstream.request(request, deadline))
             .await
             .map_err(|s| EpisodeError::status(Stage::Environment, &s))?
             .into_inner()
@@ -664,7 +664,7 @@ impl Episode {
         let topdown = self
             .upstream
             .mapping
-            .render_top_down(with_deadline(
+            .render_top_down(self.upstream.request(
                 RenderTopDownRequest {
                     session_id: self.id.clone(),
                     pixels_per_m: 0.0,
@@ -694,27 +694,31 @@ impl Episode {
             Err(error) => tracing::warn!(episode = %self.id, %error, "cannot encode the history"),
         }
         let id = self.id.clone();
-        let mapping = self.upstream.mapping.delete_map_session(with_deadline(
+        let delete_map = self.upstream.request(
             DeleteMapSessionRequest {
                 session_id: id.clone(),
             },
             deadline,
-        ));
-        let memory = self.upstream.memory.delete_memory_session(with_deadline(
+        );
+        let delete_memory = self.upstream.request(
             DeleteMemorySessionRequest {
                 session_id: id.clone(),
             },
             deadline,
-        ));
-        let environment_session = self.state.environment_session.clone();
+        );
+        let close_environment = self.state.environment_session.clone().map(|session_id| {
+            self.upstream
+                .request(CloseEnvironmentSessionRequest { session_id }, deadline)
+        });
+        let (mut mapping, mut memory) =
+            (self.upstream.mapping.clone(), self.upstream.memory.clone());
         let mut environment = self.environment.clone();
+        let mapping = mapping.delete_map_session(delete_map);
+        let memory = memory.delete_memory_session(delete_memory);
         let environment = async move {
-            match environment_session {
-                Some(session_id) => environment
-                    .close_environment_session(with_deadline(
-                        CloseEnvironmentSessionRequest { session_id },
-                        deadline,
-                    ))
+            match close_environment {
+                Some(request) => environment
+                    .close_environment_session(request)
                     .await
                     .map(|_| ()),
                 None => Ok(()),

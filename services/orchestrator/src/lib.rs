@@ -24,7 +24,7 @@ pub use orchestrator::{Orchestrator, RunError};
 
 use std::path::PathBuf;
 
-use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
+use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig, security::ClientSecurity};
 use serde::{Deserialize, Serialize};
 
 /// Configuration of the orchestrator.
@@ -35,6 +35,9 @@ pub struct OrchestratorConfig {
     pub server: ServerConfig,
     /// `[orchestrator.services]`: where the other services are.
     pub services: ServiceUrls,
+    /// `[orchestrator.client]`: TLS roots, client certificate and bearer token for calling
+    /// them (and external environments); empty means plaintext without a token.
+    pub client: ClientSecurity,
     /// `[orchestrator.episode]`: the loop's parameters (paper defaults).
     pub episode: LoopConfig,
     /// `[orchestrator.deadlines]`: every RPC has one, so a stuck stage fails instead of hanging.
@@ -106,6 +109,7 @@ impl Default for OrchestratorConfig {
                 frames_s: 300.0,
                 planner_s: 300.0,
             },
+            client: ClientSecurity::default(),
             record_dir: PathBuf::from("episodes"),
             max_running_episodes: 16,
             max_kept_episodes: 1000,

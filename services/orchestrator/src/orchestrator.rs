@@ -110,7 +110,11 @@ fn check_request(request: &RunEpisodeRequest) -> Result<(), RunError> {
 
 impl Orchestrator {
     pub fn new(config: OrchestratorConfig) -> Result<Self, UrlError> {
-        let upstream = Upstream::connect_lazy(&config.services, config.server.max_message_bytes)?;
+        let upstream = Upstream::connect_lazy(
+            &config.services,
+            &config.client,
+            config.server.max_message_bytes,
+        )?;
         Ok(Self {
             registry: Arc::new(Registry::new(config.max_kept_episodes)),
             running: Arc::new(Semaphore::new(config.max_running_episodes)),

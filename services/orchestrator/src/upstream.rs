@@ -11,10 +11,8 @@ use grapheqa_proto::{
         planner_service_client::PlannerServiceClient,
     },
 };
-use tonic::{
-    Request,
-    transport::{Channel, Endpoint},
-};
+use grapheqa_runtime::security::{ClientSecurity, authorize};
+use tonic::{Request, metadata::AsciiMetadataValue, transport::Channel};
 
 use crate::ServiceUrls;
 
@@ -29,19 +27,31 @@ pub struct UrlError {
 
 /// Clients of mapping, memory and planner, and of the default environment. Cloning is cheap
 /// (channels are shared), so each episode takes its own copy.
-#[derive(Debug, Clone)]
+#[derive(Clone)]
 pub struct Upstream {
     pub mapping: MappingServiceClient<Channel>,
     pub memory: MemoryServiceClient<Channel>,
     pub planner: PlannerServiceClient<Channel>,
     environment: EnvironmentServiceClient<Channel>,
     max_message_bytes: usize,
+    security: ClientSecurity,
+    bearer: Option<AsciiMetadataValue>,
+}
+
+impl std::fmt::Debug for Upstream {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // The bearer token stays out of logs.
+        f.debug_struct("Upstream")
+            .field("tls", &self.security.ca_path.is_some())
+            .field("token", &self.bearer.is_some())
+            .finish_non_exhaustive()
+    }
 }
 
 /// A channel that connects on first use and reconnects after failures, so the orchestrator can
 /// start before the services it calls.
-fn lazy_channel(field: &str, url: &str) -> Result<Channel, UrlError> {
-    let endpoint = Endpoint::from_shared(url.to_owned()).map_err(|error| UrlError {
+fn lazy_channel(field: &str, url: &str, security: &ClientSecurity) -> Result<Channel, UrlError> {
+    let endpoint = security.endpoint(url).map_err(|error| UrlError {
         field: field.into(),
         url: url.into(),
         reason: error.to_string(),
@@ -60,9 +70,20 @@ fn lazy_channel(field: &str, url: &str) -> Result<Channel, UrlError> {
 }
 
 impl Upstream {
-    /// Clients for `urls`; nothing is dialled until the first call.
-    pub fn connect_lazy(urls: &ServiceUrls, max_message_bytes: usize) -> Result<Self, UrlError> {
+    /// Clients for `urls` with `security` (TLS roots, client certificate, token); nothing is
+    /// dialled until the first call.
+    pub fn connect_lazy(
+        urls: &ServiceUrls,
+        security: &ClientSecurity,
+        max_message_bytes: usize,
+    ) -> Result<Self, UrlError> {
         let limits = max_message_bytes;
+        let bearer = security.bearer().map_err(|error| UrlError {
+            field: "orchestrator.client".into(),
+            url: String::new(),
+            reason: error.to_string(),
+        })?;
+        let lazy_channel = |field: &str, url: &str| lazy_channel(field, url, security);
         Ok(Self {
             mapping: MappingServiceClient::new(lazy_channel(
                 "orchestrator.services.mapping",
@@ -85,6 +106,8 @@ impl Upstream {
             )?)
             .with_message_limits(limits),
             max_message_bytes,
+            security: security.clone(),
+            bearer,
         })
     }
 
@@ -97,18 +120,22 @@ impl Upstream {
         if address.is_empty() {
             return Ok(self.environment.clone());
         }
-        let channel = lazy_channel("environment.address", address)?;
+        let channel = lazy_channel("environment.address", address, &self.security)?;
         Ok(EnvironmentServiceClient::new(channel).with_message_limits(self.max_message_bytes))
     }
 }
 
-/// `message` as a request that the server abandons after `deadline` (sent as `grpc-timeout`),
-/// carrying the current trace context so the callee's spans join the episode's trace.
-pub fn with_deadline<T>(message: T, deadline: Duration) -> Request<T> {
-    let mut request = Request::new(message);
-    request.set_timeout(deadline);
-    grapheqa_runtime::inject_trace_metadata(&mut request);
-    request
+impl Upstream {
+    /// `message` as a request that the server abandons after `deadline` (sent as
+    /// `grpc-timeout`), with the bearer token and the current trace context, so the callee's
+    /// spans join the episode's trace. Every outgoing call is built here.
+    pub fn request<T>(&self, message: T, deadline: Duration) -> Request<T> {
+        let mut request = Request::new(message);
+        request.set_timeout(deadline);
+        authorize(&mut request, self.bearer.as_ref());
+        grapheqa_runtime::inject_trace_metadata(&mut request);
+        request
+    }
 }
 
 #[cfg(test)]
@@ -119,12 +146,15 @@ mod tests {
     async fn bad_urls_name_their_field() {
         let mut urls = crate::OrchestratorConfig::default().services;
         urls.planner = "not a url".into();
-        let error = Upstream::connect_lazy(&urls, 1 << 24).unwrap_err();
+        let error = Upstream::connect_lazy(&urls, &ClientSecurity::default(), 1 << 24).unwrap_err();
         assert_eq!(error.field, "orchestrator.services.planner");
 
-        let upstream =
-            Upstream::connect_lazy(&crate::OrchestratorConfig::default().services, 1 << 24)
-                .unwrap();
+        let upstream = Upstream::connect_lazy(
+            &crate::OrchestratorConfig::default().services,
+            &ClientSecurity::default(),
+            1 << 24,
+        )
+        .unwrap();
         let error = upstream.environment("::::").unwrap_err();
         assert_eq!(error.field, "environment.address");
         assert!(upstream.environment("http://10.0.0.7:50054").is_ok());

@@ -18,6 +18,8 @@ use figment::{
 };
 use serde::{Deserialize, Serialize, de::DeserializeOwned};
 
+use crate::security::{ServerAuth, ServerTls};
+
 /// A service's configuration type.
 pub trait ServiceConfig: Serialize + DeserializeOwned + Default {
     /// The TOML table and the environment prefix of this service, lower case: `"mapping"`.
@@ -37,6 +39,10 @@ pub struct ServerConfig {
     pub addr: SocketAddr,
     /// Largest gRPC message accepted or sent, bytes (default 16 MiB).
     pub max_message_bytes: usize,
+    /// `[<section>.server.tls]`: serve TLS (mutual with `client_ca_path`); unset is plaintext.
+    pub tls: Option<ServerTls>,
+    /// `[<section>.server.auth]`: require a bearer token on every RPC but health; unset is open.
+    pub auth: Option<ServerAuth>,
 }
 
 impl ServerConfig {
@@ -45,6 +51,8 @@ impl ServerConfig {
         Self {
             addr: SocketAddr::from(([0, 0, 0, 0], port)),
             max_message_bytes: grapheqa_proto::MAX_MESSAGE_BYTES,
+            tls: None,
+            auth: None,
         }
     }
 

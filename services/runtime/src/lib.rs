@@ -2,6 +2,8 @@
 //!
 //! * [`serve`] runs a [`ServiceSet`] on a listener with `grpc.health.v1`, server reflection (v1
 //!   and v1alpha), the 16 MiB message limit, a tracing span per request and graceful shutdown.
+//! * [`security`]: TLS, mutual TLS and bearer tokens for servers ([`ServerConfig`]) and
+//!   clients ([`security::ClientSecurity`]).
 //! * [`config`] loads a service's typed configuration from its table of a TOML file with
 //!   environment overrides.
 //! * [`init_tracing`] sets up logs and, when `OTEL_EXPORTER_OTLP_ENDPOINT` is set, OTLP trace
@@ -9,6 +11,7 @@
 //!   W3C trace context across calls; [`shutdown_signal`] resolves on Ctrl-C or SIGTERM.
 
 pub mod config;
+pub mod security;
 mod serve;
 mod telemetry;
 

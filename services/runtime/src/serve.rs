@@ -9,9 +9,14 @@ use tonic::{
     codegen::{Service, http},
     server::NamedService,
     service::{Routes, RoutesBuilder},
-    transport::{Server, server::TcpIncoming},
+    transport::{Server, ServerTlsConfig, server::TcpIncoming},
 };
 use tonic_health::ServingStatus;
+
+use crate::{
+    ServerConfig,
+    security::{BearerAuthLayer, SecurityError, ServerAuth, ServerTls, Tokens},
+};
 
 /// Why a server could not start or stopped with an error.
 #[derive(Debug, thiserror::Error)]
@@ -25,6 +30,8 @@ pub enum ServeError {
     Reflection(#[from] tonic_reflection::server::Error),
     #[error("the gRPC server failed: {0}")]
     Transport(#[from] tonic::transport::Error),
+    #[error("server security settings: {0}")]
+    Security(#[from] SecurityError),
 }
 
 /// The application services one server hosts. Each gets the message limits on the way in and is
@@ -34,6 +41,8 @@ pub struct ServiceSet {
     routes: RoutesBuilder,
     names: Vec<&'static str>,
     max_message_bytes: usize,
+    tls: Option<ServerTlsConfig>,
+    tokens: Option<Tokens>,
 }
 
 impl Default for ServiceSet {
@@ -54,7 +63,17 @@ impl ServiceSet {
             routes: RoutesBuilder::default(),
             names: Vec::new(),
             max_message_bytes,
+            tls: None,
+            tokens: None,
         }
+    }
+
+    /// An empty set with `server`'s message limit, TLS and bearer-token settings loaded.
+    pub fn for_server(server: &ServerConfig) -> Result<Self, ServeError> {
+        let mut set = Self::with_max_message_bytes(server.max_message_bytes);
+        set.tls = server.tls.as_ref().map(ServerTls::load).transpose()?;
+        set.tokens = server.auth.as_ref().map(ServerAuth::load).transpose()?;
+        Ok(set)
     }
 
     /// Adds a generated `*ServiceServer`.
@@ -127,7 +146,13 @@ pub async fn serve(
         .add_service(reflection_v1alpha);
 
     let local_addr = listener.local_addr().ok();
-    tracing::info!(addr = ?local_addr, services = ?names, "serving");
+    tracing::info!(
+        addr = ?local_addr,
+        services = ?names,
+        tls = services.tls.is_some(),
+        auth = services.tokens.is_some(),
+        "serving"
+    );
     let drain = async move {
         shutdown.await;
         tracing::info!("shutting down: draining in-flight requests");
@@ -141,7 +166,13 @@ pub async fn serve(
             .await;
     };
 
-    Server::builder()
+    let mut server = Server::builder();
+    if let Some(tls) = services.tls {
+        server = server.tls_config(tls)?;
+    }
+    let auth = services.tokens.map(BearerAuthLayer::new);
+    server
+        .layer(tower::util::option_layer(auth))
         .trace_fn(|request| {
             let span = tracing::info_span!(
                 "grpc",

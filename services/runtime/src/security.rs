@@ -1,0 +1,346 @@
+//! TLS, mutual TLS and bearer tokens, for servers and for the clients that call them.
+//!
+//! Both are off by default: plaintext and no auth suit loopback and a pod network behind a
+//! mesh. Turn TLS on with certificate files, and auth with tokens from a file or an
+//! environment variable. Tokens are never logged (their `Debug` shows only a count), and a
+//! request without a valid token is refused with `UNAUTHENTICATED` before it reaches a
+//! service, so it touches no state. `grpc.health.v1.Health` stays open for probes.
+
+use std::{
+    future::Future,
+    path::{Path, PathBuf},
+    pin::Pin,
+    sync::Arc,
+    task::{Context, Poll},
+};
+
+use serde::{Deserialize, Serialize};
+use tonic::{
+    Status,
+    codegen::{Service, http},
+    metadata::{AsciiMetadataValue, MetadataValue},
+    transport::{Certificate, ClientTlsConfig, Endpoint, Identity, ServerTlsConfig},
+};
+
+/// `[<service>.server.tls]`: serve over TLS.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ServerTls {
+    /// PEM certificate chain of this server.
+    pub cert_path: PathBuf,
+    /// PEM private key of `cert_path`.
+    pub key_path: PathBuf,
+    /// When set, clients must present a certificate signed by this PEM CA (mutual TLS).
+    pub client_ca_path: Option<PathBuf>,
+}
+
+/// `[<service>.server.auth]`: accepted bearer tokens. At least one source must be set.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ServerAuth {
+    /// A file with one accepted token per line (blank lines and `#` comments ignored).
+    pub tokens_file: Option<PathBuf>,
+    /// An environment variable holding one accepted token.
+    pub token_env: Option<String>,
+}
+
+/// How a client reaches a server: TLS roots, its own certificate for mutual TLS, a token.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClientSecurity {
+    /// PEM CA that signed the servers' certificates; set it to use TLS (`https://` URLs).
+    pub ca_path: Option<PathBuf>,
+    /// PEM certificate and key presented to servers that require mutual TLS.
+    pub cert_path: Option<PathBuf>,
+    pub key_path: Option<PathBuf>,
+    /// Server name to verify instead of the URL's host.
+    pub domain: Option<String>,
+    /// Environment variable holding the bearer token sent with every call.
+    pub token_env: Option<String>,
+    /// File whose first line is the bearer token (alternative to `token_env`).
+    pub token_file: Option<PathBuf>,
+}
+
+/// Why security settings could not be used, naming the file or variable.
+#[derive(Debug, thiserror::Error)]
+pub enum SecurityError {
+    #[error("{}: {source}", path.display())]
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("environment variable {0} is not set")]
+    MissingEnv(String),
+    #[error("{0}")]
+    Invalid(String),
+    #[error("TLS setup failed: {0}")]
+    Tls(#[from] tonic::transport::Error),
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, SecurityError> {
+    std::fs::read(path).map_err(|source| SecurityError::Read {
+        path: path.to_owned(),
+        source,
+    })
+}
+
+fn read_env(name: &str) -> Result<String, SecurityError> {
+    std::env::var(name).map_err(|_| SecurityError::MissingEnv(name.to_owned()))
+}
+
+impl ServerTls {
+    /// Loads the certificate files.
+    pub fn load(&self) -> Result<ServerTlsConfig, SecurityError> {
+        let identity = Identity::from_pem(read(&self.cert_path)?, read(&self.key_path)?);
+        let mut config = ServerTlsConfig::new().identity(identity);
+        if let Some(ca) = &self.client_ca_path {
+            config = config.client_ca_root(Certificate::from_pem(read(ca)?));
+        }
+        Ok(config)
+    }
+}
+
+/// The accepted tokens. Compared in constant time; never printed.
+#[derive(Clone)]
+pub struct Tokens(Arc<Vec<Vec<u8>>>);
+
+impl std::fmt::Debug for Tokens {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Tokens({} accepted)", self.0.len())
+    }
+}
+
+fn token_lines(text: &str) -> impl Iterator<Item = &str> {
+    text.lines()
+        .map(str::trim)
+        .filter(|line| !line.is_empty() && !line.starts_with('#'))
+}
+
+impl ServerAuth {
+    /// Loads the accepted tokens; refuses an empty set, which would lock everyone out.
+    pub fn load(&self) -> Result<Tokens, SecurityError> {
+        let mut tokens = Vec::new();
+        if let Some(path) = &self.tokens_file {
+            let bytes = read(path)?;
+            let text = String::from_utf8_lossy(&bytes);
+            tokens.extend(token_lines(&text).map(|t| t.as_bytes().to_vec()));
+        }
+        if let Some(name) = &self.token_env {
+            tokens.push(read_env(name)?.trim().as_bytes().to_vec());
+        }
+        tokens.retain(|t| !t.is_empty());
+        if tokens.is_empty() {
+            return Err(SecurityError::Invalid(
+                "server.auth accepts no token: set tokens_file or token_env".into(),
+            ));
+        }
+        Ok(Tokens(Arc::new(tokens)))
+    }
+}
+
+impl Tokens {
+    /// Tokens given directly (tests, embedding).
+    pub fn new(tokens: impl IntoIterator<Item = String>) -> Self {
+        Self(Arc::new(
+            tokens.into_iter().map(String::into_bytes).collect(),
+        ))
+    }
+
+    fn accepts(&self, authorization: Option<&http::HeaderValue>) -> bool {
+        let Some(presented) =
+            authorization.and_then(|value| value.as_bytes().strip_prefix(b"Bearer "))
+        else {
+            return false;
+        };
+        // Look at every token, and every byte of each, whatever matches: no timing signal.
+        self.0.iter().fold(false, |accepted, token| {
+            let same_length = token.len() == presented.len();
+            let difference = token
+                .iter()
+                .zip(presented)
+                .fold(0u8, |acc, (a, b)| acc | (a ^ b));
+            accepted | (same_length & (difference == 0))
+        })
+    }
+}
+
+/// Paths served without a token, so load balancers and Kubernetes probes work.
+const OPEN_PREFIX: &str = "/grpc.health.v1.Health/";
+
+/// Tower layer that refuses requests without an accepted bearer token.
+#[derive(Debug, Clone)]
+pub struct BearerAuthLayer {
+    tokens: Tokens,
+}
+
+impl BearerAuthLayer {
+    pub fn new(tokens: Tokens) -> Self {
+        Self { tokens }
+    }
+}
+
+impl<S> tower::Layer<S> for BearerAuthLayer {
+    type Service = BearerAuth<S>;
+
+    fn layer(&self, inner: S) -> Self::Service {
+        BearerAuth {
+            inner,
+            tokens: self.tokens.clone(),
+        }
+    }
+}
+
+/// The service [`BearerAuthLayer`] wraps around a server's routes.
+#[derive(Debug, Clone)]
+pub struct BearerAuth<S> {
+    inner: S,
+    tokens: Tokens,
+}
+
+type BoxFuture<T, E> = Pin<Box<dyn Future<Output = Result<T, E>> + Send>>;
+
+impl<S, ReqBody, ResBody> Service<http::Request<ReqBody>> for BearerAuth<S>
+where
+    S: Service<http::Request<ReqBody>, Response = http::Response<ResBody>>,
+    S::Future: Send + 'static,
+    S::Error: Send + 'static,
+    ResBody: Default + Send + 'static,
+{
+    type Response = S::Response;
+    type Error = S::Error;
+    type Future = BoxFuture<Self::Response, Self::Error>;
+
+    fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Self::Error>> {
+        self.inner.poll_ready(cx)
+    }
+
+    fn call(&mut self, request: http::Request<ReqBody>) -> Self::Future {
+        let open = request.uri().path().starts_with(OPEN_PREFIX);
+        if open
+            || self
+                .tokens
+                .accepts(request.headers().get(http::header::AUTHORIZATION))
+        {
+            return Box::pin(self.inner.call(request));
+        }
+        tracing::info!(method = %request.uri().path(), "refused: missing or invalid bearer token");
+        let refusal = Status::unauthenticated("missing or invalid bearer token").into_http();
+        Box::pin(async move { Ok(refusal) })
+    }
+}
+
+impl ClientSecurity {
+    /// An endpoint for `url` with these TLS settings (TLS when `ca_path` is set).
+    pub fn endpoint(&self, url: &str) -> Result<Endpoint, SecurityError> {
+        let mut endpoint = Endpoint::from_shared(url.to_owned())
+            .map_err(|e| SecurityError::Invalid(format!("invalid URL {url:?}: {e}")))?;
+        if let Some(ca) = &self.ca_path {
+            let mut tls = ClientTlsConfig::new().ca_certificate(Certificate::from_pem(read(ca)?));
+            match (&self.cert_path, &self.key_path) {
+                (Some(cert), Some(key)) => {
+                    tls = tls.identity(Identity::from_pem(read(cert)?, read(key)?));
+                }
+                (None, None) => {}
+                _ => {
+                    return Err(SecurityError::Invalid(
+                        "cert_path and key_path go together (mutual TLS)".into(),
+                    ));
+                }
+            }
+            if let Some(domain) = &self.domain {
+                tls = tls.domain_name(domain.clone());
+            }
+            endpoint = endpoint.tls_config(tls)?;
+        }
+        Ok(endpoint)
+    }
+
+    /// The `authorization` value to send, if a token is configured.
+    pub fn bearer(&self) -> Result<Option<AsciiMetadataValue>, SecurityError> {
+        let token = match (&self.token_env, &self.token_file) {
+            (Some(name), _) => read_env(name)?,
+            (None, Some(path)) => {
+                let bytes = read(path)?;
+                let text = String::from_utf8_lossy(&bytes);
+                token_lines(&text).next().unwrap_or_default().to_owned()
+            }
+            (None, None) => return Ok(None),
+        };
+        let token = token.trim();
+        if token.is_empty() {
+            return Err(SecurityError::Invalid("the bearer token is empty".into()));
+        }
+        MetadataValue::try_from(format!("Bearer {token}"))
+            .map(Some)
+            .map_err(|_| SecurityError::Invalid("the bearer token is not printable ASCII".into()))
+    }
+}
+
+/// Adds `authorization` to a request when a token is configured.
+pub fn authorize<T>(request: &mut tonic::Request<T>, bearer: Option<&AsciiMetadataValue>) {
+    if let Some(bearer) = bearer {
+        request
+            .metadata_mut()
+            .insert("authorization", bearer.clone());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn header(value: &str) -> http::HeaderValue {
+        http::HeaderValue::from_str(value).unwrap()
+    }
+
+    #[test]
+    fn only_exact_bearer_tokens_are_accepted() {
+        let tokens = Tokens::new(["s3cret".to_string(), "other".to_string()]);
+        assert!(tokens.accepts(Some(&header("Bearer s3cret"))));
+        assert!(tokens.accepts(Some(&header("Bearer other"))));
+        for refused in [
+            "Bearer s3cre",
+            "Bearer s3cret2",
+            "s3cret",
+            "Basic s3cret",
+            "Bearer ",
+        ] {
+            assert!(!tokens.accepts(Some(&header(refused))), "{refused}");
+        }
+        assert!(!tokens.accepts(None));
+    }
+
+    #[test]
+    fn tokens_never_print() {
+        let tokens = Tokens::new(["s3cret".to_string()]);
+        assert_eq!(format!("{tokens:?}"), "Tokens(1 accepted)");
+        let layer = BearerAuthLayer::new(tokens);
+        assert!(!format!("{layer:?}").contains("s3cret"));
+    }
+
+    #[test]
+    fn token_files_skip_comments_and_an_empty_set_is_refused() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("tokens");
+        std::fs::write(&path, "# robots\n\n  alpha  \nbeta\n").unwrap();
+        let auth = ServerAuth {
+            tokens_file: Some(path.clone()),
+            token_env: None,
+        };
+        let tokens = auth.load().unwrap();
+        assert!(tokens.accepts(Some(&header("Bearer alpha"))));
+        assert!(tokens.accepts(Some(&header("Bearer beta"))));
+        std::fs::write(&path, "# nothing\n").unwrap();
+        assert!(
+            auth.load()
+                .unwrap_err()
+                .to_string()
+                .contains("accepts no token")
+        );
+        let client = ClientSecurity {
+            token_file: Some(path),
+            ..Default::default()
+        };
+        assert!(client.bearer().is_err());
+    }
+}

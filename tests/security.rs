@@ -1,0 +1,178 @@
+//! TLS, mutual TLS and bearer tokens on a real server: a plaintext client, a client without a
+//! certificate and a wrong token are refused, touching no state; the right client is served;
+//! health stays open for probes.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a failed step fails the test"
+)]
+
+use std::{path::Path, time::Duration};
+
+use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
+use grapheqa_proto::v1::{
+    EnvironmentTarget, ListEpisodesRequest, RunEpisodeRequest, SceneSpec,
+    orchestrator_service_client::OrchestratorServiceClient, scene_spec,
+};
+use grapheqa_runtime::{
+    ServerConfig, ServiceSet,
+    security::{ClientSecurity, ServerAuth, ServerTls, authorize},
+};
+use grapheqa_tests::TestServer;
+use rcgen::{BasicConstraints, CertificateParams, CertifiedIssuer, IsCa, KeyPair};
+use tonic::Code;
+use tonic_health::pb::{HealthCheckRequest, health_client::HealthClient};
+
+/// A CA, a server certificate for 127.0.0.1/localhost and a client certificate, as PEM files.
+fn write_pki(dir: &Path) {
+    let mut ca_params = CertificateParams::new(Vec::<String>::new()).unwrap();
+    ca_params.is_ca = IsCa::Ca(BasicConstraints::Unconstrained);
+    let ca = CertifiedIssuer::self_signed(ca_params, KeyPair::generate().unwrap()).unwrap();
+    std::fs::write(dir.join("ca.pem"), ca.pem()).unwrap();
+    for (name, names) in [
+        (
+            "server",
+            vec!["localhost".to_string(), "127.0.0.1".to_string()],
+        ),
+        ("client", vec!["robot-1".to_string()]),
+    ] {
+        let key = KeyPair::generate().unwrap();
+        let cert = CertificateParams::new(names)
+            .unwrap()
+            .signed_by(&key, &ca)
+            .unwrap();
+        std::fs::write(dir.join(format!("{name}.pem")), cert.pem()).unwrap();
+        std::fs::write(dir.join(format!("{name}.key")), key.serialize_pem()).unwrap();
+    }
+}
+
+async fn secured_server(dir: &Path) -> TestServer {
+    std::fs::write(dir.join("tokens"), "# accepted\nrobot-token\n").unwrap();
+    let config = OrchestratorConfig {
+        record_dir: dir.join("episodes"),
+        server: ServerConfig {
+            tls: Some(ServerTls {
+                cert_path: dir.join("server.pem"),
+                key_path: dir.join("server.key"),
+                client_ca_path: Some(dir.join("ca.pem")),
+            }),
+            auth: Some(ServerAuth {
+                tokens_file: Some(dir.join("tokens")),
+                token_env: None,
+            }),
+            ..ServerConfig::on_port(0)
+        },
+        ..OrchestratorConfig::default()
+    };
+    let set = ServiceSet::for_server(&config.server)
+        .unwrap()
+        .add_service(OrchestratorGrpc::server(&config).unwrap());
+    TestServer::start(set).await
+}
+
+fn client_security(dir: &Path, with_cert: bool) -> ClientSecurity {
+    ClientSecurity {
+        ca_path: Some(dir.join("ca.pem")),
+        cert_path: with_cert.then(|| dir.join("client.pem")),
+        key_path: with_cert.then(|| dir.join("client.key")),
+        domain: Some("localhost".into()),
+        ..Default::default()
+    }
+}
+
+async fn tls_client(
+    server: &TestServer,
+    security: &ClientSecurity,
+) -> Result<OrchestratorServiceClient<tonic::transport::Channel>, tonic::transport::Error> {
+    let channel = security
+        .endpoint(&format!("https://{}", server.addr))
+        .unwrap()
+        .connect_timeout(Duration::from_secs(5))
+        .connect()
+        .await?;
+    Ok(OrchestratorServiceClient::new(channel))
+}
+
+fn with_token<T>(message: T, token: &str) -> tonic::Request<T> {
+    let mut request = tonic::Request::new(message);
+    let bearer = format!("Bearer {token}").parse().unwrap();
+    authorize(&mut request, Some(&bearer));
+    request
+}
+
+fn episode_request() -> RunEpisodeRequest {
+    RunEpisodeRequest {
+        question: "Is there a kettle?".into(),
+        environment: Some(EnvironmentTarget {
+            scene: Some(SceneSpec {
+                scene: Some(scene_spec::Scene::HouseSeed(1)),
+                floor: 0,
+            }),
+            ..Default::default()
+        }),
+        ..Default::default()
+    }
+}
+
+#[tokio::test]
+async fn tls_and_token_gate_every_rpc_but_health() {
+    let dir = tempfile::tempdir().unwrap();
+    write_pki(dir.path());
+    let server = secured_server(dir.path()).await;
+
+    // Plaintext is refused: the server speaks only TLS.
+    let mut plaintext = OrchestratorServiceClient::new(server.channel().await);
+    let status = plaintext
+        .list_episodes(with_token(ListEpisodesRequest {}, "robot-token"))
+        .await
+        .unwrap_err();
+    assert_ne!(status.code(), Code::Ok, "{status:?}");
+
+    // TLS without a client certificate is refused by mutual TLS.
+    let no_cert = match tls_client(&server, &client_security(dir.path(), false)).await {
+        Ok(mut client) => client
+            .list_episodes(with_token(ListEpisodesRequest {}, "robot-token"))
+            .await
+            .is_err(),
+        Err(_) => true,
+    };
+    assert!(no_cert, "a client without a certificate was served");
+
+    let mut client = tls_client(&server, &client_security(dir.path(), true))
+        .await
+        .unwrap();
+    // No token and a wrong token: UNAUTHENTICATED, and the episode is never started.
+    let status = client.run_episode(episode_request()).await.unwrap_err();
+    assert_eq!(status.code(), Code::Unauthenticated, "{status:?}");
+    let status = client
+        .run_episode(with_token(episode_request(), "robot-tokens"))
+        .await
+        .unwrap_err();
+    assert_eq!(status.code(), Code::Unauthenticated, "{status:?}");
+
+    // The right token is served, and shows no episode was created by the refused calls.
+    let listed = client
+        .list_episodes(with_token(ListEpisodesRequest {}, "robot-token"))
+        .await
+        .unwrap()
+        .into_inner();
+    assert!(listed.records.is_empty(), "{listed:?}");
+    assert!(!dir.path().join("episodes").exists());
+
+    // Health needs no token, so probes work.
+    let tls_channel = client_security(dir.path(), true)
+        .endpoint(&format!("https://{}", server.addr))
+        .unwrap()
+        .connect()
+        .await
+        .unwrap();
+    let health = HealthClient::new(tls_channel)
+        .check(HealthCheckRequest::default())
+        .await
+        .unwrap()
+        .into_inner();
+    assert_eq!(health.status, 1, "{health:?}");
+
+    server.stop().await.unwrap();
+}
