@@ -1,6 +1,6 @@
 //! The HTTP layer under every model backend: connect and request timeouts, and bounded retries
 //! with exponential backoff and jitter on 429, 5xx, timeouts and connection errors, honouring
-//! `Retry-After` (delta-seconds). Other 4xx fail at once. Header values are never logged, and
+//! `Retry-After` (seconds or HTTP date). Other 4xx fail at once. Header values are never logged, and
 //! API keys travel in headers marked sensitive.
 
 use std::time::Duration;
@@ -76,16 +76,17 @@ fn snippet(text: &str) -> String {
     s
 }
 
-/// `Retry-After` as delta-seconds; the HTTP-date form falls back to our own backoff.
+/// `Retry-After` as delta-seconds or an HTTP date (a date in the past means now).
 fn retry_after(headers: &HeaderMap) -> Option<Duration> {
-    let value = headers
-        .get(RETRY_AFTER)?
-        .to_str()
-        .ok()?
-        .trim()
-        .parse::<f64>()
-        .ok()?;
-    (value.is_finite() && value >= 0.0).then(|| Duration::from_secs_f64(value))
+    let text = headers.get(RETRY_AFTER)?.to_str().ok()?.trim();
+    if let Ok(seconds) = text.parse::<f64>() {
+        return (seconds.is_finite() && seconds >= 0.0).then(|| Duration::from_secs_f64(seconds));
+    }
+    let at = httpdate::parse_http_date(text).ok()?;
+    Some(
+        at.duration_since(std::time::SystemTime::now())
+            .unwrap_or(Duration::ZERO),
+    )
 }
 
 impl HttpClient {
@@ -229,7 +230,7 @@ mod tests {
     }
 
     #[test]
-    fn retry_after_reads_delta_seconds_only() {
+    fn retry_after_reads_seconds_and_dates() {
         let mut headers = HeaderMap::new();
         headers.insert(RETRY_AFTER, HeaderValue::from_static("2"));
         assert_eq!(retry_after(&headers), Some(Duration::from_secs(2)));
@@ -237,6 +238,15 @@ mod tests {
             RETRY_AFTER,
             HeaderValue::from_static("Wed, 21 Oct 2015 07:28:00 GMT"),
         );
+        assert_eq!(retry_after(&headers), Some(Duration::ZERO));
+        let later = httpdate::fmt_http_date(std::time::SystemTime::now() + Duration::from_secs(30));
+        headers.insert(RETRY_AFTER, HeaderValue::from_str(&later).unwrap());
+        let wait = retry_after(&headers).unwrap();
+        assert!(
+            wait > Duration::from_secs(28) && wait <= Duration::from_secs(30),
+            "{wait:?}"
+        );
+        headers.insert(RETRY_AFTER, HeaderValue::from_static("soon"));
         assert_eq!(retry_after(&headers), None);
     }
 
