@@ -396,3 +396,57 @@ async fn locates_by_the_nearest_named_object_when_no_option_names_a_room() {
     assert_eq!(decision.answer, nearer, "{}", decision.explanation_answer);
     assert!(decision.is_confident);
 }
+
+/// Whatever the graph holds, the baseline's reply passes the same validation as a model's:
+/// empty graphs, objects outside any room, frontiers only, open-vocabulary questions, options
+/// that are all padding.
+#[tokio::test]
+async fn every_reply_is_valid_on_degenerate_inputs() {
+    let planner = planner();
+    let full = fixture::small_house();
+    let mut outside = full.clone();
+    outside
+        .objects
+        .iter_mut()
+        .for_each(|o| o.room_id = "room_99".into());
+    let mut frontiers_only = SceneGraph::default();
+    frontiers_only.frontiers = vec![FrontierNode {
+        id: "frontier_7".into(),
+        ..Default::default()
+    }];
+    let graphs = [
+        SceneGraph::default(),
+        outside,
+        frontiers_only,
+        fixture::large_house(),
+        full,
+    ];
+    let questions = [
+        ("How many chairs are there?", vec!["1", "2"]),
+        ("Is the tv on?", vec!["Yes", "No"]),
+        ("What is this?", vec![]),
+        (
+            "Where is the kettle?",
+            vec!["(Do not choose this option)", "(Do not choose this option)"],
+        ),
+        (
+            "Where is the unicorn?",
+            vec!["In the kitchen", "In the garage"],
+        ),
+    ];
+    for graph in &graphs {
+        for (text, choices) in &questions {
+            let choices: Vec<String> = choices.iter().map(|c| (*c).to_owned()).collect();
+            let decision = decide(&planner, graph, text, &choices, Vec::new()).await;
+            assert!((0.0..=1.0).contains(&decision.confidence_level));
+            let offers =
+                !graph.frontiers.is_empty() || graph.objects.iter().any(|o| o.room_id != "room_99");
+            assert_eq!(
+                decision.steps.is_empty(),
+                !offers,
+                "{text}: {:?}",
+                decision.steps
+            );
+        }
+    }
+}
