@@ -409,11 +409,13 @@ async fn every_reply_is_valid_on_degenerate_inputs() {
         .objects
         .iter_mut()
         .for_each(|o| o.room_id = "room_99".into());
-    let mut frontiers_only = SceneGraph::default();
-    frontiers_only.frontiers = vec![FrontierNode {
-        id: "frontier_7".into(),
+    let frontiers_only = SceneGraph {
+        frontiers: vec![FrontierNode {
+            id: "frontier_7".into(),
+            ..Default::default()
+        }],
         ..Default::default()
-    }];
+    };
     let graphs = [
         SceneGraph::default(),
         outside,
