@@ -1,7 +1,8 @@
 //! The library half of the `grapheqa` command: how each service is built from its
 //! configuration ([`services`]) and how all of them run in one process on loopback ports
-//! ([`stack`]), shared by `grapheqa serve`, `ask`, `demo` and the cross-service tests.
+//! ([`stack`]), benchmarks ([`benchmark`]), shared by `grapheqa serve`, `ask`, `demo` and the cross-service tests.
 
+pub mod benchmark;
 pub mod client;
 pub mod services;
 pub mod stack;

@@ -1,0 +1,42 @@
+//! Benchmarks: datasets as episode specs ([`datasets`]), deterministic shards ([`shard`]),
+//! append-only result files that resume ([`results`]), the concurrent runner ([`runner`]) and
+//! the paper's tables ([`report`]).
+
+pub mod datasets;
+pub mod report;
+pub mod results;
+pub mod runner;
+pub mod shard;
+
+use serde::{Deserialize, Serialize};
+
+/// Where an episode happens.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Scene {
+    /// A simulator house.
+    HouseSeed(u64),
+    /// A scene an external environment knows (an HM3D scene for a Habitat bridge).
+    SceneId(String),
+}
+
+/// One question to run, from any dataset.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeSpec {
+    /// Unique within the benchmark; results are keyed by it.
+    pub id: String,
+    pub dataset: String,
+    /// HM-EQA's label (identification, count, existence, state, location) or OpenEQA's category.
+    pub category: String,
+    pub question: String,
+    /// Empty for open-vocabulary questions.
+    pub choices: Vec<String>,
+    /// The correct letter for multiple choice.
+    pub answer_key: Option<String>,
+    /// The correct answer's text (the choice, or OpenEQA's free-form answer).
+    pub answer_text: Option<String>,
+    pub scene: Scene,
+    pub floor: u32,
+    /// Start pose in the z-up world (x, y metres, yaw radians); none lets the environment pick.
+    pub start_pose: Option<[f64; 3]>,
+}

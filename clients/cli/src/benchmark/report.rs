@@ -1,0 +1,235 @@
+//! The paper's tables from a results file: Table 1 (success, planning steps and trajectory
+//! length over successes), success per category, and token and latency statistics.
+//!
+//! Averages of steps and length divide by the number of successes (the reference script divides
+//! by the number of episodes, which understates both).
+
+use std::{collections::BTreeMap, fmt::Write as _};
+
+use super::results::EpisodeLine;
+
+/// HM-EQA's categories in the paper's order (HM-EQA's `label` spells counting `count`).
+const CATEGORIES: [&str; 5] = ["identification", "count", "existence", "state", "location"];
+
+/// Table 1's row for one planner.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    pub planner: String,
+    pub episodes: usize,
+    pub failed: usize,
+    /// Episodes whose success is known (multiple choice with an answer key).
+    pub scored: usize,
+    pub successes: usize,
+    pub success_pct: f64,
+    pub mean_steps_successes: f64,
+    pub mean_length_successes_m: f64,
+    pub prompt_tokens_per_step: f64,
+    pub completion_tokens_per_step: f64,
+}
+
+fn mean(total: f64, n: usize) -> f64 {
+    if n == 0 { 0.0 } else { total / n as f64 }
+}
+
+fn by_planner(lines: &[EpisodeLine]) -> BTreeMap<&str, Vec<&EpisodeLine>> {
+    let mut groups: BTreeMap<&str, Vec<&EpisodeLine>> = BTreeMap::new();
+    for line in lines {
+        groups.entry(line.planner.as_str()).or_default().push(line);
+    }
+    groups
+}
+
+fn summarise(planner: &str, lines: &[&EpisodeLine]) -> Summary {
+    let successes: Vec<_> = lines.iter().filter(|l| l.success == Some(true)).collect();
+    let scored = lines.iter().filter(|l| l.success.is_some()).count();
+    let steps: u64 = lines.iter().map(|l| u64::from(l.planning_steps)).sum();
+    Summary {
+        planner: planner.into(),
+        episodes: lines.len(),
+        failed: lines.iter().filter(|l| l.failure.is_some()).count(),
+        scored,
+        successes: successes.len(),
+        success_pct: 100.0 * mean(successes.len() as f64, scored),
+        mean_steps_successes: mean(
+            successes.iter().map(|l| f64::from(l.planning_steps)).sum(),
+            successes.len(),
+        ),
+        mean_length_successes_m: mean(
+            successes.iter().map(|l| l.trajectory_length_m).sum(),
+            successes.len(),
+        ),
+        prompt_tokens_per_step: mean(
+            lines.iter().map(|l| l.prompt_tokens as f64).sum(),
+            steps as usize,
+        ),
+        completion_tokens_per_step: mean(
+            lines.iter().map(|l| l.completion_tokens as f64).sum(),
+            steps as usize,
+        ),
+    }
+}
+
+/// Table 1, one row per planner.
+pub fn summaries(lines: &[EpisodeLine]) -> Vec<Summary> {
+    by_planner(lines)
+        .into_iter()
+        .map(|(planner, lines)| summarise(planner, &lines))
+        .collect()
+}
+
+/// Success % per planner and category (None where a category has no scored episode).
+pub fn by_category(lines: &[EpisodeLine]) -> BTreeMap<String, BTreeMap<String, Option<f64>>> {
+    let mut categories: Vec<String> = CATEGORIES.iter().map(|c| (*c).to_owned()).collect();
+    for line in lines {
+        if !categories.contains(&line.category) {
+            categories.push(line.category.clone());
+        }
+    }
+    by_planner(lines)
+        .into_iter()
+        .map(|(planner, lines)| {
+            let row = categories
+                .iter()
+                .map(|category| {
+                    let scored: Vec<_> = lines
+                        .iter()
+                        .filter(|l| &l.category == category && l.success.is_some())
+                        .collect();
+                    let wins = scored.iter().filter(|l| l.success == Some(true)).count();
+                    let pct = (!scored.is_empty()).then(|| 100.0 * mean(wins as f64, scored.len()));
+                    (category.clone(), pct)
+                })
+                .collect();
+            (planner.to_owned(), row)
+        })
+        .collect()
+}
+
+/// Mean milliseconds per call of each stage, over all episodes.
+pub fn latencies(lines: &[EpisodeLine]) -> BTreeMap<String, f64> {
+    let mut totals: BTreeMap<String, (f64, u64)> = BTreeMap::new();
+    for line in lines {
+        for (stage, (ms, calls)) in &line.latency_ms {
+            let entry = totals.entry(stage.clone()).or_default();
+            entry.0 += ms;
+            entry.1 += u64::from(*calls);
+        }
+    }
+    totals
+        .into_iter()
+        .map(|(stage, (ms, calls))| (stage, mean(ms, calls as usize)))
+        .collect()
+}
+
+/// The report as Markdown.
+pub fn markdown(lines: &[EpisodeLine]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "## Table 1\n");
+    let _ = writeln!(
+        out,
+        "| planner | episodes | failed | success % | planning steps (successes) | trajectory m (successes) | prompt tokens / step | completion tokens / step |"
+    );
+    let _ = writeln!(out, "|---|---:|---:|---:|---:|---:|---:|---:|");
+    for s in summaries(lines) {
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {:.1} | {:.2} | {:.1} | {:.0} | {:.0} |",
+            s.planner,
+            s.episodes,
+            s.failed,
+            s.success_pct,
+            s.mean_steps_successes,
+            s.mean_length_successes_m,
+            s.prompt_tokens_per_step,
+            s.completion_tokens_per_step
+        );
+    }
+    let table = by_category(lines);
+    if let Some(first) = table.values().next() {
+        let _ = writeln!(out, "\n## Success % per category\n");
+        let _ = writeln!(
+            out,
+            "| planner | {} |",
+            first.keys().cloned().collect::<Vec<_>>().join(" | ")
+        );
+        let _ = writeln!(out, "|---|{}", "---:|".repeat(first.len()));
+        for (planner, row) in &table {
+            let cells: Vec<String> = row
+                .values()
+                .map(|pct| pct.map_or_else(|| "–".into(), |p| format!("{p:.1}")))
+                .collect();
+            let _ = writeln!(out, "| {planner} | {} |", cells.join(" | "));
+        }
+    }
+    let stages = latencies(lines);
+    if !stages.is_empty() {
+        let _ = writeln!(out, "\n## Latency per call\n");
+        let _ = writeln!(out, "| stage | mean ms |");
+        let _ = writeln!(out, "|---|---:|");
+        for (stage, ms) in stages {
+            let _ = writeln!(out, "| {stage} | {ms:.1} |");
+        }
+    }
+    out
+}
+
+/// Table 1 as CSV.
+pub fn csv(lines: &[EpisodeLine]) -> String {
+    let mut out = String::from(
+        "planner,episodes,failed,scored,successes,success_pct,mean_steps_successes,mean_length_successes_m,prompt_tokens_per_step,completion_tokens_per_step\n",
+    );
+    for s in summaries(lines) {
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{:.2},{:.3},{:.3},{:.1},{:.1}",
+            s.planner,
+            s.episodes,
+            s.failed,
+            s.scored,
+            s.successes,
+            s.success_pct,
+            s.mean_steps_successes,
+            s.mean_length_successes_m,
+            s.prompt_tokens_per_step,
+            s.completion_tokens_per_step
+        );
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::benchmark::results::tests::line;
+
+    #[test]
+    fn table_one_divides_by_successes_as_computed_by_hand() {
+        let mut lines = vec![
+            line("a", "count", true, 2, 4.0),
+            line("b", "count", false, 10, 30.0),
+            line("c", "state", true, 4, 8.0),
+            line("d", "state", false, 6, 1.0),
+        ];
+        lines[3].failure = Some("planner: down".into());
+        let s = &summaries(&lines)[0];
+        assert_eq!((s.episodes, s.failed, s.successes, s.scored), (4, 1, 2, 4));
+        assert_eq!(s.success_pct, 50.0);
+        // Over the two successes: (2 + 4) / 2 and (4 + 8) / 2, not over all four episodes.
+        assert_eq!(s.mean_steps_successes, 3.0);
+        assert_eq!(s.mean_length_successes_m, 6.0);
+        // 400 prompt tokens over 22 planning steps.
+        assert!((s.prompt_tokens_per_step - 400.0 / 22.0).abs() < 1e-9);
+        let categories = &by_category(&lines)["heuristic"];
+        assert_eq!(categories["count"], Some(50.0));
+        assert_eq!(categories["state"], Some(50.0));
+        assert_eq!(categories["existence"], None);
+        assert!(markdown(&lines).contains("| heuristic | 4 | 1 | 50.0 | 3.00 | 6.0 |"));
+        assert!(
+            csv(&lines)
+                .lines()
+                .nth(1)
+                .unwrap()
+                .starts_with("heuristic,4,1,4,2,50.00,3.000,6.000")
+        );
+    }
+}

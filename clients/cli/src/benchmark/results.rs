@@ -1,0 +1,285 @@
+//! One JSON line per finished episode, appended, flushed and fsynced before the next, so a
+//! killed run loses at most the episode in flight and a rerun skips what is done.
+
+use std::{
+    collections::{BTreeMap, BTreeSet, HashSet},
+    fs::{File, OpenOptions},
+    io::{self, BufRead, BufReader, Seek, SeekFrom, Write},
+    path::{Path, PathBuf},
+};
+
+use serde::{Deserialize, Serialize};
+
+use super::shard::Shard;
+
+/// The record of one episode.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeLine {
+    pub id: String,
+    pub dataset: String,
+    pub category: String,
+    /// The planner configuration's name (`heuristic`, `gpt-4o`, ...), for comparing runs.
+    pub planner: String,
+    /// `i/n` when the run was sharded.
+    pub shard: Option<String>,
+    pub question: String,
+    pub answer_key: Option<String>,
+    pub answer: String,
+    pub confident: bool,
+    /// Known for multiple choice with an answer key.
+    pub success: Option<bool>,
+    pub planning_steps: u32,
+    pub trajectory_length_m: f64,
+    pub prompt_tokens: u64,
+    pub completion_tokens: u64,
+    /// Total milliseconds and calls per pipeline stage.
+    pub latency_ms: BTreeMap<String, (f64, u32)>,
+    pub wall_ms: f64,
+    /// Set when the episode failed: the stage and why.
+    pub failure: Option<String>,
+}
+
+/// An append-only results file.
+#[derive(Debug)]
+pub struct ResultsFile {
+    path: PathBuf,
+    file: File,
+    done: HashSet<String>,
+}
+
+/// Reads every complete line of a results file; a torn last line (a kill mid-write) is
+/// ignored, and reported as the byte length of the intact prefix.
+pub fn read_lines(path: &Path) -> io::Result<(Vec<EpisodeLine>, u64)> {
+    let file = match File::open(path) {
+        Ok(file) => file,
+        Err(error) if error.kind() == io::ErrorKind::NotFound => return Ok((Vec::new(), 0)),
+        Err(error) => return Err(error),
+    };
+    let mut reader = BufReader::new(file);
+    let mut lines = Vec::new();
+    let mut intact = 0u64;
+    let mut buffer = String::new();
+    loop {
+        buffer.clear();
+        let read = reader.read_line(&mut buffer)?;
+        if read == 0 || !buffer.ends_with('\n') {
+            break;
+        }
+        match serde_json::from_str::<EpisodeLine>(buffer.trim_end()) {
+            Ok(line) => lines.push(line),
+            Err(error) => {
+                return Err(io::Error::new(
+                    io::ErrorKind::InvalidData,
+                    format!("{}: line {}: {error}", path.display(), lines.len() + 1),
+                ));
+            }
+        }
+        intact += read as u64;
+    }
+    Ok((lines, intact))
+}
+
+impl ResultsFile {
+    /// Opens (or creates) `path`, dropping a torn last line so appends stay line-aligned.
+    pub fn open(path: &Path) -> io::Result<Self> {
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent)?;
+        }
+        let (lines, intact) = read_lines(path)?;
+        let mut file = OpenOptions::new()
+            .create(true)
+            .read(true)
+            .write(true)
+            .truncate(false)
+            .open(path)?;
+        if file.metadata()?.len() != intact {
+            file.set_len(intact)?;
+            file.sync_all()?;
+        }
+        file.seek(SeekFrom::End(0))?;
+        Ok(Self {
+            path: path.to_owned(),
+            file,
+            done: lines.into_iter().map(|line| line.id).collect(),
+        })
+    }
+
+    pub fn is_done(&self, id: &str) -> bool {
+        self.done.contains(id)
+    }
+
+    pub fn done_count(&self) -> usize {
+        self.done.len()
+    }
+
+    /// Appends one line and makes it durable before returning.
+    pub fn append(&mut self, line: &EpisodeLine) -> io::Result<()> {
+        if !self.done.insert(line.id.clone()) {
+            return Ok(());
+        }
+        let mut json = serde_json::to_vec(line).map_err(io::Error::other)?;
+        json.push(b'\n');
+        self.file.write_all(&json)?;
+        self.file.sync_data()
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+/// Why shard files cannot be merged.
+#[derive(Debug, thiserror::Error)]
+pub enum MergeError {
+    #[error(transparent)]
+    Io(#[from] io::Error),
+    #[error("no shard files (episodes.shard-I-of-N.jsonl) in {0}")]
+    Nothing(String),
+    #[error("shard files disagree on the shard count: {0:?}")]
+    Counts(BTreeSet<u32>),
+    #[error("shards missing: {0:?} of {1}")]
+    Missing(Vec<u32>, u32),
+    #[error("episode {id} appears in more than one shard ({first} and {second})")]
+    Overlap {
+        id: String,
+        first: String,
+        second: String,
+    },
+}
+
+fn shard_of_file(path: &Path) -> Option<Shard> {
+    let name = path.file_name()?.to_str()?;
+    let middle = name
+        .strip_prefix("episodes.shard-")?
+        .strip_suffix(".jsonl")?;
+    let (index, count) = middle.split_once("-of-")?;
+    format!("{index}/{count}").parse().ok()
+}
+
+/// Joins `dir`'s shard files into `dir/episodes.jsonl`, refusing a missing shard, mixed shard
+/// counts, or an episode in two shards. Returns the number of episodes.
+pub fn merge(dir: &Path) -> Result<usize, MergeError> {
+    let mut shards: Vec<(Shard, PathBuf)> = std::fs::read_dir(dir)?
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter_map(|path| shard_of_file(&path).map(|shard| (shard, path)))
+        .collect();
+    shards.sort();
+    let Some((first, _)) = shards.first() else {
+        return Err(MergeError::Nothing(dir.display().to_string()));
+    };
+    let counts: BTreeSet<u32> = shards.iter().map(|(s, _)| s.count).collect();
+    if counts.len() > 1 {
+        return Err(MergeError::Counts(counts));
+    }
+    let count = first.count;
+    let present: BTreeSet<u32> = shards.iter().map(|(s, _)| s.index).collect();
+    let missing: Vec<u32> = (0..count).filter(|i| !present.contains(i)).collect();
+    if !missing.is_empty() {
+        return Err(MergeError::Missing(missing, count));
+    }
+    let mut owner: BTreeMap<String, String> = BTreeMap::new();
+    let mut merged = Vec::new();
+    for (shard, path) in &shards {
+        let (lines, _) = read_lines(path)?;
+        for line in lines {
+            if let Some(first) = owner.insert(line.id.clone(), shard.to_string()) {
+                return Err(MergeError::Overlap {
+                    id: line.id,
+                    first,
+                    second: shard.to_string(),
+                });
+            }
+            merged.push(line);
+        }
+    }
+    let target = dir.join("episodes.jsonl");
+    let temporary = dir.join(".episodes.jsonl.tmp");
+    {
+        let mut file = File::create(&temporary)?;
+        for line in &merged {
+            serde_json::to_writer(&mut file, line).map_err(io::Error::other)?;
+            file.write_all(b"\n")?;
+        }
+        file.sync_all()?;
+    }
+    std::fs::rename(&temporary, &target)?;
+    Ok(merged.len())
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    pub(crate) fn line(
+        id: &str,
+        category: &str,
+        success: bool,
+        steps: u32,
+        length: f64,
+    ) -> EpisodeLine {
+        EpisodeLine {
+            id: id.into(),
+            dataset: "synth".into(),
+            category: category.into(),
+            planner: "heuristic".into(),
+            shard: None,
+            question: "q".into(),
+            answer_key: Some("A".into()),
+            answer: if success { "A".into() } else { "B".into() },
+            confident: true,
+            success: Some(success),
+            planning_steps: steps,
+            trajectory_length_m: length,
+            prompt_tokens: 100,
+            completion_tokens: 10,
+            latency_ms: BTreeMap::new(),
+            wall_ms: 5.0,
+            failure: None,
+        }
+    }
+
+    #[test]
+    fn a_torn_last_line_is_dropped_and_appends_resume() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("episodes.jsonl");
+        let mut file = ResultsFile::open(&path).unwrap();
+        file.append(&line("a", "count", true, 2, 3.0)).unwrap();
+        file.append(&line("b", "count", false, 4, 1.0)).unwrap();
+        drop(file);
+        // A kill in the middle of writing the third line.
+        let mut raw = OpenOptions::new().append(true).open(&path).unwrap();
+        raw.write_all(br#"{"id":"c","data"#).unwrap();
+        drop(raw);
+
+        let mut resumed = ResultsFile::open(&path).unwrap();
+        assert!(resumed.is_done("a") && resumed.is_done("b") && !resumed.is_done("c"));
+        resumed.append(&line("c", "state", true, 1, 0.5)).unwrap();
+        // Appending a finished episode again writes nothing.
+        resumed.append(&line("a", "count", true, 2, 3.0)).unwrap();
+        let (lines, _) = read_lines(&path).unwrap();
+        let ids: Vec<_> = lines.iter().map(|l| l.id.as_str()).collect();
+        assert_eq!(ids, ["a", "b", "c"]);
+    }
+
+    #[test]
+    fn merge_refuses_missing_and_overlapping_shards() {
+        let dir = tempfile::tempdir().unwrap();
+        let write = |shard: &str, ids: &[&str]| {
+            let shard: Shard = shard.parse().unwrap();
+            let mut file = ResultsFile::open(&dir.path().join(shard.file_name())).unwrap();
+            for id in ids {
+                file.append(&line(id, "count", true, 1, 1.0)).unwrap();
+            }
+        };
+        write("0/3", &["a", "d"]);
+        write("2/3", &["c"]);
+        assert!(matches!(merge(dir.path()), Err(MergeError::Missing(m, 3)) if m == vec![1]));
+        write("1/3", &["b", "a"]);
+        assert!(matches!(merge(dir.path()), Err(MergeError::Overlap { id, .. }) if id == "a"));
+        std::fs::remove_file(dir.path().join("episodes.shard-1-of-3.jsonl")).unwrap();
+        write("1/3", &["b"]);
+        assert_eq!(merge(dir.path()).unwrap(), 4);
+        let (lines, _) = read_lines(&dir.path().join("episodes.jsonl")).unwrap();
+        assert_eq!(lines.len(), 4);
+    }
+}

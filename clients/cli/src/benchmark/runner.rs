@@ -1,0 +1,211 @@
+//! Runs episode specs against an orchestrator, `workers` at a time, appending one result line
+//! per episode as it ends and skipping those already in the results file.
+
+use std::{
+    sync::Arc,
+    time::{Duration, Instant},
+};
+
+use anyhow::Context as _;
+use grapheqa_proto::{
+    MAX_MESSAGE_BYTES, MessageLimits,
+    v1::{
+        EnvironmentTarget, LoopOverrides, Pose2D, RunEpisodeRequest, SceneSpec,
+        orchestrator_service_client::OrchestratorServiceClient, run_episode_response::Event,
+        scene_spec,
+    },
+};
+use grapheqa_runtime::security::{ClientSecurity, authorize};
+use indicatif::ProgressBar;
+use tokio::{sync::Semaphore, task::JoinSet};
+use tonic::transport::Channel;
+
+use super::{EpisodeSpec, Scene, results::EpisodeLine, results::ResultsFile, shard::Shard};
+
+/// How to run.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    pub orchestrator_url: String,
+    pub security: ClientSecurity,
+    /// Episodes in flight at once.
+    pub workers: usize,
+    /// Name of the planner configuration, recorded on every line.
+    pub planner: String,
+    pub shard: Option<Shard>,
+    pub max_steps: Option<u32>,
+}
+
+/// What a run did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunStats {
+    pub ran: usize,
+    pub skipped: usize,
+    pub successes: usize,
+    pub failed: usize,
+    pub elapsed: Duration,
+}
+
+impl RunStats {
+    pub fn episodes_per_minute(&self) -> f64 {
+        self.ran as f64 / self.elapsed.as_secs_f64().max(1e-9) * 60.0
+    }
+}
+
+fn request(spec: &EpisodeSpec, max_steps: Option<u32>) -> RunEpisodeRequest {
+    let scene = match &spec.scene {
+        Scene::HouseSeed(seed) => scene_spec::Scene::HouseSeed(*seed),
+        Scene::SceneId(id) => scene_spec::Scene::SceneId(id.clone()),
+    };
+    RunEpisodeRequest {
+        question: spec.question.clone(),
+        choices: spec.choices.clone(),
+        environment: Some(EnvironmentTarget {
+            scene: Some(SceneSpec {
+                scene: Some(scene),
+                floor: spec.floor,
+            }),
+            start_pose: spec
+                .start_pose
+                .map(|[x, y, yaw_rad]| Pose2D { x, y, yaw_rad }),
+            address: String::new(),
+        }),
+        overrides: Some(LoopOverrides {
+            max_steps,
+            ..Default::default()
+        }),
+        answer_key: spec.answer_key.clone().unwrap_or_default(),
+        episode_id: String::new(),
+    }
+}
+
+/// Runs one episode to its end. `Err` only when the orchestrator could not be reached or broke
+/// the stream: then nothing is recorded, so a rerun tries the episode again.
+async fn run_one(
+    mut client: OrchestratorServiceClient<Channel>,
+    spec: EpisodeSpec,
+    options: Arc<RunOptions>,
+    bearer: Option<tonic::metadata::AsciiMetadataValue>,
+) -> anyhow::Result<EpisodeLine> {
+    let started = Instant::now();
+    let mut call = tonic::Request::new(request(&spec, options.max_steps));
+    authorize(&mut call, bearer.as_ref());
+    let mut events = client
+        .run_episode(call)
+        .await
+        .with_context(|| format!("starting episode {}", spec.id))?
+        .into_inner();
+    let mut outcome = None;
+    while let Some(event) = events.message().await? {
+        match event.event {
+            Some(Event::Finished(finished)) => outcome = Some((finished.result, None)),
+            Some(Event::Failed(failed)) => {
+                outcome = Some((
+                    failed.partial,
+                    Some(format!("{}: {}", failed.stage, failed.message)),
+                ));
+            }
+            _ => {}
+        }
+    }
+    let (result, failure) =
+        outcome.with_context(|| format!("episode {}: no final event", spec.id))?;
+    let result = result.unwrap_or_default();
+    Ok(EpisodeLine {
+        id: spec.id,
+        dataset: spec.dataset,
+        category: spec.category,
+        planner: options.planner.clone(),
+        shard: options.shard.map(|s| s.to_string()),
+        question: spec.question,
+        answer_key: spec.answer_key,
+        answer: result.answer,
+        confident: result.confident,
+        success: result.success,
+        planning_steps: result.planning_steps,
+        trajectory_length_m: result.trajectory_length_m,
+        prompt_tokens: result.prompt_tokens,
+        completion_tokens: result.completion_tokens,
+        latency_ms: result
+            .latencies
+            .into_iter()
+            .map(|l| (l.stage, (l.total_ms, l.calls)))
+            .collect(),
+        wall_ms: started.elapsed().as_secs_f64() * 1e3,
+        failure,
+    })
+}
+
+/// Runs every spec not yet in `results`.
+pub async fn run(
+    specs: Vec<EpisodeSpec>,
+    results: &mut ResultsFile,
+    options: RunOptions,
+    progress: &ProgressBar,
+) -> anyhow::Result<RunStats> {
+    let started = Instant::now();
+    let total = specs.len();
+    let todo: Vec<EpisodeSpec> = specs
+        .into_iter()
+        .filter(|s| !results.is_done(&s.id))
+        .collect();
+    let skipped = total - todo.len();
+    progress.set_length(todo.len() as u64);
+    let channel = options
+        .security
+        .endpoint(&options.orchestrator_url)?
+        .connect_timeout(Duration::from_secs(10))
+        .connect()
+        .await
+        .with_context(|| {
+            format!(
+                "connecting to the orchestrator at {}",
+                options.orchestrator_url
+            )
+        })?;
+    let client = OrchestratorServiceClient::new(channel).with_message_limits(MAX_MESSAGE_BYTES);
+    let bearer = options.security.bearer()?;
+    let options = Arc::new(options);
+    let slots = Arc::new(Semaphore::new(options.workers.max(1)));
+    let mut running = JoinSet::new();
+    let mut stats = RunStats {
+        ran: 0,
+        skipped,
+        successes: 0,
+        failed: 0,
+        elapsed: Duration::ZERO,
+    };
+    let mut record =
+        |line: anyhow::Result<EpisodeLine>, stats: &mut RunStats| -> anyhow::Result<()> {
+            let line = line?;
+            stats.ran += 1;
+            stats.successes += usize::from(line.success == Some(true));
+            stats.failed += usize::from(line.failure.is_some());
+            results
+                .append(&line)
+                .with_context(|| format!("appending to {}", results.path().display()))?;
+            progress.inc(1);
+            progress.set_message(format!(
+                "success {}/{} failed {}",
+                stats.successes, stats.ran, stats.failed
+            ));
+            Ok(())
+        };
+    for spec in todo {
+        let permit = Arc::clone(&slots).acquire_owned().await?;
+        let (client, options, bearer) = (client.clone(), Arc::clone(&options), bearer.clone());
+        running.spawn(async move {
+            let line = run_one(client, spec, options, bearer).await;
+            drop(permit);
+            line
+        });
+        // Write whatever finished meanwhile, so lines land as episodes end.
+        while let Some(done) = running.try_join_next() {
+            record(done?, &mut stats)?;
+        }
+    }
+    while let Some(done) = running.join_next().await {
+        record(done?, &mut stats)?;
+    }
+    stats.elapsed = started.elapsed();
+    Ok(stats)
+}

@@ -1,0 +1,179 @@
+//! `grapheqa eval`: run a benchmark (resumable, shardable), merge shards, report the tables.
+
+use std::{io::Write as _, path::PathBuf, process::ExitCode, time::Duration};
+
+use anyhow::Context as _;
+use clap::{Args, Subcommand, ValueEnum};
+use grapheqa_cli::{
+    benchmark::{datasets, report, results, runner, shard::Shard},
+    client::ClientArgs,
+    stack::{LocalStack, StackConfig},
+};
+use grapheqa_planner::BackendKind;
+use grapheqa_runtime::security::ClientSecurity;
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// Run a benchmark of many episodes, concurrently and resumably; or merge shards; or report.
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub(crate) struct EvalArgs {
+    #[command(subcommand)]
+    action: Option<Action>,
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+#[derive(Debug, Subcommand)]
+enum Action {
+    /// Join a directory's shard files into episodes.jsonl (refuses missing or overlapping shards).
+    Merge { dir: PathBuf },
+    /// Print the paper's tables for a results directory and write report.md and report.csv.
+    Report { dir: PathBuf },
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum Planner {
+    /// The rule-based baseline (no network).
+    Heuristic,
+    /// The configured OpenAI-compatible backend ([planner.openai]).
+    Openai,
+    /// The configured Anthropic backend ([planner.anthropic]).
+    Anthropic,
+}
+
+#[derive(Debug, Args)]
+struct RunArgs {
+    /// synth:A..B (simulator seeds), hm-eqa:DIR or open-eqa:FILE.json.
+    #[arg(long)]
+    dataset: Option<String>,
+    /// Planner backend of the in-process services (ignored with --orchestrator).
+    #[arg(long, value_enum, default_value_t = Planner::Heuristic)]
+    planner: Planner,
+    /// Name recorded on every result line; default: the planner backend's name.
+    #[arg(long)]
+    label: Option<String>,
+    /// Episodes in flight at once.
+    #[arg(long, default_value_t = 1)]
+    workers: usize,
+    /// Results directory; reruns skip finished episodes.
+    #[arg(long, default_value = "results")]
+    out: PathBuf,
+    /// Run only slice i of n (deterministic), writing episodes.shard-i-of-n.jsonl.
+    #[arg(long)]
+    shard: Option<Shard>,
+    /// A deployed orchestrator; default: every service in this process on loopback ports.
+    #[arg(long)]
+    orchestrator: Option<String>,
+    /// Planning step budget per episode (T_max); default from the config (20).
+    #[arg(long)]
+    max_steps: Option<u32>,
+    /// TOML config file with a table per service.
+    #[arg(long, env = "GRAPHEQA_CONFIG")]
+    config: Option<PathBuf>,
+    #[command(flatten)]
+    client: ClientArgs,
+}
+
+pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
+    match args.action {
+        Some(Action::Merge { dir }) => {
+            let n = results::merge(&dir)?;
+            eprintln!(
+                "merged {n} episodes into {}",
+                dir.join("episodes.jsonl").display()
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Action::Report { dir }) => {
+            let path = dir.join("episodes.jsonl");
+            let (lines, _) = results::read_lines(&path)?;
+            anyhow::ensure!(!lines.is_empty(), "{}: no episodes", path.display());
+            let markdown = report::markdown(&lines);
+            std::fs::write(dir.join("report.md"), &markdown)?;
+            std::fs::write(dir.join("report.csv"), report::csv(&lines))?;
+            std::io::stdout().lock().write_all(markdown.as_bytes())?;
+            Ok(ExitCode::SUCCESS)
+        }
+        None => run_benchmark(args.run).await,
+    }
+}
+
+/// Peak resident memory of this process, from /proc (Linux).
+fn peak_rss_mib() -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024.0)
+}
+
+async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
+    let dataset = args
+        .dataset
+        .context("--dataset is required (e.g. synth:0..49)")?;
+    let mut specs = datasets::load(&dataset)?;
+    if let Some(shard) = args.shard {
+        specs = shard.select(specs);
+    }
+    let file = args.out.join(
+        args.shard
+            .map_or_else(|| "episodes.jsonl".to_owned(), Shard::file_name),
+    );
+    let mut results_file =
+        results::ResultsFile::open(&file).with_context(|| format!("opening {}", file.display()))?;
+    let backend = match args.planner {
+        Planner::Heuristic => BackendKind::Heuristic,
+        Planner::Openai => BackendKind::Openai,
+        Planner::Anthropic => BackendKind::Anthropic,
+    };
+    let label = args
+        .label
+        .unwrap_or_else(|| format!("{backend:?}").to_lowercase());
+
+    let mut stack = None;
+    let url = match &args.orchestrator {
+        Some(url) => url.clone(),
+        None => {
+            let mut config = StackConfig::load(args.config.as_deref())?;
+            config.planner.backend = backend;
+            config.orchestrator.record_dir = args.out.join("episodes");
+            config.orchestrator.max_running_episodes = args.workers.max(1);
+            let started = LocalStack::start(config).await?;
+            let url = started.orchestrator_url.clone();
+            stack = Some(started);
+            url
+        }
+    };
+    let progress = ProgressBar::new(0);
+    progress.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    progress.enable_steady_tick(Duration::from_millis(200));
+    let options = runner::RunOptions {
+        orchestrator_url: url,
+        security: ClientSecurity::from(&args.client),
+        workers: args.workers,
+        planner: label,
+        shard: args.shard,
+        max_steps: args.max_steps,
+    };
+    let outcome = runner::run(specs, &mut results_file, options, &progress).await;
+    progress.finish_and_clear();
+    if let Some(stack) = stack {
+        stack.stop().await?;
+    }
+    let stats = outcome?;
+    eprintln!(
+        "{} episodes run ({} skipped as done), {} successes, {} failed, {:.1} s, {:.1} episodes/min with {} workers{}; results in {}",
+        stats.ran,
+        stats.skipped,
+        stats.successes,
+        stats.failed,
+        stats.elapsed.as_secs_f64(),
+        stats.episodes_per_minute(),
+        args.workers,
+        peak_rss_mib().map_or_else(String::new, |m| format!(", peak RSS {m:.0} MiB")),
+        file.display(),
+    );
+    Ok(ExitCode::SUCCESS)
+}
