@@ -14,7 +14,9 @@ use crate::grid::NONE;
 use crate::objects::{ObjectMap, ObjectsUpdate, color_name};
 use crate::places::{PlaceTracker, Places, clearance_m};
 use crate::rooms::{RoomTracker, Rooms};
-use crate::{FrameView, FreeSpaceGrid, SceneGraphConfig, SceneGraphError, enrichment, ids};
+use crate::{
+    FrameView, FreeSpaceGrid, SceneGraphConfig, SceneGraphError, enrichment, ids, topdown,
+};
 
 /// A frontier from the mapping service; `id` persists while the frontier does.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -212,6 +214,19 @@ impl SceneGraphBuilder {
     /// The rooms of the last layout update (with the clearance sweep that produced them).
     pub fn rooms(&self) -> Option<&Rooms> {
         self.layout.as_ref().map(|l| &l.rooms)
+    }
+
+    /// The top-down PNG of the current snapshot (see [`crate::topdown`]); `None` before the
+    /// first free-space grid.
+    pub fn render_topdown(&mut self) -> Option<Result<Vec<u8>, SceneGraphError>> {
+        let graph = self.snapshot();
+        let layout = self.layout.as_ref()?;
+        Some(topdown::render(
+            &layout.grid,
+            &layout.rooms.room_of_cell,
+            &graph,
+            &self.trajectory_m,
+        ))
     }
 
     /// A consistent snapshot, running pending layout stages first (on demand).
