@@ -3,6 +3,9 @@
 //! rooms), snapshot assembly with enrichment, and all three together — the per-frame worst
 //! case, budget 50 ms on 2 cores. `cargo bench -p grapheqa-scene-graph --bench update`.
 
+// A bench is a test: a broken fixture should stop it loudly.
+#![allow(clippy::expect_used)]
+
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -18,24 +21,28 @@ fn update(c: &mut Criterion) {
     let frame = house.render_view(0, k);
     let frontiers = house.frontiers();
     let graph = builder.snapshot();
-    assert_eq!(graph.rooms.len(), 10, "the bench house segments into its 10 rooms");
+    assert_eq!(
+        graph.rooms.len(),
+        10,
+        "the bench house segments into its 10 rooms"
+    );
 
     let mut group = c.benchmark_group("scene_graph_10_rooms");
     group.sample_size(20);
     group.bench_function("objects_stage_640x480_frame", |b| {
-        b.iter(|| builder.integrate_frame(black_box(&frame.view())))
+        b.iter(|| builder.integrate_frame(black_box(&frame.view())));
     });
     group.bench_function("layout_places_and_rooms", |b| {
         b.iter(|| {
             builder.set_free_space(house.grid.clone());
             builder.update_layout();
-        })
+        });
     });
     group.bench_function("snapshot_with_enrichment", |b| {
         b.iter(|| {
             builder.set_frontiers(frontiers.clone());
             black_box(builder.snapshot())
-        })
+        });
     });
     group.bench_function("full_update", |b| {
         b.iter(|| {
@@ -46,7 +53,7 @@ fn update(c: &mut Criterion) {
             builder.update_layout();
             builder.set_frontiers(frontiers.clone());
             black_box(builder.snapshot())
-        })
+        });
     });
     group.finish();
 }
