@@ -122,6 +122,9 @@ impl HttpClient {
         headers: &HeaderMap,
         body: &impl serde::Serialize,
     ) -> Result<HttpReply, BackendError> {
+        // The model call joins the trace of the Plan request that caused it.
+        let mut headers = headers.clone();
+        grapheqa_runtime::inject_trace_headers(&mut headers);
         let mut requests = 0;
         loop {
             requests += 1;

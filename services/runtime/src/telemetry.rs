@@ -2,7 +2,7 @@
 //!
 //! Logs go to stderr as text or JSON lines (span fields such as the episode id ride along on
 //! every line). Traces are exported over OTLP/gRPC only when `OTEL_EXPORTER_OTLP_ENDPOINT` is
-//! set — with it unset there is no exporter and no cost beyond the logs. W3C trace context
+//! set — with it unset there is no exporter, only span ids in memory. W3C trace context
 //! (`traceparent`) is read from incoming requests and written to outgoing gRPC and HTTP calls,
 //! so one episode is one trace across orchestrator, mapping, memory, planner and the VLM API.
 
@@ -51,19 +51,18 @@ impl Drop for Telemetry {
 /// keeps the first subscriber.
 pub fn init_tracing(service_name: &str, format: LogFormat) -> Telemetry {
     global::set_text_map_propagator(TraceContextPropagator::new());
-    let provider = std::env::var_os("OTEL_EXPORTER_OTLP_ENDPOINT")
-        .is_some()
-        .then(|| otlp_provider(service_name))
-        .and_then(|built| match built {
-            Ok(provider) => Some(provider),
-            Err(error) => {
-                eprintln!("warning: OTLP trace export disabled: {error}");
-                None
-            }
-        });
-    let traces = provider
-        .as_ref()
-        .map(|provider| tracing_opentelemetry::layer().with_tracer(provider.tracer("grapheqa")));
+    // Spans always carry trace contexts, so a request's `traceparent` is passed on even by a
+    // service that exports nothing; only the exporter depends on the endpoint being set.
+    let exporting = std::env::var_os("OTEL_EXPORTER_OTLP_ENDPOINT").is_some();
+    let provider = match exporting.then(|| otlp_provider(service_name)) {
+        Some(Ok(provider)) => provider,
+        Some(Err(error)) => {
+            eprintln!("warning: OTLP trace export disabled: {error}");
+            SdkTracerProvider::builder().build()
+        }
+        None => SdkTracerProvider::builder().build(),
+    };
+    let traces = tracing_opentelemetry::layer().with_tracer(provider.tracer("grapheqa"));
     let filter = EnvFilter::try_from_default_env().unwrap_or_else(|_| EnvFilter::new("info"));
     let logs = fmt::layer().with_writer(std::io::stderr);
     let logs = match format {
@@ -75,10 +74,10 @@ pub fn init_tracing(service_name: &str, format: LogFormat) -> Telemetry {
         .with(logs)
         .with(traces)
         .try_init();
-    if let Some(provider) = &provider {
-        global::set_tracer_provider(provider.clone());
+    global::set_tracer_provider(provider.clone());
+    Telemetry {
+        provider: exporting.then_some(provider),
     }
-    Telemetry { provider }
 }
 
 fn otlp_provider(
