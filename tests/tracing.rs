@@ -42,8 +42,10 @@ async fn the_incoming_trace_reaches_the_vlm_http_call() {
     let vlm = format!("http://{}/v1", listener.local_addr().unwrap());
     tokio::spawn(async move { axum::serve(listener, app).await.unwrap() });
 
-    let mut config = PlannerConfig::default();
-    config.backend = BackendKind::Openai;
+    let mut config = PlannerConfig {
+        backend: BackendKind::Openai,
+        ..PlannerConfig::default()
+    };
     config.openai.base_url = vlm;
     config.openai.api_key_env = String::new();
     let planner =

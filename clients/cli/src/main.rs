@@ -3,6 +3,7 @@
 mod ask;
 mod eval;
 mod health;
+mod map;
 mod serve;
 
 use std::process::ExitCode;
@@ -26,6 +27,8 @@ enum Command {
     Eval(eval::EvalArgs),
     Serve(serve::ServeArgs),
     Health(health::HealthArgs),
+    /// Mapping tools: build a map of a simulator house through the mapping service.
+    Map(map::MapArgs),
 }
 
 #[tokio::main]
@@ -36,6 +39,7 @@ async fn main() -> ExitCode {
         Command::Eval(args) => eval::run(args).await,
         Command::Serve(args) => serve::run(args).await,
         Command::Health(args) => health::run(args).await,
+        Command::Map(args) => map::run(args).await,
     };
     match result {
         Ok(code) => code,

@@ -212,19 +212,33 @@ impl OccupancyGrid {
         }
         let mut navigable = vec![false; self.cells.len()];
         let mut queue = VecDeque::new();
-        // The robot may stand within its radius of an obstacle; it can always leave through
-        // the free cells of its own footprint.
+        // The robot may stand closer to obstacles than its clearance (a simulator or a person
+        // put it there): it can always leave through free cells near it, so free cells within
+        // twice its radius of the agent that connect to it are navigable regardless of clearance.
         let agent_cell = self.grid_coordinates(agent_m);
-        for offset in &inflation {
-            let cell = agent_cell + *offset;
-            if !self.contains(cell) || self.cells[self.offset(cell)] != CellState::Free {
-                continue;
-            }
-            let i = self.offset(cell);
-            let escape = line_cells(agent_cell, cell).all(|c| self.state(c) != CellState::Occupied);
-            if !navigable[i] && escape {
-                navigable[i] = true;
+        let escape_cells = (2.0 * config.robot_radius_m / self.cell_size_m).ceil() as i32 + 1;
+        if self.contains(agent_cell) && self.cells[self.offset(agent_cell)] == CellState::Free {
+            let mut near = VecDeque::from([agent_cell]);
+            navigable[self.offset(agent_cell)] = true;
+            while let Some(cell) = near.pop_front() {
                 queue.push_back(cell);
+                for step in NEIGHBOURS_4 {
+                    let next = cell + step;
+                    if !self.contains(next)
+                        || (next - agent_cell).abs().max_element() > escape_cells
+                    {
+                        continue;
+                    }
+                    let i = self.offset(next);
+                    if !navigable[i] && self.cells[i] == CellState::Free {
+                        navigable[i] = true;
+                        if blocked[i] {
+                            near.push_back(next);
+                        } else {
+                            queue.push_back(next);
+                        }
+                    }
+                }
             }
         }
         while let Some(cell) = queue.pop_front() {
