@@ -5,6 +5,7 @@ mod eval;
 mod health;
 mod map;
 mod serve;
+mod sim;
 
 use std::process::ExitCode;
 
@@ -29,6 +30,8 @@ enum Command {
     Health(health::HealthArgs),
     /// Mapping tools: build a map of a simulator house through the mapping service.
     Map(map::MapArgs),
+    /// Simulator tools: floor plans, frames, question sets, the renderer benchmark.
+    Sim(sim::SimArgs),
 }
 
 #[tokio::main]
@@ -40,6 +43,7 @@ async fn main() -> ExitCode {
         Command::Serve(args) => serve::run(args).await,
         Command::Health(args) => health::run(args).await,
         Command::Map(args) => map::run(args).await,
+        Command::Sim(args) => sim::run(args),
     };
     match result {
         Ok(code) => code,

@@ -1,0 +1,350 @@
+//! `grapheqa sim`: simulator tools (floor plans, single frames, question sets, the renderer
+//! benchmark). All logic lives in `grapheqa-sim`; this module parses arguments and writes files.
+
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context, bail};
+use clap::{Args, Subcommand};
+use grapheqa_sim::{
+    BasePose, CameraConfig, House, HouseConfig, QuestionConfig, Renderer, bench, dataset,
+    generate_questions, images,
+};
+
+#[derive(Debug, Args)]
+pub(crate) struct SimArgs {
+    #[command(subcommand)]
+    command: SimCommand,
+}
+
+/// A house: `--seed` generates one, `--house` loads a saved one.
+#[derive(Debug, Args)]
+struct HouseArgs {
+    /// House seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// A house saved as JSON (overrides --seed).
+    #[arg(long)]
+    house: Option<PathBuf>,
+    /// Exactly this many rooms (4-10) instead of the seed's choice.
+    #[arg(long)]
+    rooms: Option<usize>,
+}
+
+impl HouseArgs {
+    fn load(&self) -> anyhow::Result<House> {
+        if let Some(path) = &self.house {
+            let json = std::fs::read_to_string(path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            return House::from_json(&json).with_context(|| format!("loading {}", path.display()));
+        }
+        let config = self
+            .rooms
+            .map_or_else(HouseConfig::default, HouseConfig::with_rooms);
+        Ok(House::generate_with(self.seed, &config))
+    }
+}
+
+#[derive(Debug, Subcommand)]
+enum SimCommand {
+    /// Draw a house's floor plan (rooms, walls, objects, doors) to PNG; optionally save its JSON.
+    Topdown {
+        #[command(flatten)]
+        house: HouseArgs,
+        /// Output PNG.
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write the house as JSON here.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// Pixels per metre.
+        #[arg(long, default_value_t = 40.0)]
+        px_per_m: f32,
+    },
+    /// Render one frame: rgb.png, depth.png (16-bit mm), segmentation.png, pose.json.
+    Render {
+        #[command(flatten)]
+        house: HouseArgs,
+        /// Base pose `x,y,yaw_rad` (metres, radians); default: the first coverage viewpoint.
+        #[arg(long, allow_hyphen_values = true, conflicts_with = "view")]
+        pose: Option<String>,
+        /// Instead of --pose: the N-th pose of the house's coverage route.
+        #[arg(long)]
+        view: Option<usize>,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+        #[arg(long, default_value_t = 640)]
+        width: u32,
+        #[arg(long, default_value_t = 480)]
+        height: u32,
+    },
+    /// Write a synthetic HM-EQA: questions.csv and scene_init_poses.csv for a range of seeds.
+    Questions {
+        /// Seeds as `A..B` (B excluded), e.g. `0..50`.
+        #[arg(long, default_value = "0..50")]
+        seeds: String,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+        /// Questions per house.
+        #[arg(long, default_value_t = 10)]
+        per_house: usize,
+        /// Also save every house's JSON under OUT/houses/.
+        #[arg(long)]
+        save_houses: bool,
+    },
+    /// Frames per second of 640x480 RGB-D-semantic rendering along a coverage route.
+    Bench {
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[arg(long, default_value_t = 10)]
+        rooms: usize,
+        #[arg(long, default_value_t = 100)]
+        frames: usize,
+        #[arg(long, default_value_t = 640)]
+        width: u32,
+        #[arg(long, default_value_t = 480)]
+        height: u32,
+    },
+}
+
+fn parse_pose(text: &str) -> anyhow::Result<BasePose> {
+    let parts: Vec<f32> = text
+        .split(',')
+        .map(|p| p.trim().parse::<f32>())
+        .collect::<Result<_, _>>()
+        .with_context(|| format!("--pose {text:?}: expected x,y,yaw_rad"))?;
+    match parts[..] {
+        [x, y, yaw] if parts.iter().all(|v| v.is_finite()) => Ok(BasePose::new(x, y, yaw)),
+        _ => bail!("--pose {text:?}: expected three finite numbers x,y,yaw_rad"),
+    }
+}
+
+fn parse_seeds(text: &str) -> anyhow::Result<Range<u64>> {
+    let (a, b) = text
+        .split_once("..")
+        .with_context(|| format!("--seeds {text:?}: expected A..B"))?;
+    let range = a.trim().parse()?..b.trim().parse()?;
+    if range.is_empty() {
+        bail!("--seeds {text:?} is empty");
+    }
+    Ok(range)
+}
+
+fn write(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
+}
+
+#[allow(clippy::print_stdout, reason = "a command-line tool reports on stdout")]
+pub(crate) fn run(args: SimArgs) -> anyhow::Result<ExitCode> {
+    match args.command {
+        SimCommand::Topdown {
+            house,
+            out,
+            json,
+            px_per_m,
+        } => {
+            let house = house.load()?;
+            write(&out, &images::topdown_png(&house, px_per_m)?)?;
+            if let Some(json) = json {
+                write(&json, house.to_json().as_bytes())?;
+            }
+            let rooms: Vec<String> = house
+                .rooms
+                .iter()
+                .map(|r| format!("{} {}", r.id, r.room_type))
+                .collect();
+            println!(
+                "{}: {} rooms ({}), {} objects -> {}",
+                house.scene_name(),
+                house.rooms.len(),
+                rooms.join(", "),
+                house.objects.len(),
+                out.display()
+            );
+        }
+        SimCommand::Render {
+            house,
+            pose,
+            view,
+            out,
+            width,
+            height,
+        } => {
+            let house = house.load()?;
+            let pose = match pose {
+                Some(text) => parse_pose(&text)?,
+                None => {
+                    let route = house.coverage_route();
+                    let n = view.unwrap_or(0);
+                    *route.get(n).with_context(|| {
+                        format!("--view {n}: the coverage route has {} poses", route.len())
+                    })?
+                }
+            };
+            if !house.is_free(pose.x, pose.y) {
+                bail!(
+                    "--pose ({}, {}) is not free floor in {}",
+                    pose.x,
+                    pose.y,
+                    house.scene_name()
+                );
+            }
+            let camera = CameraConfig {
+                width,
+                height,
+                ..CameraConfig::default()
+            };
+            let frame = Renderer::new(&house, camera)?.render(pose);
+            std::fs::create_dir_all(&out)?;
+            for (name, bytes) in images::frame_files(&frame)? {
+                write(&out.join(name), &bytes)?;
+            }
+            println!(
+                "{} at ({:.2}, {:.2}, {:.2} rad): {} labels -> {}",
+                house.scene_name(),
+                pose.x,
+                pose.y,
+                pose.yaw_rad,
+                frame.labels.len(),
+                out.display()
+            );
+        }
+        SimCommand::Questions {
+            seeds,
+            out,
+            per_house,
+            save_houses,
+        } => {
+            let seeds = parse_seeds(&seeds)?;
+            std::fs::create_dir_all(&out)?;
+            if save_houses {
+                std::fs::create_dir_all(out.join("houses"))?;
+            }
+            let config = QuestionConfig {
+                per_house,
+                ..QuestionConfig::default()
+            };
+            let (mut questions, mut starts) = (Vec::new(), Vec::new());
+            for seed in seeds {
+                let house = House::generate(seed);
+                let generated = generate_questions(&house, &config);
+                if save_houses {
+                    let path = out
+                        .join("houses")
+                        .join(format!("{}.json", house.scene_name()));
+                    write(&path, house.to_json().as_bytes())?;
+                }
+                questions.extend(generated.questions);
+                starts.push(generated.start);
+            }
+            write(
+                &out.join("questions.csv"),
+                dataset::write_questions(&questions).as_bytes(),
+            )?;
+            write(
+                &out.join("scene_init_poses.csv"),
+                dataset::write_start_poses(&starts).as_bytes(),
+            )?;
+            let mut by_label = std::collections::BTreeMap::<&str, usize>::new();
+            for q in &questions {
+                *by_label.entry(q.label.as_str()).or_default() += 1;
+            }
+            println!(
+                "{} questions over {} houses {by_label:?} -> {}",
+                questions.len(),
+                starts.len(),
+                out.display()
+            );
+        }
+        SimCommand::Bench {
+            seed,
+            rooms,
+            frames,
+            width,
+            height,
+        } => {
+            let house = House::generate_with(seed, &HouseConfig::with_rooms(rooms));
+            let camera = CameraConfig {
+                width,
+                height,
+                ..CameraConfig::default()
+            };
+            let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+            let threads: Vec<usize> = if cores > 1 { vec![1, cores] } else { vec![1] };
+            let rows = bench::bench(&house, &camera, frames, &threads)?;
+            println!(
+                "{}: {} rooms, {} objects; {width}x{height} RGB + depth + instance ids",
+                house.scene_name(),
+                house.rooms.len(),
+                house.objects.len()
+            );
+            println!("| threads | frames | seconds | frames/s | vs 1 thread |");
+            println!("|--------:|-------:|--------:|---------:|------------:|");
+            let base = rows.first().map_or(1.0, |r| r.frames_per_s);
+            for r in &rows {
+                println!(
+                    "| {} | {} | {:.2} | {:.1} | {:.2}x |",
+                    r.threads,
+                    r.frames,
+                    r.seconds,
+                    r.frames_per_s,
+                    r.frames_per_s / base
+                );
+            }
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn poses_and_seed_ranges_parse_or_name_the_flag() {
+        let p = parse_pose("1.5,-2,0.5").unwrap();
+        assert_eq!((p.x, p.y, p.yaw_rad), (1.5, -2.0, 0.5));
+        assert!(
+            parse_pose("1,2")
+                .unwrap_err()
+                .to_string()
+                .contains("--pose")
+        );
+        assert!(parse_pose("1,nan,2").is_err());
+        assert_eq!(parse_seeds("0..50").unwrap(), 0..50);
+        assert!(parse_seeds("5..5").is_err());
+    }
+
+    #[test]
+    fn render_writes_identical_files_twice() {
+        let dir = tempfile::tempdir().unwrap();
+        let render = |name: &str| {
+            let args = SimArgs {
+                command: SimCommand::Render {
+                    house: HouseArgs {
+                        seed: 4,
+                        house: None,
+                        rooms: None,
+                    },
+                    pose: None,
+                    view: Some(3),
+                    out: dir.path().join(name),
+                    width: 80,
+                    height: 60,
+                },
+            };
+            run(args).unwrap();
+        };
+        render("a");
+        render("b");
+        for file in ["rgb.png", "depth.png", "segmentation.png", "pose.json"] {
+            let a = std::fs::read(dir.path().join("a").join(file)).unwrap();
+            let b = std::fs::read(dir.path().join("b").join(file)).unwrap();
+            assert!(!a.is_empty());
+            assert_eq!(a, b, "{file}");
+        }
+    }
+}
