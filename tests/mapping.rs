@@ -1,0 +1,297 @@
+//! The mapping service through a real loopback server: simulator frames stream in over
+//! `Integrate`, the map comes back over the query RPCs, and bad frames are refused naming the
+//! field without touching any session's map.
+
+#![allow(clippy::expect_used, reason = "tests fail loudly on setup errors")]
+
+use grapheqa_mapping::{MappingConfig, server::MappingGrpc};
+use grapheqa_proto::v1::{
+    CellState, DeleteMapSessionRequest, GetOccupancyRequest, GetOccupancyResponse,
+    IntegrateRequest, IntegrateResponse, ListMapSessionsRequest, PathStatus, PlanPathRequest,
+    RenderTopDownRequest, SensorFrame, Vec3, mapping_service_client::MappingServiceClient,
+    plan_path_request::Target,
+};
+use grapheqa_runtime::ServiceSet;
+use grapheqa_sim::{CameraConfig, House, Renderer};
+use grapheqa_tests::TestServer;
+use tonic::{Code, transport::Channel};
+
+/// The first `count` frames of the simulator's coverage route through house `seed`.
+fn sim_frames(seed: u64, count: usize) -> Vec<SensorFrame> {
+    let house = House::generate(seed);
+    let renderer = Renderer::new(&house, CameraConfig::default()).expect("renderer");
+    house
+        .coverage_route()
+        .into_iter()
+        .take(count)
+        .enumerate()
+        .map(|(index, pose)| {
+            renderer
+                .render(pose)
+                .to_proto(index as u64, index as i64 * 100_000_000)
+        })
+        .collect()
+}
+
+async fn start() -> (TestServer, MappingServiceClient<Channel>) {
+    let server = TestServer::start(
+        ServiceSet::new().add_service(MappingGrpc::server(&MappingConfig::default())),
+    )
+    .await;
+    let client = MappingServiceClient::new(server.channel().await)
+        .max_decoding_message_size(grapheqa_proto::MAX_MESSAGE_BYTES)
+        .max_encoding_message_size(grapheqa_proto::MAX_MESSAGE_BYTES);
+    (server, client)
+}
+
+fn requests(session_id: &str, frames: &[SensorFrame]) -> Vec<IntegrateRequest> {
+    frames
+        .iter()
+        .map(|frame| IntegrateRequest {
+            session_id: session_id.into(),
+            frame: Some(frame.clone()),
+        })
+        .collect()
+}
+
+/// Streams `requests` and collects the acks, or the status that ended the stream.
+async fn integrate(
+    client: &mut MappingServiceClient<Channel>,
+    requests: Vec<IntegrateRequest>,
+) -> (Vec<IntegrateResponse>, Option<tonic::Status>) {
+    let mut acks = Vec::new();
+    let mut stream = match client.integrate(tokio_stream::iter(requests)).await {
+        Ok(response) => response.into_inner(),
+        Err(status) => return (acks, Some(status)),
+    };
+    loop {
+        match stream.message().await {
+            Ok(Some(ack)) => acks.push(ack),
+            Ok(None) => return (acks, None),
+            Err(status) => return (acks, Some(status)),
+        }
+    }
+}
+
+async fn occupancy(
+    client: &mut MappingServiceClient<Channel>,
+    session_id: &str,
+) -> GetOccupancyResponse {
+    client
+        .get_occupancy(GetOccupancyRequest {
+            session_id: session_id.into(),
+        })
+        .await
+        .expect("occupancy")
+        .into_inner()
+}
+
+#[tokio::test]
+async fn frames_stream_in_with_one_ack_each_and_the_map_comes_back() {
+    let (server, mut client) = start().await;
+    let frames = sim_frames(7, 10);
+    let (acks, status) = integrate(&mut client, requests("episode-1", &frames)).await;
+    assert!(status.is_none(), "{status:?}");
+    assert_eq!(acks.len(), frames.len());
+    for (index, ack) in acks.iter().enumerate() {
+        assert_eq!(ack.frame_index, index as u64);
+        assert!(ack.integrate_ms > 0.0 && ack.update_ms > 0.0);
+    }
+    let blocks = |ack: &IntegrateResponse| ack.counts.as_ref().map_or(0, |c| c.blocks);
+    assert!(blocks(&acks[0]) > 0);
+    assert!(blocks(&acks[9]) >= blocks(&acks[0]));
+
+    let response = occupancy(&mut client, "episode-1").await;
+    let grid = response.grid.expect("grid");
+    let cells = (grid.width * grid.height) as usize;
+    assert_eq!(grid.cells.len(), cells);
+    assert_eq!(grid.navigable.len(), cells);
+    let count = |state: CellState| grid.cells.iter().filter(|&&c| c == state as u8).count();
+    assert!(
+        count(CellState::Free) > 300,
+        "free cells {}",
+        count(CellState::Free)
+    );
+    assert!(count(CellState::Occupied) > 50);
+    assert!(grid.navigable.iter().filter(|&&n| n == 1).count() > 100);
+    let agent = response.agent_pose.expect("agent pose");
+
+    // A path to a navigable cell a little way from the agent, facing the target.
+    let target = (0..cells)
+        .filter(|&i| grid.navigable[i] == 1)
+        .map(|i| {
+            let (x, y) = (
+                (i as u32 % grid.width) as f64,
+                (i as u32 / grid.width) as f64,
+            );
+            let origin = grid.origin.as_ref().expect("origin");
+            (
+                origin.x + (x + 0.5) * grid.cell_size_m,
+                origin.y + (y + 0.5) * grid.cell_size_m,
+            )
+        })
+        .find(|(x, y)| ((x - agent.x).powi(2) + (y - agent.y).powi(2)).sqrt() > 1.5)
+        .expect("a navigable cell 1.5 m away");
+    let path = client
+        .plan_path(PlanPathRequest {
+            session_id: "episode-1".into(),
+            target: Some(Target::Point(Vec3 {
+                x: target.0,
+                y: target.1,
+                z: 0.0,
+            })),
+        })
+        .await
+        .expect("plan")
+        .into_inner();
+    assert_eq!(path.status, PathStatus::Found as i32);
+    assert!(path.length_m >= 1.4 && path.poses.len() >= 8, "{path:?}");
+    for frontier in &response.frontiers {
+        let path = client
+            .plan_path(PlanPathRequest {
+                session_id: "episode-1".into(),
+                target: Some(Target::NodeId(frontier.id.clone())),
+            })
+            .await
+            .expect("plan to a frontier")
+            .into_inner();
+        assert_ne!(path.status, PathStatus::Unspecified as i32);
+    }
+    let missing = client
+        .plan_path(PlanPathRequest {
+            session_id: "episode-1".into(),
+            target: Some(Target::NodeId("frontier_9999".into())),
+        })
+        .await
+        .unwrap_err();
+    assert_eq!(missing.code(), Code::NotFound);
+    assert!(missing.message().contains("target.node_id"));
+
+    let image = client
+        .render_top_down(RenderTopDownRequest {
+            session_id: "episode-1".into(),
+            pixels_per_m: 0.0,
+        })
+        .await
+        .expect("render")
+        .into_inner()
+        .image
+        .expect("image");
+    assert_eq!(image.mime_type, "image/png");
+    assert!(image.data.starts_with(b"\x89PNG"));
+
+    let sessions = client
+        .list_map_sessions(ListMapSessionsRequest {})
+        .await
+        .expect("list")
+        .into_inner();
+    assert_eq!(sessions.session_ids, ["episode-1"]);
+    client
+        .delete_map_session(DeleteMapSessionRequest {
+            session_id: "episode-1".into(),
+        })
+        .await
+        .expect("delete");
+    let gone = client
+        .get_occupancy(GetOccupancyRequest {
+            session_id: "episode-1".into(),
+        })
+        .await
+        .unwrap_err();
+    assert_eq!(gone.code(), Code::NotFound);
+    server.stop().await.expect("server stops");
+}
+
+#[tokio::test]
+async fn bad_frames_are_refused_naming_the_field_and_no_map_changes() {
+    let (server, mut client) = start().await;
+    let frames = sim_frames(11, 4);
+    let (acks, status) = integrate(&mut client, requests("a", &frames[..2])).await;
+    assert!(status.is_none() && acks.len() == 2, "{status:?}");
+    let (_, status) = integrate(&mut client, requests("b", &frames[..1])).await;
+    assert!(status.is_none(), "{status:?}");
+    let before_a = occupancy(&mut client, "a").await;
+    let before_b = occupancy(&mut client, "b").await;
+
+    let next = frames[2].clone();
+    let edit = |change: &dyn Fn(&mut SensorFrame)| {
+        let mut frame = next.clone();
+        change(&mut frame);
+        frame
+    };
+    let set_depth = |frame: &mut SensorFrame, pixel: usize, value: f32| {
+        let depth = frame.depth.as_mut().expect("depth");
+        let mut data = depth.data.to_vec();
+        data[pixel * 4..pixel * 4 + 4].copy_from_slice(&value.to_le_bytes());
+        depth.data = data.into();
+    };
+    let cases: Vec<(&str, SensorFrame, &str)> = vec![
+        (
+            "a",
+            edit(&|f| f.rgb.as_mut().expect("rgb").height = 240),
+            "frame.rgb",
+        ),
+        (
+            "a",
+            edit(&|f| set_depth(f, 1000, f32::NAN)),
+            "frame.depth.data",
+        ),
+        ("a", edit(&|f| set_depth(f, 5, -0.5)), "frame.depth.data"),
+        (
+            "a",
+            edit(&|f| {
+                let rotation = f
+                    .world_from_camera
+                    .as_mut()
+                    .and_then(|p| p.rotation.as_mut())
+                    .expect("rotation");
+                rotation.x += 0.3;
+            }),
+            "frame.world_from_camera.rotation",
+        ),
+        (
+            "a",
+            edit(&|f| {
+                f.segmentation
+                    .as_mut()
+                    .expect("segmentation")
+                    .labels
+                    .truncate(1);
+            }),
+            "frame.segmentation.labels",
+        ),
+        ("ghost", next.clone(), "session_id"),
+    ];
+    for (session_id, frame, field) in cases {
+        let request = IntegrateRequest {
+            session_id: session_id.into(),
+            frame: Some(frame),
+        };
+        let (acks, status) = integrate(&mut client, vec![request]).await;
+        let status = status.expect("refused");
+        assert!(acks.is_empty());
+        assert_eq!(status.code(), Code::InvalidArgument, "{field}: {status:?}");
+        assert!(
+            status.message().starts_with(field),
+            "{field}: {}",
+            status.message()
+        );
+    }
+    // A good frame after a bad one in the same stream is never read: the stream ends there.
+    let mut bad = requests("a", &frames[2..3]);
+    bad[0].frame.as_mut().expect("frame").depth = None;
+    bad.extend(requests("a", &frames[3..4]));
+    let (acks, status) = integrate(&mut client, bad).await;
+    assert!(acks.is_empty());
+    assert_eq!(status.expect("refused").code(), Code::InvalidArgument);
+
+    assert_eq!(occupancy(&mut client, "a").await, before_a);
+    assert_eq!(occupancy(&mut client, "b").await, before_b);
+    let sessions = client
+        .list_map_sessions(ListMapSessionsRequest {})
+        .await
+        .expect("list")
+        .into_inner();
+    assert_eq!(sessions.session_ids, ["a", "b"]);
+    server.stop().await.expect("server stops");
+}
