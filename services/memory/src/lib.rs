@@ -242,12 +242,20 @@ mod tests {
         let config: MemoryConfig = grapheqa_runtime::config::load(Some(&file)).unwrap();
         assert_eq!(config.scorer, ScorerKind::Siglip);
         assert_eq!(config.buffer.policy, BufferPolicy::Trajectory);
-        assert_eq!(config.buffer.pixel_budget_frames, 8, "unset keys keep their defaults");
+        assert_eq!(
+            config.buffer.pixel_budget_frames, 8,
+            "unset keys keep their defaults"
+        );
 
         let bad = MemoryConfig {
             top_k: 9,
             ..MemoryConfig::default()
         };
-        assert!(bad.validate().unwrap_err().to_string().contains("memory.top_k"));
+        assert!(
+            bad.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("memory.top_k")
+        );
     }
 }
