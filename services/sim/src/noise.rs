@@ -119,3 +119,77 @@ fn gaussian(rng: &mut ChaCha8Rng) -> f32 {
     let u2: f32 = rng.random_range(0.0..1.0);
     (-2.0 * u1.ln()).sqrt() * (std::f32::consts::TAU * u2).cos()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{CameraConfig, House, Renderer};
+
+    fn frame() -> Frame {
+        let house = House::generate(6);
+        let camera = CameraConfig {
+            width: 64,
+            height: 48,
+            ..CameraConfig::default()
+        };
+        Renderer::new(&house, camera)
+            .unwrap()
+            .render(house.coverage_route()[2])
+    }
+
+    #[test]
+    fn off_by_default_changes_nothing() {
+        let clean = frame();
+        let mut noisy = clean.clone();
+        SensorNoiseConfig::default().apply(&mut noisy, 3);
+        assert_eq!(noisy, clean);
+    }
+
+    #[test]
+    fn reshuffled_ids_keep_segments_and_labels_but_not_ids() {
+        let clean = frame();
+        let noise = SensorNoiseConfig {
+            reshuffle_ids: true,
+            ..SensorNoiseConfig::default()
+        };
+        let (mut a, mut b) = (clean.clone(), clean.clone());
+        noise.apply(&mut a, 1);
+        noise.apply(&mut b, 2);
+        assert_ne!(a.instance_ids, b.instance_ids, "fresh ids per frame");
+        for (i, (&old, &new)) in clean.instance_ids.iter().zip(&a.instance_ids).enumerate() {
+            assert_eq!(clean.labels[&old], a.labels[&new], "pixel {i}");
+        }
+        let segments = |f: &Frame| f.labels.len();
+        assert_eq!(segments(&a), segments(&clean));
+    }
+
+    #[test]
+    fn depth_noise_and_dropout_are_reproducible_and_bounded() {
+        let clean = frame();
+        let noise = SensorNoiseConfig {
+            depth_sigma_per_m: 0.01,
+            depth_dropout: 0.2,
+            ..SensorNoiseConfig::default()
+        };
+        let (mut a, mut b) = (clean.clone(), clean.clone());
+        noise.apply(&mut a, 5);
+        noise.apply(&mut b, 5);
+        assert_eq!(a, b);
+        let dropped = a.depth_m.iter().filter(|d| **d == 0.0).count() as f32;
+        let fraction = dropped / a.depth_m.len() as f32;
+        assert!((0.15..0.25).contains(&fraction), "{fraction}");
+        for (&d0, &d) in clean.depth_m.iter().zip(&a.depth_m) {
+            if d > 0.0 {
+                assert!((d - d0).abs() < 0.08 * d0, "{d0} -> {d}");
+            }
+        }
+        assert!(
+            SensorNoiseConfig {
+                label_flip: 1.5,
+                ..SensorNoiseConfig::default()
+            }
+            .validate()
+            .is_err()
+        );
+    }
+}
