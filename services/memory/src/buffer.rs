@@ -222,8 +222,9 @@ impl SessionBuffer {
                 "the session has no frames yet".into(),
             ));
         }
-        let query_features = match self.query.take() {
-            Some((text, features)) if text == query.text => features,
+        // A failing text model leaves the previous query (and so the pixel ranking) in place.
+        let query_features = match &self.query {
+            Some((text, features)) if *text == query.text => features.clone(),
             _ => scorer.embed_query(query)?,
         };
         let features: Vec<&FrameFeatures> = self.entries.iter().map(|e| &e.features).collect();
