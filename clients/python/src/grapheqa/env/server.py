@@ -78,7 +78,7 @@ class _Session:
 
 class EnvironmentService(environment_pb2_grpc.EnvironmentServiceServicer):
     def __init__(self, source: EnvironmentSource) -> None:
-        if hasattr(source, "reset") and hasattr(source, "execute"):
+        if not isinstance(source, type) and hasattr(source, "reset") and hasattr(source, "execute"):
             self._shared: Environment | None = source  # type: ignore[assignment]
             self._factory: Callable[[], Environment] | None = None
         elif callable(source):
