@@ -241,6 +241,7 @@ impl Orchestrator {
             if let Err(error) = written.and(record.finish().await.map(|_| ())) {
                 tracing::warn!(episode = %episode.id, %error, "cannot complete the episode record");
             }
+            metrics::record(state, &result);
             registry.end(&episode.id, state, result);
             if let Some(event) = event {
                 sink.emit(event).await;
@@ -324,5 +325,64 @@ mod tests {
             error.starts_with("overrides.confidence_threshold"),
             "{error}"
         );
+    }
+}
+
+/// The orchestrator's OpenTelemetry metrics: episodes by outcome, planning steps, trajectory
+/// length.
+mod metrics {
+    use std::sync::LazyLock;
+
+    use grapheqa_proto::v1::{EpisodeResult, EpisodeState};
+    use opentelemetry::{
+        KeyValue,
+        metrics::{Counter, Histogram},
+    };
+
+    struct Instruments {
+        episodes: Counter<u64>,
+        steps: Histogram<u64>,
+        length_m: Histogram<f64>,
+    }
+
+    static INSTRUMENTS: LazyLock<Instruments> = LazyLock::new(|| {
+        let meter = grapheqa_runtime::meter();
+        Instruments {
+            episodes: meter
+                .u64_counter("grapheqa.orchestrator.episodes")
+                .with_description(
+                    "Episodes ended, by state (finished, failed, cancelled) and success",
+                )
+                .build(),
+            steps: meter
+                .u64_histogram("grapheqa.orchestrator.planning_steps")
+                .with_description("Planning steps per ended episode")
+                .build(),
+            length_m: meter
+                .f64_histogram("grapheqa.orchestrator.trajectory_length")
+                .with_unit("m")
+                .with_description("Trajectory length per ended episode")
+                .build(),
+        }
+    });
+
+    pub(super) fn record(state: EpisodeState, result: &EpisodeResult) {
+        let instruments = &*INSTRUMENTS;
+        let success = match result.success {
+            Some(true) => "yes",
+            Some(false) => "no",
+            None => "unknown",
+        };
+        let attributes = [
+            KeyValue::new("state", state.as_str_name()),
+            KeyValue::new("success", success),
+        ];
+        instruments.episodes.add(1, &attributes);
+        instruments
+            .steps
+            .record(u64::from(result.planning_steps), &attributes);
+        instruments
+            .length_m
+            .record(result.trajectory_length_m, &attributes);
     }
 }

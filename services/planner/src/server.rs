@@ -43,24 +43,79 @@ fn status(error: &PlanError) -> Status {
 #[tonic::async_trait]
 impl PlannerService for PlannerGrpc {
     async fn plan(&self, request: Request<PlanRequest>) -> Result<Response<PlanResponse>, Status> {
-        let response = self
-            .planner
-            .plan(request.get_ref())
-            .await
-            .map_err(|e| status(&e))?;
-        Ok(Response::new(response))
+        let result = self.planner.plan(request.get_ref()).await;
+        metrics::record(
+            "plan",
+            result.as_ref().ok().and_then(|r| r.usage.as_ref()),
+            result.is_ok(),
+        );
+        Ok(Response::new(result.map_err(|e| status(&e))?))
     }
 
     async fn label_rooms(
         &self,
         request: Request<LabelRoomsRequest>,
     ) -> Result<Response<LabelRoomsResponse>, Status> {
-        let response = self
-            .planner
-            .label_rooms(request.get_ref())
-            .await
-            .map_err(|e| status(&e))?;
-        Ok(Response::new(response))
+        let result = self.planner.label_rooms(request.get_ref()).await;
+        let usage = result.as_ref().ok().and_then(|r| r.usage.as_ref());
+        metrics::record("label_rooms", usage, result.is_ok());
+        Ok(Response::new(result.map_err(|e| status(&e))?))
+    }
+}
+
+/// The planner's OpenTelemetry metrics: calls by RPC and outcome, model tokens, retries.
+mod metrics {
+    use std::sync::LazyLock;
+
+    use grapheqa_proto::v1::Usage;
+    use opentelemetry::{KeyValue, metrics::Counter};
+
+    struct Instruments {
+        calls: Counter<u64>,
+        tokens: Counter<u64>,
+        retries: Counter<u64>,
+    }
+
+    static INSTRUMENTS: LazyLock<Instruments> = LazyLock::new(|| {
+        let meter = grapheqa_runtime::meter();
+        Instruments {
+            calls: meter
+                .u64_counter("grapheqa.planner.calls")
+                .with_description("Plan and LabelRooms calls, by rpc and outcome")
+                .build(),
+            tokens: meter
+                .u64_counter("grapheqa.planner.tokens")
+                .with_description("Model tokens, by rpc and kind (prompt, completion)")
+                .build(),
+            retries: meter
+                .u64_counter("grapheqa.planner.retries")
+                .with_description("Model calls beyond the first, by rpc")
+                .build(),
+        }
+    });
+
+    pub(super) fn record(rpc: &'static str, usage: Option<&Usage>, ok: bool) {
+        let instruments = &*INSTRUMENTS;
+        let outcome = if ok { "ok" } else { "error" };
+        instruments.calls.add(
+            1,
+            &[KeyValue::new("rpc", rpc), KeyValue::new("outcome", outcome)],
+        );
+        if let Some(usage) = usage {
+            for (kind, tokens) in [
+                ("prompt", usage.prompt_tokens),
+                ("completion", usage.completion_tokens),
+            ] {
+                instruments.tokens.add(
+                    u64::from(tokens),
+                    &[KeyValue::new("rpc", rpc), KeyValue::new("kind", kind)],
+                );
+            }
+            instruments.retries.add(
+                u64::from(usage.attempts.saturating_sub(1)),
+                &[KeyValue::new("rpc", rpc)],
+            );
+        }
     }
 }
 

@@ -19,5 +19,5 @@ pub use config::{ConfigError, ServerConfig, ServiceConfig};
 pub use serve::{ServeError, ServiceSet, bind, serve};
 pub use telemetry::{
     LogFormat, Telemetry, continue_trace, init_tracing, inject_trace_headers,
-    inject_trace_metadata, shutdown_signal,
+    inject_trace_metadata, meter, shutdown_signal,
 };

@@ -11,7 +11,10 @@ use opentelemetry::{
     propagation::{Extractor, Injector},
     trace::TracerProvider as _,
 };
-use opentelemetry_sdk::{Resource, propagation::TraceContextPropagator, trace::SdkTracerProvider};
+use opentelemetry_sdk::{
+    Resource, metrics::SdkMeterProvider, propagation::TraceContextPropagator,
+    trace::SdkTracerProvider,
+};
 use tonic::codegen::http::{HeaderMap, HeaderName, HeaderValue};
 use tracing_opentelemetry::OpenTelemetrySpanExt as _;
 use tracing_subscriber::{
@@ -28,11 +31,12 @@ pub enum LogFormat {
     Json,
 }
 
-/// Keeps the trace exporter alive; dropping it flushes and shuts it down.
+/// Keeps the exporters alive; dropping it flushes and shuts them down.
 #[derive(Debug)]
-#[must_use = "dropping the guard stops trace export"]
+#[must_use = "dropping the guard stops trace and metric export"]
 pub struct Telemetry {
     provider: Option<SdkTracerProvider>,
+    meters: Option<SdkMeterProvider>,
 }
 
 impl Drop for Telemetry {
@@ -42,7 +46,18 @@ impl Drop for Telemetry {
         {
             tracing::warn!(%error, "flushing traces failed");
         }
+        if let Some(meters) = self.meters.take()
+            && let Err(error) = meters.shutdown()
+        {
+            tracing::warn!(%error, "flushing metrics failed");
+        }
     }
+}
+
+/// The meter every service records its metrics with (a no-op until [`init_tracing`] installs
+/// an exporter). Instruments are named `grapheqa.<service>.<what>`.
+pub fn meter() -> opentelemetry::metrics::Meter {
+    global::meter("grapheqa")
 }
 
 /// Installs the global subscriber: level from `RUST_LOG` (default `info`), logs to stderr, and
@@ -75,9 +90,39 @@ pub fn init_tracing(service_name: &str, format: LogFormat) -> Telemetry {
         .with(traces)
         .try_init();
     global::set_tracer_provider(provider.clone());
+    let meters = exporting
+        .then(|| otlp_meters(service_name))
+        .and_then(|built| match built {
+            Ok(meters) => Some(meters),
+            Err(error) => {
+                eprintln!("warning: OTLP metric export disabled: {error}");
+                None
+            }
+        });
+    if let Some(meters) = &meters {
+        global::set_meter_provider(meters.clone());
+    }
     Telemetry {
         provider: exporting.then_some(provider),
+        meters,
     }
+}
+
+fn resource(service_name: &str) -> Resource {
+    let name = std::env::var("OTEL_SERVICE_NAME").unwrap_or_else(|_| service_name.to_owned());
+    Resource::builder().with_service_name(name).build()
+}
+
+fn otlp_meters(
+    service_name: &str,
+) -> Result<SdkMeterProvider, opentelemetry_otlp::ExporterBuildError> {
+    let exporter = opentelemetry_otlp::MetricExporter::builder()
+        .with_tonic()
+        .build()?;
+    Ok(SdkMeterProvider::builder()
+        .with_resource(resource(service_name))
+        .with_periodic_exporter(exporter)
+        .build())
 }
 
 fn otlp_provider(
