@@ -1,6 +1,6 @@
 # N workers split one benchmark deterministically: worker i runs `--shard i/N`.
 # When all completions succeed, merge the shards from any pod that mounts the volume:
-#   grapheqa eval merge /results/shard-*.jsonl --out /results/merged.jsonl
+#   grapheqa eval merge /results     # joins episodes.shard-*-of-4.jsonl into episodes.jsonl
 #   grapheqa eval report /results
 apiVersion: v1
 kind: PersistentVolumeClaim
@@ -44,7 +44,7 @@ spec:
               --planner heuristic
               --orchestrator http://orchestrator:50050
               --shard "${JOB_COMPLETION_INDEX}/4"
-              --out /results/shard-${JOB_COMPLETION_INDEX}
+              --out /results
           resources:
             requests:
               cpu: 250m
