@@ -81,14 +81,16 @@ impl StartPose {
         )
     }
 
-    /// The row for a z-up base pose (height 0).
+    /// The row for a z-up base pose (height 0), rounded to micrometres and microradians so
+    /// the file shows the f32 values rather than their f64 widening.
     pub fn from_base_pose(scene_floor: String, pose: BasePose) -> Self {
+        let micro = |v: f64| (v * 1e6).round() / 1e6 + 0.0;
         Self {
             scene_floor,
-            init_x: f64::from(pose.x),
+            init_x: micro(f64::from(pose.x)),
             init_y: 0.0,
-            init_z: -f64::from(pose.y),
-            init_angle: f64::from(pose.yaw_rad) - std::f64::consts::FRAC_PI_2,
+            init_z: micro(-f64::from(pose.y)),
+            init_angle: micro(f64::from(pose.yaw_rad) - std::f64::consts::FRAC_PI_2),
         }
     }
 }
@@ -404,7 +406,7 @@ mod tests {
         let pose = BasePose::new(1.5, -2.25, 0.75);
         let back = StartPose::from_base_pose("sim-00001_0".into(), pose).base_pose();
         assert!((back.x - pose.x).abs() < 1e-6 && (back.y - pose.y).abs() < 1e-6);
-        assert!((back.yaw_rad - pose.yaw_rad).abs() < 1e-6);
+        assert!((back.yaw_rad - pose.yaw_rad).abs() < 1e-5);
     }
 
     #[test]

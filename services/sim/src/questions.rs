@@ -97,6 +97,17 @@ const COUNTABLE: &[Category] = &[
     Category::Window,
 ];
 
+/// Whether a person could take one category's name for the other's ("table" for a coffee
+/// table, "tv" for a tv stand, "chair" for an office chair).
+fn kin(a: Category, b: Category) -> bool {
+    let (a, b) = (a.label(), b.label());
+    a == b
+        || b.ends_with(&format!(" {a}"))
+        || b.starts_with(&format!("{a} "))
+        || a.ends_with(&format!(" {b}"))
+        || a.starts_with(&format!("{b} "))
+}
+
 /// Number words as HM-EQA writes them.
 pub const NUMBER_WORDS: [&str; 11] = [
     "None", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine", "Ten",
@@ -164,7 +175,7 @@ impl Asker<'_> {
     /// "the couch" (unique in the house) or "the lamp in the bedroom" (unique there, and the
     /// only bedroom), else nothing: every question names exactly one object.
     fn refer(&self, o: &Object) -> Option<String> {
-        let same = |p: &&Object| p.category == o.category;
+        let same = |p: &&Object| kin(p.category, o.category);
         if self.house.objects.iter().filter(same).count() == 1 {
             return Some(format!("the {}", o.category));
         }
@@ -267,7 +278,11 @@ impl Asker<'_> {
                     .filter(|o| o.category == category)
                     .collect();
                 let n = here.len();
-                if n == 0 || n > 6 || !here.iter().all(|o| self.seen(o)) {
+                let kin_here = self
+                    .house
+                    .objects_in(room.id)
+                    .any(|o| o.category != category && kin(o.category, category));
+                if n == 0 || n > 6 || kin_here || !here.iter().all(|o| self.seen(o)) {
                     continue;
                 }
                 let wrong = [n + 1, n + 2, n.saturating_sub(1), n + 3]
@@ -307,6 +322,10 @@ impl Asker<'_> {
                 self.house.objects_in(room.id).map(|o| o.category).collect();
             for &category in &in_house {
                 let present = here.contains(&category);
+                // "Is there a table?" beside a coffee table has no clear answer.
+                if !present && here.iter().any(|&c| kin(c, category)) {
+                    continue;
+                }
                 let seen = self
                     .house
                     .objects_in(room.id)
@@ -382,14 +401,14 @@ impl Asker<'_> {
             if !self.seen(o) || matches!(o.category, Category::Door | Category::Window) {
                 continue;
             }
-            let same_kind = |p: &&Object| p.category == o.category;
+            let same_kind = |p: &&Object| kin(p.category, o.category);
             let name = if self.house.objects.iter().filter(same_kind).count() == 1 {
                 format!("the {}", o.category)
             } else if self
                 .house
                 .objects
                 .iter()
-                .filter(|p| p.category == o.category && p.colour == o.colour)
+                .filter(|p| kin(p.category, o.category) && p.colour == o.colour)
                 .count()
                 == 1
                 && self
@@ -413,7 +432,7 @@ impl Asker<'_> {
                         .house
                         .objects
                         .iter()
-                        .any(|p| p.category == o.category && self.room_type(p) == t)
+                        .any(|p| kin(p.category, o.category) && self.room_type(p) == t)
                 })
                 .map(|t| format!("In the {t}"))
                 .collect();
