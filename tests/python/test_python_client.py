@@ -1,0 +1,186 @@
+"""The grapheqa Python package against the real services: the Rust `grapheqa serve` binaries on
+loopback (sim, mapping, memory, planner with its heuristic baseline, orchestrator), and Python
+environments the orchestrator reaches over gRPC."""
+
+import math
+import os
+import pathlib
+import socket
+import subprocess
+import sys
+
+import grpc
+import pytest
+
+from grapheqa import (
+    Client,
+    EpisodeError,
+    Failed,
+    Finished,
+    MapUpdated,
+    PlannerDecided,
+    StepStarted,
+    TrajectoryExecuted,
+)
+from grapheqa.env import InvalidArgument, ReplayEnvironment, serve
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = os.environ.get("GRAPHEQA_BIN", str(ROOT / "target" / "debug" / "grapheqa"))
+QUESTION = "What is next to the couch?"
+CHOICES = ["plant", "bathtub", "oven", "bed"]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def stack(tmp_path_factory):
+    """Every service on a free loopback port; yields the orchestrator's URL."""
+    ports = {name: free_port() for name in ("sim", "mapping", "memory", "planner", "orchestrator")}
+    url = {name: f"http://127.0.0.1:{port}" for name, port in ports.items()}
+    env = dict(
+        os.environ,
+        GRAPHEQA_ORCHESTRATOR__SERVICES__ENVIRONMENT=url["sim"],
+        GRAPHEQA_ORCHESTRATOR__SERVICES__MAPPING=url["mapping"],
+        GRAPHEQA_ORCHESTRATOR__SERVICES__MEMORY=url["memory"],
+        GRAPHEQA_ORCHESTRATOR__SERVICES__PLANNER=url["planner"],
+        GRAPHEQA_ORCHESTRATOR__RECORD_DIR=str(tmp_path_factory.mktemp("episodes")),
+    )
+    procs = {}
+    try:
+        for name, port in ports.items():
+            procs[name] = subprocess.Popen(
+                [BIN, "serve", name, "--addr", f"127.0.0.1:{port}"],
+                env=env,
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.PIPE,
+            )
+        for name, port in ports.items():
+            with grpc.insecure_channel(f"127.0.0.1:{port}") as channel:
+                grpc.channel_ready_future(channel).result(timeout=30)
+        yield url["orchestrator"]
+    finally:
+        for name, proc in procs.items():
+            proc.terminate()
+        for name, proc in procs.items():
+            assert proc.wait(timeout=20) == 0, f"{name}: {proc.stderr.read().decode()[-4000:]}"
+
+
+def assert_episode_grammar(events, last=Finished):
+    """Per step k: StepStarted(k), MapUpdated(k), PlannerDecided(k), at most one
+    TrajectoryExecuted(k); the stream ends with exactly one `last`."""
+    assert events, "no events"
+    assert isinstance(events[-1], last), f"ends with {events[-1]!r}, expected {last.__name__}"
+    assert not any(isinstance(e, (Finished, Failed)) for e in events[:-1])
+    assert len({e.episode_id for e in events}) == 1 and events[0].episode_id
+    stamps = [e.timestamp_ns for e in events]
+    assert stamps == sorted(stamps) and stamps[0] > 0
+    expected, step = [StepStarted, MapUpdated, PlannerDecided], -1
+    kinds = [type(e) for e in events[:-1]]
+    i = 0
+    while i < len(kinds):
+        step += 1
+        run = kinds[i : i + 3]
+        assert run == expected[: len(run)], f"step {step}: {kinds[i:i + 4]}"
+        assert all(e.step == step for e in events[i : i + len(run)])
+        i += len(run)
+        if i < len(kinds) and kinds[i] is TrajectoryExecuted:
+            assert events[i].step == step
+            i += 1
+    return step + 1
+
+
+def test_ask_answers_a_simulator_question_with_the_heuristic_planner(stack):
+    with Client(stack, timeout=300) as client:
+        result = client.ask(QUESTION, choices=CHOICES, seed=0, answer_key="A", max_steps=4)
+    steps = assert_episode_grammar(list(result.events))
+    decisions = [e for e in result.events if isinstance(e, PlannerDecided)]
+    walks = [e for e in result.events if isinstance(e, TrajectoryExecuted)]
+    assert result.planning_steps == len(decisions) == steps >= 1
+    assert result.answer == decisions[-1].answer and result.answer in ("A", "B", "C", "D")
+    assert result.success == (result.answer == "A")
+    assert result.trajectory_length_m == pytest.approx(sum(w.length_m for w in walks), abs=1e-6)
+    assert all(w.frames > 0 and w.length_m > 0 for w in walks)
+    maps = [e for e in result.events if isinstance(e, MapUpdated)]
+    assert maps[0].objects > 0 and maps[0].rooms > 0
+    assert result.episode_id == result.events[0].episode_id
+
+
+def test_python_cli_mirrors_grapheqa_ask(stack):
+    done = subprocess.run(
+        [sys.executable, "-m", "grapheqa", "ask", QUESTION, "--choices", ";".join(CHOICES),
+         "--seed", "0", "--max-steps", "2", "--answer-key", "A", "--url", stack],
+        capture_output=True, text=True, timeout=300,
+    )
+    assert done.returncode in (0, 2), done.stderr
+    assert "step  1 in " in done.stdout
+    assert "answer: " in done.stdout and "planning steps" in done.stdout
+    assert "correct: " in done.stdout
+
+
+def test_python_cli_reports_an_unreachable_orchestrator():
+    done = subprocess.run(
+        [sys.executable, "-m", "grapheqa", "ask", QUESTION, "--url", f"http://127.0.0.1:{free_port()}",
+         "--timeout", "3"],
+        capture_output=True, text=True, timeout=60,
+    )
+    assert done.returncode == 1 and "contacting the orchestrator" in done.stderr
+
+
+class Refusing:
+    def reset(self, spec):
+        raise InvalidArgument("scene_id 'nowhere': not in this environment")
+
+    def execute(self, poses):
+        raise AssertionError("never reached")
+
+
+def test_a_refusing_python_environment_fails_the_episode_at_the_environment_stage(stack):
+    with serve(Refusing(), "127.0.0.1:0") as server, Client(stack, timeout=120) as client:
+        with pytest.raises(EpisodeError) as failed:
+            client.ask(QUESTION, choices=CHOICES, scene_id="nowhere", environment=server.address)
+    assert_episode_grammar(list(failed.value.events), last=Failed)
+    assert failed.value.failed.stage == "environment"
+    assert "nowhere" in failed.value.failed.message
+
+
+class CountingReplay(ReplayEnvironment):
+    """Counts what Python served, to check every frame the episode saw came from here."""
+
+    served_reset = 0
+    served_execute = 0
+
+    def reset(self, spec):
+        for frame in super().reset(spec):
+            self.served_reset += 1
+            yield frame
+
+    def execute(self, poses):
+        for frame in super().execute(poses):
+            self.served_execute += 1
+            yield frame
+
+
+@pytest.fixture(scope="module")
+def recording(tmp_path_factory):
+    out = tmp_path_factory.mktemp("recording")
+    for view in range(8):
+        subprocess.run([BIN, "sim", "render", "--seed", "0", "--view", str(view), "--out", str(out / f"{view:03}")],
+                       check=True, stdout=subprocess.DEVNULL)
+    return out
+
+
+def test_an_episode_runs_on_frames_replayed_from_python(stack, recording):
+    replay = CountingReplay(recording)
+    with serve(replay, "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
+        result = client.ask(QUESTION, choices=CHOICES, scene_id="recording", environment=server.address, max_steps=3)
+    assert_episode_grammar(list(result.events))
+    assert replay.served_reset == len(replay.frames) == 8
+    walks = [e for e in result.events if isinstance(e, TrajectoryExecuted)]
+    assert sum(w.frames for w in walks) == replay.served_execute
+    maps = [e for e in result.events if isinstance(e, MapUpdated)]
+    assert maps[0].objects > 0
+    assert math.isfinite(result.trajectory_length_m)
