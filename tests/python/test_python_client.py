@@ -19,6 +19,7 @@ from grapheqa import (
     Finished,
     MapUpdated,
     PlannerDecided,
+    Security,
     StepStarted,
     TrajectoryExecuted,
 )
@@ -124,10 +125,10 @@ def test_python_cli_mirrors_grapheqa_ask(stack):
 def test_python_cli_reports_an_unreachable_orchestrator():
     done = subprocess.run(
         [sys.executable, "-m", "grapheqa", "ask", QUESTION, "--url", f"http://127.0.0.1:{free_port()}",
-         "--timeout", "3"],
+         "--connect-timeout", "2"],
         capture_output=True, text=True, timeout=60,
     )
-    assert done.returncode == 1 and "contacting the orchestrator" in done.stderr
+    assert done.returncode == 1 and "connecting to the orchestrator" in done.stderr
 
 
 class Refusing:
@@ -184,3 +185,57 @@ def test_an_episode_runs_on_frames_replayed_from_python(stack, recording):
     maps = [e for e in result.events if isinstance(e, MapUpdated)]
     assert maps[0].objects > 0
     assert math.isfinite(result.trajectory_length_m)
+
+
+def make_certificates(out: pathlib.Path) -> dict[str, pathlib.Path]:
+    """A CA, a server certificate for 127.0.0.1/localhost and a client certificate (openssl)."""
+
+    def run(*args):
+        subprocess.run(["openssl", *args], check=True, capture_output=True)
+
+    ca, ca_key = out / "ca.pem", out / "ca.key"
+    run("req", "-x509", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
+        "-keyout", str(ca_key), "-out", str(ca), "-days", "2", "-subj", "/CN=grapheqa test CA",
+        "-addext", "basicConstraints=critical,CA:TRUE", "-addext", "keyUsage=critical,keyCertSign")
+    paths = {"ca": ca}
+    for name, ext in (("server", "subjectAltName=DNS:localhost,IP:127.0.0.1\nextendedKeyUsage=serverAuth"),
+                      ("client", "extendedKeyUsage=clientAuth")):
+        key, csr, cert, conf = (out / f"{name}.{s}" for s in ("key", "csr", "pem", "ext"))
+        conf.write_text(ext + "\nbasicConstraints=CA:FALSE\n")
+        run("req", "-newkey", "ec", "-pkeyopt", "ec_paramgen_curve:prime256v1", "-nodes",
+            "-keyout", str(key), "-out", str(csr), "-subj", f"/CN={name}")
+        run("x509", "-req", "-in", str(csr), "-CA", str(ca), "-CAkey", str(ca_key), "-CAcreateserial",
+            "-out", str(cert), "-days", "2", "-extfile", str(conf))
+        paths[name], paths[f"{name}_key"] = cert, key
+    return paths
+
+
+def test_mutual_tls_and_a_bearer_token_reach_the_orchestrator(tmp_path):
+    pki = make_certificates(tmp_path)
+    port = free_port()
+    (tmp_path / "grapheqa.toml").write_text(
+        "[orchestrator.server.tls]\n"
+        f'cert_path = "{pki["server"]}"\nkey_path = "{pki["server_key"]}"\nclient_ca_path = "{pki["ca"]}"\n'
+        '[orchestrator.server.auth]\ntoken_env = "GRAPHEQA_TEST_TOKEN"\n'
+    )
+    env = dict(os.environ, GRAPHEQA_TEST_TOKEN="s3cret", GRAPHEQA_ORCHESTRATOR__RECORD_DIR=str(tmp_path / "ep"))
+    proc = subprocess.Popen(
+        [BIN, "serve", "orchestrator", "--config", str(tmp_path / "grapheqa.toml"), "--addr", f"127.0.0.1:{port}"],
+        env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+    )
+    tls = Security(ca=pki["ca"], cert=pki["client"], key=pki["client_key"])
+    url = f"https://127.0.0.1:{port}"
+    try:
+        with serve(Refusing(), "127.0.0.1:0") as environment:
+            with Client(url, tls=tls, token="s3cret", timeout=60, connect_timeout=30) as client:
+                with pytest.raises(EpisodeError) as failed:
+                    client.ask(QUESTION, scene_id="nowhere", environment=environment.address)
+            # Through TLS and the token check into the episode, which the environment refused.
+            assert failed.value.failed.stage == "environment"
+            with Client(url, tls=tls, token="wrong", timeout=60, connect_timeout=30) as client:
+                with pytest.raises(grpc.RpcError) as refused:
+                    client.ask(QUESTION, scene_id="nowhere", environment=environment.address)
+            assert refused.value.code() == grpc.StatusCode.UNAUTHENTICATED
+    finally:
+        proc.terminate()
+        assert proc.wait(timeout=20) == 0, proc.stderr.read().decode()[-4000:]

@@ -11,6 +11,8 @@ import os
 import sys
 from collections.abc import Sequence
 
+import grpc
+
 from grapheqa.client import (
     Client,
     EpisodeError,
@@ -62,6 +64,9 @@ def parser() -> argparse.ArgumentParser:
     )
     ask.add_argument("--environment", help="address of an external EnvironmentService")
     ask.add_argument("--timeout", type=float, default=600.0, help="episode deadline, seconds")
+    ask.add_argument(
+        "--connect-timeout", type=float, default=10.0, help="connection deadline, seconds"
+    )
     ask.add_argument("--ca", default=os.environ.get("GRAPHEQA_CA"), help="PEM CA (https)")
     ask.add_argument("--cert", help="PEM client certificate for mutual TLS (with --key)")
     ask.add_argument("--key", help="PEM private key of --cert")
@@ -83,7 +88,13 @@ def main(argv: Sequence[str] | None = None) -> int:
             return 1
     try:
         security = Security(ca=args.ca, cert=args.cert, key=args.key, domain=args.domain)
-        client = Client(args.url, timeout=args.timeout, tls=security, token=token)
+        client = Client(
+            args.url,
+            timeout=args.timeout,
+            tls=security,
+            token=token,
+            connect_timeout=args.connect_timeout,
+        )
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 1
@@ -115,9 +126,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         except EpisodeError as e:
             print(f"error: {e}", file=sys.stderr)
             return 1
-        except Exception as e:  # grpc.RpcError and friends: one line, not a traceback
-            details = getattr(e, "details", lambda: str(e))()
-            print(f"error: contacting the orchestrator at {args.url}: {details}", file=sys.stderr)
+        except ConnectionError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 1
+        except grpc.RpcError as e:
+            print(f"error: the orchestrator at {args.url}: {e.code().name}: {e.details()}",
+                  file=sys.stderr)
             return 1
     if result is None:
         print("error: the orchestrator ended the stream without a result", file=sys.stderr)

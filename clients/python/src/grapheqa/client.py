@@ -212,7 +212,8 @@ class Client:
 
     `url` is `http://host:port` (plaintext) or `https://host:port` (TLS; `tls` gives the CA and,
     for mutual TLS, the client certificate). `token` is sent as a bearer token on every call.
-    `timeout` bounds a whole episode, in seconds (None: no deadline).
+    `timeout` bounds a whole episode, in seconds (None: no deadline); `connect_timeout` how
+    long to wait for the connection before raising `ConnectionError`.
     """
 
     def __init__(
@@ -221,14 +222,17 @@ class Client:
         timeout: float | None = 600.0,
         tls: Security | None = None,
         token: str | None = None,
+        connect_timeout: float = 10.0,
     ) -> None:
-        if timeout is not None and not (timeout > 0 and math.isfinite(timeout)):
-            raise ValueError(f"timeout: {timeout!r} is not a positive number of seconds")
+        for name, value in (("timeout", timeout), ("connect_timeout", connect_timeout)):
+            if value is not None and not (value > 0 and math.isfinite(value)):
+                raise ValueError(f"{name}: {value!r} is not a positive number of seconds")
         security = tls or Security()
         if token is not None:
             security = dataclasses.replace(security, token=token)
         self.url = url
         self.timeout = timeout
+        self.connect_timeout = connect_timeout
         self._metadata = security.metadata()
         self._channel = security.channel(url)
         self._stub = orchestrator_pb2_grpc.OrchestratorServiceStub(self._channel)
@@ -273,9 +277,14 @@ class Client:
             environment=environment,
             episode_id=episode_id,
         )
-        call = self._stub.RunEpisode(
-            request, timeout=self.timeout, metadata=self._metadata, wait_for_ready=True
-        )
+        try:
+            grpc.channel_ready_future(self._channel).result(timeout=self.connect_timeout)
+        except grpc.FutureTimeoutError:
+            raise ConnectionError(
+                f"connecting to the orchestrator at {self.url}: "
+                f"not reachable within {self.connect_timeout:g} s"
+            ) from None
+        call = self._stub.RunEpisode(request, timeout=self.timeout, metadata=self._metadata)
         try:
             for message in call:
                 yield event_from_proto(message)
@@ -289,12 +298,25 @@ class Client:
         seed: int | None = None,
         answer_key: str | None = None,
         max_steps: int | None = None,
-        **target: object,
+        *,
+        scene_id: str | None = None,
+        start_pose: tuple[float, float, float] | None = None,
+        environment: str | None = None,
+        episode_id: str | None = None,
     ) -> Result:
-        """Runs one episode to its end; raises `EpisodeError` when it fails."""
+        """Runs one episode to its end (arguments as `episodes`); raises `EpisodeError` when
+        it fails."""
         events: list[Event] = []
         for event in self.episodes(
-            question, choices, seed, answer_key, max_steps, **target  # type: ignore[arg-type]
+            question,
+            choices,
+            seed,
+            answer_key,
+            max_steps,
+            scene_id=scene_id,
+            start_pose=start_pose,
+            environment=environment,
+            episode_id=episode_id,
         ):
             events.append(event)
             if isinstance(event, Failed):

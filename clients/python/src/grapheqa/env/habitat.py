@@ -215,12 +215,13 @@ class HabitatEnvironment:
 
     def _observe(self, pose: Pose2D) -> Frame:
         import habitat_sim
+        import quaternion  # numpy-quaternion, which habitat-sim depends on
 
         position, angle = habitat_from_base_pose(pose, self._floor_height_m)
         state = habitat_sim.AgentState()
         state.position = position
         w, x, y, z = habitat_yaw_quaternion(angle)
-        state.rotation = np.quaternion(w, x, y, z)  # numpy-quaternion, a habitat-sim dependency
+        state.rotation = quaternion.quaternion(w, x, y, z)
         agent = self._sim.get_agent(0)
         agent.set_state(state)
         observations = self._sim.get_sensor_observations()
