@@ -239,3 +239,16 @@ def test_mutual_tls_and_a_bearer_token_reach_the_orchestrator(tmp_path):
     finally:
         proc.terminate()
         assert proc.wait(timeout=20) == 0, proc.stderr.read().decode()[-4000:]
+
+
+def test_mapping_integrates_every_frame_python_replays(stack, recording):
+    # Holds whether the episode then finishes or fails later: the reset frames all came from
+    # Python and the mapping service integrated each of them.
+    replay = CountingReplay(recording)
+    with serve(replay, "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
+        events = list(client.episodes(QUESTION, CHOICES, scene_id="recording", environment=server.address, max_steps=1))
+    last = events[-1]
+    result = last.result if isinstance(last, Finished) else last.partial
+    integrate = {s.stage: s.calls for s in result.latencies}["mapping.integrate"]
+    assert replay.served_reset == 8
+    assert integrate == replay.served_reset + replay.served_execute
