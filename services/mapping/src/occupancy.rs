@@ -6,9 +6,10 @@
 //! so explored space follows what the camera frustum actually saw. The navigable island is the
 //! free space connected to the agent that keeps the robot radius away from occupied cells.
 
-use std::collections::{HashSet, VecDeque};
+use std::collections::VecDeque;
 
 use glam::{IVec2, IVec3, Vec2};
+use rustc_hash::FxHashSet;
 
 use crate::OccupancyConfig;
 use crate::tsdf::{BLOCK_SIDE, BlockIndex, TsdfLayer};
@@ -42,7 +43,7 @@ pub struct OccupancyGrid {
     cells: Vec<CellState>,
     navigable: Vec<bool>,
     /// Cells the robot's footprint has covered: free even where the camera never saw the floor.
-    traversed: HashSet<IVec2>,
+    traversed: FxHashSet<IVec2>,
 }
 
 impl OccupancyGrid {
@@ -54,7 +55,7 @@ impl OccupancyGrid {
             height: 0,
             cells: Vec::new(),
             navigable: Vec::new(),
-            traversed: HashSet::new(),
+            traversed: FxHashSet::default(),
         }
     }
 
@@ -479,6 +480,22 @@ mod tests {
         );
         let open = grid.cell_at(Vec2::new(1.5, 1.0)).unwrap();
         assert!(grid.is_navigable(open));
+    }
+
+    /// Regression: a simulator base (0.18 m) may stand closer to furniture than the 0.25 m
+    /// clearance; the island used to shrink to the agent's own footprint.
+    #[test]
+    fn an_agent_closer_to_an_obstacle_than_its_radius_can_still_leave() {
+        let scene = two_rooms();
+        let mut session = MapSession::new("s", &MappingConfig::default());
+        spin(&mut session, &scene, 2.42, 0.8, 8, 0);
+        let grid = session.occupancy();
+        let open = grid.cell_at(Vec2::new(1.5, 2.5)).unwrap();
+        assert!(
+            grid.is_navigable(open),
+            "open floor 1.8 m away is not navigable"
+        );
+        assert!(grid.navigable().iter().filter(|n| **n).count() > 1000);
     }
 
     #[test]

@@ -5,10 +5,9 @@
 //! depth image and its distance to the measured surface along the optical axis is averaged in,
 //! blocks in parallel with rayon.
 
-use std::collections::{HashMap, HashSet};
-
 use glam::{Affine3A, IVec3, Vec3, Vec3A};
 use rayon::prelude::*;
+use rustc_hash::{FxHashMap, FxHashSet};
 
 use crate::TsdfConfig;
 use crate::frame::Intrinsics;
@@ -126,7 +125,7 @@ pub struct TsdfLayer {
     voxel_size_m: f32,
     truncation_m: f32,
     blocks: Vec<TsdfBlock>,
-    index: HashMap<BlockIndex, usize>,
+    index: FxHashMap<BlockIndex, usize>,
     passes: u64,
 }
 
@@ -136,7 +135,7 @@ impl TsdfLayer {
             voxel_size_m,
             truncation_m,
             blocks: Vec::new(),
-            index: HashMap::new(),
+            index: FxHashMap::default(),
             passes: 0,
         }
     }
@@ -203,7 +202,7 @@ impl TsdfLayer {
         let stride =
             ((block_size_m * k.fx.min(k.fy) / (2.0 * config.max_depth_m)) as usize).clamp(1, 8);
         let steps = [-1.0, -0.5, 0.0, 0.5, 1.0].map(|s| s * self.truncation_m);
-        let mut band: HashSet<BlockIndex> = HashSet::new();
+        let mut band: FxHashSet<BlockIndex> = FxHashSet::default();
         for v in (0..k.height).step_by(stride) {
             for u in (0..k.width).step_by(stride) {
                 let depth_m = view.depth_m[v * k.width + u];
