@@ -1,6 +1,7 @@
 //! `grapheqa`: one binary for every GraphEQA-rs service and tool.
 
 mod ask;
+mod demo;
 mod eval;
 mod health;
 mod map;
@@ -25,6 +26,7 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     Ask(ask::AskArgs),
+    Demo(demo::DemoArgs),
     Eval(eval::EvalArgs),
     Serve(serve::ServeArgs),
     Health(health::HealthArgs),
@@ -39,6 +41,7 @@ async fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Ask(args) => ask::run(args).await,
+        Command::Demo(args) => demo::run(args).await,
         Command::Eval(args) => eval::run(args).await,
         Command::Serve(args) => serve::run(args).await,
         Command::Health(args) => health::run(args).await,

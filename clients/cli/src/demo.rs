@@ -1,0 +1,85 @@
+//! `grapheqa demo`: `ask` on a question the simulator generated for a house, with the
+//! ground-truth answer printed next to the agent's.
+
+use std::{io::Write as _, path::PathBuf, process::ExitCode};
+
+use anyhow::Context as _;
+use clap::Args;
+use grapheqa_sim::{
+    House,
+    questions::{QuestionConfig, generate_questions},
+};
+
+use crate::ask::{self, AskArgs};
+
+/// Run one generated question of a simulator house end to end and compare with the truth.
+///
+/// Needs no network and no model: the simulator, the label-overlap memory scorer and the
+/// heuristic planner (a rule-based baseline) unless the config file says otherwise.
+#[derive(Debug, Args)]
+pub(crate) struct DemoArgs {
+    /// Simulator house seed.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Which of the house's generated questions (see `grapheqa sim questions`).
+    #[arg(long, default_value_t = 0)]
+    question: usize,
+    /// Planning step budget (T_max); default from the config (20).
+    #[arg(long)]
+    max_steps: Option<u32>,
+    /// TOML config file with a table per service.
+    #[arg(long, env = "GRAPHEQA_CONFIG")]
+    config: Option<PathBuf>,
+    /// Where episode records go (default `episodes/`).
+    #[arg(long)]
+    record_dir: Option<PathBuf>,
+}
+
+pub(crate) async fn run(args: DemoArgs) -> anyhow::Result<ExitCode> {
+    let house = House::generate(args.seed);
+    let generated = generate_questions(&house, &QuestionConfig::default());
+    let count = generated.questions.len();
+    let question = generated
+        .questions
+        .get(args.question)
+        .with_context(|| {
+            format!(
+                "house {} has {count} questions; --question {} is out of range",
+                args.seed, args.question
+            )
+        })?
+        .clone();
+    eprintln!(
+        "house {} ({} rooms), {} question: {}",
+        args.seed,
+        house.rooms.len(),
+        question.label,
+        question.question
+    );
+    for (i, choice) in question.choices.iter().enumerate() {
+        eprintln!("  {}. {choice}", char::from(b'A' + i as u8));
+    }
+    let result = ask::ask(&AskArgs {
+        question: question.question.clone(),
+        choices: question.choices.clone(),
+        seed: args.seed,
+        answer_key: Some(question.answer.clone()),
+        max_steps: args.max_steps,
+        config: args.config,
+        record_dir: args.record_dir,
+        orchestrator: None,
+        client: Default::default(),
+    })
+    .await?;
+    writeln!(
+        std::io::stdout().lock(),
+        "ground truth: {} — {}",
+        question.answer,
+        question.answer_text().unwrap_or("?")
+    )?;
+    Ok(if result.success == Some(true) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(2)
+    })
+}
