@@ -53,11 +53,12 @@ def open3d_times(out: Path, threads: int) -> tuple[list[float], int]:
     frames = []
     for index in range(len(extrinsics)):
         depth = np.load(out / f"frame_{index:04d}_depth.npy")
-        depth = np.where(depth >= meta["min_depth_m"], depth, 0.0).astype(np.float32)
+        depth = np.where(depth >= float(meta["min_depth_m"]), depth, 0.0).astype(np.float32)
         rgb = np.load(out / f"frame_{index:04d}_rgb.npy").astype(np.float32) / 255.0
         frames.append((o3d.t.geometry.Image(o3c.Tensor(depth)), o3d.t.geometry.Image(o3c.Tensor(rgb))))
-    voxel = meta["voxel_size_m"]
-    multiplier = meta["truncation_m"] / voxel
+    voxel = float(meta["voxel_size_m"])
+    multiplier = float(meta["truncation_m"]) / voxel
+    depth_max = float(meta["max_depth_m"])
     grid = o3d.t.geometry.VoxelBlockGrid(
         attr_names=("tsdf", "weight", "color"),
         attr_dtypes=(o3c.float32, o3c.float32, o3c.float32),
@@ -72,10 +73,10 @@ def open3d_times(out: Path, threads: int) -> tuple[list[float], int]:
         for (depth, color), extrinsic in zip(frames, extrinsics):
             started = time.perf_counter()
             blocks = grid.compute_unique_block_coordinates(
-                depth, intrinsic, extrinsic, 1.0, meta["max_depth_m"], multiplier
+                depth, intrinsic, extrinsic, 1.0, depth_max, multiplier
             )
             grid.integrate(
-                blocks, depth, color, intrinsic, intrinsic, extrinsic, 1.0, meta["max_depth_m"], multiplier
+                blocks, depth, color, intrinsic, intrinsic, extrinsic, 1.0, depth_max, multiplier
             )
             if timed:
                 times.append((time.perf_counter() - started) * 1e3)

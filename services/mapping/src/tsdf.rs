@@ -408,14 +408,18 @@ impl<'a> BlockIntegrator<'a> {
         };
         let old_weight = voxel.weight;
         let new_weight = old_weight + observation_weight;
+        let inv_new_weight = 1.0 / new_weight;
         voxel.distance_m =
-            (voxel.distance_m * old_weight + tsdf_m * observation_weight) / new_weight;
-        if let Some(rgb) = self.view.rgb {
+            (voxel.distance_m * old_weight + tsdf_m * observation_weight) * inv_new_weight;
+        // Colour only near a surface: free space clamped at +truncation says nothing about it.
+        if tsdf_m < self.truncation_m
+            && let Some(rgb) = self.view.rgb
+        {
             let observed = &rgb[pixel * 3..pixel * 3 + 3];
             for (channel, &c) in voxel.color.iter_mut().zip(observed) {
                 let mixed = (f32::from(*channel) * old_weight + f32::from(c) * observation_weight)
-                    / new_weight;
-                *channel = mixed.round() as u8;
+                    * inv_new_weight;
+                *channel = (mixed + 0.5) as u8;
             }
         }
         if let Some(labels) = self.view.labels {
