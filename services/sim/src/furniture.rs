@@ -151,11 +151,15 @@ pub(crate) fn door(colour: ColourName, open: bool, width_m: f32, wall_m: f32) ->
                 STEEL,
             );
     } else {
-        g.b([-hw, -t, 0.0], [hw, t, h], rgb).b(
-            [hw - 0.15, t, 1.0],
-            [hw - 0.11, t + 0.03, 1.06],
-            STEEL,
-        );
+        // Raised panels on both faces so a closed door reads as a door against a pale wall.
+        let panel = tint(rgb, 0.8);
+        g.b([-hw, -t, 0.0], [hw, t, h], rgb)
+            .b([hw - 0.15, t, 1.0], [hw - 0.11, t + 0.03, 1.06], STEEL)
+            .b([hw - 0.15, -t - 0.03, 1.0], [hw - 0.11, -t, 1.06], STEEL);
+        for (z0, z1) in [(0.15, 0.95), (1.15, 1.9)] {
+            g.b([-hw + 0.12, t, z0], [hw - 0.12, t + 0.01, z1], panel)
+                .b([-hw + 0.12, -t - 0.01, z0], [hw - 0.12, -t, z1], panel);
+        }
     }
     Template {
         category: Category::Door,
