@@ -148,7 +148,7 @@ impl Environments {
         poses.extend(
             look_around(start, turns as usize)
                 .into_iter()
-                .take(turns as usize - 1),
+                .take((turns as usize).saturating_sub(1)),
         );
         let frames = poses.len() as u64;
         sessions.insert(
