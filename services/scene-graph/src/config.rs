@@ -28,6 +28,9 @@ pub struct SceneGraphConfig {
     pub object_merge_overlap: f32,
     /// Objects with fewer voxels than this are left out of the graph as too small.
     pub object_min_voxels: u32,
+    /// Objects seen in fewer frames than this are left out of the graph (one mislabelled
+    /// segment should not become an object).
+    pub object_min_observations: u32,
     /// Labels that are structure, not objects.
     pub object_ignored_labels: Vec<String>,
     /// Spacing of regions along the free-space skeleton, metres.
@@ -62,9 +65,8 @@ impl Default for SceneGraphConfig {
             object_relabel_overlap: 0.6,
             object_merge_overlap: 0.4,
             object_min_voxels: 8,
-            object_ignored_labels: ["wall", "floor", "ceiling", "door", "window"]
-                .map(String::from)
-                .to_vec(),
+            object_min_observations: 2,
+            object_ignored_labels: ["wall", "floor", "ceiling"].map(String::from).to_vec(),
             region_spacing_m: 1.5,
             region_min_clearance_m: 0.2,
             room_clearance_min_m: 0.5,

@@ -6,13 +6,15 @@
 //! tracked objects), [`places`] (sparse regions over free space), [`rooms`] (Hydra's room
 //! segmentation), [`enrichment`] (frontier–object links, default room labels), [`snapshot`]
 //! (assembly of a consistent [`grapheqa_proto::v1::SceneGraph`]), and the forms the graph is
-//! read in: [`prompt_form`], [`spark_dsg`], [`topdown`]. [`synthetic`] renders analytic scenes
+//! read in: [`prompt_form`], [`spark_dsg`], [`topdown`]. [`accuracy`] scores a graph against
+//! ground truth; [`synthetic`] renders analytic scenes
 //! for tests and benchmarks.
 //!
 //! [`SceneGraphBuilder`] is the entry point: the mapping service feeds it frames (cheap, every
 //! frame), free-space grids, frontiers and the agent pose, and asks it for snapshots; the
 //! expensive layout stages (places, rooms) run every `layout_period_frames` or on demand.
 
+pub mod accuracy;
 pub mod config;
 pub mod enrichment;
 pub mod error;

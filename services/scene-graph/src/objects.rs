@@ -189,15 +189,16 @@ impl ObjectMap {
         update
     }
 
-    /// The objects big enough to be in the graph, by id.
+    /// The objects big enough and seen often enough to be in the graph, by id.
     pub fn visible<'a>(
         &'a self,
         config: &SceneGraphConfig,
     ) -> impl Iterator<Item = &'a TrackedObject> + use<'a> {
         let min_voxels = config.object_min_voxels as usize;
-        self.objects
-            .values()
-            .filter(move |o| o.voxels.len() >= min_voxels)
+        let min_observations = config.object_min_observations;
+        self.objects.values().filter(move |o| {
+            o.voxels.len() >= min_voxels && o.observation_count >= min_observations
+        })
     }
 
     /// The best object for a segment: same label and enough box overlap, or another label
@@ -416,8 +417,12 @@ mod tests {
     use super::*;
     use crate::synthetic::{BoxObject, intrinsics, look_at, render};
 
+    /// Single views count, so each test can see what one frame does.
     fn config() -> SceneGraphConfig {
-        SceneGraphConfig::default()
+        SceneGraphConfig {
+            object_min_observations: 1,
+            ..SceneGraphConfig::default()
+        }
     }
 
     /// Eye positions around a point at 1.5 m height, `radius_m` away.
@@ -599,6 +604,20 @@ mod tests {
         );
         let labels: Vec<&str> = map.visible(&config()).map(|o| o.label()).collect();
         assert!(labels.is_empty(), "{labels:?}");
+    }
+
+    #[test]
+    fn an_object_seen_once_stays_out_of_the_graph_by_default() {
+        let vase = BoxObject::new(Vec3::ZERO, Vec3::new(0.4, 0.4, 0.6), "vase", [44, 84, 196]);
+        let mut map = ObjectMap::default();
+        observe(
+            &[vase],
+            &[Vec3::new(0.2, -1.2, 0.8)],
+            Vec3::new(0.2, 0.2, 0.3),
+            &mut map,
+        );
+        assert_eq!(map.visible(&config()).count(), 1);
+        assert_eq!(map.visible(&SceneGraphConfig::default()).count(), 0);
     }
 
     #[test]

@@ -1,7 +1,9 @@
 //! Rooms stage, Hydra's method on the 2D free space: threshold the clearance field at each
 //! value of a sweep (0.5–1.2 m), count the connected components big enough to be a room, take
 //! the lowest threshold of the longest plateau of that curve, seed one room per component and
-//! grow the rooms geodesically over the remaining free cells. Rooms keep their ids across
+//! grow the rooms geodesically over the remaining free cells. One addition: a room too narrow
+//! to survive up to the plateau (furniture leaves small rooms little clearance) is seeded from
+//! the highest lower threshold at which it is a component of its own. Rooms keep their ids across
 //! updates by cell overlap with the previous segmentation.
 
 use std::collections::{BTreeSet, HashMap};
@@ -68,14 +70,32 @@ impl RoomTracker {
         }
         let counts: Vec<(f32, usize)> = sweep.iter().map(|(t, n, _)| (*t, *n)).collect();
         let chosen = longest_plateau_start(&counts);
+        let big_enough = |c: &Vec<usize>| c.len() >= min_cells.max(1);
         let (threshold_m, seeds) = match chosen {
             Some(i) => {
-                let (t, _, components) = sweep.swap_remove(i);
-                let seeds = components
-                    .into_iter()
-                    .filter(|c| c.len() >= min_cells.max(1))
+                let mut seeds: Vec<Vec<usize>> = sweep[i]
+                    .2
+                    .iter()
+                    .filter(|c| big_enough(c))
+                    .cloned()
                     .collect();
-                (Some(t), seeds)
+                // Small rooms vanish before the plateau; a component at a lower threshold that
+                // holds no seed is such a room.
+                let mut seeded = vec![false; grid.cells.len()];
+                for &c in seeds.iter().flatten() {
+                    seeded[c] = true;
+                }
+                for (_, _, components) in sweep[..i].iter().rev() {
+                    for component in components.iter().filter(|c| big_enough(c)) {
+                        if !component.iter().any(|&c| seeded[c]) {
+                            for &c in component {
+                                seeded[c] = true;
+                            }
+                            seeds.push(component.clone());
+                        }
+                    }
+                }
+                (Some(sweep[i].0), seeds)
             }
             None => (None, components(grid, |c| grid.is_free(c))),
         };
