@@ -1,7 +1,11 @@
 //! The planner's OpenTelemetry metrics count real calls: a `Plan` through a loopback server
 //! shows up as one `grapheqa.planner.calls` data point per outcome.
 
-#![allow(clippy::unwrap_used, clippy::expect_used, reason = "a failed step fails the test")]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a failed step fails the test"
+)]
 
 use grapheqa_planner::server::PlannerGrpc;
 use grapheqa_proto::v1::{PlanRequest, planner_service_client::PlannerServiceClient};
@@ -61,7 +65,13 @@ async fn plan_calls_and_tokens_are_counted() {
     assert!(refused.is_err());
     meters.force_flush().unwrap();
 
-    assert_eq!(counter(&exporter, "grapheqa.planner.calls", ("outcome", "ok")), 1);
-    assert_eq!(counter(&exporter, "grapheqa.planner.calls", ("outcome", "error")), 1);
+    assert_eq!(
+        counter(&exporter, "grapheqa.planner.calls", ("outcome", "ok")),
+        1
+    );
+    assert_eq!(
+        counter(&exporter, "grapheqa.planner.calls", ("outcome", "error")),
+        1
+    );
     planner.stop().await.unwrap();
 }

@@ -64,7 +64,7 @@ fn bench_mapping(c: &mut Criterion) {
     });
 
     // Occupancy + frontiers over the complete map, for each frame's blocks and agent pose.
-    let mut session = MapSession::new("bench", &config);
+    let mut session = MapSession::new("bench", &config).expect("bench config is valid");
     for frame in &frames {
         session.integrate_frame(frame, &config).expect("integrates");
     }

@@ -37,4 +37,7 @@ pub enum MapError {
     /// No room for another session.
     #[error("already {0} map sessions (sessions.max_sessions); delete one first")]
     TooManySessions(usize),
+    /// The scene graph refused an input (an unknown room id, a malformed grid).
+    #[error(transparent)]
+    SceneGraph(#[from] grapheqa_scene_graph::SceneGraphError),
 }

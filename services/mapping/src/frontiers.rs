@@ -259,7 +259,7 @@ mod tests {
     #[test]
     fn a_frontier_appears_at_the_doorway_and_vanishes_once_the_room_is_seen() {
         let scene = two_rooms();
-        let mut session = MapSession::new("s", &MappingConfig::default());
+        let mut session = MapSession::new("s", &MappingConfig::default()).unwrap();
         let next = spin(&mut session, &scene, 1.5, 2.0, 8, 0);
         let beyond_door: Vec<&Frontier> = session
             .frontiers()

@@ -54,6 +54,8 @@ pub struct MappingConfig {
     pub paths: PathConfig,
     /// `[mapping.sessions]`: how many maps, how long, how big.
     pub sessions: SessionConfig,
+    /// `[mapping.scene_graph]`: objects, regions, rooms and enrichment (issue #5).
+    pub scene_graph: grapheqa_scene_graph::SceneGraphConfig,
 }
 
 /// Voxel grid and projective integration.
@@ -151,6 +153,7 @@ impl Default for MappingConfig {
             frontiers: FrontierConfig::default(),
             paths: PathConfig::default(),
             sessions: SessionConfig::default(),
+            scene_graph: grapheqa_scene_graph::SceneGraphConfig::default(),
         }
     }
 }
@@ -219,6 +222,9 @@ impl ServiceConfig for MappingConfig {
 
     fn validate(&self) -> Result<(), ConfigError> {
         self.server.validate(Self::SECTION)?;
+        if let Err(error) = self.scene_graph.validate() {
+            return Err(invalid("scene_graph", &error.to_string()));
+        }
         let positive = [
             ("tsdf.voxel_size_m", self.tsdf.voxel_size_m),
             ("tsdf.truncation_m", self.tsdf.truncation_m),

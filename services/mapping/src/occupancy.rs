@@ -444,7 +444,7 @@ mod tests {
     #[test]
     fn occupancy_of_a_room_agrees_with_its_floor_plan() {
         let scene = two_rooms();
-        let mut session = MapSession::new("s", &MappingConfig::default());
+        let mut session = MapSession::new("s", &MappingConfig::default()).unwrap();
         spin(&mut session, &scene, 1.5, 2.0, 8, 0);
         let grid = session.occupancy();
         let (mut agree, mut observed, mut occupied) = (0, 0, 0);
@@ -487,7 +487,7 @@ mod tests {
     #[test]
     fn an_agent_closer_to_an_obstacle_than_its_radius_can_still_leave() {
         let scene = two_rooms();
-        let mut session = MapSession::new("s", &MappingConfig::default());
+        let mut session = MapSession::new("s", &MappingConfig::default()).unwrap();
         spin(&mut session, &scene, 2.42, 0.8, 8, 0);
         let grid = session.occupancy();
         let open = grid.cell_at(Vec2::new(1.5, 2.5)).unwrap();
@@ -501,7 +501,7 @@ mod tests {
     #[test]
     fn unexplored_space_stays_unexplored_until_seen() {
         let scene = two_rooms();
-        let mut session = MapSession::new("s", &MappingConfig::default());
+        let mut session = MapSession::new("s", &MappingConfig::default()).unwrap();
         spin(&mut session, &scene, 1.5, 2.0, 8, 0);
         let grid = session.occupancy();
         // The far corner of the second room is hidden behind the doorway wall.

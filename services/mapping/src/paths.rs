@@ -203,7 +203,7 @@ mod tests {
     /// A map of the first room seen from beside the cabinet, agent at (4.0, 0.8).
     fn session_east_of_cabinet() -> MapSession {
         let scene = two_rooms();
-        let mut session = MapSession::new("s", &MappingConfig::default());
+        let mut session = MapSession::new("s", &MappingConfig::default()).unwrap();
         let next = spin(&mut session, &scene, 1.5, 2.0, 8, 0);
         spin(&mut session, &scene, 4.0, 0.8, 8, next);
         session
@@ -260,7 +260,7 @@ mod tests {
 
     #[test]
     fn a_path_goes_around_the_cabinet_and_faces_the_target() {
-        let session = session_east_of_cabinet();
+        let mut session = session_east_of_cabinet();
         let config = MappingConfig::default();
         let target = Vec2::new(2.0, 0.8);
         let path = found(
@@ -284,7 +284,7 @@ mod tests {
 
     #[test]
     fn an_object_is_approached_to_a_viewing_distance_with_line_of_sight() {
-        let session = session_east_of_cabinet();
+        let mut session = session_east_of_cabinet();
         let config = MappingConfig::default();
         let cabinet = Vec3::new(2.9, 0.8, 0.45);
         let path = found(
@@ -311,7 +311,7 @@ mod tests {
 
     #[test]
     fn a_frontier_is_reached_and_unknown_targets_are_refused() {
-        let session = session_east_of_cabinet();
+        let mut session = session_east_of_cabinet();
         let config = MappingConfig::default();
         let frontier = session.frontiers().frontiers()[0].clone();
         let path = found(

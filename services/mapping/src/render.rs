@@ -162,7 +162,7 @@ mod tests {
 
     #[test]
     fn the_top_down_view_shows_the_map_frontiers_and_agent() {
-        let mut session = MapSession::new("s", &MappingConfig::default());
+        let mut session = MapSession::new("s", &MappingConfig::default()).unwrap();
         spin(&mut session, &two_rooms(), 1.5, 2.0, 8, 0);
         assert!(!session.frontiers().frontiers().is_empty());
         let top_down = render_top_down(&session, 40.0).unwrap();

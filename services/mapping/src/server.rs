@@ -24,6 +24,8 @@ use tokio_stream::wrappers::ReceiverStream;
 use tonic::codegen::BoxStream;
 use tonic::{Request, Response, Status, Streaming};
 
+use grapheqa_scene_graph::{SceneGraphError, prompt_form, spark_dsg};
+
 use crate::frame::{Frame, Pose2};
 use crate::paths::PathOutcome;
 use crate::render::{self, render_top_down};
@@ -57,13 +59,13 @@ impl MappingGrpc {
     async fn with_session<T: Send + 'static>(
         &self,
         session_id: String,
-        work: impl FnOnce(&MapSession, &MappingConfig) -> Result<T, MapError> + Send + 'static,
+        work: impl FnOnce(&mut MapSession, &MappingConfig) -> Result<T, MapError> + Send + 'static,
     ) -> Result<T, Status> {
         let store = self.store.clone();
         blocking(move || {
             let session = store.get(&session_id)?;
-            let session = lock(&session);
-            work(&session, store.config())
+            let mut session = lock(&session);
+            work(&mut session, store.config())
         })
         .await
     }
@@ -81,6 +83,8 @@ impl From<MapError> for Status {
             MapError::MemoryBound { .. } | MapError::TooManySessions(_) => {
                 Status::resource_exhausted(message)
             }
+            MapError::SceneGraph(SceneGraphError::UnknownRoom { .. }) => Status::not_found(message),
+            MapError::SceneGraph(_) => Status::invalid_argument(message),
         }
     }
 }
@@ -174,6 +178,16 @@ fn occupancy_response(session: &MapSession, config: &MappingConfig) -> GetOccupa
     }
 }
 
+/// Width and height from a PNG's IHDR chunk.
+fn png_size(png: &[u8]) -> (u32, u32) {
+    let read = |at: usize| {
+        png.get(at..at + 4)
+            .and_then(|b| b.try_into().ok())
+            .map_or(0, u32::from_be_bytes)
+    };
+    (read(16), read(20))
+}
+
 fn path_target(request: &PlanPathRequest) -> Result<PathTarget, MapError> {
     match &request.target {
         Some(Target::NodeId(id)) if !id.is_empty() => Ok(PathTarget::Node(id.clone())),
@@ -192,12 +206,6 @@ fn path_target(request: &PlanPathRequest) -> Result<PathTarget, MapError> {
             reason: "is missing (node_id or point)".into(),
         }),
     }
-}
-
-fn not_yet(rpc: &str) -> Status {
-    Status::unimplemented(format!(
-        "{rpc} is not implemented yet (issue #5, the scene graph)"
-    ))
 }
 
 #[tonic::async_trait]
@@ -247,9 +255,28 @@ impl MappingService for MappingGrpc {
 
     async fn get_scene_graph(
         &self,
-        _request: Request<GetSceneGraphRequest>,
+        request: Request<GetSceneGraphRequest>,
     ) -> Result<Response<GetSceneGraphResponse>, Status> {
-        Err(not_yet("grapheqa.v1.MappingService/GetSceneGraph"))
+        let request = request.into_inner();
+        let (prompt, spark) = (request.include_prompt_form, request.include_spark_dsg);
+        self.with_session(request.session_id, move |session, _| {
+            let graph = session.scene_graph()?;
+            Ok(GetSceneGraphResponse {
+                prompt_form_json: if prompt {
+                    prompt_form::to_json(&graph)
+                } else {
+                    String::new()
+                },
+                spark_dsg_json: if spark {
+                    spark_dsg::to_json(&graph)
+                } else {
+                    String::new()
+                },
+                graph: Some((*graph).clone()),
+            })
+        })
+        .await
+        .map(Response::new)
     }
 
     async fn plan_path(
@@ -277,9 +304,21 @@ impl MappingService for MappingGrpc {
 
     async fn set_room_labels(
         &self,
-        _request: Request<SetRoomLabelsRequest>,
+        request: Request<SetRoomLabelsRequest>,
     ) -> Result<Response<SetRoomLabelsResponse>, Status> {
-        Err(not_yet("grapheqa.v1.MappingService/SetRoomLabels"))
+        let request = request.into_inner();
+        let labels: Vec<(String, String)> = request
+            .labels
+            .into_iter()
+            .map(|label| (label.room_id, label.label))
+            .collect();
+        self.with_session(request.session_id, move |session, _| {
+            Ok(SetRoomLabelsResponse {
+                graph_version: session.set_room_labels(&labels)?,
+            })
+        })
+        .await
+        .map(Response::new)
     }
 
     async fn render_top_down(
@@ -298,6 +337,20 @@ impl MappingService for MappingGrpc {
             }
         };
         self.with_session(request.session_id, move |session, _| {
+            // The scene graph's picture (rooms, objects, frontier links) once it has a layout;
+            // the occupancy picture before.
+            if let Some(png) = session.render_scene_graph() {
+                let png = png?;
+                let (width, height) = png_size(&png);
+                return Ok(RenderTopDownResponse {
+                    image: Some(v1::EncodedImage {
+                        mime_type: "image/png".into(),
+                        data: png.into(),
+                        width,
+                        height,
+                    }),
+                });
+            }
             let top_down = render_top_down(session, pixels_per_m).map_err(|error| {
                 MapError::InvalidRequest {
                     field: "pixels_per_m".into(),

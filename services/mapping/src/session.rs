@@ -6,13 +6,17 @@ use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
 use glam::{Vec2, Vec3};
+use grapheqa_proto::v1;
+use grapheqa_scene_graph::{
+    AgentPose, Cell, FrameView, FreeSpaceGrid, Frontier as GraphFrontier, SceneGraphBuilder, ids,
+};
 
 use crate::MappingConfig;
 use crate::error::MapError;
 use crate::frame::{Frame, Pose2};
 use crate::frontiers::{FrontierChanges, FrontierId, FrontierLayer};
 use crate::labels::LabelVocabulary;
-use crate::occupancy::{OccupancyGrid, OccupancyUpdate};
+use crate::occupancy::{CellState, OccupancyGrid, OccupancyUpdate};
 use crate::paths::{self, Goal, PathOutcome};
 use crate::tsdf::{DepthView, IntegrationStats, TsdfLayer};
 
@@ -34,7 +38,7 @@ pub struct FrameReport {
 /// A path target, resolved by the session.
 #[derive(Debug, Clone, PartialEq)]
 pub enum PathTarget {
-    /// A node id (`frontier_3`; objects and rooms come with the scene graph).
+    /// A node id: `frontier_3`, `object_7`, `region_2` or `room_1`.
     Node(String),
     Point(Vec3),
 }
@@ -49,11 +53,14 @@ pub struct MapSession {
     labels: LabelVocabulary,
     trajectory: Vec<Pose2>,
     frames: u64,
+    /// The hierarchical scene graph on top of this map (objects every frame, layout stages
+    /// every `scene_graph.layout_period_frames` and on demand).
+    scene: SceneGraphBuilder,
 }
 
 impl MapSession {
-    pub fn new(id: impl Into<String>, config: &MappingConfig) -> Self {
-        Self {
+    pub fn new(id: impl Into<String>, config: &MappingConfig) -> Result<Self, MapError> {
+        Ok(Self {
             id: id.into(),
             tsdf: TsdfLayer::new(config.tsdf.voxel_size_m, config.tsdf.truncation_m),
             occupancy: OccupancyGrid::new(config.tsdf.voxel_size_m),
@@ -61,7 +68,8 @@ impl MapSession {
             labels: LabelVocabulary::default(),
             trajectory: Vec::new(),
             frames: 0,
-        }
+            scene: SceneGraphBuilder::new(config.scene_graph.clone())?,
+        })
     }
 
     pub fn id(&self) -> &str {
@@ -147,6 +155,7 @@ impl MapSession {
         let frontiers =
             self.frontiers
                 .update_frontiers(&self.occupancy, agent_m, &config.frontiers);
+        self.update_scene_graph(frame, config)?;
         let updated = Instant::now();
         Ok(FrameReport {
             frame_index: frame.index,
@@ -160,19 +169,156 @@ impl MapSession {
         })
     }
 
+    /// Feeds the scene graph: this frame's segments, the agent, the frontiers, and — when the
+    /// layout stages are due — the free-space grid.
+    fn update_scene_graph(
+        &mut self,
+        frame: &Frame,
+        config: &MappingConfig,
+    ) -> Result<(), MapError> {
+        if let Some(instance_ids) = &frame.instance_ids {
+            let i = frame.intrinsics;
+            let view = FrameView {
+                world_from_camera: frame.world_from_camera,
+                intrinsics: grapheqa_scene_graph::Intrinsics {
+                    width: i.width,
+                    height: i.height,
+                    fx: i.fx,
+                    fy: i.fy,
+                    cx: i.cx,
+                    cy: i.cy,
+                },
+                depth_m: &frame.depth_m,
+                instance_ids,
+                instance_labels: &frame.instance_labels,
+                rgb: frame.rgb.as_deref(),
+            };
+            self.scene.integrate_frame(&view)?;
+        }
+        let floor_z = config.occupancy.floor_z_m;
+        let agent = frame.agent_pose;
+        self.scene.set_agent(AgentPose {
+            position_m: agent.position_m.extend(floor_z),
+            yaw_rad: agent.yaw_rad,
+        });
+        self.scene.set_frontiers(
+            self.frontiers
+                .frontiers()
+                .iter()
+                .map(|f| GraphFrontier {
+                    id: f.id.0,
+                    position_m: f.position_m.extend(floor_z),
+                    unexplored_area_m2: f.unexplored_area_m2,
+                })
+                .collect(),
+        );
+        let period = u64::from(config.scene_graph.layout_period_frames.max(1));
+        if self.frames.is_multiple_of(period) {
+            self.scene.set_free_space(self.free_space()?);
+            self.scene.update_layout_if_due();
+        }
+        Ok(())
+    }
+
+    /// The occupancy grid as the scene graph reads it.
+    fn free_space(&self) -> Result<FreeSpaceGrid, MapError> {
+        let grid = &self.occupancy;
+        let cells = grid
+            .cells()
+            .iter()
+            .map(|c| match c {
+                CellState::Unexplored => Cell::Unexplored,
+                CellState::Free => Cell::Free,
+                CellState::Occupied => Cell::Occupied,
+            })
+            .collect();
+        Ok(FreeSpaceGrid::new(
+            grid.cell_size_m(),
+            grid.origin_m(),
+            grid.width(),
+            grid.height(),
+            cells,
+            grid.navigable().to_vec(),
+        )?)
+    }
+
+    /// A consistent scene-graph snapshot of the map as it is now.
+    pub fn scene_graph(&mut self) -> Result<Arc<v1::SceneGraph>, MapError> {
+        if self.frames > 0 {
+            self.scene.set_free_space(self.free_space()?);
+        }
+        Ok(self.scene.snapshot())
+    }
+
+    /// Sets room labels; returns the graph version that carries them. Unknown rooms are refused
+    /// and nothing changes.
+    pub fn set_room_labels(&mut self, labels: &[(String, String)]) -> Result<u64, MapError> {
+        if self.frames > 0 {
+            self.scene.set_free_space(self.free_space()?);
+        }
+        self.scene.set_room_labels(labels)?;
+        Ok(self.scene.snapshot().version)
+    }
+
+    /// The scene graph's top-down PNG (rooms, objects, frontier links, agent, trajectory), once
+    /// there is a layout.
+    pub fn render_scene_graph(&mut self) -> Option<Result<Vec<u8>, MapError>> {
+        if let Err(error) = self.scene_graph() {
+            return Some(Err(error));
+        }
+        self.scene
+            .render_topdown()
+            .map(|png| png.map_err(MapError::from))
+    }
+
+    /// Where a node id leads: frontiers and regions are reached, objects and rooms viewed.
+    fn goal_for_node(&mut self, id: &str, config: &MappingConfig) -> Result<Goal, MapError> {
+        if let Some(frontier) = FrontierId::parse(id).and_then(|id| self.frontiers.get(id)) {
+            return Ok(Goal::Reach(frontier.position_m));
+        }
+        let not_found = || MapError::NodeNotFound(id.to_owned());
+        if ids::number(id, "frontier_").is_some() {
+            return Err(not_found());
+        }
+        let graph = self.scene_graph()?;
+        let xy = |p: Option<&v1::Vec3>| p.map(|p| Vec2::new(p.x as f32, p.y as f32));
+        if let Some(object) = graph.objects.iter().find(|o| o.id == id) {
+            let centre = xy(object.centroid.as_ref()).ok_or_else(not_found)?;
+            // Stand clear of the object's footprint, at viewing distance.
+            let half_extent = object
+                .bounding_box
+                .as_ref()
+                .and_then(|b| Some((b.min.as_ref()?, b.max.as_ref()?)))
+                .map_or(config.paths.point_target_radius_m, |(min, max)| {
+                    (((max.x - min.x).hypot(max.y - min.y)) / 2.0) as f32
+                });
+            return Ok(Goal::View {
+                target_m: centre,
+                clear_radius_m: half_extent,
+            });
+        }
+        if let Some(region) = graph.regions.iter().find(|r| r.id == id) {
+            return Ok(Goal::Reach(
+                xy(region.position.as_ref()).ok_or_else(not_found)?,
+            ));
+        }
+        if let Some(room) = graph.rooms.iter().find(|r| r.id == id) {
+            return Ok(Goal::View {
+                target_m: xy(room.centroid.as_ref()).ok_or_else(not_found)?,
+                clear_radius_m: config.paths.point_target_radius_m,
+            });
+        }
+        Err(not_found())
+    }
+
     /// Plans from the agent's latest pose to `target`.
     pub fn plan_path(
-        &self,
+        &mut self,
         target: &PathTarget,
         config: &MappingConfig,
     ) -> Result<PathOutcome, MapError> {
         let goal = match target {
-            PathTarget::Node(id) => {
-                let frontier = FrontierId::parse(id)
-                    .and_then(|id| self.frontiers.get(id))
-                    .ok_or_else(|| MapError::NodeNotFound(id.clone()))?;
-                Goal::Reach(frontier.position_m)
-            }
+            PathTarget::Node(id) => self.goal_for_node(id, config)?,
             PathTarget::Point(point) => {
                 if !point.is_finite() {
                     return Err(MapError::InvalidRequest {
@@ -260,7 +406,7 @@ impl SessionStore {
         if sessions.len() >= self.config.sessions.max_sessions {
             return Err(MapError::TooManySessions(sessions.len()));
         }
-        let session = Arc::new(Mutex::new(MapSession::new(session_id, &self.config)));
+        let session = Arc::new(Mutex::new(MapSession::new(session_id, &self.config)?));
         sessions.insert(
             session_id.to_owned(),
             Entry {
@@ -338,7 +484,7 @@ mod tests {
     fn a_frame_over_the_memory_bound_is_refused_and_changes_nothing() {
         let mut config = MappingConfig::default();
         config.sessions.max_memory_mib = 1;
-        let mut session = MapSession::new("s", &config);
+        let mut session = MapSession::new("s", &config).unwrap();
         let error = session
             .integrate_frame(&frame(0, 1.5), &config)
             .unwrap_err();
@@ -399,8 +545,8 @@ mod tests {
     fn sessions_do_not_share_state() {
         let config = MappingConfig::default();
         let scene = two_rooms();
-        let mut a = MapSession::new("a", &config);
-        let b = MapSession::new("b", &config);
+        let mut a = MapSession::new("a", &config).unwrap();
+        let b = MapSession::new("b", &config).unwrap();
         spin(&mut a, &scene, 1.5, 2.0, 2, 0);
         assert!(a.tsdf().block_count() > 0);
         assert_eq!(b.tsdf().block_count(), 0);

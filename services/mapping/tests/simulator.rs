@@ -51,7 +51,7 @@ fn occupancy_of_a_simulator_room_agrees_with_the_floor_plan() {
         turn >= 4,
         "the route starts with a turn on the spot ({turn} poses)"
     );
-    let mut session = MapSession::new("room", &MappingConfig::default());
+    let mut session = MapSession::new("room", &MappingConfig::default()).unwrap();
     integrate(&mut session, &renderer, &route[..turn], 0);
 
     let room = house
@@ -93,7 +93,7 @@ fn frontiers_appear_at_doorways_of_unseen_rooms_and_vanish_once_they_are_seen() 
     let renderer = Renderer::new(&house, small_camera()).expect("renderer");
     let route = house.coverage_route();
     let turn = first_turn(&route);
-    let mut session = MapSession::new("doorways", &MappingConfig::default());
+    let mut session = MapSession::new("doorways", &MappingConfig::default()).unwrap();
     integrate(&mut session, &renderer, &route[..turn], 0);
 
     let first_room = house.room_at(route[0].position()).expect("a room").id;

@@ -1,0 +1,404 @@
+//! The GraphEQA loop end to end: every service as its own server on a loopback port, a
+//! simulator house, the heuristic planner (a rule-based baseline), and the failure paths —
+//! planner down mid-episode, an environment refusing a path, a client cancelling — each ending
+//! the episode cleanly with its sessions freed.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a failed step fails the test"
+)]
+
+use std::{path::Path, time::Duration};
+
+use grapheqa_orchestrator::{OrchestratorConfig, ServiceUrls, server::OrchestratorGrpc};
+use grapheqa_proto::{
+    MAX_MESSAGE_BYTES, MessageLimits,
+    v1::{
+        CloseEnvironmentSessionRequest, CloseEnvironmentSessionResponse, EnvironmentTarget,
+        ExecuteRequest, ExecuteResponse, ListMapSessionsRequest, ListMemorySessionsRequest,
+        LoopOverrides, ResetRequest, ResetResponse, RunEpisodeRequest, RunEpisodeResponse,
+        SceneSpec,
+        environment_service_client::EnvironmentServiceClient,
+        environment_service_server::{EnvironmentService, EnvironmentServiceServer},
+        mapping_service_client::MappingServiceClient,
+        memory_service_client::MemoryServiceClient,
+        orchestrator_service_client::OrchestratorServiceClient,
+        run_episode_response::Event,
+        scene_spec,
+    },
+};
+use grapheqa_runtime::ServiceSet;
+use grapheqa_sim::{
+    House,
+    questions::{QuestionConfig, generate_questions},
+};
+use grapheqa_tests::TestServer;
+use tonic::{Request, Response, Status, codegen::BoxStream, transport::Channel};
+
+/// Every service on its own port; the orchestrator records under `record_dir`.
+struct Stack {
+    sim: TestServer,
+    mapping: TestServer,
+    memory: TestServer,
+    planner: Option<TestServer>,
+    orchestrator: TestServer,
+}
+
+async fn start_stack(record_dir: &Path, environment: Option<String>) -> Stack {
+    let sim = TestServer::start(
+        ServiceSet::new().add_service(grapheqa_sim::server::SimGrpc::server(&Default::default())),
+    )
+    .await;
+    let mapping = TestServer::start(ServiceSet::new().add_service(
+        grapheqa_mapping::server::MappingGrpc::server(&Default::default()),
+    ))
+    .await;
+    let memory = TestServer::start(
+        ServiceSet::new()
+            .add_service(grapheqa_memory::server::MemoryGrpc::server(&Default::default()).unwrap()),
+    )
+    .await;
+    let planner =
+        TestServer::start(ServiceSet::new().add_service(
+            grapheqa_planner::server::PlannerGrpc::server(&Default::default()).unwrap(),
+        ))
+        .await;
+    let config = OrchestratorConfig {
+        services: ServiceUrls {
+            environment: environment.unwrap_or_else(|| sim.url()),
+            mapping: mapping.url(),
+            memory: memory.url(),
+            planner: planner.url(),
+        },
+        record_dir: record_dir.to_owned(),
+        ..OrchestratorConfig::default()
+    };
+    let orchestrator = TestServer::start(
+        ServiceSet::new().add_service(OrchestratorGrpc::server(&config).unwrap()),
+    )
+    .await;
+    Stack {
+        sim,
+        mapping,
+        memory,
+        planner: Some(planner),
+        orchestrator,
+    }
+}
+
+impl Stack {
+    async fn client(&self) -> OrchestratorServiceClient<Channel> {
+        OrchestratorServiceClient::new(self.orchestrator.channel().await)
+            .with_message_limits(MAX_MESSAGE_BYTES)
+    }
+
+    /// Live sessions in mapping and memory.
+    async fn session_counts(&self) -> (usize, usize) {
+        let mapping = MappingServiceClient::new(self.mapping.channel().await)
+            .list_map_sessions(ListMapSessionsRequest {})
+            .await
+            .unwrap()
+            .into_inner()
+            .session_ids
+            .len();
+        let memory = MemoryServiceClient::new(self.memory.channel().await)
+            .list_memory_sessions(ListMemorySessionsRequest {})
+            .await
+            .unwrap()
+            .into_inner()
+            .session_ids
+            .len();
+        (mapping, memory)
+    }
+
+    /// Waits until the episode's cleanup has freed every session.
+    async fn assert_sessions_freed(&self) {
+        for _ in 0..100 {
+            if self.session_counts().await == (0, 0) {
+                return;
+            }
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+        panic!("sessions left behind: {:?}", self.session_counts().await);
+    }
+}
+
+fn episode(question: &str, choices: &[String], seed: u64, answer: &str) -> RunEpisodeRequest {
+    RunEpisodeRequest {
+        question: question.into(),
+        choices: choices.to_vec(),
+        environment: Some(EnvironmentTarget {
+            scene: Some(SceneSpec {
+                scene: Some(scene_spec::Scene::HouseSeed(seed)),
+                floor: 0,
+            }),
+            ..Default::default()
+        }),
+        overrides: Some(LoopOverrides {
+            max_steps: Some(8),
+            ..Default::default()
+        }),
+        answer_key: answer.into(),
+        episode_id: String::new(),
+    }
+}
+
+async fn collect(
+    client: &mut OrchestratorServiceClient<Channel>,
+    request: RunEpisodeRequest,
+) -> Vec<RunEpisodeResponse> {
+    let mut stream = client.run_episode(request).await.unwrap().into_inner();
+    let mut events = Vec::new();
+    while let Some(event) = stream.message().await.unwrap() {
+        events.push(event);
+    }
+    events
+}
+
+/// Steps start in order, each step's events follow its start, and exactly one final event ends
+/// the stream.
+fn assert_ordered(events: &[RunEpisodeResponse]) {
+    let mut current = None;
+    for (i, event) in events.iter().enumerate() {
+        let step = match event.event.as_ref().unwrap() {
+            Event::StepStarted(s) => {
+                assert_eq!(
+                    s.step,
+                    current.map_or(0, |c: u32| c + 1),
+                    "steps start in order"
+                );
+                current = Some(s.step);
+                continue;
+            }
+            Event::MapUpdated(e) => e.step,
+            Event::PlannerDecided(e) => e.step,
+            Event::TrajectoryExecuted(e) => e.step,
+            Event::Finished(_) | Event::Failed(_) => {
+                assert_eq!(i, events.len() - 1, "the final event is last");
+                continue;
+            }
+        };
+        assert_eq!(Some(step), current, "event {i} belongs to the running step");
+    }
+    assert!(matches!(
+        events.last().and_then(|e| e.event.as_ref()),
+        Some(Event::Finished(_) | Event::Failed(_))
+    ));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack(records.path(), None).await;
+    let mut client = stack.client().await;
+    let seed = 3;
+    let house = House::generate(seed);
+    let generated = generate_questions(&house, &QuestionConfig::default());
+    let question = generated
+        .questions
+        .iter()
+        .find(|q| q.label == "existence")
+        .expect("house 3 has an existence question");
+    let events = collect(
+        &mut client,
+        episode(
+            &question.question,
+            &question.choices,
+            seed,
+            &question.answer,
+        ),
+    )
+    .await;
+    assert_ordered(&events);
+    let Some(Event::Finished(finished)) = events.last().unwrap().event.clone() else {
+        panic!("episode failed: {:?}", events.last());
+    };
+    let result = finished.result.unwrap();
+    // Whether the baseline gets it right is measured by `grapheqa eval`, not asserted here;
+    // that the answer is scored against the key is.
+    assert!(result.success.is_some(), "{result:?}");
+    assert!(result.planning_steps >= 1);
+    assert!(
+        result.trajectory_length_m > 0.0 || result.confident,
+        "{result:?}"
+    );
+    let decided = events
+        .iter()
+        .filter(|e| matches!(e.event, Some(Event::PlannerDecided(_))))
+        .count();
+    assert_eq!(decided as u32, result.planning_steps);
+    let dir = records.path().join(&events[0].episode_id);
+    for file in [
+        "request.json",
+        "result.json",
+        "history.json",
+        "topdown.png",
+        "steps/00/prompt.txt",
+        "steps/00/decision.json",
+        "steps/00/scene_graph.prompt.json",
+        "steps/00/scene_graph.spark_dsg.json",
+    ] {
+        assert!(dir.join(file).is_file(), "record lacks {file}");
+    }
+    assert!(
+        std::fs::read_dir(dir.join("steps/00")).unwrap().any(|e| e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .starts_with("image_")),
+        "the planner's images are recorded"
+    );
+    let history: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("history.json")).unwrap()).unwrap();
+    assert_eq!(
+        history.as_array().unwrap().len() as u32,
+        result.planning_steps
+    );
+    stack.assert_sessions_freed().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn planner_down_mid_episode_fails_the_episode_and_frees_its_sessions() {
+    let records = tempfile::tempdir().unwrap();
+    let mut stack = start_stack(records.path(), None).await;
+    let mut client = stack.client().await;
+    let mut stream = client
+        .run_episode(episode(
+            "Is there a unicorn in the house?",
+            &["Yes".into(), "No".into()],
+            5,
+            "B",
+        ))
+        .await
+        .unwrap()
+        .into_inner();
+    let mut last = None;
+    while let Some(event) = stream.message().await.unwrap() {
+        if matches!(event.event, Some(Event::PlannerDecided(_))) && stack.planner.is_some() {
+            stack.planner.take().unwrap().stop().await.unwrap();
+        }
+        last = event.event;
+    }
+    let Some(Event::Failed(failed)) = last else {
+        panic!("expected a failure, got {last:?}");
+    };
+    assert_eq!(failed.stage, "planner", "{failed:?}");
+    assert!(failed.partial.unwrap().planning_steps >= 1);
+    stack.assert_sessions_freed().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_cancelled_episode_frees_its_sessions() {
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack(records.path(), None).await;
+    let mut client = stack.client().await;
+    let mut stream = client
+        .run_episode(episode(
+            "Is there a piano?",
+            &["Yes".into(), "No".into()],
+            2,
+            "B",
+        ))
+        .await
+        .unwrap()
+        .into_inner();
+    // Wait until the episode has sessions, then hang up.
+    while let Some(event) = stream.message().await.unwrap() {
+        if matches!(event.event, Some(Event::MapUpdated(_))) {
+            break;
+        }
+    }
+    assert_ne!(stack.session_counts().await, (0, 0));
+    drop(stream);
+    stack.assert_sessions_freed().await;
+    let listed = client
+        .list_episodes(grapheqa_proto::v1::ListEpisodesRequest {})
+        .await
+        .unwrap()
+        .into_inner();
+    assert_eq!(listed.records.len(), 1);
+    assert_eq!(
+        listed.records[0].state(),
+        grapheqa_proto::v1::EpisodeState::Cancelled
+    );
+}
+
+/// The simulator, except that it refuses every trajectory, as a robot might.
+#[derive(Clone)]
+struct RefusingEnvironment {
+    sim: EnvironmentServiceClient<Channel>,
+}
+
+#[tonic::async_trait]
+impl EnvironmentService for RefusingEnvironment {
+    type ResetStream = BoxStream<ResetResponse>;
+    type ExecuteStream = BoxStream<ExecuteResponse>;
+
+    async fn reset(
+        &self,
+        request: Request<ResetRequest>,
+    ) -> Result<Response<Self::ResetStream>, Status> {
+        let frames = self
+            .sim
+            .clone()
+            .reset(request.into_inner())
+            .await?
+            .into_inner();
+        Ok(Response::new(Box::pin(frames)))
+    }
+
+    async fn execute(
+        &self,
+        _request: Request<ExecuteRequest>,
+    ) -> Result<Response<Self::ExecuteStream>, Status> {
+        Err(Status::invalid_argument(
+            "poses[0] collides with the robot's bumper",
+        ))
+    }
+
+    async fn close_environment_session(
+        &self,
+        request: Request<CloseEnvironmentSessionRequest>,
+    ) -> Result<Response<CloseEnvironmentSessionResponse>, Status> {
+        self.sim
+            .clone()
+            .close_environment_session(request.into_inner())
+            .await
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_environment_refusing_a_path_fails_the_episode_cleanly() {
+    let sim = TestServer::start(
+        ServiceSet::new().add_service(grapheqa_sim::server::SimGrpc::server(&Default::default())),
+    )
+    .await;
+    let refusing = TestServer::start(
+        ServiceSet::new().add_service(
+            EnvironmentServiceServer::new(RefusingEnvironment {
+                sim: EnvironmentServiceClient::new(sim.channel().await)
+                    .with_message_limits(MAX_MESSAGE_BYTES),
+            })
+            .max_decoding_message_size(MAX_MESSAGE_BYTES)
+            .max_encoding_message_size(MAX_MESSAGE_BYTES),
+        ),
+    )
+    .await;
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack(records.path(), Some(refusing.url())).await;
+    let mut client = stack.client().await;
+    let events = collect(
+        &mut client,
+        episode("Is there a unicorn?", &["Yes".into(), "No".into()], 4, "B"),
+    )
+    .await;
+    assert_ordered(&events);
+    let Some(Event::Failed(failed)) = events.last().unwrap().event.clone() else {
+        panic!("expected a failure: {:?}", events.last());
+    };
+    assert_eq!(failed.stage, "environment");
+    assert!(failed.message.contains("bumper"), "{failed:?}");
+    stack.assert_sessions_freed().await;
+    drop(stack.sim);
+}
