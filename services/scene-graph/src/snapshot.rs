@@ -108,16 +108,22 @@ impl SceneGraphBuilder {
         Ok(update)
     }
 
-    /// Hands over the latest free-space grid; the layout stages run on it when due.
+    /// Hands over the latest free-space grid; the layout stages run on it when due. A grid
+    /// equal to the one the layout already has changes nothing (the snapshot stays cached).
     pub fn set_free_space(&mut self, grid: FreeSpaceGrid) {
+        if self.pending_grid.is_none() && self.layout.as_ref().is_some_and(|l| l.grid == grid) {
+            return;
+        }
         self.pending_grid = Some(grid);
         self.cached = None;
     }
 
-    /// Replaces the frontier list.
+    /// Replaces the frontier list (an equal list changes nothing).
     pub fn set_frontiers(&mut self, frontiers: Vec<Frontier>) {
-        self.frontiers = frontiers;
-        self.cached = None;
+        if frontiers != self.frontiers {
+            self.frontiers = frontiers;
+            self.cached = None;
+        }
     }
 
     /// Moves the agent and extends its trajectory.
@@ -130,8 +136,10 @@ impl SceneGraphBuilder {
         {
             self.trajectory_m.push(p);
         }
-        self.agent = Some(pose);
-        self.cached = None;
+        if self.agent != Some(pose) {
+            self.agent = Some(pose);
+            self.cached = None;
+        }
     }
 
     /// Runs the layout stages if a new grid is waiting and `layout_period_frames` have passed
@@ -521,6 +529,13 @@ mod tests {
         });
         let c = builder.snapshot();
         assert_eq!(c.version, a.version + 1);
+        // Handing over what the builder already has changes nothing.
+        let grid = builder.room_cells().map(|(g, _)| g.clone()).unwrap();
+        let frontiers = builder.frontiers.clone();
+        builder.set_free_space(grid);
+        builder.set_frontiers(frontiers);
+        builder.set_agent(builder.agent.unwrap());
+        assert!(Arc::ptr_eq(&c, &builder.snapshot()));
     }
 
     #[test]
