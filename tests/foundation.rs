@@ -166,16 +166,11 @@ async fn reflection_lists_and_describes_exactly_the_served_services() {
     }
 }
 
-/// A deliberate answer: a real result, a typed refusal, or `UNIMPLEMENTED` with our message.
-/// tonic's own `UNIMPLEMENTED` for a missing route has an empty message and fails this.
+/// A deliberate answer: a real result or a typed refusal with a reason. Every RPC is
+/// implemented, so `UNIMPLEMENTED` (tonic's answer for a missing route) fails this.
 fn assert_answered<T: std::fmt::Debug>(rpc: &str, result: Result<T, Status>) {
-    match result {
-        Ok(_) => {}
-        Err(status) => match status.code() {
-            Code::Unimplemented => assert!(
-                status.message().contains("not implemented yet"),
-                "{rpc}: route missing: {status:?}"
-            ),
+    if let Err(status) = result {
+        match status.code() {
             Code::InvalidArgument | Code::NotFound | Code::FailedPrecondition => {
                 assert!(
                     !status.message().is_empty(),
@@ -183,7 +178,7 @@ fn assert_answered<T: std::fmt::Debug>(rpc: &str, result: Result<T, Status>) {
                 );
             }
             _ => panic!("{rpc}: unexpected status {status:?}"),
-        },
+        }
     }
 }
 

@@ -130,11 +130,14 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
                     counts.objects, counts.rooms, counts.frontiers
                 ));
             }
-            Some(Event::PlannerDecided(decided)) => progress.println(describe_decision(&decided)),
-            Some(Event::TrajectoryExecuted(trajectory)) => progress.println(format!(
-                "         walked {:.1} m to {} ({} frames)",
-                trajectory.length_m, trajectory.target_id, trajectory.frames
-            )),
+            Some(Event::PlannerDecided(decided)) => say(&progress, &describe_decision(&decided)),
+            Some(Event::TrajectoryExecuted(trajectory)) => say(
+                &progress,
+                &format!(
+                    "         walked {:.1} m to {} ({} frames)",
+                    trajectory.length_m, trajectory.target_id, trajectory.frames
+                ),
+            ),
             Some(Event::Finished(finished)) => {
                 outcome = Some(Ok(finished.result.unwrap_or_default()));
             }
@@ -179,6 +182,16 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
         writeln!(stdout, "record: {}", dir.join(&episode_id).display())?;
     }
     Ok(result)
+}
+
+/// Prints a step line above the progress line, or plainly when stderr is not a terminal (the
+/// progress line is hidden there, and so would be its lines).
+fn say(progress: &ProgressBar, line: &str) {
+    if progress.is_hidden() {
+        eprintln!("{line}");
+    } else {
+        progress.println(line);
+    }
 }
 
 /// " — <choice text>" for a letter answer.

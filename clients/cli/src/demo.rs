@@ -77,9 +77,11 @@ pub(crate) async fn run(args: DemoArgs) -> anyhow::Result<ExitCode> {
         question.answer,
         question.answer_text().unwrap_or("?")
     )?;
-    Ok(if result.success == Some(true) {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::from(2)
-    })
+    let verdict = match result.success {
+        Some(true) => "the agent is right",
+        Some(false) => "the agent is wrong",
+        None => "not scored",
+    };
+    writeln!(std::io::stdout().lock(), "{verdict}")?;
+    Ok(ExitCode::SUCCESS)
 }

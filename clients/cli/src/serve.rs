@@ -8,8 +8,7 @@ use grapheqa_runtime::LogFormat;
 
 /// Serve one service with gRPC health and reflection until Ctrl-C or SIGTERM.
 ///
-/// Services whose issue has not landed yet answer every RPC with UNIMPLEMENTED (and a message
-/// naming the issue), while health and reflection work.
+/// On SIGTERM the server reports NOT_SERVING, drains in-flight requests and exits 0.
 #[derive(Debug, Args)]
 pub(crate) struct ServeArgs {
     /// The service to serve.

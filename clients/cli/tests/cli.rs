@@ -129,11 +129,11 @@ fn bad_config_key_is_named_and_nothing_is_served() {
 }
 
 #[test]
-fn serve_help_says_which_services_are_not_implemented() {
+fn serve_help_lists_every_service() {
     let output = grapheqa(&["serve", "--help"]);
     let stdout = String::from_utf8_lossy(&output.stdout);
-    assert!(stdout.contains("UNIMPLEMENTED"), "{stdout}");
     for service in ["mapping", "memory", "planner", "orchestrator", "sim"] {
         assert!(stdout.contains(service), "{service} missing from {stdout}");
     }
+    assert!(stdout.contains("SIGTERM"), "{stdout}");
 }
