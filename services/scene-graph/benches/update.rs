@@ -19,7 +19,19 @@ fn update(c: &mut Criterion) {
         .build(SceneGraphConfig::default(), intrinsics(160, 120))
         .expect("the default config is valid");
     let frame = house.render_view(0, k);
-    let frontiers = house.frontiers();
+    // Two versions of the grid and of the frontiers, alternated so that every iteration hands
+    // over a change (equal inputs are no-ops that keep the cached snapshot).
+    let grids = {
+        let mut other = house.grid.clone();
+        other.cells[0] = grapheqa_scene_graph::Cell::Unexplored;
+        [house.grid.clone(), other]
+    };
+    let frontier_lists = {
+        let mut other = house.frontiers();
+        other[0].unexplored_area_m2 += 1.0;
+        [house.frontiers(), other]
+    };
+    let mut turn = 0usize;
     let graph = builder.snapshot();
     assert_eq!(
         graph.rooms.len(),
@@ -34,13 +46,15 @@ fn update(c: &mut Criterion) {
     });
     group.bench_function("layout_places_and_rooms", |b| {
         b.iter(|| {
-            builder.set_free_space(house.grid.clone());
+            turn += 1;
+            builder.set_free_space(grids[turn % 2].clone());
             builder.update_layout();
         });
     });
     group.bench_function("snapshot_with_enrichment", |b| {
         b.iter(|| {
-            builder.set_frontiers(frontiers.clone());
+            turn += 1;
+            builder.set_frontiers(frontier_lists[turn % 2].clone());
             black_box(builder.snapshot())
         });
     });
@@ -49,9 +63,10 @@ fn update(c: &mut Criterion) {
             builder
                 .integrate_frame(&frame.view())
                 .expect("the frame is valid");
-            builder.set_free_space(house.grid.clone());
+            turn += 1;
+            builder.set_free_space(grids[turn % 2].clone());
             builder.update_layout();
-            builder.set_frontiers(frontiers.clone());
+            builder.set_frontiers(frontier_lists[turn % 2].clone());
             black_box(builder.snapshot())
         });
     });
