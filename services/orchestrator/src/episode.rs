@@ -228,6 +228,16 @@ pub fn step_target(step: &PlannerStep) -> Option<&str> {
     }
 }
 
+/// The index of the first pose an environment refused: `EnvironmentService.Execute` answers
+/// `INVALID_ARGUMENT` with a message that starts with `poses[i]` (see environment.proto).
+fn refused_pose(status: &Status) -> Option<usize> {
+    if status.code() != tonic::Code::InvalidArgument {
+        return None;
+    }
+    let rest = status.message().strip_prefix("poses[")?;
+    rest[..rest.find(']')?].parse().ok()
+}
+
 fn image_extension(image: &EncodedImage) -> &'static str {
     match image.mime_type.as_str() {
         "image/jpeg" => "jpg",
@@ -581,24 +591,38 @@ impl Episode {
         poses: Vec<grapheqa_proto::v1::Pose2D>,
     ) -> Result<(), EpisodeError> {
         let started = Instant::now();
-        let request = ExecuteRequest {
-            session_id: self
-                .state
-                .environment_session
-                .clone()
-                .unwrap_or_else(|| self.id.clone()),
-            poses,
-        };
+        let session_id = self
+            .state
+            .environment_session
+            .clone()
+            .unwrap_or_else(|| self.id.clone());
         let deadline = Duration::from_secs_f64(self.deadlines.frames_s);
-        let frames = self
-            .environment
-            .execute(self.upstream.request(request, deadline))
-            .await
-            .map_err(|s| EpisodeError::status(Stage::Environment, &s))?
-            .into_inner()
-            .map(|item| {
-                item.map(|response| (response.frame.unwrap_or_default(), response.distance_m))
-            });
+        let mut poses = poses;
+        let stream = loop {
+            let request = ExecuteRequest {
+                session_id: session_id.clone(),
+                poses: poses.clone(),
+            };
+            match self
+                .environment
+                .execute(self.upstream.request(request, deadline))
+                .await
+            {
+                Ok(stream) => break stream,
+                // The environment sees an obstacle the map does not (yet): walk up to it, as a
+                // robot stops short, and let the new frames correct the map.
+                Err(status) => match refused_pose(&status) {
+                    Some(index) if index > 0 && index < poses.len() => {
+                        tracing::info!(episode = %self.id, index, "environment refused a pose; walking the path up to it");
+                        poses.truncate(index);
+                    }
+                    _ => return Err(EpisodeError::status(Stage::Environment, &status)),
+                },
+            }
+        };
+        let frames = stream.into_inner().map(|item| {
+            item.map(|response| (response.frame.unwrap_or_default(), response.distance_m))
+        });
         let summary = frames::fan_out(
             frames,
             self.upstream.mapping.clone(),
@@ -829,6 +853,17 @@ mod tests {
         labelled.insert("room_0".to_string(), vec!["fridge".to_string()]);
         let changed = rooms_to_label(&graph, &labelled);
         assert!(changed.iter().any(|r| r.room_id == "room_0"));
+    }
+
+    #[test]
+    fn refused_poses_are_read_from_the_environment_status() {
+        let refusal = Status::invalid_argument("poses[35]: pose (6.96, 7.32) collides with a wall");
+        assert_eq!(refused_pose(&refusal), Some(35));
+        assert_eq!(
+            refused_pose(&Status::invalid_argument("session_id: unknown")),
+            None
+        );
+        assert_eq!(refused_pose(&Status::not_found("poses[3]: gone")), None);
     }
 
     #[test]
