@@ -12,6 +12,7 @@
 use std::{path::Path, time::Duration};
 
 use grapheqa_orchestrator::{OrchestratorConfig, ServiceUrls, server::OrchestratorGrpc};
+use grapheqa_planner::{BackendKind, PlannerConfig};
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
     v1::{
@@ -46,6 +47,14 @@ struct Stack {
 }
 
 async fn start_stack(record_dir: &Path, environment: Option<String>) -> Stack {
+    start_stack_with(record_dir, environment, &PlannerConfig::default()).await
+}
+
+async fn start_stack_with(
+    record_dir: &Path,
+    environment: Option<String>,
+    planner: &PlannerConfig,
+) -> Stack {
     let sim = TestServer::start(
         ServiceSet::new().add_service(grapheqa_sim::server::SimGrpc::server(&Default::default())),
     )
@@ -59,11 +68,11 @@ async fn start_stack(record_dir: &Path, environment: Option<String>) -> Stack {
             .add_service(grapheqa_memory::server::MemoryGrpc::server(&Default::default()).unwrap()),
     )
     .await;
-    let planner =
-        TestServer::start(ServiceSet::new().add_service(
-            grapheqa_planner::server::PlannerGrpc::server(&Default::default()).unwrap(),
-        ))
-        .await;
+    let planner = TestServer::start(
+        ServiceSet::new()
+            .add_service(grapheqa_planner::server::PlannerGrpc::server(planner).unwrap()),
+    )
+    .await;
     let config = OrchestratorConfig {
         services: ServiceUrls {
             environment: environment.unwrap_or_else(|| sim.url()),
@@ -401,4 +410,156 @@ async fn an_environment_refusing_a_path_fails_the_episode_cleanly() {
     assert!(failed.message.contains("bumper"), "{failed:?}");
     stack.assert_sessions_freed().await;
     drop(stack.sim);
+}
+
+/// A VLM API that walks to a frontier, then to an object, then answers confidently, choosing
+/// the ids from each request's schema (and the object's room from the scene graph it is sent).
+async fn scripted_vlm() -> (String, std::sync::Arc<std::sync::atomic::AtomicU32>) {
+    use axum::{Json, Router, routing::post};
+    use serde_json::{Value, json};
+    use std::sync::atomic::{AtomicU32, Ordering};
+
+    let plans = std::sync::Arc::new(AtomicU32::new(0));
+    let counter = std::sync::Arc::clone(&plans);
+    let app = Router::new().route(
+        "/v1/chat/completions",
+        post(move |Json(body): Json<Value>| {
+            let counter = std::sync::Arc::clone(&counter);
+            async move {
+                let schema = &body["response_format"]["json_schema"]["schema"]["properties"];
+                let enum_of = |v: &Value| v["enum"].as_array().cloned().unwrap_or_default();
+                let reply = if schema.get("label").is_some() {
+                    json!({"reasoning": "its objects", "label": enum_of(&schema["label"])[0]})
+                } else {
+                    let messages = body["messages"].as_array().cloned().unwrap_or_default();
+                    // A retry carries our previous reply and the planner's validation error.
+                    let feedback = (messages.len() > 2)
+                        .then(|| messages.last().unwrap()["content"].to_string());
+                    let call = if feedback.is_some() {
+                        counter.load(Ordering::SeqCst) - 1
+                    } else {
+                        counter.fetch_add(1, Ordering::SeqCst)
+                    };
+                    let items = &schema["steps"]["items"];
+                    let actions: Vec<Value> = items["anyOf"]
+                        .as_array()
+                        .cloned()
+                        .unwrap_or_else(|| vec![items.clone()]);
+                    let frontier = actions
+                        .iter()
+                        .find_map(|a| enum_of(&a["properties"]["frontier_id"]).first().cloned());
+                    let object = actions
+                        .iter()
+                        .find_map(|a| enum_of(&a["properties"]["object_id"]).first().cloned());
+                    let step = match (call, frontier, object) {
+                        (0, Some(frontier), _) => json!({
+                            "explanation_frontier": "unexplored", "frontier_id": frontier}),
+                        (_, _, Some(object)) => {
+                            // The first room offered; if the planner says the object lies in
+                            // another, the retry takes that one (its validation feedback path).
+                            let rooms = actions
+                                .iter()
+                                .find_map(|a| {
+                                    a["properties"]["room_id"]["enum"].as_array().cloned()
+                                })
+                                .unwrap_or_default();
+                            let corrected = feedback.as_deref().and_then(|text| {
+                                let at = text.find(" is in ")? + " is in ".len();
+                                let rest = &text[at..];
+                                Some(rest[..rest.find(',')?].to_owned())
+                            });
+                            let room = corrected
+                                .map(Value::from)
+                                .unwrap_or_else(|| rooms.first().cloned().unwrap_or_default());
+                            json!({"explanation_room": "there", "room_id": room,
+                                   "explanation_object": "look", "object_id": object})
+                        }
+                        _ => json!({"explanation_frontier": "?", "frontier_id": "frontier_0"}),
+                    };
+                    let confident = call >= 2;
+                    json!({
+                        "image_description": "a room",
+                        "scene_graph_description": "rooms and objects",
+                        "answer": {"explanation_answer": "seen", "answer": "A",
+                                   "explanation_confidence": "close view",
+                                   "confidence_level": if confident { 0.95 } else { 0.3 },
+                                   "is_confident": confident},
+                        "steps": [step],
+                    })
+                };
+                Json(json!({
+                    "choices": [{"message": {"role": "assistant", "content": reply.to_string()},
+                                 "finish_reason": "stop"}],
+                    "usage": {"prompt_tokens": 1000, "completion_tokens": 100},
+                    "model": "scripted",
+                }))
+            }
+        }),
+    );
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let url = format!("http://{}/v1", listener.local_addr().unwrap());
+    tokio::spawn(async move { axum::serve(listener, app).await.unwrap() });
+    (url, plans)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_vlm_walks_to_a_frontier_then_an_object_then_answers_confidently() {
+    let (vlm, plans) = scripted_vlm().await;
+    let mut planner = PlannerConfig {
+        backend: BackendKind::Openai,
+        ..PlannerConfig::default()
+    };
+    planner.openai.base_url = vlm;
+    planner.openai.api_key_env = String::new();
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack_with(records.path(), None, &planner).await;
+    let mut client = stack.client().await;
+    let events = collect(
+        &mut client,
+        episode("Is there a bed?", &["Yes".into(), "No".into()], 1, "A"),
+    )
+    .await;
+    assert_ordered(&events);
+    let Some(Event::Finished(finished)) = events.last().unwrap().event.clone() else {
+        panic!("episode failed: {:?}", events.last());
+    };
+    let result = finished.result.unwrap();
+    // Termination: confident at the third plan, not before and not after.
+    assert_eq!(result.planning_steps, 3);
+    assert!(result.confident);
+    assert_eq!(plans.load(std::sync::atomic::Ordering::SeqCst), 3);
+    assert_eq!(result.success, Some(true));
+    assert_eq!(result.prompt_tokens % 1000, 0);
+    assert!(result.prompt_tokens >= 3000);
+    // Two trajectories, first to the frontier, then to the object; the total is their sum.
+    let walked: Vec<_> = events
+        .iter()
+        .filter_map(|e| match &e.event {
+            Some(Event::TrajectoryExecuted(t)) => Some(t.clone()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(walked.len(), 2, "{walked:?}");
+    assert!(walked[0].target_id.starts_with("frontier_"));
+    assert!(walked[1].target_id.starts_with("object_"));
+    let walked_m: f64 = walked.iter().map(|t| t.length_m).sum();
+    assert!((result.trajectory_length_m - walked_m).abs() < 1e-6);
+    // The history the planner saw at each step: one entry per step, the action it chose.
+    let dir = records.path().join(&events[0].episode_id);
+    let history: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("history.json")).unwrap()).unwrap();
+    let history = history.as_array().unwrap();
+    assert_eq!(history.len(), 3);
+    assert!(
+        history[0]["action"]["gotoFrontier"]["frontierId"]
+            .as_str()
+            .unwrap()
+            .starts_with("frontier_")
+    );
+    assert_eq!(
+        history[1]["action"]["gotoObject"]["objectId"].as_str(),
+        Some(walked[1].target_id.as_str())
+    );
+    assert_eq!(history[2]["isConfident"], serde_json::json!(true));
+    stack.assert_sessions_freed().await;
 }
