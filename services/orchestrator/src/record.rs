@@ -64,11 +64,6 @@ impl RecordWriter {
         tokio::fs::rename(self.partial.as_path(), self.finished.as_path()).await?;
         Ok(self.finished.as_path().to_owned())
     }
-
-    /// Where the record will be once finished.
-    pub fn path(&self) -> &Path {
-        &self.finished
-    }
 }
 
 #[cfg(test)]

@@ -95,10 +95,6 @@ impl ServiceSet {
         self
     }
 
-    /// Full names of the services added so far, e.g. `grapheqa.v1.MappingService`.
-    pub fn names(&self) -> &[&'static str] {
-        &self.names
-    }
 }
 
 /// Binds a TCP listener, with an error that names the address.

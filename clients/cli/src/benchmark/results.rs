@@ -108,10 +108,6 @@ impl ResultsFile {
         self.done.contains(id)
     }
 
-    pub fn done_count(&self) -> usize {
-        self.done.len()
-    }
-
     /// Appends one line and makes it durable before returning.
     pub fn append(&mut self, line: &EpisodeLine) -> io::Result<()> {
         if !self.done.insert(line.id.clone()) {
