@@ -94,7 +94,6 @@ impl ServiceSet {
         self.names.push(S::NAME);
         self
     }
-
 }
 
 /// Binds a TCP listener, with an error that names the address.
