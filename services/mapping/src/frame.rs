@@ -7,17 +7,9 @@ use glam::{Affine3A, Vec2, Vec3};
 use grapheqa_proto::geometry::{GeometryError, affine_from_proto};
 use grapheqa_proto::v1::{self, DepthEncoding};
 
-/// Pinhole intrinsics of a validated frame; pixel `(u, v)` spans `[u, u + 1) x [v, v + 1)`
-/// (centre at `+0.5`), as the simulator renders.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Intrinsics {
-    pub width: usize,
-    pub height: usize,
-    pub fx: f32,
-    pub fy: f32,
-    pub cx: f32,
-    pub cy: f32,
-}
+/// Pinhole intrinsics of a validated frame, shared with the scene graph; pixel `(u, v)` spans
+/// `[u, u + 1) x [v, v + 1)` (centre at `+0.5`), as the simulator renders.
+pub use grapheqa_scene_graph::Intrinsics;
 
 /// The robot base on the floor: position (metres) and heading (radians about +z).
 #[derive(Debug, Clone, Copy, PartialEq)]

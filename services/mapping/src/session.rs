@@ -177,17 +177,9 @@ impl MapSession {
         config: &MappingConfig,
     ) -> Result<(), MapError> {
         if let Some(instance_ids) = &frame.instance_ids {
-            let i = frame.intrinsics;
             let view = FrameView {
                 world_from_camera: frame.world_from_camera,
-                intrinsics: grapheqa_scene_graph::Intrinsics {
-                    width: i.width,
-                    height: i.height,
-                    fx: i.fx,
-                    fy: i.fy,
-                    cx: i.cx,
-                    cy: i.cy,
-                },
+                intrinsics: frame.intrinsics,
                 depth_m: &frame.depth_m,
                 instance_ids,
                 instance_labels: &frame.instance_labels,
