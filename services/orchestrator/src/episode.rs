@@ -382,6 +382,7 @@ impl Episode {
             session_id: self.id.clone(),
             include_prompt_form: true,
             include_spark_dsg: true,
+            ..Default::default()
         };
         let response = self
             .upstream

@@ -312,6 +312,7 @@ mod tests {
             max_steps: Some(3),
             confidence_threshold: None,
             top_k: Some(4),
+            ..Default::default()
         });
         let params = loop_params(&config, &request).unwrap();
         assert_eq!((params.max_steps, params.top_k), (3, 4));

@@ -3,7 +3,7 @@
 use std::sync::Arc;
 
 use grapheqa_proto::v1::{
-    LabelRoomsRequest, LabelRoomsResponse, PlanRequest, PlanResponse,
+    JudgeAnswerRequest, JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse, PlanRequest, PlanResponse,
     planner_service_server::{PlannerService, PlannerServiceServer},
 };
 use tonic::{Request, Response, Status};
@@ -60,6 +60,13 @@ impl PlannerService for PlannerGrpc {
         let usage = result.as_ref().ok().and_then(|r| r.usage.as_ref());
         metrics::record("label_rooms", usage, result.is_ok());
         Ok(Response::new(result.map_err(|e| status(&e))?))
+    }
+
+    async fn judge_answer(
+        &self,
+        _request: Request<JudgeAnswerRequest>,
+    ) -> Result<Response<JudgeAnswerResponse>, Status> {
+        Err(Status::unimplemented("JudgeAnswer is not implemented yet"))
     }
 }
 

@@ -27,17 +27,17 @@ from grapheqa._proto.grapheqa.v1 import scene_graph_pb2 as grapheqa_dot_v1_dot_s
 from grapheqa._proto.grapheqa.v1 import sensor_pb2 as grapheqa_dot_v1_dot_sensor__pb2
 
 
-DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x19grapheqa/v1/mapping.proto\x12\x0bgrapheqa.v1\x1a\x1agrapheqa/v1/geometry.proto\x1a\x1dgrapheqa/v1/scene_graph.proto\x1a\x18grapheqa/v1/sensor.proto\"O\n\x10IntegrateRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\'\n\x05\x66rame\x18\x02 \x01(\x0b\x32\x18.grapheqa.v1.SensorFrame\"_\n\tMapCounts\x12\x0e\n\x06\x62locks\x18\x01 \x01(\x04\x12\x0f\n\x07objects\x18\x02 \x01(\x04\x12\x0f\n\x07regions\x18\x03 \x01(\x04\x12\r\n\x05rooms\x18\x04 \x01(\x04\x12\x11\n\tfrontiers\x18\x05 \x01(\x04\"y\n\x11IntegrateResponse\x12\x13\n\x0b\x66rame_index\x18\x01 \x01(\x04\x12\x14\n\x0cintegrate_ms\x18\x02 \x01(\x01\x12\x11\n\tupdate_ms\x18\x03 \x01(\x01\x12&\n\x06\x63ounts\x18\x04 \x01(\x0b\x32\x16.grapheqa.v1.MapCounts\"\x88\x01\n\rOccupancyGrid\x12\x13\n\x0b\x63\x65ll_size_m\x18\x01 \x01(\x01\x12!\n\x06origin\x18\x02 \x01(\x0b\x32\x11.grapheqa.v1.Vec2\x12\r\n\x05width\x18\x03 \x01(\r\x12\x0e\n\x06height\x18\x04 \x01(\r\x12\r\n\x05\x63\x65lls\x18\x05 \x01(\x0c\x12\x11\n\tnavigable\x18\x06 \x01(\x0c\")\n\x13GetOccupancyRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\"\x97\x01\n\x14GetOccupancyResponse\x12(\n\x04grid\x18\x01 \x01(\x0b\x32\x1a.grapheqa.v1.OccupancyGrid\x12,\n\tfrontiers\x18\x02 \x03(\x0b\x32\x19.grapheqa.v1.FrontierNode\x12\'\n\nagent_pose\x18\x03 \x01(\x0b\x32\x13.grapheqa.v1.Pose2D\"b\n\x14GetSceneGraphRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\x1b\n\x13include_prompt_form\x18\x02 \x01(\x08\x12\x19\n\x11include_spark_dsg\x18\x03 \x01(\x08\"q\n\x15GetSceneGraphResponse\x12&\n\x05graph\x18\x01 \x01(\x0b\x32\x17.grapheqa.v1.SceneGraph\x12\x18\n\x10prompt_form_json\x18\x02 \x01(\t\x12\x16\n\x0espark_dsg_json\x18\x03 \x01(\t\"f\n\x0fPlanPathRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\x11\n\x07node_id\x18\x02 \x01(\tH\x00\x12\"\n\x05point\x18\x03 \x01(\x0b\x32\x11.grapheqa.v1.Vec3H\x00\x42\x08\n\x06target\"q\n\x10PlanPathResponse\x12\'\n\x06status\x18\x01 \x01(\x0e\x32\x17.grapheqa.v1.PathStatus\x12\"\n\x05poses\x18\x02 \x03(\x0b\x32\x13.grapheqa.v1.Pose2D\x12\x10\n\x08length_m\x18\x03 \x01(\x01\"R\n\x14SetRoomLabelsRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12&\n\x06labels\x18\x02 \x03(\x0b\x32\x16.grapheqa.v1.RoomLabel\".\n\x15SetRoomLabelsResponse\x12\x15\n\rgraph_version\x18\x01 \x01(\x04\"@\n\x14RenderTopDownRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\x14\n\x0cpixels_per_m\x18\x02 \x01(\x01\"A\n\x15RenderTopDownResponse\x12(\n\x05image\x18\x01 \x01(\x0b\x32\x19.grapheqa.v1.EncodedImage\"\x18\n\x16ListMapSessionsRequest\".\n\x17ListMapSessionsResponse\x12\x13\n\x0bsession_ids\x18\x01 \x03(\t\"-\n\x17\x44\x65leteMapSessionRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\"\x1a\n\x18\x44\x65leteMapSessionResponse*p\n\tCellState\x12\x1a\n\x16\x43\x45LL_STATE_UNSPECIFIED\x10\x00\x12\x19\n\x15\x43\x45LL_STATE_UNEXPLORED\x10\x01\x12\x13\n\x0f\x43\x45LL_STATE_FREE\x10\x02\x12\x17\n\x13\x43\x45LL_STATE_OCCUPIED\x10\x03*]\n\nPathStatus\x12\x1b\n\x17PATH_STATUS_UNSPECIFIED\x10\x00\x12\x15\n\x11PATH_STATUS_FOUND\x10\x01\x12\x1b\n\x17PATH_STATUS_UNREACHABLE\x10\x02\x32\xc5\x05\n\x0eMappingService\x12N\n\tIntegrate\x12\x1d.grapheqa.v1.IntegrateRequest\x1a\x1e.grapheqa.v1.IntegrateResponse(\x01\x30\x01\x12S\n\x0cGetOccupancy\x12 .grapheqa.v1.GetOccupancyRequest\x1a!.grapheqa.v1.GetOccupancyResponse\x12V\n\rGetSceneGraph\x12!.grapheqa.v1.GetSceneGraphRequest\x1a\".grapheqa.v1.GetSceneGraphResponse\x12G\n\x08PlanPath\x12\x1c.grapheqa.v1.PlanPathRequest\x1a\x1d.grapheqa.v1.PlanPathResponse\x12V\n\rSetRoomLabels\x12!.grapheqa.v1.SetRoomLabelsRequest\x1a\".grapheqa.v1.SetRoomLabelsResponse\x12V\n\rRenderTopDown\x12!.grapheqa.v1.RenderTopDownRequest\x1a\".grapheqa.v1.RenderTopDownResponse\x12\\\n\x0fListMapSessions\x12#.grapheqa.v1.ListMapSessionsRequest\x1a$.grapheqa.v1.ListMapSessionsResponse\x12_\n\x10\x44\x65leteMapSession\x12$.grapheqa.v1.DeleteMapSessionRequest\x1a%.grapheqa.v1.DeleteMapSessionResponseb\x06proto3')
+DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x19grapheqa/v1/mapping.proto\x12\x0bgrapheqa.v1\x1a\x1agrapheqa/v1/geometry.proto\x1a\x1dgrapheqa/v1/scene_graph.proto\x1a\x18grapheqa/v1/sensor.proto\"O\n\x10IntegrateRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\'\n\x05\x66rame\x18\x02 \x01(\x0b\x32\x18.grapheqa.v1.SensorFrame\"_\n\tMapCounts\x12\x0e\n\x06\x62locks\x18\x01 \x01(\x04\x12\x0f\n\x07objects\x18\x02 \x01(\x04\x12\x0f\n\x07regions\x18\x03 \x01(\x04\x12\r\n\x05rooms\x18\x04 \x01(\x04\x12\x11\n\tfrontiers\x18\x05 \x01(\x04\"y\n\x11IntegrateResponse\x12\x13\n\x0b\x66rame_index\x18\x01 \x01(\x04\x12\x14\n\x0cintegrate_ms\x18\x02 \x01(\x01\x12\x11\n\tupdate_ms\x18\x03 \x01(\x01\x12&\n\x06\x63ounts\x18\x04 \x01(\x0b\x32\x16.grapheqa.v1.MapCounts\"\x88\x01\n\rOccupancyGrid\x12\x13\n\x0b\x63\x65ll_size_m\x18\x01 \x01(\x01\x12!\n\x06origin\x18\x02 \x01(\x0b\x32\x11.grapheqa.v1.Vec2\x12\r\n\x05width\x18\x03 \x01(\r\x12\x0e\n\x06height\x18\x04 \x01(\r\x12\r\n\x05\x63\x65lls\x18\x05 \x01(\x0c\x12\x11\n\tnavigable\x18\x06 \x01(\x0c\")\n\x13GetOccupancyRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\"\x97\x01\n\x14GetOccupancyResponse\x12(\n\x04grid\x18\x01 \x01(\x0b\x32\x1a.grapheqa.v1.OccupancyGrid\x12,\n\tfrontiers\x18\x02 \x03(\x0b\x32\x19.grapheqa.v1.FrontierNode\x12\'\n\nagent_pose\x18\x03 \x01(\x0b\x32\x13.grapheqa.v1.Pose2D\"\x86\x01\n\x14GetSceneGraphRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\x1b\n\x13include_prompt_form\x18\x02 \x01(\x08\x12\x19\n\x11include_spark_dsg\x18\x03 \x01(\x08\x12\"\n\x1aomit_frontier_object_edges\x18\x04 \x01(\x08\"q\n\x15GetSceneGraphResponse\x12&\n\x05graph\x18\x01 \x01(\x0b\x32\x17.grapheqa.v1.SceneGraph\x12\x18\n\x10prompt_form_json\x18\x02 \x01(\t\x12\x16\n\x0espark_dsg_json\x18\x03 \x01(\t\"f\n\x0fPlanPathRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\x11\n\x07node_id\x18\x02 \x01(\tH\x00\x12\"\n\x05point\x18\x03 \x01(\x0b\x32\x11.grapheqa.v1.Vec3H\x00\x42\x08\n\x06target\"q\n\x10PlanPathResponse\x12\'\n\x06status\x18\x01 \x01(\x0e\x32\x17.grapheqa.v1.PathStatus\x12\"\n\x05poses\x18\x02 \x03(\x0b\x32\x13.grapheqa.v1.Pose2D\x12\x10\n\x08length_m\x18\x03 \x01(\x01\"R\n\x14SetRoomLabelsRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12&\n\x06labels\x18\x02 \x03(\x0b\x32\x16.grapheqa.v1.RoomLabel\".\n\x15SetRoomLabelsResponse\x12\x15\n\rgraph_version\x18\x01 \x01(\x04\"@\n\x14RenderTopDownRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\x14\n\x0cpixels_per_m\x18\x02 \x01(\x01\"A\n\x15RenderTopDownResponse\x12(\n\x05image\x18\x01 \x01(\x0b\x32\x19.grapheqa.v1.EncodedImage\"\x18\n\x16ListMapSessionsRequest\".\n\x17ListMapSessionsResponse\x12\x13\n\x0bsession_ids\x18\x01 \x03(\t\"-\n\x17\x44\x65leteMapSessionRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\"\x1a\n\x18\x44\x65leteMapSessionResponse*p\n\tCellState\x12\x1a\n\x16\x43\x45LL_STATE_UNSPECIFIED\x10\x00\x12\x19\n\x15\x43\x45LL_STATE_UNEXPLORED\x10\x01\x12\x13\n\x0f\x43\x45LL_STATE_FREE\x10\x02\x12\x17\n\x13\x43\x45LL_STATE_OCCUPIED\x10\x03*]\n\nPathStatus\x12\x1b\n\x17PATH_STATUS_UNSPECIFIED\x10\x00\x12\x15\n\x11PATH_STATUS_FOUND\x10\x01\x12\x1b\n\x17PATH_STATUS_UNREACHABLE\x10\x02\x32\xc5\x05\n\x0eMappingService\x12N\n\tIntegrate\x12\x1d.grapheqa.v1.IntegrateRequest\x1a\x1e.grapheqa.v1.IntegrateResponse(\x01\x30\x01\x12S\n\x0cGetOccupancy\x12 .grapheqa.v1.GetOccupancyRequest\x1a!.grapheqa.v1.GetOccupancyResponse\x12V\n\rGetSceneGraph\x12!.grapheqa.v1.GetSceneGraphRequest\x1a\".grapheqa.v1.GetSceneGraphResponse\x12G\n\x08PlanPath\x12\x1c.grapheqa.v1.PlanPathRequest\x1a\x1d.grapheqa.v1.PlanPathResponse\x12V\n\rSetRoomLabels\x12!.grapheqa.v1.SetRoomLabelsRequest\x1a\".grapheqa.v1.SetRoomLabelsResponse\x12V\n\rRenderTopDown\x12!.grapheqa.v1.RenderTopDownRequest\x1a\".grapheqa.v1.RenderTopDownResponse\x12\\\n\x0fListMapSessions\x12#.grapheqa.v1.ListMapSessionsRequest\x1a$.grapheqa.v1.ListMapSessionsResponse\x12_\n\x10\x44\x65leteMapSession\x12$.grapheqa.v1.DeleteMapSessionRequest\x1a%.grapheqa.v1.DeleteMapSessionResponseb\x06proto3')
 
 _globals = globals()
 _builder.BuildMessageAndEnumDescriptors(DESCRIPTOR, _globals)
 _builder.BuildTopDescriptorsAndMessages(DESCRIPTOR, 'grapheqa.v1.mapping_pb2', _globals)
 if not _descriptor._USE_C_DESCRIPTORS:
   DESCRIPTOR._loaded_options = None
-  _globals['_CELLSTATE']._serialized_start=1612
-  _globals['_CELLSTATE']._serialized_end=1724
-  _globals['_PATHSTATUS']._serialized_start=1726
-  _globals['_PATHSTATUS']._serialized_end=1819
+  _globals['_CELLSTATE']._serialized_start=1649
+  _globals['_CELLSTATE']._serialized_end=1761
+  _globals['_PATHSTATUS']._serialized_start=1763
+  _globals['_PATHSTATUS']._serialized_end=1856
   _globals['_INTEGRATEREQUEST']._serialized_start=127
   _globals['_INTEGRATEREQUEST']._serialized_end=206
   _globals['_MAPCOUNTS']._serialized_start=208
@@ -50,30 +50,30 @@ if not _descriptor._USE_C_DESCRIPTORS:
   _globals['_GETOCCUPANCYREQUEST']._serialized_end=608
   _globals['_GETOCCUPANCYRESPONSE']._serialized_start=611
   _globals['_GETOCCUPANCYRESPONSE']._serialized_end=762
-  _globals['_GETSCENEGRAPHREQUEST']._serialized_start=764
-  _globals['_GETSCENEGRAPHREQUEST']._serialized_end=862
-  _globals['_GETSCENEGRAPHRESPONSE']._serialized_start=864
-  _globals['_GETSCENEGRAPHRESPONSE']._serialized_end=977
-  _globals['_PLANPATHREQUEST']._serialized_start=979
-  _globals['_PLANPATHREQUEST']._serialized_end=1081
-  _globals['_PLANPATHRESPONSE']._serialized_start=1083
-  _globals['_PLANPATHRESPONSE']._serialized_end=1196
-  _globals['_SETROOMLABELSREQUEST']._serialized_start=1198
-  _globals['_SETROOMLABELSREQUEST']._serialized_end=1280
-  _globals['_SETROOMLABELSRESPONSE']._serialized_start=1282
-  _globals['_SETROOMLABELSRESPONSE']._serialized_end=1328
-  _globals['_RENDERTOPDOWNREQUEST']._serialized_start=1330
-  _globals['_RENDERTOPDOWNREQUEST']._serialized_end=1394
-  _globals['_RENDERTOPDOWNRESPONSE']._serialized_start=1396
-  _globals['_RENDERTOPDOWNRESPONSE']._serialized_end=1461
-  _globals['_LISTMAPSESSIONSREQUEST']._serialized_start=1463
-  _globals['_LISTMAPSESSIONSREQUEST']._serialized_end=1487
-  _globals['_LISTMAPSESSIONSRESPONSE']._serialized_start=1489
-  _globals['_LISTMAPSESSIONSRESPONSE']._serialized_end=1535
-  _globals['_DELETEMAPSESSIONREQUEST']._serialized_start=1537
-  _globals['_DELETEMAPSESSIONREQUEST']._serialized_end=1582
-  _globals['_DELETEMAPSESSIONRESPONSE']._serialized_start=1584
-  _globals['_DELETEMAPSESSIONRESPONSE']._serialized_end=1610
-  _globals['_MAPPINGSERVICE']._serialized_start=1822
-  _globals['_MAPPINGSERVICE']._serialized_end=2531
+  _globals['_GETSCENEGRAPHREQUEST']._serialized_start=765
+  _globals['_GETSCENEGRAPHREQUEST']._serialized_end=899
+  _globals['_GETSCENEGRAPHRESPONSE']._serialized_start=901
+  _globals['_GETSCENEGRAPHRESPONSE']._serialized_end=1014
+  _globals['_PLANPATHREQUEST']._serialized_start=1016
+  _globals['_PLANPATHREQUEST']._serialized_end=1118
+  _globals['_PLANPATHRESPONSE']._serialized_start=1120
+  _globals['_PLANPATHRESPONSE']._serialized_end=1233
+  _globals['_SETROOMLABELSREQUEST']._serialized_start=1235
+  _globals['_SETROOMLABELSREQUEST']._serialized_end=1317
+  _globals['_SETROOMLABELSRESPONSE']._serialized_start=1319
+  _globals['_SETROOMLABELSRESPONSE']._serialized_end=1365
+  _globals['_RENDERTOPDOWNREQUEST']._serialized_start=1367
+  _globals['_RENDERTOPDOWNREQUEST']._serialized_end=1431
+  _globals['_RENDERTOPDOWNRESPONSE']._serialized_start=1433
+  _globals['_RENDERTOPDOWNRESPONSE']._serialized_end=1498
+  _globals['_LISTMAPSESSIONSREQUEST']._serialized_start=1500
+  _globals['_LISTMAPSESSIONSREQUEST']._serialized_end=1524
+  _globals['_LISTMAPSESSIONSRESPONSE']._serialized_start=1526
+  _globals['_LISTMAPSESSIONSRESPONSE']._serialized_end=1572
+  _globals['_DELETEMAPSESSIONREQUEST']._serialized_start=1574
+  _globals['_DELETEMAPSESSIONREQUEST']._serialized_end=1619
+  _globals['_DELETEMAPSESSIONRESPONSE']._serialized_start=1621
+  _globals['_DELETEMAPSESSIONRESPONSE']._serialized_end=1647
+  _globals['_MAPPINGSERVICE']._serialized_start=1859
+  _globals['_MAPPINGSERVICE']._serialized_end=2568
 # @@protoc_insertion_point(module_scope)

@@ -97,14 +97,16 @@ class GetOccupancyResponse(_message.Message):
     def __init__(self, grid: _Optional[_Union[OccupancyGrid, _Mapping]] = ..., frontiers: _Optional[_Iterable[_Union[_scene_graph_pb2.FrontierNode, _Mapping]]] = ..., agent_pose: _Optional[_Union[_geometry_pb2.Pose2D, _Mapping]] = ...) -> None: ...
 
 class GetSceneGraphRequest(_message.Message):
-    __slots__ = ("session_id", "include_prompt_form", "include_spark_dsg")
+    __slots__ = ("session_id", "include_prompt_form", "include_spark_dsg", "omit_frontier_object_edges")
     SESSION_ID_FIELD_NUMBER: _ClassVar[int]
     INCLUDE_PROMPT_FORM_FIELD_NUMBER: _ClassVar[int]
     INCLUDE_SPARK_DSG_FIELD_NUMBER: _ClassVar[int]
+    OMIT_FRONTIER_OBJECT_EDGES_FIELD_NUMBER: _ClassVar[int]
     session_id: str
     include_prompt_form: bool
     include_spark_dsg: bool
-    def __init__(self, session_id: _Optional[str] = ..., include_prompt_form: _Optional[bool] = ..., include_spark_dsg: _Optional[bool] = ...) -> None: ...
+    omit_frontier_object_edges: bool
+    def __init__(self, session_id: _Optional[str] = ..., include_prompt_form: _Optional[bool] = ..., include_spark_dsg: _Optional[bool] = ..., omit_frontier_object_edges: _Optional[bool] = ...) -> None: ...
 
 class GetSceneGraphResponse(_message.Message):
     __slots__ = ("graph", "prompt_form_json", "spark_dsg_json")

@@ -11,6 +11,16 @@ from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
 
 DESCRIPTOR: _descriptor.FileDescriptor
 
+class Variant(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
+    __slots__ = ()
+    VARIANT_UNSPECIFIED: _ClassVar[Variant]
+    VARIANT_FULL: _ClassVar[Variant]
+    VARIANT_SCENE_GRAPH_ONLY: _ClassVar[Variant]
+    VARIANT_VISION_ONLY: _ClassVar[Variant]
+    VARIANT_NO_ENRICHMENT: _ClassVar[Variant]
+    VARIANT_CURRENT_VIEW: _ClassVar[Variant]
+    VARIANT_MAP_FIRST: _ClassVar[Variant]
+
 class EpisodeState(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
     __slots__ = ()
     EPISODE_STATE_UNSPECIFIED: _ClassVar[EpisodeState]
@@ -18,6 +28,13 @@ class EpisodeState(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
     EPISODE_STATE_FINISHED: _ClassVar[EpisodeState]
     EPISODE_STATE_FAILED: _ClassVar[EpisodeState]
     EPISODE_STATE_CANCELLED: _ClassVar[EpisodeState]
+VARIANT_UNSPECIFIED: Variant
+VARIANT_FULL: Variant
+VARIANT_SCENE_GRAPH_ONLY: Variant
+VARIANT_VISION_ONLY: Variant
+VARIANT_NO_ENRICHMENT: Variant
+VARIANT_CURRENT_VIEW: Variant
+VARIANT_MAP_FIRST: Variant
 EPISODE_STATE_UNSPECIFIED: EpisodeState
 EPISODE_STATE_RUNNING: EpisodeState
 EPISODE_STATE_FINISHED: EpisodeState
@@ -35,14 +52,16 @@ class EnvironmentTarget(_message.Message):
     def __init__(self, scene: _Optional[_Union[_environment_pb2.SceneSpec, _Mapping]] = ..., start_pose: _Optional[_Union[_geometry_pb2.Pose2D, _Mapping]] = ..., address: _Optional[str] = ...) -> None: ...
 
 class LoopOverrides(_message.Message):
-    __slots__ = ("max_steps", "confidence_threshold", "top_k")
+    __slots__ = ("max_steps", "confidence_threshold", "top_k", "variant")
     MAX_STEPS_FIELD_NUMBER: _ClassVar[int]
     CONFIDENCE_THRESHOLD_FIELD_NUMBER: _ClassVar[int]
     TOP_K_FIELD_NUMBER: _ClassVar[int]
+    VARIANT_FIELD_NUMBER: _ClassVar[int]
     max_steps: int
     confidence_threshold: float
     top_k: int
-    def __init__(self, max_steps: _Optional[int] = ..., confidence_threshold: _Optional[float] = ..., top_k: _Optional[int] = ...) -> None: ...
+    variant: Variant
+    def __init__(self, max_steps: _Optional[int] = ..., confidence_threshold: _Optional[float] = ..., top_k: _Optional[int] = ..., variant: _Optional[_Union[Variant, str]] = ...) -> None: ...
 
 class RunEpisodeRequest(_message.Message):
     __slots__ = ("question", "choices", "environment", "overrides", "answer_key", "episode_id")

@@ -139,3 +139,27 @@ class LabelRoomsResponse(_message.Message):
     labels: _containers.RepeatedCompositeFieldContainer[_scene_graph_pb2.RoomLabel]
     usage: Usage
     def __init__(self, labels: _Optional[_Iterable[_Union[_scene_graph_pb2.RoomLabel, _Mapping]]] = ..., usage: _Optional[_Union[Usage, _Mapping]] = ...) -> None: ...
+
+class JudgeAnswerRequest(_message.Message):
+    __slots__ = ("question", "reference_answer", "extra_answers", "candidate_answer")
+    QUESTION_FIELD_NUMBER: _ClassVar[int]
+    REFERENCE_ANSWER_FIELD_NUMBER: _ClassVar[int]
+    EXTRA_ANSWERS_FIELD_NUMBER: _ClassVar[int]
+    CANDIDATE_ANSWER_FIELD_NUMBER: _ClassVar[int]
+    question: str
+    reference_answer: str
+    extra_answers: _containers.RepeatedScalarFieldContainer[str]
+    candidate_answer: str
+    def __init__(self, question: _Optional[str] = ..., reference_answer: _Optional[str] = ..., extra_answers: _Optional[_Iterable[str]] = ..., candidate_answer: _Optional[str] = ...) -> None: ...
+
+class JudgeAnswerResponse(_message.Message):
+    __slots__ = ("score", "usage", "raw_response", "prompt")
+    SCORE_FIELD_NUMBER: _ClassVar[int]
+    USAGE_FIELD_NUMBER: _ClassVar[int]
+    RAW_RESPONSE_FIELD_NUMBER: _ClassVar[int]
+    PROMPT_FIELD_NUMBER: _ClassVar[int]
+    score: int
+    usage: Usage
+    raw_response: str
+    prompt: str
+    def __init__(self, score: _Optional[int] = ..., usage: _Optional[_Union[Usage, _Mapping]] = ..., raw_response: _Optional[str] = ..., prompt: _Optional[str] = ...) -> None: ...

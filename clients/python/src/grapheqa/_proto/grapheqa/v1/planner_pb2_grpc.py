@@ -45,6 +45,11 @@ class PlannerServiceStub:
                 request_serializer=grapheqa_dot_v1_dot_planner__pb2.LabelRoomsRequest.SerializeToString,
                 response_deserializer=grapheqa_dot_v1_dot_planner__pb2.LabelRoomsResponse.FromString,
                 _registered_method=True)
+        self.JudgeAnswer = channel.unary_unary(
+                '/grapheqa.v1.PlannerService/JudgeAnswer',
+                request_serializer=grapheqa_dot_v1_dot_planner__pb2.JudgeAnswerRequest.SerializeToString,
+                response_deserializer=grapheqa_dot_v1_dot_planner__pb2.JudgeAnswerResponse.FromString,
+                _registered_method=True)
 
 
 class PlannerServiceServicer:
@@ -66,6 +71,13 @@ class PlannerServiceServicer:
         context.set_details('Method not implemented!')
         raise NotImplementedError('Method not implemented!')
 
+    def JudgeAnswer(self, request, context):
+        """OpenEQA's LLM-Match: grades an open-vocabulary answer against the reference, 1 to 5.
+        """
+        context.set_code(grpc.StatusCode.UNIMPLEMENTED)
+        context.set_details('Method not implemented!')
+        raise NotImplementedError('Method not implemented!')
+
 
 def add_PlannerServiceServicer_to_server(servicer, server):
     rpc_method_handlers = {
@@ -78,6 +90,11 @@ def add_PlannerServiceServicer_to_server(servicer, server):
                     servicer.LabelRooms,
                     request_deserializer=grapheqa_dot_v1_dot_planner__pb2.LabelRoomsRequest.FromString,
                     response_serializer=grapheqa_dot_v1_dot_planner__pb2.LabelRoomsResponse.SerializeToString,
+            ),
+            'JudgeAnswer': grpc.unary_unary_rpc_method_handler(
+                    servicer.JudgeAnswer,
+                    request_deserializer=grapheqa_dot_v1_dot_planner__pb2.JudgeAnswerRequest.FromString,
+                    response_serializer=grapheqa_dot_v1_dot_planner__pb2.JudgeAnswerResponse.SerializeToString,
             ),
     }
     generic_handler = grpc.method_handlers_generic_handler(
@@ -135,6 +152,33 @@ class PlannerService:
             '/grapheqa.v1.PlannerService/LabelRooms',
             grapheqa_dot_v1_dot_planner__pb2.LabelRoomsRequest.SerializeToString,
             grapheqa_dot_v1_dot_planner__pb2.LabelRoomsResponse.FromString,
+            options,
+            channel_credentials,
+            insecure,
+            call_credentials,
+            compression,
+            wait_for_ready,
+            timeout,
+            metadata,
+            _registered_method=True)
+
+    @staticmethod
+    def JudgeAnswer(request,
+            target,
+            options=(),
+            channel_credentials=None,
+            call_credentials=None,
+            insecure=False,
+            compression=None,
+            wait_for_ready=None,
+            timeout=None,
+            metadata=None):
+        return grpc.experimental.unary_unary(
+            request,
+            target,
+            '/grapheqa.v1.PlannerService/JudgeAnswer',
+            grapheqa_dot_v1_dot_planner__pb2.JudgeAnswerRequest.SerializeToString,
+            grapheqa_dot_v1_dot_planner__pb2.JudgeAnswerResponse.FromString,
             options,
             channel_credentials,
             insecure,
