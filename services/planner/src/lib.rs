@@ -6,7 +6,8 @@
 //! [`schema`] builds the reply's JSON Schema from the graph's ids; a backend answers — the
 //! [`heuristic`] baseline offline, or a model over HTTP ([`openai`], [`anthropic`], both on
 //! [`http`]'s timeouts and retries); [`validate`] checks the reply and [`planner::Planner`] retries
-//! with the error fed back. Entry types: [`PlannerConfig`] (the `[planner]` table),
+//! with the error fed back. [`judge`] grades open-vocabulary answers (OpenEQA's LLM-Match).
+//! Entry types: [`PlannerConfig`] (the `[planner]` table),
 //! [`planner::Planner`] (the logic) and [`server::PlannerGrpc`] (the gRPC edge).
 
 pub mod anthropic;
@@ -15,6 +16,7 @@ pub mod error;
 pub mod fixture;
 pub mod heuristic;
 pub mod http;
+pub mod judge;
 pub mod model;
 pub mod openai;
 pub mod planner;

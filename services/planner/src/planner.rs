@@ -10,7 +10,8 @@ use std::{
 };
 
 use grapheqa_proto::v1::{
-    LabelRoomsRequest, LabelRoomsResponse, PlanRequest, PlanResponse, RoomLabel, Usage,
+    JudgeAnswerRequest, JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse, PlanRequest,
+    PlanResponse, RoomLabel, Usage,
 };
 
 use crate::{
@@ -19,6 +20,7 @@ use crate::{
     error::{PlanError, ReplyError, SetupError},
     heuristic::Heuristic,
     http::Env,
+    judge,
     model::{Conversation, Model, Retry},
     openai::OpenAiClient,
     prompt::{self, Prompts},
@@ -63,6 +65,8 @@ impl LabelCache {
 pub struct Planner {
     backend: Backend,
     prompts: Prompts,
+    /// The system prompt of `JudgeAnswer`.
+    judge_system: String,
     max_attempts: u32,
     max_enum_values: usize,
     room_labels: Vec<String>,
@@ -126,6 +130,7 @@ impl Planner {
         Ok(Self {
             backend,
             prompts,
+            judge_system: judge::system_prompt(config.prompts_dir.as_deref())?,
             max_attempts: config.max_attempts,
             max_enum_values: config.max_enum_values,
             room_labels: config.room_labels.clone(),
@@ -367,6 +372,50 @@ impl Planner {
         }
     }
 
+    /// OpenEQA's LLM-Match mark (1–5) of an open-vocabulary answer; the heuristic backend
+    /// answers with the string-match baseline instead ([`judge`]).
+    pub async fn judge_answer(
+        &self,
+        request: &JudgeAnswerRequest,
+    ) -> Result<JudgeAnswerResponse, PlanError> {
+        let mut meter = Meter::new();
+        judge::check(request)?;
+        let user = judge::judge_user(request);
+        let prompt_text = format!("{}\n\n{user}", self.judge_system);
+        let (score, raw) = match &self.backend {
+            Backend::Heuristic(_) => {
+                meter.add(&Usage {
+                    attempts: 1,
+                    model: judge::STRING_MATCH_MODEL.into(),
+                    ..Usage::default()
+                });
+                let judged = judge::string_match(request);
+                (judged.score, judged.to_json())
+            }
+            Backend::Model(model) => {
+                let conversation = Conversation {
+                    system: self.judge_system.clone(),
+                    user,
+                    images: &[],
+                    schema_name: "llm_match",
+                    schema: model.prepare(judge::judge_schema()),
+                    retries: Vec::new(),
+                };
+                let (score, raw, usage) = self
+                    .converse(model, conversation, judge::parse_score)
+                    .await?;
+                meter.add(&usage);
+                (score, raw)
+            }
+        };
+        Ok(JudgeAnswerResponse {
+            score,
+            usage: Some(meter.finish()),
+            raw_response: raw,
+            prompt: prompt_text,
+        })
+    }
+
     fn lock_cache(&self) -> std::sync::MutexGuard<'_, LabelCache> {
         // The cache holds plain data; a panic elsewhere cannot leave it inconsistent.
         self.cache
@@ -401,6 +450,7 @@ mod tests {
             "instructions.txt",
             "images.txt",
             "room_labelling.txt",
+            judge::PROMPT_FILE,
         ] {
             std::fs::write(dir.path().join(name), format!("CUSTOM {name}")).unwrap();
         }

@@ -3,7 +3,8 @@
 use std::sync::Arc;
 
 use grapheqa_proto::v1::{
-    JudgeAnswerRequest, JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse, PlanRequest, PlanResponse,
+    JudgeAnswerRequest, JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse, PlanRequest,
+    PlanResponse,
     planner_service_server::{PlannerService, PlannerServiceServer},
 };
 use tonic::{Request, Response, Status};
@@ -64,9 +65,12 @@ impl PlannerService for PlannerGrpc {
 
     async fn judge_answer(
         &self,
-        _request: Request<JudgeAnswerRequest>,
+        request: Request<JudgeAnswerRequest>,
     ) -> Result<Response<JudgeAnswerResponse>, Status> {
-        Err(Status::unimplemented("JudgeAnswer is not implemented yet"))
+        let result = self.planner.judge_answer(request.get_ref()).await;
+        let usage = result.as_ref().ok().and_then(|r| r.usage.as_ref());
+        metrics::record("judge_answer", usage, result.is_ok());
+        Ok(Response::new(result.map_err(|e| status(&e))?))
     }
 }
 
@@ -88,7 +92,7 @@ mod metrics {
         Instruments {
             calls: meter
                 .u64_counter("grapheqa.planner.calls")
-                .with_description("Plan and LabelRooms calls, by rpc and outcome")
+                .with_description("Plan, LabelRooms and JudgeAnswer calls, by rpc and outcome")
                 .build(),
             tokens: meter
                 .u64_counter("grapheqa.planner.tokens")

@@ -1,0 +1,380 @@
+//! Grading open-vocabulary answers (`JudgeAnswer`): OpenEQA's LLM-Match rule (Majumdar et al.,
+//! CVPR 2024), where a language model marks a candidate answer from 1 (wrong) to 5 (right)
+//! against the reference answer(s) of the question; benchmarks map the mark to a percentage as
+//! (score − 1) / 4 × 100.
+//!
+//! A model backend reads the system prompt `prompts/llm_match.txt` and [`judge_user`], and its
+//! reply is read by [`parse_score`]. The offline heuristic backend has no model, so it answers
+//! with the [`string_match`] baseline instead: normalised string and token-overlap rules. That
+//! baseline is NOT LLM-Match and its marks are not comparable to published LLM-Match figures;
+//! its [`STRING_MATCH_MODEL`] name is recorded in the response's usage so results say so.
+
+use std::{collections::HashMap, path::Path};
+
+use grapheqa_proto::v1::JudgeAnswerRequest;
+use serde_json::{Value, json};
+
+use crate::{
+    error::{PlanError, SetupError},
+    schema::Schema,
+};
+
+/// The model name reported in the usage of a string-match judgement.
+pub const STRING_MATCH_MODEL: &str = "string-match-judge-baseline";
+
+/// The file of the judge's system prompt, in `prompts/` or the configured `prompts_dir`.
+pub const PROMPT_FILE: &str = "llm_match.txt";
+
+/// The judge's system prompt: the built-in copy, or [`PROMPT_FILE`] of `dir`.
+pub fn system_prompt(dir: Option<&Path>) -> Result<String, SetupError> {
+    let text = match dir {
+        None => include_str!("../../../prompts/llm_match.txt").to_owned(),
+        Some(dir) => {
+            let path = dir.join(PROMPT_FILE);
+            std::fs::read_to_string(&path).map_err(|source| SetupError::Prompt {
+                path: path.display().to_string(),
+                source,
+            })?
+        }
+    };
+    Ok(text.trim().to_owned())
+}
+
+/// Rejects a request the judge cannot grade, naming the field.
+pub fn check(request: &JudgeAnswerRequest) -> Result<(), PlanError> {
+    for (field, text) in [
+        ("question", &request.question),
+        ("reference_answer", &request.reference_answer),
+        ("candidate_answer", &request.candidate_answer),
+    ] {
+        if text.trim().is_empty() {
+            return Err(PlanError::invalid(field, "empty"));
+        }
+    }
+    for (i, extra) in request.extra_answers.iter().enumerate() {
+        if extra.trim().is_empty() {
+            return Err(PlanError::invalid(format!("extra_answers[{i}]"), "empty"));
+        }
+    }
+    Ok(())
+}
+
+/// The user message: the question, the correct answer(s) and the candidate.
+pub fn judge_user(request: &JudgeAnswerRequest) -> String {
+    let mut out = format!(
+        "QUESTION: {}\nCORRECT ANSWER: {}\n",
+        request.question.trim(),
+        request.reference_answer.trim()
+    );
+    for extra in &request.extra_answers {
+        out.push_str(&format!("ALSO CORRECT: {}\n", extra.trim()));
+    }
+    out.push_str(&format!(
+        "CANDIDATE ANSWER: {}\nYour mark (1 to 5):",
+        request.candidate_answer.trim()
+    ));
+    out
+}
+
+/// The reply's schema: one integer mark, 1 to 5 (strict-mode form).
+pub fn judge_schema() -> Schema {
+    let leaf = |value: Value| Schema::Leaf(value);
+    Schema::Object(vec![
+        ("type".into(), leaf(json!("object"))),
+        (
+            "properties".into(),
+            Schema::Object(vec![(
+                "score".into(),
+                leaf(json!({"type": "integer", "enum": [1, 2, 3, 4, 5]})),
+            )]),
+        ),
+        ("required".into(), leaf(json!(["score"]))),
+        ("additionalProperties".into(), leaf(json!(false))),
+    ])
+}
+
+/// The mark in a judge's reply. Accepts what models actually send: the schema's
+/// `{"score": 4}` (also `4.0` or `"4"` as the value), a bare `4`, or prose holding exactly one
+/// integer ("Mark: 4"). Anything else, or a mark outside 1..=5, is an error the model is shown.
+pub fn parse_score(text: &str) -> Result<u32, String> {
+    let text = text.trim();
+    let value = match serde_json::from_str::<Value>(text) {
+        Ok(Value::Object(fields)) => match fields.get("score") {
+            Some(score) => score.clone(),
+            None => return Err("the reply has no `score` field".into()),
+        },
+        Ok(value) => value,
+        Err(_) => Value::String(text.to_owned()),
+    };
+    let score = match &value {
+        Value::Number(n) => n
+            .as_f64()
+            .filter(|f| f.fract() == 0.0)
+            .ok_or_else(|| format!("the score {n} is not a whole number"))?,
+        Value::String(s) => f64::from(only_integer(s)?),
+        other => return Err(format!("the score {other} is not a number")),
+    };
+    if (1.0..=5.0).contains(&score) {
+        Ok(score as u32)
+    } else {
+        Err(format!("the score {score} is outside 1 to 5"))
+    }
+}
+
+/// The one integer written in `text`.
+fn only_integer(text: &str) -> Result<u32, String> {
+    let mut found: Vec<u32> = text
+        .split(|c: char| !c.is_ascii_digit())
+        .filter(|run| !run.is_empty())
+        .map(|run| run.parse().unwrap_or(u32::MAX))
+        .collect();
+    found.dedup();
+    match found[..] {
+        [one] => Ok(one),
+        [] => Err(format!("no integer mark in the reply {text:?}")),
+        _ => Err(format!("more than one number in the reply {text:?}")),
+    }
+}
+
+/// Words that carry no answer: articles, copulas, fillers.
+const STOPWORDS: [&str; 16] = [
+    "a", "an", "the", "is", "are", "was", "it", "its", "of", "in", "on", "at", "to", "and",
+    "there", "this",
+];
+
+/// Number words up to twenty, read as digits so "two" matches "2".
+const NUMBERS: [&str; 21] = [
+    "zero",
+    "one",
+    "two",
+    "three",
+    "four",
+    "five",
+    "six",
+    "seven",
+    "eight",
+    "nine",
+    "ten",
+    "eleven",
+    "twelve",
+    "thirteen",
+    "fourteen",
+    "fifteen",
+    "sixteen",
+    "seventeen",
+    "eighteen",
+    "nineteen",
+    "twenty",
+];
+
+/// Lower case, punctuation as spaces, number words as digits, stopwords dropped.
+fn tokens(text: &str) -> Vec<String> {
+    text.to_lowercase()
+        .split(|c: char| !c.is_alphanumeric())
+        .filter(|word| !word.is_empty() && !STOPWORDS.contains(word))
+        .map(|word| match NUMBERS.iter().position(|n| *n == word) {
+            Some(n) => n.to_string(),
+            None => word.to_owned(),
+        })
+        .collect()
+}
+
+/// Tokens `candidate` shares with `reference` (multisets). Token F1 is
+/// 2 · common / (|reference| + |candidate|), compared in integers so thresholds are exact.
+fn common_tokens(reference: &[String], candidate: &[String]) -> usize {
+    let mut counts: HashMap<&str, usize> = HashMap::new();
+    for token in reference {
+        *counts.entry(token).or_default() += 1;
+    }
+    let mut common = 0;
+    for token in candidate {
+        if let Some(n) = counts.get_mut(token.as_str()).filter(|n| **n > 0) {
+            *n -= 1;
+            common += 1;
+        }
+    }
+    common
+}
+
+/// A string-match judgement: the mark and the rule that gave it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StringMatch {
+    pub score: u32,
+    pub rule: &'static str,
+    /// The reference answer the mark was earned against.
+    pub reference: String,
+}
+
+/// The offline judge baseline ("string-match judge", not LLM-Match), over the reference and
+/// every extra answer, best mark kept: 5 when the normalised candidate equals a reference or
+/// contains it as a whole-word run; else by token F1 (≥ 2/3 → 4, ≥ 1/3 → 3, > 0 → 2); else 1.
+/// Normalised means lower case, no punctuation, number words as digits, no stopwords.
+pub fn string_match(request: &JudgeAnswerRequest) -> StringMatch {
+    let candidate = tokens(&request.candidate_answer);
+    let references = std::iter::once(&request.reference_answer).chain(&request.extra_answers);
+    let mut best = StringMatch {
+        score: 1,
+        rule: "no token in common with any reference",
+        reference: request.reference_answer.trim().to_owned(),
+    };
+    for reference in references {
+        let wanted = tokens(reference);
+        let (score, rule) = if wanted.is_empty() {
+            continue;
+        } else if candidate == wanted {
+            (5, "same words as the reference")
+        } else if candidate.windows(wanted.len()).any(|run| run == wanted) {
+            (5, "the reference appears in the answer")
+        } else {
+            // F1 ≥ k/3  ⇔  3 · 2 · common ≥ k · (|reference| + |candidate|).
+            let twice_common_x3 = 6 * common_tokens(&wanted, &candidate);
+            let total = wanted.len() + candidate.len();
+            if twice_common_x3 >= 2 * total {
+                (4, "token F1 at least 2/3")
+            } else if twice_common_x3 >= total {
+                (3, "token F1 at least 1/3")
+            } else if twice_common_x3 > 0 {
+                (2, "token F1 below 1/3")
+            } else {
+                continue;
+            }
+        };
+        if score > best.score {
+            best = StringMatch {
+                score,
+                rule,
+                reference: reference.trim().to_owned(),
+            };
+        }
+    }
+    best
+}
+
+impl StringMatch {
+    /// The judgement as the response's raw text: the mark, the rule and the reference.
+    pub fn to_json(&self) -> String {
+        json!({"score": self.score, "judge": "string-match baseline", "rule": self.rule,
+               "reference": self.reference})
+        .to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn request(reference: &str, extra: &[&str], candidate: &str) -> JudgeAnswerRequest {
+        JudgeAnswerRequest {
+            question: "What is on the kitchen counter?".into(),
+            reference_answer: reference.into(),
+            extra_answers: extra.iter().map(|e| (*e).to_owned()).collect(),
+            candidate_answer: candidate.into(),
+        }
+    }
+
+    fn mark(reference: &str, extra: &[&str], candidate: &str) -> u32 {
+        string_match(&request(reference, extra, candidate)).score
+    }
+
+    #[test]
+    fn built_in_prompt_matches_the_prompts_directory() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../prompts");
+        assert_eq!(
+            system_prompt(Some(&dir)).unwrap(),
+            system_prompt(None).unwrap()
+        );
+        let missing = tempfile::tempdir().unwrap();
+        let error = system_prompt(Some(missing.path())).unwrap_err().to_string();
+        assert!(error.contains(PROMPT_FILE), "{error}");
+    }
+
+    #[test]
+    fn scores_are_read_from_json_bare_numbers_and_prose() {
+        for (text, score) in [
+            ("{\"score\": 4}", 4),
+            ("{\"score\": 5.0}", 5),
+            ("{\"score\": \"2\"}", 2),
+            ("3", 3),
+            (" 1\n", 1),
+            ("\"5\"", 5),
+            ("Mark: 4", 4),
+            ("4 - mostly right", 4),
+        ] {
+            assert_eq!(parse_score(text), Ok(score), "{text}");
+        }
+        for text in [
+            "{\"score\": 0}",
+            "{\"score\": 6}",
+            "{\"score\": 3.5}",
+            "{\"mark\": 3}",
+            "{\"score\": null}",
+            "7",
+            "-2",
+            "four",
+            "between 3 and 4",
+            "",
+        ] {
+            assert!(parse_score(text).is_err(), "{text} should be rejected");
+        }
+    }
+
+    #[test]
+    fn string_match_marks_exact_contained_overlapping_and_unrelated_answers() {
+        assert_eq!(mark("A kettle.", &[], "the kettle"), 5);
+        assert_eq!(mark("kettle", &[], "There is a kettle next to the sink"), 5);
+        assert_eq!(mark("two", &[], "2"), 5);
+        assert_eq!(mark("red mug", &[], "It is a red cup"), 3);
+        assert_eq!(mark("white ceramic mug", &[], "white ceramic cup"), 4);
+        assert_eq!(
+            mark("blue striped towel", &[], "green striped cloth rag"),
+            2
+        );
+        assert_eq!(mark("kettle", &[], "unknown"), 1);
+        // A word inside another word is no match ("pan" in "panel").
+        assert_eq!(mark("pan", &[], "panel"), 1);
+    }
+
+    #[test]
+    fn the_best_reference_counts_and_is_recorded() {
+        let judged = string_match(&request("toaster", &["bread toaster", "kettle"], "kettle"));
+        assert_eq!(judged.score, 5);
+        assert_eq!(judged.reference, "kettle");
+        let raw: Value = serde_json::from_str(&judged.to_json()).unwrap();
+        assert_eq!(raw["score"], 5);
+        assert_eq!(raw["judge"], "string-match baseline");
+    }
+
+    #[test]
+    fn empty_fields_are_named() {
+        let cases = [
+            (request(" ", &[], "x"), "reference_answer"),
+            (request("x", &[], ""), "candidate_answer"),
+            (request("x", &["y", " "], "x"), "extra_answers[1]"),
+            (
+                JudgeAnswerRequest {
+                    question: "\n".into(),
+                    ..request("x", &[], "x")
+                },
+                "question",
+            ),
+        ];
+        for (request, field) in cases {
+            let error = check(&request).unwrap_err();
+            assert!(
+                matches!(&error, PlanError::InvalidArgument { field: f, .. } if f == field),
+                "{error}"
+            );
+        }
+        assert!(check(&request("x", &["y"], "z")).is_ok());
+    }
+
+    #[test]
+    fn the_user_message_lists_every_correct_answer() {
+        let text = judge_user(&request("toaster", &["bread toaster"], " a toaster "));
+        assert_eq!(
+            text,
+            "QUESTION: What is on the kitchen counter?\nCORRECT ANSWER: toaster\n\
+             ALSO CORRECT: bread toaster\nCANDIDATE ANSWER: a toaster\nYour mark (1 to 5):"
+        );
+    }
+}

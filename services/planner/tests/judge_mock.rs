@@ -1,0 +1,224 @@
+//! `JudgeAnswer` (OpenEQA's LLM-Match) against mock model APIs on a loopback port: the judge
+//! prompt and schema are sent, the mark is parsed, unusable marks are fed back and retried,
+//! bad requests never reach the model; and over a real gRPC server, the heuristic backend's
+//! string-match baseline and the InvalidArgument mapping.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a failed step fails the test"
+)]
+
+mod mock;
+
+use std::net::SocketAddr;
+
+use grapheqa_planner::{
+    BackendKind, PlanError, Planner, PlannerConfig, ReplyError, judge, server::PlannerGrpc,
+};
+use grapheqa_proto::v1::{JudgeAnswerRequest, planner_service_client::PlannerServiceClient};
+use grapheqa_runtime::ServiceSet;
+use mock::{Canned, MockApi, chat};
+use serde_json::{Value, json};
+
+fn openai(mock: &MockApi) -> Planner {
+    let mut config = PlannerConfig {
+        backend: BackendKind::Openai,
+        ..PlannerConfig::default()
+    };
+    config.openai.base_url = mock.base_url();
+    config.openai.api_key_env = String::new();
+    config.http.backoff_initial_ms = 10;
+    Planner::new(&config).unwrap()
+}
+
+fn request() -> JudgeAnswerRequest {
+    JudgeAnswerRequest {
+        question: "What is on the stove?".into(),
+        reference_answer: "a red kettle".into(),
+        extra_answers: vec!["kettle".into()],
+        candidate_answer: "There is a kettle on it.".into(),
+    }
+}
+
+#[tokio::test]
+async fn the_judge_prompt_is_sent_and_the_mark_parsed() {
+    let mock = MockApi::start(vec![Canned::json(&chat("{\"score\": 4}", "stop"))]).await;
+    let response = openai(&mock).judge_answer(&request()).await.unwrap();
+    assert_eq!(response.score, 4);
+    assert_eq!(response.raw_response, "{\"score\": 4}");
+    let usage = response.usage.unwrap();
+    assert_eq!(
+        (usage.attempts, usage.prompt_tokens, usage.model.as_str()),
+        (1, 1200, "mock-model-2025")
+    );
+
+    let [sent] = &mock.requests()[..] else {
+        panic!("one request expected")
+    };
+    assert_eq!(sent.path, "/v1/chat/completions");
+    let messages = sent.body["messages"].as_array().unwrap();
+    let system = messages[0]["content"].as_str().unwrap();
+    assert_eq!(system, judge::system_prompt(None).unwrap());
+    assert!(system.contains("LLM-Match"), "{system}");
+    let user = messages[1]["content"][0]["text"].as_str().unwrap();
+    for part in [
+        "QUESTION: What is on the stove?",
+        "CORRECT ANSWER: a red kettle",
+        "ALSO CORRECT: kettle",
+        "CANDIDATE ANSWER: There is a kettle on it.",
+    ] {
+        assert!(user.contains(part), "{part} missing from {user}");
+    }
+    let format = &sent.body["response_format"];
+    assert_eq!(format["json_schema"]["name"], "llm_match");
+    assert_eq!(
+        format["json_schema"]["schema"]["properties"]["score"]["enum"],
+        json!([1, 2, 3, 4, 5])
+    );
+    // The response's prompt is what was sent: system, then user.
+    assert_eq!(response.prompt, format!("{system}\n\n{user}"));
+}
+
+#[tokio::test]
+async fn unusable_marks_are_fed_back_and_retried() {
+    let mock = MockApi::start(vec![
+        Canned::json(&chat("The answer looks good.", "stop")),
+        Canned::json(&chat("{\"score\": 9}", "stop")),
+        Canned::json(&chat("2", "stop")),
+    ])
+    .await;
+    let response = openai(&mock).judge_answer(&request()).await.unwrap();
+    assert_eq!(response.score, 2);
+    assert_eq!(response.usage.unwrap().attempts, 3);
+    let requests = mock.requests();
+    assert_eq!(requests.len(), 3);
+    let messages = requests[2].body["messages"].as_array().unwrap();
+    assert_eq!(messages.len(), 6);
+    assert_eq!(
+        messages[2],
+        json!({"role": "assistant", "content": "The answer looks good."})
+    );
+    let feedback = |i: usize| messages[i]["content"].as_str().unwrap().to_owned();
+    assert!(feedback(3).contains("no integer mark"), "{}", feedback(3));
+    assert!(feedback(5).contains("outside 1 to 5"), "{}", feedback(5));
+}
+
+#[tokio::test]
+async fn garbage_to_the_last_attempt_is_a_typed_error() {
+    let mock = MockApi::start(vec![Canned::json(&chat("{\"score\": 0}", "stop")); 3]).await;
+    let error = openai(&mock).judge_answer(&request()).await.unwrap_err();
+    match &error {
+        PlanError::NoValidReply {
+            attempts: 3,
+            last: ReplyError::Invalid(message),
+        } => assert!(message.contains("outside 1 to 5"), "{message}"),
+        other => panic!("unexpected {other:?}"),
+    }
+    assert_eq!(mock.requests().len(), 3);
+}
+
+#[tokio::test]
+async fn bad_requests_never_reach_the_model() {
+    let mock = MockApi::start(Vec::new()).await;
+    let planner = openai(&mock);
+    let empty_reference = JudgeAnswerRequest {
+        reference_answer: "  ".into(),
+        ..request()
+    };
+    let error = planner.judge_answer(&empty_reference).await.unwrap_err();
+    assert_eq!(error.to_string(), "reference_answer: empty");
+    let empty_extra = JudgeAnswerRequest {
+        extra_answers: vec![String::new()],
+        ..request()
+    };
+    let error = planner.judge_answer(&empty_extra).await.unwrap_err();
+    assert_eq!(error.to_string(), "extra_answers[0]: empty");
+    assert!(mock.requests().is_empty());
+}
+
+/// An Anthropic tool call whose input is `input`.
+fn tool_reply(input: &Value) -> Value {
+    json!({
+        "id": "msg_1", "type": "message", "role": "assistant", "model": "claude-mock",
+        "content": [{"type": "tool_use", "id": "toolu_1", "name": "llm_match", "input": input}],
+        "stop_reason": "tool_use",
+        "usage": {"input_tokens": 300, "output_tokens": 12},
+    })
+}
+
+#[tokio::test]
+async fn anthropic_judges_through_a_forced_tool() {
+    let mock = MockApi::start(vec![
+        Canned::json(&tool_reply(&json!({"score": "five"}))),
+        Canned::json(&tool_reply(&json!({"score": 5}))),
+    ])
+    .await;
+    let mut config = PlannerConfig {
+        backend: BackendKind::Anthropic,
+        ..PlannerConfig::default()
+    };
+    config.anthropic.base_url = mock.base_url();
+    config.anthropic.api_key_env = String::new();
+    let response = Planner::new(&config)
+        .unwrap()
+        .judge_answer(&request())
+        .await
+        .unwrap();
+    assert_eq!(response.score, 5);
+    let requests = mock.requests();
+    assert_eq!(requests.len(), 2);
+    let body = &requests[0].body;
+    assert_eq!(body["tool_choice"]["name"], "llm_match");
+    assert_eq!(body["system"], judge::system_prompt(None).unwrap());
+    // The rejected call is answered with an error tool result.
+    let turn = &requests[1].body["messages"][2]["content"][0];
+    assert_eq!(turn["type"], "tool_result");
+    assert_eq!(turn["is_error"], true);
+}
+
+/// The heuristic planner's `JudgeAnswer` over a real gRPC server on loopback.
+#[tokio::test]
+async fn the_heuristic_backend_judges_by_string_match_over_grpc() {
+    let listener = grapheqa_runtime::bind(SocketAddr::from(([127, 0, 0, 1], 0)))
+        .await
+        .unwrap();
+    let url = format!("http://{}", listener.local_addr().unwrap());
+    let set =
+        ServiceSet::new().add_service(PlannerGrpc::server(&PlannerConfig::default()).unwrap());
+    let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
+    let server = tokio::spawn(grapheqa_runtime::serve(listener, set, async move {
+        let _ = stopped.await;
+    }));
+    let mut client = PlannerServiceClient::connect(url).await.unwrap();
+
+    let response = client.judge_answer(request()).await.unwrap().into_inner();
+    assert_eq!(
+        response.score, 5,
+        "the extra answer `kettle` is in the candidate"
+    );
+    let usage = response.usage.unwrap();
+    assert_eq!(usage.model, judge::STRING_MATCH_MODEL);
+    let raw: Value = serde_json::from_str(&response.raw_response).unwrap();
+    assert_eq!(raw["reference"], "kettle");
+
+    let wrong = JudgeAnswerRequest {
+        candidate_answer: "unknown".into(),
+        ..request()
+    };
+    let response = client.judge_answer(wrong).await.unwrap().into_inner();
+    assert_eq!(response.score, 1);
+
+    let status = client
+        .judge_answer(JudgeAnswerRequest {
+            candidate_answer: String::new(),
+            ..request()
+        })
+        .await
+        .unwrap_err();
+    assert_eq!(status.code(), tonic::Code::InvalidArgument);
+    assert_eq!(status.message(), "candidate_answer: empty");
+
+    stop.send(()).unwrap();
+    server.await.unwrap().unwrap();
+}
