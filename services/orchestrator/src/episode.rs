@@ -1,7 +1,8 @@
 //! One GraphEQA episode: reset, then per planning step the scene graph (rooms labelled), the
 //! task-relevant frames, the planner's decision, and — unless the planner is confident — a path
 //! to the chosen node executed in the environment with its frames streamed back through
-//! mapping and memory (paper Fig. 2 and Section 3.4).
+//! mapping and memory (paper Fig. 2 and Section 3.4). The request's [`Variant`] removes inputs
+//! or changes who explores (see [`crate::variant`]).
 
 use std::{
     collections::BTreeMap,
@@ -12,23 +13,27 @@ use std::{
 use grapheqa_proto::v1::{
     CloseEnvironmentSessionRequest, DeleteMapSessionRequest, DeleteMemorySessionRequest,
     EncodedImage, EpisodeResult, ExecuteRequest, GetSceneGraphRequest, GetSceneGraphResponse,
-    HistoryEntry, ImageLayout, LabelRoomsRequest, MapCounts, MapUpdated, PathStatus,
-    PlanPathRequest, PlanRequest, PlanResponse, PlannerDecided, PlannerDecision, PlannerStep,
-    RenderTopDownRequest, ResetRequest, RoomObjects, RunEpisodeRequest, RunEpisodeResponse,
-    SceneGraph, SetRoomLabelsRequest, StageLatency, StepStarted, Task, TopKRequest,
-    TrajectoryExecuted, environment_service_client::EnvironmentServiceClient, plan_path_request,
-    planner_step, run_episode_response::Event,
+    GotoFrontierStep, HistoryEntry, ImageLayout, LabelRoomsRequest, MapCounts, MapUpdated,
+    PathStatus, PlanPathRequest, PlanRequest, PlanResponse, PlannerDecided, PlannerDecision,
+    PlannerStep, Pose2D, RenderTopDownRequest, ResetRequest, RoomObjects, RunEpisodeRequest,
+    RunEpisodeResponse, SceneGraph, SetRoomLabelsRequest, StageLatency, StepStarted, Task,
+    TopKRequest, TrajectoryExecuted, Variant, Vec3,
+    environment_service_client::EnvironmentServiceClient, plan_path_request, planner_step,
+    run_episode_response::Event,
 };
+use rand::{SeedableRng as _, seq::SliceRandom as _};
+use rand_chacha::ChaCha8Rng;
 use tokio::sync::mpsc;
-use tokio_stream::StreamExt as _;
+use tokio_stream::{Stream, StreamExt as _};
 use tonic::{Status, transport::Channel};
 
 use crate::{
     Deadlines, LoopConfig,
-    frames::{self, FanoutSummary},
+    frames::{self, EnvironmentItem, FanoutSummary},
     record::RecordWriter,
     registry::Registry,
     upstream::Upstream,
+    variant::{Exploration, LoopInputs, stable_hash},
 };
 
 /// The pipeline stage an episode failed in.
@@ -130,12 +135,16 @@ pub struct Episode {
     pub id: String,
     request: RunEpisodeRequest,
     params: LoopConfig,
+    inputs: LoopInputs,
     deadlines: Deadlines,
     upstream: Upstream,
     environment: EnvironmentServiceClient<Channel>,
     record: RecordWriter,
     events: EventSink,
     state: EpisodeState,
+    /// Chooses GraphEQA-Vis's random frontiers; seeded from the request, so a rerun of the same
+    /// request walks the same way.
+    rng: ChaCha8Rng,
 }
 
 impl std::fmt::Debug for Episode {
@@ -195,6 +204,66 @@ pub fn agent_state_line(graph: &SceneGraph) -> String {
     format!("The agent is currently at node agent at position {position} in room {room}")
 }
 
+/// X_t without the graph's terms, for a planner that is shown no scene graph (GraphEQA-Vis).
+pub fn agent_position_line(graph: &SceneGraph) -> String {
+    match graph.agent.as_ref().and_then(|a| a.position.as_ref()) {
+        Some(p) => format!(
+            "The agent is currently at position [{:.2}, {:.2}, {:.2}]",
+            p.x, p.y, p.z
+        ),
+        None => "The agent's position is not known yet.".into(),
+    }
+}
+
+/// A step to a frontier the loop chose itself (not the planner), with why.
+fn frontier_step(frontier_id: &str, why: &str) -> PlannerStep {
+    PlannerStep {
+        step: Some(planner_step::Step::GotoFrontier(GotoFrontierStep {
+            frontier_id: frontier_id.to_owned(),
+            explanation_frontier: why.to_owned(),
+        })),
+    }
+}
+
+fn planar_distance_m(a: &Vec3, b: &Vec3) -> f64 {
+    (a.x - b.x).hypot(a.y - b.y)
+}
+
+/// The map-first walk's candidates: frontiers not within `visited_radius_m` of a frontier
+/// already walked to, nearest to the agent first (straight line on the floor plane).
+fn unvisited_frontiers_nearest_first(
+    graph: &SceneGraph,
+    visited: &[Vec3],
+    visited_radius_m: f64,
+) -> Vec<(PlannerStep, Vec3)> {
+    let agent = graph
+        .agent
+        .as_ref()
+        .and_then(|a| a.position)
+        .unwrap_or_default();
+    let mut frontiers: Vec<(f64, &str, Vec3)> = graph
+        .frontiers
+        .iter()
+        .map(|f| (f.id.as_str(), f.position.unwrap_or_default()))
+        .filter(|(_, at)| {
+            visited
+                .iter()
+                .all(|v| planar_distance_m(v, at) > visited_radius_m)
+        })
+        .map(|(id, at)| (planar_distance_m(&agent, &at), id, at))
+        .collect();
+    frontiers.sort_by(|a, b| a.0.total_cmp(&b.0).then_with(|| a.1.cmp(b.1)));
+    frontiers
+        .into_iter()
+        .map(|(_, id, at)| {
+            (
+                frontier_step(id, "mapping the house before planning (nearest frontier)"),
+                at,
+            )
+        })
+        .collect()
+}
+
 /// Rooms whose object set changed since they were last labelled, with their objects.
 fn rooms_to_label(
     graph: &SceneGraph,
@@ -251,22 +320,33 @@ impl Episode {
         id: String,
         request: RunEpisodeRequest,
         params: LoopConfig,
+        variant: Variant,
         deadlines: Deadlines,
         upstream: Upstream,
         environment: EnvironmentServiceClient<Channel>,
         record: RecordWriter,
         events: EventSink,
     ) -> Self {
+        // The client's episode id (empty when the server assigns one), the question and the
+        // scene: the same request gives the same seed on any machine.
+        let scene = serde_json::to_vec(&request.environment).unwrap_or_default();
+        let seed = stable_hash(&[
+            request.episode_id.as_bytes(),
+            request.question.as_bytes(),
+            &scene,
+        ]);
         Self {
             id,
             request,
             params,
+            inputs: LoopInputs::of(variant),
             deadlines,
             upstream,
             environment,
             record,
             events,
             state: EpisodeState::default(),
+            rng: ChaCha8Rng::seed_from_u64(seed),
         }
     }
 
@@ -277,13 +357,17 @@ impl Episode {
     /// Runs the loop to its end. On error the episode's state is kept for [`Self::result`].
     pub async fn run(&mut self) -> Result<(), EpisodeError> {
         self.reset().await?;
+        if self.inputs.map_first {
+            self.map_house().await?;
+        }
         for step in 0..self.params.max_steps {
             self.events
                 .emit(Event::StepStarted(StepStarted { step }))
                 .await;
             let (graph, prompt_form) = self.scene_graph(step).await?;
             let images = self.task_images().await?;
-            let plan = self.plan(step, &graph, prompt_form, images).await?;
+            let shown_graph = self.inputs.scene_graph.then_some(&graph);
+            let plan = self.plan(step, shown_graph, prompt_form, images).await?;
             self.state.planning_steps = step + 1;
             let decision = plan.decision.clone().unwrap_or_default();
             self.state.answer = decision.answer.clone();
@@ -302,7 +386,10 @@ impl Episode {
                 .await;
             let mut entry = HistoryEntry {
                 step,
-                agent_state: agent_state_line(&graph),
+                agent_state: match self.inputs.scene_graph {
+                    true => agent_state_line(&graph),
+                    false => agent_position_line(&graph),
+                },
                 answer: decision.answer.clone(),
                 is_confident: decision.is_confident,
                 confidence_level: decision.confidence_level,
@@ -312,10 +399,24 @@ impl Episode {
                 self.state.history.push(entry);
                 return Ok(());
             }
-            let Some((chosen, poses)) = self.path_for(&decision.steps).await? else {
-                // Nothing reachable to do: the planner has explored all it can.
+            let next = match self.inputs.exploration {
+                Exploration::Planner => self.path_for(&decision.steps).await?,
+                Exploration::RandomFrontier => {
+                    let mut ids: Vec<&str> =
+                        graph.frontiers.iter().map(|f| f.id.as_str()).collect();
+                    ids.shuffle(&mut self.rng);
+                    let steps: Vec<PlannerStep> = ids
+                        .into_iter()
+                        .map(|id| frontier_step(id, "a random frontier (GraphEQA-Vis)"))
+                        .collect();
+                    self.path_for(&steps).await?
+                }
+            };
+            let Some((chosen, poses)) = next else {
+                // Nothing reachable to do: the planner (or the random walk) has explored all
+                // it can.
                 self.state.history.push(entry);
-                if decision.steps.is_empty() {
+                if decision.steps.is_empty() || self.inputs.exploration != Exploration::Planner {
                     return Ok(());
                 }
                 continue;
@@ -345,15 +446,30 @@ impl Episode {
             .into_inner();
         // The session exists from here on, whatever fails next.
         self.state.environment_session = Some(self.id.clone());
-        let session = &mut self.state.environment_session;
-        let frames = frames.map(move |item| {
+        let mut reported_session = None;
+        let frames = frames.map(|item| {
             item.map(|response| {
                 if !response.session_id.is_empty() {
-                    *session = Some(response.session_id);
+                    reported_session = Some(response.session_id);
                 }
                 (response.frame.unwrap_or_default(), 0.0)
             })
         });
+        let taken = self.take_frames(frames, "reset", started).await;
+        if reported_session.is_some() {
+            self.state.environment_session = reported_session;
+        }
+        taken.map(|_| ())
+    }
+
+    /// Streams an environment's frames into mapping and memory and books what they did:
+    /// map sizes, distance walked, integration time, and the stage's latency since `started`.
+    async fn take_frames(
+        &mut self,
+        frames: impl Stream<Item = EnvironmentItem>,
+        stage: &'static str,
+        started: Instant,
+    ) -> Result<FanoutSummary, EpisodeError> {
         let summary = frames::fan_out(
             frames,
             self.upstream.mapping.clone(),
@@ -361,12 +477,6 @@ impl Episode {
             &self.id,
         )
         .await?;
-        self.absorb(&summary);
-        self.state.time("reset", started);
-        Ok(())
-    }
-
-    fn absorb(&mut self, summary: &FanoutSummary) {
         if summary.counts.is_some() {
             self.state.last_counts = summary.counts;
         }
@@ -374,15 +484,22 @@ impl Episode {
         let integrate = self.state.latencies.entry("mapping.integrate").or_default();
         integrate.0 += summary.integrate_ms + summary.update_ms;
         integrate.1 += summary.frames;
+        self.state.time(stage, started);
+        Ok(summary)
     }
 
-    async fn get_scene_graph(&mut self) -> Result<GetSceneGraphResponse, EpisodeError> {
+    /// The graph as mapping holds it; with its prompt form and Spark-DSG form when it is for a
+    /// planning step (the prompt form only when the planner is shown the graph).
+    async fn get_scene_graph(
+        &mut self,
+        for_planning: bool,
+    ) -> Result<GetSceneGraphResponse, EpisodeError> {
         let started = Instant::now();
         let request = GetSceneGraphRequest {
             session_id: self.id.clone(),
-            include_prompt_form: true,
-            include_spark_dsg: true,
-            ..Default::default()
+            include_prompt_form: for_planning && self.inputs.scene_graph,
+            include_spark_dsg: for_planning,
+            omit_frontier_object_edges: !self.inputs.frontier_object_edges,
         };
         let response = self
             .upstream
@@ -396,11 +513,14 @@ impl Episode {
     }
 
     /// The scene graph for this step, with changed rooms labelled through the planner and the
-    /// labels written back to mapping first.
+    /// labels written back to mapping first (when the planner is shown the graph).
     async fn scene_graph(&mut self, step: u32) -> Result<(SceneGraph, String), EpisodeError> {
-        let mut response = self.get_scene_graph().await?;
+        let mut response = self.get_scene_graph(true).await?;
         let graph = response.graph.clone().unwrap_or_default();
-        let rooms = rooms_to_label(&graph, &self.state.labelled_rooms);
+        let rooms = match self.inputs.scene_graph {
+            true => rooms_to_label(&graph, &self.state.labelled_rooms),
+            false => Vec::new(),
+        };
         if !rooms.is_empty() {
             let started = Instant::now();
             let deadline = Duration::from_secs_f64(self.deadlines.planner_s);
@@ -437,7 +557,7 @@ impl Episode {
                     .labelled_rooms
                     .insert(room.room_id, room.object_labels);
             }
-            response = self.get_scene_graph().await?;
+            response = self.get_scene_graph(true).await?;
         }
         let graph = response.graph.clone().unwrap_or_default();
         let mut counts = self.state.last_counts.unwrap_or_default();
@@ -452,11 +572,13 @@ impl Episode {
             }))
             .await;
         let dir = format!("steps/{step:02}");
-        self.write(
-            &format!("{dir}/scene_graph.prompt.json"),
-            response.prompt_form_json.as_bytes(),
-        )
-        .await?;
+        if !response.prompt_form_json.is_empty() {
+            self.write(
+                &format!("{dir}/scene_graph.prompt.json"),
+                response.prompt_form_json.as_bytes(),
+            )
+            .await?;
+        }
         self.write(
             &format!("{dir}/scene_graph.spark_dsg.json"),
             response.spark_dsg_json.as_bytes(),
@@ -465,8 +587,12 @@ impl Episode {
         Ok((graph, response.prompt_form_json))
     }
 
-    /// The top-K frames for the question, best first, then the current view.
+    /// The top-K frames for the question, best first, then the current view; only what the
+    /// variant shows the planner.
     async fn task_images(&mut self) -> Result<Vec<EncodedImage>, EpisodeError> {
+        if !self.inputs.images() {
+            return Ok(Vec::new());
+        }
         let started = Instant::now();
         let request = TopKRequest {
             session_id: self.id.clone(),
@@ -475,7 +601,12 @@ impl Episode {
                 choices: self.request.choices.clone(),
                 keywords: Vec::new(),
             }),
-            k: self.params.top_k,
+            // Without top-K frames only the current view is kept; K = 0 would mean memory's
+            // configured K, so the cheapest query is K = 1.
+            k: match self.inputs.top_k_frames {
+                true => self.params.top_k,
+                false => 1,
+            },
             layout: ImageLayout::Separate.into(),
         };
         let response = self
@@ -486,18 +617,23 @@ impl Episode {
             .map_err(|s| EpisodeError::status(Stage::Memory, &s))?
             .into_inner();
         self.state.time("memory.top_k", started);
-        Ok(response
-            .frames
+        let top_k = match self.inputs.top_k_frames {
+            true => response.frames,
+            false => Vec::new(),
+        };
+        let current_view = response.current_view.filter(|_| self.inputs.current_view);
+        Ok(top_k
             .into_iter()
-            .chain(response.current_view)
+            .chain(current_view)
             .filter_map(|frame| frame.image)
             .collect())
     }
 
+    /// One planning step; `graph` is `None` when the variant shows the planner no scene graph.
     async fn plan(
         &mut self,
         step: u32,
-        graph: &SceneGraph,
+        graph: Option<&SceneGraph>,
         prompt_form: String,
         images: Vec<EncodedImage>,
     ) -> Result<PlanResponse, EpisodeError> {
@@ -510,7 +646,7 @@ impl Episode {
         let request = PlanRequest {
             question: self.request.question.clone(),
             choices: self.request.choices.clone(),
-            scene_graph: Some(graph.clone()),
+            scene_graph: graph.cloned(),
             scene_graph_prompt: prompt_form,
             images,
             history: self.state.history.clone(),
@@ -552,7 +688,7 @@ impl Episode {
     async fn path_for(
         &mut self,
         steps: &[PlannerStep],
-    ) -> Result<Option<(PlannerStep, Vec<grapheqa_proto::v1::Pose2D>)>, EpisodeError> {
+    ) -> Result<Option<(PlannerStep, Vec<Pose2D>)>, EpisodeError> {
         for step in steps {
             let Some(target) = step_target(step) else {
                 continue;
@@ -585,12 +721,80 @@ impl Episode {
         Ok(None)
     }
 
+    /// SayPlanVision-like mapping before planning: walk to the nearest reachable frontier not
+    /// yet walked to, until none is left or the trips or metres of the budget are spent. The
+    /// walks count in the trajectory length; `map_first.json` in the record lists them.
+    async fn map_house(&mut self) -> Result<(), EpisodeError> {
+        let started = Instant::now();
+        let mut visited: Vec<Vec3> = Vec::new();
+        let mut trips = Vec::new();
+        let mut stopped = "no reachable frontier is left";
+        loop {
+            if trips.len() >= self.params.map_first_max_trips as usize {
+                stopped = "orchestrator.episode.map_first_max_trips reached";
+                break;
+            }
+            if self.state.trajectory_length_m >= self.params.map_first_max_length_m {
+                stopped = "orchestrator.episode.map_first_max_length_m reached";
+                break;
+            }
+            let graph = self.get_scene_graph(false).await?.graph.unwrap_or_default();
+            let candidates = unvisited_frontiers_nearest_first(
+                &graph,
+                &visited,
+                self.params.map_first_visited_radius_m,
+            );
+            let steps: Vec<PlannerStep> = candidates.iter().map(|(s, _)| s.clone()).collect();
+            let Some((chosen, poses)) = self.path_for(&steps).await? else {
+                break;
+            };
+            if let Some((_, at)) = candidates.iter().find(|(s, _)| *s == chosen) {
+                visited.push(*at);
+            }
+            let summary = self.walk(poses, "map_first.execute").await?;
+            trips.push(serde_json::json!({
+                "target_id": step_target(&chosen).unwrap_or_default(),
+                "frames": summary.frames,
+                "length_m": summary.distance_m,
+            }));
+        }
+        self.state.time("map_first", started);
+        tracing::info!(episode = %self.id, trips = trips.len(), length_m = self.state.trajectory_length_m, stopped, "house mapped before planning");
+        let summary = serde_json::json!({
+            "trips": trips,
+            "length_m": self.state.trajectory_length_m,
+            "stopped": stopped,
+        });
+        let json = serde_json::to_vec_pretty(&summary)
+            .map_err(|e| EpisodeError::new(Stage::Record, e.to_string()))?;
+        self.write("map_first.json", &json).await
+    }
+
     async fn execute(
         &mut self,
         step: u32,
         chosen: &PlannerStep,
-        poses: Vec<grapheqa_proto::v1::Pose2D>,
+        poses: Vec<Pose2D>,
     ) -> Result<(), EpisodeError> {
+        let summary = self.walk(poses, "execute").await?;
+        self.events
+            .emit(Event::TrajectoryExecuted(TrajectoryExecuted {
+                step,
+                target_id: step_target(chosen).unwrap_or_default().to_owned(),
+                frames: summary.frames,
+                length_m: summary.distance_m,
+            }))
+            .await;
+        Ok(())
+    }
+
+    /// Walks `poses` in the environment, up to the first pose it refuses, with the frames going
+    /// into mapping and memory; `stage` names the latency entry.
+    async fn walk(
+        &mut self,
+        poses: Vec<Pose2D>,
+        stage: &'static str,
+    ) -> Result<FanoutSummary, EpisodeError> {
         let started = Instant::now();
         let session_id = self
             .state
@@ -624,24 +828,7 @@ impl Episode {
         let frames = stream.into_inner().map(|item| {
             item.map(|response| (response.frame.unwrap_or_default(), response.distance_m))
         });
-        let summary = frames::fan_out(
-            frames,
-            self.upstream.mapping.clone(),
-            self.upstream.memory.clone(),
-            &self.id,
-        )
-        .await?;
-        self.absorb(&summary);
-        self.state.time("execute", started);
-        self.events
-            .emit(Event::TrajectoryExecuted(TrajectoryExecuted {
-                step,
-                target_id: step_target(chosen).unwrap_or_default().to_owned(),
-                frames: summary.frames,
-                length_m: summary.distance_m,
-            }))
-            .await;
-        Ok(())
+        self.take_frames(frames, stage, started).await
     }
 
     async fn write(&self, relative: &str, bytes: &[u8]) -> Result<(), EpisodeError> {
@@ -767,7 +954,7 @@ impl Episode {
 
 #[cfg(test)]
 mod tests {
-    use grapheqa_proto::v1::{AgentNode, GotoFrontierStep, ObjectNode, RoomNode, Vec3};
+    use grapheqa_proto::v1::{AgentNode, FrontierNode, ObjectNode, RoomNode};
 
     use super::*;
 
@@ -865,6 +1052,41 @@ mod tests {
             None
         );
         assert_eq!(refused_pose(&Status::not_found("poses[3]: gone")), None);
+    }
+
+    #[test]
+    fn map_first_goes_to_the_nearest_frontier_not_yet_visited() {
+        let at = |x: f64, y: f64| Vec3 { x, y, z: 0.0 };
+        let mut graph = graph();
+        graph.frontiers = [(8.0, 2.0), (2.0, -1.0), (1.5, -2.5), (-4.0, 0.0)]
+            .iter()
+            .enumerate()
+            .map(|(i, (x, y))| FrontierNode {
+                id: format!("frontier_{i}"),
+                position: Some(at(*x, *y)),
+                ..Default::default()
+            })
+            .collect();
+        let ids = |visited: &[Vec3]| -> Vec<String> {
+            unvisited_frontiers_nearest_first(&graph, visited, 1.0)
+                .iter()
+                .map(|(step, _)| step_target(step).unwrap().to_owned())
+                .collect()
+        };
+        // The agent stands at (1.23, -2.0): frontier_2 is 0.5 m away, frontier_1 1.3 m.
+        assert_eq!(
+            ids(&[]),
+            ["frontier_2", "frontier_1", "frontier_3", "frontier_0"]
+        );
+        // A frontier within 1 m of one walked to counts as visited, whatever its id now is.
+        assert_eq!(
+            ids(&[at(1.4, -2.0)]),
+            ["frontier_1", "frontier_3", "frontier_0"]
+        );
+        assert_eq!(
+            agent_position_line(&graph),
+            "The agent is currently at position [1.23, -2.00, 0.00]"
+        );
     }
 
     #[test]

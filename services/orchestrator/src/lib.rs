@@ -8,7 +8,8 @@
 //! services), [`frames`] (fans an environment frame stream out to mapping and memory),
 //! [`episode`] (the loop: scene graph, room labels, memory, plan, path, execute, terminate),
 //! [`record`] (the episode directory, written atomically), [`registry`] (running and finished
-//! episodes for `GetEpisode`/`ListEpisodes`).
+//! episodes for `GetEpisode`/`ListEpisodes`), [`variant`] (the paper's baselines and ablations
+//! as loop options).
 
 pub mod episode;
 pub mod frames;
@@ -16,6 +17,7 @@ pub mod record;
 pub mod registry;
 pub mod server;
 pub mod upstream;
+pub mod variant;
 
 mod orchestrator;
 
@@ -74,6 +76,13 @@ pub struct LoopConfig {
     pub top_k: u32,
     /// Frames of the initial turn in place; 0 leaves it to the environment.
     pub look_around_frames: u32,
+    /// SayPlanVision-like variant: at most this many walks to frontiers before planning.
+    pub map_first_max_trips: u32,
+    /// SayPlanVision-like variant: no new walk once the agent has walked this far, metres.
+    pub map_first_max_length_m: f64,
+    /// SayPlanVision-like variant: a frontier this close to one already walked to is taken as
+    /// visited, so a frontier the agent cannot clear is not walked to again, metres.
+    pub map_first_visited_radius_m: f64,
 }
 
 /// Per-call deadlines, seconds.
@@ -103,6 +112,9 @@ impl Default for OrchestratorConfig {
                 confidence_threshold: 0.9,
                 top_k: 2,
                 look_around_frames: 0,
+                map_first_max_trips: 40,
+                map_first_max_length_m: 200.0,
+                map_first_visited_radius_m: 1.0,
             },
             deadlines: Deadlines {
                 rpc_s: 30.0,
@@ -162,6 +174,17 @@ impl LoopConfig {
         }
         if self.top_k > 16 {
             return Err(("top_k", format!("must be at most 16, got {}", self.top_k)));
+        }
+        for (key, metres) in [
+            ("map_first_max_length_m", self.map_first_max_length_m),
+            (
+                "map_first_visited_radius_m",
+                self.map_first_visited_radius_m,
+            ),
+        ] {
+            if !(metres.is_finite() && metres >= 0.0) {
+                return Err((key, format!("must be a finite distance >= 0, got {metres}")));
+            }
         }
         Ok(())
     }

@@ -22,6 +22,7 @@ use crate::{
     record::RecordWriter,
     registry::{Registry, check_episode_id},
     upstream::{Upstream, UrlError},
+    variant::requested_variant,
 };
 
 /// Events buffered per client before the episode waits for it to read.
@@ -136,6 +137,7 @@ impl Orchestrator {
     ) -> Result<(String, mpsc::Receiver<RunEpisodeResponse>), RunError> {
         check_request(&request)?;
         let params = loop_params(&self.config.episode, &request)?;
+        let variant = requested_variant(&request).map_err(RunError::InvalidArgument)?;
         let address = request
             .environment
             .as_ref()
@@ -182,6 +184,7 @@ impl Orchestrator {
             id.clone(),
             request,
             params,
+            variant,
             self.config.deadlines.clone(),
             self.upstream.clone(),
             environment,
@@ -228,6 +231,7 @@ impl Orchestrator {
             let summary = serde_json::json!({
                 "episode_id": episode.id,
                 "state": state.as_str_name(),
+                "variant": variant.as_str_name(),
                 "result": result,
                 "failure": failure.map(|e| serde_json::json!({
                     "stage": e.stage.as_str(),
@@ -302,6 +306,29 @@ mod tests {
             ..Default::default()
         });
         assert!(check_request(&request).is_ok());
+    }
+
+    #[tokio::test]
+    async fn an_unknown_variant_is_refused_before_anything_starts() {
+        let records = tempfile::tempdir().unwrap();
+        let orchestrator = Orchestrator::new(OrchestratorConfig {
+            record_dir: records.path().to_owned(),
+            ..OrchestratorConfig::default()
+        })
+        .unwrap();
+        let mut request = valid();
+        request.overrides = Some(LoopOverrides {
+            variant: Some(42),
+            ..Default::default()
+        });
+        let error = orchestrator.run_episode(request).await.unwrap_err();
+        assert!(
+            matches!(&error, RunError::InvalidArgument(m) if m.starts_with("overrides.variant")),
+            "{error}"
+        );
+        // Nothing was started or recorded.
+        assert!(orchestrator.registry().list().is_empty());
+        assert_eq!(std::fs::read_dir(records.path()).unwrap().count(), 0);
     }
 
     #[test]
