@@ -24,7 +24,7 @@ use tokio_stream::wrappers::ReceiverStream;
 use tonic::codegen::BoxStream;
 use tonic::{Request, Response, Status, Streaming};
 
-use grapheqa_scene_graph::{SceneGraphError, prompt_form, spark_dsg};
+use grapheqa_scene_graph::{SceneGraphError, enrichment, prompt_form, spark_dsg};
 
 use crate::frame::{Frame, Pose2};
 use crate::paths::PathOutcome;
@@ -259,8 +259,12 @@ impl MappingService for MappingGrpc {
     ) -> Result<Response<GetSceneGraphResponse>, Status> {
         let request = request.into_inner();
         let (prompt, spark) = (request.include_prompt_form, request.include_spark_dsg);
+        let omit_edges = request.omit_frontier_object_edges;
         self.with_session(request.session_id, move |session, _| {
-            let graph = session.scene_graph()?;
+            let mut graph = session.scene_graph()?;
+            if omit_edges {
+                graph = Arc::new(enrichment::without_frontier_object_edges(&graph));
+            }
             Ok(GetSceneGraphResponse {
                 prompt_form_json: if prompt {
                     prompt_form::to_json(&graph)
@@ -272,7 +276,7 @@ impl MappingService for MappingGrpc {
                 } else {
                     String::new()
                 },
-                graph: Some((*graph).clone()),
+                graph: Some(Arc::unwrap_or_clone(graph)),
             })
         })
         .await

@@ -3,6 +3,7 @@
 //! (used until the planner's room labelling sets one).
 
 use glam::Vec2;
+use grapheqa_proto::v1::SceneGraph;
 
 /// The ids of the objects within `distance_m` (floor distance) of `frontier_m`, nearest first,
 /// at most `count` of them; `count == 0` means all within the distance (the reference code's
@@ -23,6 +24,17 @@ pub fn nearest_objects(
         near.truncate(count as usize);
     }
     near.into_iter().map(|(_, id)| id).collect()
+}
+
+/// `graph` without its frontier→object links (the NoEnrich ablation). Every form is made
+/// from the graph message ([`crate::prompt_form`], [`crate::spark_dsg`]), so none of the forms
+/// made from this one has such an edge either; nothing else changes.
+pub fn without_frontier_object_edges(graph: &SceneGraph) -> SceneGraph {
+    let mut graph = graph.clone();
+    for frontier in &mut graph.frontiers {
+        frontier.object_ids.clear();
+    }
+    graph
 }
 
 /// Object categories that say what a room is, with the weight of their vote.

@@ -564,6 +564,42 @@ mod tests {
     }
 
     #[test]
+    fn without_frontier_object_edges_no_form_links_a_frontier_to_an_object() {
+        let (_, mut builder) = built_house();
+        let full = builder.snapshot();
+        assert!(full.frontiers.iter().any(|f| !f.object_ids.is_empty()));
+        // Spark-DSG edges between a frontier ('f') and an object ('O') node symbol.
+        let spark_edges = |json: &str| -> usize {
+            let value: serde_json::Value = serde_json::from_str(json).unwrap();
+            let category = |end: &serde_json::Value| (end.as_u64().unwrap() >> 56) as u8;
+            value["edges"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .filter(|e| {
+                    let mut ends = [category(&e["source"]), category(&e["target"])];
+                    ends.sort_unstable();
+                    ends == [b'O', b'f']
+                })
+                .count()
+        };
+        assert!(spark_edges(&crate::spark_dsg::to_json(&full)) > 0);
+        assert!(crate::prompt_form::to_json(&full).contains("\"near\""));
+
+        let bare = enrichment::without_frontier_object_edges(&full);
+        assert!(bare.frontiers.iter().all(|f| f.object_ids.is_empty()));
+        assert_eq!(spark_edges(&crate::spark_dsg::to_json(&bare)), 0);
+        assert!(!crate::prompt_form::to_json(&bare).contains("\"near\""));
+        // Everything else is the same graph.
+        let mut relinked = bare.clone();
+        for (f, g) in relinked.frontiers.iter_mut().zip(&full.frontiers) {
+            f.object_ids.clone_from(&g.object_ids);
+        }
+        assert_eq!(&relinked, &*full);
+        assert_eq!(bare.frontiers.len(), full.frontiers.len());
+    }
+
+    #[test]
     fn bad_frames_are_refused_naming_the_field() {
         let mut builder = SceneGraphBuilder::new(SceneGraphConfig::default()).unwrap();
         let labels = std::collections::HashMap::new();
