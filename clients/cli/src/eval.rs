@@ -4,12 +4,14 @@ use std::{io::Write as _, path::PathBuf, process::ExitCode, time::Duration};
 
 use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
+use grapheqa_cli::benchmark::judge::{self, JudgeTarget, LocalJudge};
 use grapheqa_cli::{
     benchmark::{datasets, report, results, runner, shard::Shard},
     client::ClientArgs,
+    services,
     stack::{LocalStack, StackConfig},
 };
-use grapheqa_planner::BackendKind;
+use grapheqa_planner::{BackendKind, PlannerConfig};
 use grapheqa_runtime::security::ClientSecurity;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -46,7 +48,7 @@ struct RunArgs {
     /// synth:A..B (simulator seeds), hm-eqa:DIR or open-eqa:FILE.json.
     #[arg(long)]
     dataset: Option<String>,
-    /// Planner backend of the in-process services (ignored with --orchestrator).
+    /// Planner backend of the in-process services (with --orchestrator: of the judge only).
     #[arg(long, value_enum, default_value_t = Planner::Heuristic)]
     planner: Planner,
     /// Name recorded on every result line; default: the planner backend's name.
@@ -64,6 +66,10 @@ struct RunArgs {
     /// A deployed orchestrator; default: every service in this process on loopback ports.
     #[arg(long)]
     orchestrator: Option<String>,
+    /// Planner that grades open-vocabulary answers (JudgeAnswer, OpenEQA's LLM-Match); default:
+    /// the in-process planner, or with --orchestrator one started here (--planner, [planner]).
+    #[arg(long)]
+    judge: Option<String>,
     /// Planning step budget per episode (T_max); default from the config (20).
     #[arg(long)]
     max_steps: Option<u32>,
@@ -143,6 +149,29 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
             url
         }
     };
+    let mut local_judge = None;
+    let judge = match (args.judge.clone(), &stack) {
+        (Some(url), _) => Some(JudgeTarget {
+            url,
+            security: ClientSecurity::from(&args.client),
+        }),
+        (None, Some(stack)) => Some(JudgeTarget {
+            url: stack.urls.planner.clone(),
+            security: ClientSecurity::default(),
+        }),
+        (None, None) if specs.iter().any(judge::is_open_vocabulary) => {
+            let mut config: PlannerConfig = services::load(args.config.as_deref())?;
+            config.backend = backend;
+            let started = LocalJudge::start(&config).await?;
+            let url = started.url.clone();
+            local_judge = Some(started);
+            Some(JudgeTarget {
+                url,
+                security: ClientSecurity::default(),
+            })
+        }
+        (None, None) => None,
+    };
     let progress = ProgressBar::new(0);
     progress.set_style(
         ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} eta {eta}")
@@ -156,11 +185,15 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         planner: label,
         shard: args.shard,
         max_steps: args.max_steps,
+        judge,
     };
     let outcome = runner::run(specs, &mut results_file, options, &progress).await;
     progress.finish_and_clear();
     if let Some(stack) = stack {
         stack.stop().await?;
+    }
+    if let Some(local_judge) = local_judge {
+        local_judge.stop().await?;
     }
     let stats = outcome?;
     eprintln!(

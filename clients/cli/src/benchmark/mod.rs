@@ -1,8 +1,10 @@
 //! Benchmarks: datasets as episode specs ([`datasets`]), deterministic shards ([`shard`]),
-//! append-only result files that resume ([`results`]), the concurrent runner ([`runner`]) and
+//! append-only result files that resume ([`results`]), the concurrent runner ([`runner`]) with
+//! LLM-Match grading of open-vocabulary answers ([`judge`]), and
 //! the paper's tables ([`report`]).
 
 pub mod datasets;
+pub mod judge;
 pub mod report;
 pub mod results;
 pub mod runner;

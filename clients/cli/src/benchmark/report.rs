@@ -3,8 +3,16 @@
 //!
 //! Averages of steps and length divide by the number of successes (the reference script divides
 //! by the number of episodes, which understates both).
+//!
+//! Open-vocabulary episodes (OpenEQA) have no success; their LLM-Match mark `s` (1–5) counts as
+//! OpenEQA does: LLM-Match % is the mean of (s − 1) / 4 × 100 over the judged episodes.
 
-use std::{collections::BTreeMap, fmt::Write as _};
+use std::{
+    collections::{BTreeMap, BTreeSet},
+    fmt::Write as _,
+};
+
+use grapheqa_planner::judge::STRING_MATCH_MODEL;
 
 use super::results::EpisodeLine;
 
@@ -25,10 +33,24 @@ pub struct Summary {
     pub mean_length_successes_m: f64,
     pub prompt_tokens_per_step: f64,
     pub completion_tokens_per_step: f64,
+    /// Episodes with an LLM-Match mark (open vocabulary).
+    pub judged: usize,
+    /// OpenEQA's LLM-Match %, over the judged episodes.
+    pub llm_match_pct: Option<f64>,
 }
 
 fn mean(total: f64, n: usize) -> f64 {
     if n == 0 { 0.0 } else { total / n as f64 }
+}
+
+/// LLM-Match % of the judged lines among `lines`: mean of (score − 1) / 4 × 100.
+fn llm_match_pct<'a>(lines: impl IntoIterator<Item = &'a &'a EpisodeLine>) -> Option<f64> {
+    let scores: Vec<f64> = lines
+        .into_iter()
+        .filter_map(|l| l.llm_match_score)
+        .map(|s| (f64::from(s) - 1.0) / 4.0 * 100.0)
+        .collect();
+    (!scores.is_empty()).then(|| mean(scores.iter().sum(), scores.len()))
 }
 
 fn by_planner(lines: &[EpisodeLine]) -> BTreeMap<&str, Vec<&EpisodeLine>> {
@@ -66,6 +88,8 @@ fn summarise(planner: &str, lines: &[&EpisodeLine]) -> Summary {
             lines.iter().map(|l| l.completion_tokens as f64).sum(),
             steps as usize,
         ),
+        judged: lines.iter().filter(|l| l.llm_match_score.is_some()).count(),
+        llm_match_pct: llm_match_pct(lines),
     }
 }
 
@@ -98,6 +122,32 @@ pub fn by_category(lines: &[EpisodeLine]) -> BTreeMap<String, BTreeMap<String, O
                     let wins = scored.iter().filter(|l| l.success == Some(true)).count();
                     let pct = (!scored.is_empty()).then(|| 100.0 * mean(wins as f64, scored.len()));
                     (category.clone(), pct)
+                })
+                .collect();
+            (planner.to_owned(), row)
+        })
+        .collect()
+}
+
+/// LLM-Match % per planner and category, over the categories holding judged episodes (None
+/// where a planner has no judged episode in a category).
+pub fn llm_match_by_category(
+    lines: &[EpisodeLine],
+) -> BTreeMap<String, BTreeMap<String, Option<f64>>> {
+    let categories: BTreeSet<&str> = lines
+        .iter()
+        .filter(|l| l.llm_match_score.is_some())
+        .map(|l| l.category.as_str())
+        .collect();
+    by_planner(lines)
+        .into_iter()
+        .filter(|(_, mine)| mine.iter().any(|l| l.llm_match_score.is_some()))
+        .map(|(planner, mine)| {
+            let row = categories
+                .iter()
+                .map(|category| {
+                    let pct = llm_match_pct(mine.iter().filter(|l| l.category == *category));
+                    ((*category).to_owned(), pct)
                 })
                 .collect();
             (planner.to_owned(), row)
@@ -161,6 +211,7 @@ pub fn markdown(lines: &[EpisodeLine]) -> String {
             let _ = writeln!(out, "| {planner} | {} |", cells.join(" | "));
         }
     }
+    write_llm_match(&mut out, lines);
     let stages = latencies(lines);
     if !stages.is_empty() {
         let _ = writeln!(out, "\n## Latency per call\n");
@@ -173,15 +224,69 @@ pub fn markdown(lines: &[EpisodeLine]) -> String {
     out
 }
 
+/// The LLM-Match section, when any episode was judged: per planner, the judges, the overall
+/// and per-category LLM-Match %.
+fn write_llm_match(out: &mut String, lines: &[EpisodeLine]) {
+    let table = llm_match_by_category(lines);
+    let Some(first) = table.values().next() else {
+        return;
+    };
+    let _ = writeln!(out, "\n## LLM-Match % (open-vocabulary answers)\n");
+    let _ = writeln!(
+        out,
+        "| planner | judge | judged | LLM-Match % | {} |",
+        first.keys().cloned().collect::<Vec<_>>().join(" | ")
+    );
+    let _ = writeln!(out, "|---|---|---:|---:|{}", "---:|".repeat(first.len()));
+    let summaries: BTreeMap<String, Summary> = summaries(lines)
+        .into_iter()
+        .map(|s| (s.planner.clone(), s))
+        .collect();
+    let mut baseline = false;
+    for (planner, row) in &table {
+        let judges: BTreeSet<&str> = lines
+            .iter()
+            .filter(|l| &l.planner == planner)
+            .filter_map(|l| l.judge_model.as_deref())
+            .collect();
+        baseline |= judges.contains(STRING_MATCH_MODEL);
+        let summary = &summaries[planner];
+        let cells: Vec<String> = row
+            .values()
+            .map(|pct| pct.map_or_else(|| "–".into(), |p| format!("{p:.1}")))
+            .collect();
+        let _ = writeln!(
+            out,
+            "| {planner} | {} | {} | {:.1} | {} |",
+            judges.into_iter().collect::<Vec<_>>().join(", "),
+            summary.judged,
+            summary.llm_match_pct.unwrap_or_default(),
+            cells.join(" | ")
+        );
+    }
+    let _ = writeln!(
+        out,
+        "\nLLM-Match % = mean of (score − 1) / 4 × 100 over judged episodes (score 1–5); an \
+         episode with no answer scores 1."
+    );
+    if baseline {
+        let _ = writeln!(
+            out,
+            "`{STRING_MATCH_MODEL}` is the offline string-match judge, not an LLM: its marks are \
+             not comparable to published LLM-Match figures."
+        );
+    }
+}
+
 /// Table 1 as CSV.
 pub fn csv(lines: &[EpisodeLine]) -> String {
     let mut out = String::from(
-        "planner,episodes,failed,scored,successes,success_pct,mean_steps_successes,mean_length_successes_m,prompt_tokens_per_step,completion_tokens_per_step\n",
+        "planner,episodes,failed,scored,successes,success_pct,mean_steps_successes,mean_length_successes_m,prompt_tokens_per_step,completion_tokens_per_step,judged,llm_match_pct\n",
     );
     for s in summaries(lines) {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{:.2},{:.3},{:.3},{:.1},{:.1}",
+            "{},{},{},{},{},{:.2},{:.3},{:.3},{:.1},{:.1},{},{}",
             s.planner,
             s.episodes,
             s.failed,
@@ -191,7 +296,10 @@ pub fn csv(lines: &[EpisodeLine]) -> String {
             s.mean_steps_successes,
             s.mean_length_successes_m,
             s.prompt_tokens_per_step,
-            s.completion_tokens_per_step
+            s.completion_tokens_per_step,
+            s.judged,
+            s.llm_match_pct
+                .map_or_else(String::new, |p| format!("{p:.2}"))
         );
     }
     out
@@ -231,5 +339,111 @@ mod tests {
                 .unwrap()
                 .starts_with("heuristic,4,1,4,2,50.00,3.000,6.000")
         );
+    }
+
+    /// An open-vocabulary line of `planner` with an LLM-Match mark.
+    fn judged(
+        id: &str,
+        planner: &str,
+        category: &str,
+        score: u32,
+        judge: Option<&str>,
+    ) -> EpisodeLine {
+        EpisodeLine {
+            dataset: "open-eqa".into(),
+            planner: planner.into(),
+            answer_key: None,
+            success: None,
+            llm_match_score: Some(score),
+            judge_model: judge.map(str::to_owned),
+            ..line(id, category, false, 3, 2.0)
+        }
+    }
+
+    #[test]
+    fn llm_match_maps_marks_to_percent_as_computed_by_hand() {
+        let mut lines = vec![
+            judged("o1", "gpt-4o", "object recognition", 5, Some("mock-judge")),
+            judged("o2", "gpt-4o", "object recognition", 2, Some("mock-judge")),
+            judged(
+                "o3",
+                "gpt-4o",
+                "spatial understanding",
+                3,
+                Some("mock-judge"),
+            ),
+            // No answer: 1 without a judge.
+            judged("o4", "gpt-4o", "spatial understanding", 1, None),
+            judged(
+                "o5",
+                "gpt-4o",
+                "spatial understanding",
+                4,
+                Some("mock-judge"),
+            ),
+            judged(
+                "h1",
+                "heuristic",
+                "object recognition",
+                4,
+                Some(STRING_MATCH_MODEL),
+            ),
+            line("m1", "count", true, 2, 4.0),
+        ];
+        lines[6].planner = "gpt-4o".into();
+        lines.push(EpisodeLine {
+            planner: "mc-only".into(),
+            ..line("m2", "count", false, 2, 4.0)
+        });
+        let summaries = summaries(&lines);
+        let by_name = |name: &str| summaries.iter().find(|s| s.planner == name).unwrap();
+        let gpt = by_name("gpt-4o");
+        // (100 + 25 + 50 + 0 + 75) / 5; success only over the one multiple-choice episode.
+        assert_eq!((gpt.judged, gpt.llm_match_pct), (5, Some(50.0)));
+        assert_eq!((gpt.scored, gpt.success_pct), (1, 100.0));
+        assert_eq!(by_name("heuristic").llm_match_pct, Some(75.0));
+        assert_eq!(by_name("mc-only").llm_match_pct, None);
+
+        let table = llm_match_by_category(&lines);
+        assert_eq!(
+            table.len(),
+            2,
+            "planners without judged episodes are left out"
+        );
+        let gpt = &table["gpt-4o"];
+        assert_eq!(gpt["object recognition"], Some(62.5));
+        // (50 + 0 + 75) / 3.
+        assert!((gpt["spatial understanding"].unwrap() - 125.0 / 3.0).abs() < 1e-9);
+        assert_eq!(table["heuristic"]["spatial understanding"], None);
+
+        let text = markdown(&lines);
+        assert!(
+            text.contains("| planner | judge | judged | LLM-Match % | object recognition | spatial understanding |"),
+            "{text}"
+        );
+        assert!(
+            text.contains("| gpt-4o | mock-judge | 5 | 50.0 | 62.5 | 41.7 |"),
+            "{text}"
+        );
+        assert!(
+            text.contains("| heuristic | string-match-judge-baseline | 1 | 75.0 | 75.0 | – |"),
+            "{text}"
+        );
+        assert!(
+            text.contains("not comparable to published LLM-Match"),
+            "{text}"
+        );
+        let csv = csv(&lines);
+        let row = |name: &str| {
+            csv.lines()
+                .find(|l| l.starts_with(name))
+                .unwrap()
+                .to_owned()
+        };
+        assert!(row("gpt-4o,").ends_with(",5,50.00"), "{csv}");
+        assert!(row("heuristic,").ends_with(",1,75.00"), "{csv}");
+        assert!(row("mc-only,").ends_with(",0,"), "{csv}");
+        // Without judged episodes there is no LLM-Match section.
+        assert!(!markdown(&lines[6..]).contains("LLM-Match"));
     }
 }

@@ -28,6 +28,13 @@ pub struct EpisodeLine {
     pub confident: bool,
     /// Known for multiple choice with an answer key.
     pub success: Option<bool>,
+    /// OpenEQA's LLM-Match mark, 1 (wrong) to 5 (right), for open-vocabulary episodes.
+    #[serde(default)]
+    pub llm_match_score: Option<u32>,
+    /// Who gave the mark: the judge's model, or `string-match-judge-baseline` (not LLM-Match);
+    /// `None` with a mark of 1 when the episode gave no answer to judge.
+    #[serde(default)]
+    pub judge_model: Option<String>,
     pub planning_steps: u32,
     pub trajectory_length_m: f64,
     pub prompt_tokens: u64,
@@ -224,6 +231,8 @@ pub(crate) mod tests {
             answer: if success { "A".into() } else { "B".into() },
             confident: true,
             success: Some(success),
+            llm_match_score: None,
+            judge_model: None,
             planning_steps: steps,
             trajectory_length_m: length,
             prompt_tokens: 100,

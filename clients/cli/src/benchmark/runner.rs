@@ -20,7 +20,13 @@ use indicatif::ProgressBar;
 use tokio::{sync::Semaphore, task::JoinSet};
 use tonic::transport::Channel;
 
-use super::{EpisodeSpec, Scene, results::EpisodeLine, results::ResultsFile, shard::Shard};
+use super::{
+    EpisodeSpec, Scene,
+    judge::{self, Judge, JudgeTarget},
+    results::EpisodeLine,
+    results::ResultsFile,
+    shard::Shard,
+};
 
 /// How to run.
 #[derive(Debug, Clone)]
@@ -33,6 +39,8 @@ pub struct RunOptions {
     pub planner: String,
     pub shard: Option<Shard>,
     pub max_steps: Option<u32>,
+    /// Grades open-vocabulary answers; required when the specs hold any.
+    pub judge: Option<JudgeTarget>,
 }
 
 /// What a run did.
@@ -78,10 +86,12 @@ fn request(spec: &EpisodeSpec, max_steps: Option<u32>) -> RunEpisodeRequest {
     }
 }
 
-/// Runs one episode to its end. `Err` only when the orchestrator could not be reached or broke
-/// the stream: then nothing is recorded, so a rerun tries the episode again.
+/// Runs one episode to its end, and has an open-vocabulary answer judged. `Err` only when the
+/// orchestrator could not be reached or broke the stream, or the judge failed: then nothing is
+/// recorded, so a rerun tries the episode again.
 async fn run_one(
     mut client: OrchestratorServiceClient<Channel>,
+    judge: Option<Judge>,
     spec: EpisodeSpec,
     options: Arc<RunOptions>,
     bearer: Option<tonic::metadata::AsciiMetadataValue>,
@@ -110,6 +120,12 @@ async fn run_one(
     let (result, failure) =
         outcome.with_context(|| format!("episode {}: no final event", spec.id))?;
     let result = result.unwrap_or_default();
+    let grade = match &judge {
+        Some(judge) if judge::is_open_vocabulary(&spec) => {
+            Some(judge.grade(&spec, &result.answer).await?)
+        }
+        _ => None,
+    };
     Ok(EpisodeLine {
         id: spec.id,
         dataset: spec.dataset,
@@ -121,6 +137,8 @@ async fn run_one(
         answer: result.answer,
         confident: result.confident,
         success: result.success,
+        llm_match_score: grade.as_ref().map(|g| g.score),
+        judge_model: grade.and_then(|g| g.model),
         planning_steps: result.planning_steps,
         trajectory_length_m: result.trajectory_length_m,
         prompt_tokens: result.prompt_tokens,
@@ -163,6 +181,11 @@ pub async fn run(
             )
         })?;
     let client = OrchestratorServiceClient::new(channel).with_message_limits(MAX_MESSAGE_BYTES);
+    let judge = match &options.judge {
+        _ if !todo.iter().any(judge::is_open_vocabulary) => None,
+        Some(target) => Some(Judge::connect(target).await?),
+        None => anyhow::bail!("open-vocabulary episodes need a judge (a planner address)"),
+    };
     let bearer = options.security.bearer()?;
     let options = Arc::new(options);
     let slots = Arc::new(Semaphore::new(options.workers.max(1)));
@@ -192,9 +215,10 @@ pub async fn run(
         };
     for spec in todo {
         let permit = Arc::clone(&slots).acquire_owned().await?;
-        let (client, options, bearer) = (client.clone(), Arc::clone(&options), bearer.clone());
+        let (client, judge) = (client.clone(), judge.clone());
+        let (options, bearer) = (Arc::clone(&options), bearer.clone());
         running.spawn(async move {
-            let line = run_one(client, spec, options, bearer).await;
+            let line = run_one(client, judge, spec, options, bearer).await;
             drop(permit);
             line
         });
