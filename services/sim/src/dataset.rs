@@ -134,23 +134,18 @@ pub fn read_questions(text: &str) -> Result<Vec<EqaQuestion>, DatasetError> {
 
 /// Writes `questions.csv` as HM-EQA does (CRLF rows, minimal quoting).
 pub fn write_questions(questions: &[EqaQuestion]) -> String {
-    let mut out = String::new();
-    write_row(&mut out, QUESTION_HEADER.iter().map(|s| (*s).to_owned()));
-    for q in questions {
-        write_row(
-            &mut out,
-            [
-                q.scene.clone(),
-                q.floor.to_string(),
-                q.question.clone(),
-                python_list(&q.choices),
-                q.question_formatted.clone(),
-                q.answer.clone(),
-                q.label.clone(),
-            ],
-        );
-    }
-    out
+    let header = QUESTION_HEADER.map(str::to_owned);
+    write_csv(std::iter::once(header).chain(questions.iter().map(|q| {
+        [
+            q.scene.clone(),
+            q.floor.to_string(),
+            q.question.clone(),
+            python_list(&q.choices),
+            q.question_formatted.clone(),
+            q.answer.clone(),
+            q.label.clone(),
+        ]
+    })))
 }
 
 /// Reads `scene_init_poses.csv`.
@@ -183,21 +178,16 @@ pub fn read_start_poses(text: &str) -> Result<Vec<StartPose>, DatasetError> {
 
 /// Writes `scene_init_poses.csv`.
 pub fn write_start_poses(poses: &[StartPose]) -> String {
-    let mut out = String::new();
-    write_row(&mut out, POSE_HEADER.iter().map(|s| (*s).to_owned()));
-    for p in poses {
-        write_row(
-            &mut out,
-            [
-                p.scene_floor.clone(),
-                p.init_x.to_string(),
-                p.init_y.to_string(),
-                p.init_z.to_string(),
-                p.init_angle.to_string(),
-            ],
-        );
-    }
-    out
+    let header = POSE_HEADER.map(str::to_owned);
+    write_csv(std::iter::once(header).chain(poses.iter().map(|p| {
+        [
+            p.scene_floor.clone(),
+            p.init_x.to_string(),
+            p.init_y.to_string(),
+            p.init_z.to_string(),
+            p.init_angle.to_string(),
+        ]
+    })))
 }
 
 fn check_header(rows: &[(usize, Vec<String>)], expected: &[&str]) -> Result<(), DatasetError> {
@@ -213,76 +203,45 @@ fn check_header(rows: &[(usize, Vec<String>)], expected: &[&str]) -> Result<(), 
     }
 }
 
-/// RFC 4180 records: `"` quotes, `""` escapes, LF or CRLF rows; returns each record with the
-/// line it starts on. Blank lines are skipped.
+/// RFC 4180 records (LF or CRLF rows, blank lines skipped), each with the line it starts on.
 fn parse_csv(text: &str) -> Result<Vec<(usize, Vec<String>)>, DatasetError> {
-    let mut rows = Vec::new();
-    let mut fields = Vec::new();
-    let mut field = String::new();
-    let (mut line, mut start_line) = (1, 1);
-    let mut quoted = false;
-    let mut chars = text.chars().peekable();
-    while let Some(c) = chars.next() {
-        if quoted {
-            match c {
-                '"' if chars.peek() == Some(&'"') => {
-                    chars.next();
-                    field.push('"');
-                }
-                '"' => quoted = false,
-                '\n' => {
-                    line += 1;
-                    field.push(c);
-                }
-                _ => field.push(c),
-            }
-            continue;
-        }
-        match c {
-            '"' if field.is_empty() => quoted = true,
-            ',' => fields.push(std::mem::take(&mut field)),
-            '\r' if chars.peek() == Some(&'\n') => {}
-            '\n' => {
-                fields.push(std::mem::take(&mut field));
-                if !(fields.len() == 1 && fields[0].is_empty()) {
-                    rows.push((start_line, std::mem::take(&mut fields)));
-                }
-                fields.clear();
-                line += 1;
-                start_line = line;
-            }
-            _ => field.push(c),
-        }
-    }
-    if quoted {
-        return Err(DatasetError::Row {
-            line: start_line,
-            message: "unterminated quoted field".into(),
-        });
-    }
-    if !field.is_empty() || !fields.is_empty() {
-        fields.push(field);
-        rows.push((start_line, fields));
-    }
-    Ok(rows)
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    // The line a record starts on, from its byte offset; after a CRLF row the offset points at
+    // the row's LF, so that LF is counted too.
+    let line_at = |position: Option<&csv::Position>| {
+        let byte = position.map_or(0, |p| p.byte() as usize);
+        1 + text.as_bytes()[..(byte + 1).min(text.len())]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+    };
+    reader
+        .records()
+        .map(|record| {
+            let record = record.map_err(|e| DatasetError::Row {
+                line: line_at(e.position()),
+                message: e.to_string(),
+            })?;
+            let line = line_at(record.position());
+            Ok((line, record.iter().map(str::to_owned).collect()))
+        })
+        .collect()
 }
 
-fn write_row(out: &mut String, fields: impl IntoIterator<Item = String>) {
-    let mut first = true;
-    for f in fields {
-        if !first {
-            out.push(',');
-        }
-        first = false;
-        if f.contains([',', '"', '\n', '\r']) {
-            out.push('"');
-            out.push_str(&f.replace('"', "\"\""));
-            out.push('"');
-        } else {
-            out.push_str(&f);
-        }
+/// Rows as HM-EQA's files have them: CRLF endings, fields quoted only when they must be.
+fn write_csv<const N: usize>(rows: impl IntoIterator<Item = [String; N]>) -> String {
+    let mut writer = csv::WriterBuilder::new()
+        .terminator(csv::Terminator::CRLF)
+        .from_writer(Vec::new());
+    for row in rows {
+        // Writing to a Vec cannot fail: the only errors are I/O ones.
+        let _ = writer.write_record(&row);
     }
-    out.push_str("\r\n");
+    let bytes = writer.into_inner().unwrap_or_default();
+    String::from_utf8(bytes).unwrap_or_default()
 }
 
 /// Parses a Python list of string literals (`['a', "b's"]`).
@@ -415,6 +374,7 @@ mod tests {
                     a,0,q,\"['x', 'y']\",f,A,count\r\n\
                     b,zero,q,\"['x']\",f,A,count\r\n";
         let error = read_questions(text).unwrap_err();
+        assert_eq!(read_questions(&text.replace("\r\n", "\n")).unwrap_err(), error);
         assert_eq!(
             error,
             DatasetError::Row {
