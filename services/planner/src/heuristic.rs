@@ -406,7 +406,8 @@ impl Heuristic {
         let kind = classify(&request.question, &request.choices);
         let conclusion = self.conclude(kind, request, graph, &matching, in_scope);
 
-        let no_frontiers = graph.frontiers.is_empty();
+        // No frontier left means the house is explored, unless no graph was sent at all.
+        let no_frontiers = request.scene_graph.is_some() && graph.frontiers.is_empty();
         let all_close =
             !conclusion.evidence.is_empty() && conclusion.evidence.iter().all(|o| self.close(o));
         let (confidence, reason) = if !conclusion.observable || conclusion.choice.is_none() {

@@ -11,7 +11,7 @@ use std::{
 
 use grapheqa_proto::v1::{
     JudgeAnswerRequest, JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse, PlanRequest,
-    PlanResponse, RoomLabel, Usage,
+    PlanResponse, RoomLabel, SceneGraph, Usage,
 };
 
 use crate::{
@@ -206,12 +206,24 @@ impl Planner {
                 return Err(PlanError::invalid(format!("images[{i}].data"), "empty"));
             }
         }
-        let graph = request
-            .scene_graph
-            .as_ref()
-            .ok_or_else(|| PlanError::invalid("scene_graph", "missing"))?;
+        // Without a scene graph (GraphEQA-Vis) the planner answers from the images and has no
+        // node to choose; with neither there is nothing to answer from.
+        let no_graph = SceneGraph::default();
+        let graph = match &request.scene_graph {
+            Some(graph) => graph,
+            None if !request.images.is_empty() => &no_graph,
+            None => {
+                return Err(PlanError::invalid(
+                    "scene_graph",
+                    "missing, and no images either: nothing to plan from",
+                ));
+            }
+        };
+        let with_graph = request.scene_graph.is_some();
         let space = ActionSpace::new(graph, &request.choices)?;
-        let system = self.prompts.plan_system(!request.images.is_empty());
+        let system = self
+            .prompts
+            .plan_system(!request.images.is_empty(), with_graph);
         let user = prompt::plan_user(request, graph);
         let prompt_text = format!("{system}\n\n{user}");
         let (decision, raw) = match &self.backend {
@@ -236,7 +248,10 @@ impl Planner {
                     user,
                     images: &request.images,
                     schema_name: "plan",
-                    schema: model.prepare(schema::plan_schema(&space, self.max_enum_values)),
+                    schema: model.prepare(match with_graph {
+                        true => schema::plan_schema(&space, self.max_enum_values),
+                        false => schema::answer_only_schema(&space.answer_letters),
+                    }),
                     retries: Vec::new(),
                 };
                 let (decision, raw, usage) = self
@@ -449,6 +464,7 @@ mod tests {
             "agent_state.txt",
             "instructions.txt",
             "images.txt",
+            "answer_only.txt",
             "room_labelling.txt",
             judge::PROMPT_FILE,
         ] {
@@ -490,6 +506,46 @@ mod tests {
         assert!(!response.prompt.contains("\"rooms\":["));
         // The graph itself still defines what may be chosen.
         assert_eq!(response.decision.unwrap().answer, "A");
+    }
+
+    #[tokio::test]
+    async fn without_a_scene_graph_the_planner_answers_from_images_only() {
+        let planner = Planner::new(&PlannerConfig::default()).unwrap();
+        let image = grapheqa_proto::v1::EncodedImage {
+            mime_type: "image/png".into(),
+            data: vec![1, 2, 3].into(),
+            ..Default::default()
+        };
+        let images_only = PlanRequest {
+            scene_graph: None,
+            images: vec![image],
+            ..request()
+        };
+        let response = planner.plan(&images_only).await.unwrap();
+        let decision = response.decision.unwrap();
+        // Nothing to go to, and no graph evidence to be confident on.
+        assert!(decision.steps.is_empty(), "{decision:?}");
+        assert!(!decision.is_confident, "{decision:?}");
+        assert!(!response.prompt.contains("SCENE GRAPH:"));
+        assert!(
+            response
+                .prompt
+                .contains(Prompts::built_in().answer_only.trim())
+        );
+        // Not even where the graph would say "the house is explored, the target is absent".
+        let existence = PlanRequest {
+            question: "Is there a piano in the house?".into(),
+            choices: vec!["Yes".into(), "No".into()],
+            ..images_only.clone()
+        };
+        let decision = planner.plan(&existence).await.unwrap().decision.unwrap();
+        assert!(!decision.is_confident, "{decision:?}");
+        let neither = PlanRequest {
+            scene_graph: None,
+            ..request()
+        };
+        let error = planner.plan(&neither).await.unwrap_err().to_string();
+        assert!(error.contains("scene_graph"), "{error}");
     }
 
     #[tokio::test]

@@ -1,6 +1,7 @@
 //! Prompt assembly: the text files of `prompts/` plus the request rendered as the user message
 //! (question, lettered options, scene graph JSON, the agent-state line `X_t` and the history
-//! `H_t` of paper Section 3.4).
+//! `H_t` of paper Section 3.4). A request without a scene graph (the GraphEQA-Vis baseline) gets
+//! the answer-only instructions and no graph or graph-derived state.
 
 use std::{fmt::Write as _, path::Path};
 
@@ -19,6 +20,8 @@ pub struct Prompts {
     pub agent_state: String,
     pub instructions: String,
     pub images: String,
+    /// Replaces `scene_graph` and `instructions` when no scene graph is sent.
+    pub answer_only: String,
     pub room_labelling: String,
 }
 
@@ -31,6 +34,7 @@ impl Prompts {
             agent_state: include_str!("../../../prompts/agent_state.txt").into(),
             instructions: include_str!("../../../prompts/instructions.txt").into(),
             images: include_str!("../../../prompts/images.txt").into(),
+            answer_only: include_str!("../../../prompts/answer_only.txt").into(),
             room_labelling: include_str!("../../../prompts/room_labelling.txt").into(),
         }
     }
@@ -50,21 +54,26 @@ impl Prompts {
             agent_state: read("agent_state.txt")?,
             instructions: read("instructions.txt")?,
             images: read("images.txt")?,
+            answer_only: read("answer_only.txt")?,
             room_labelling: read("room_labelling.txt")?,
         })
     }
 
-    /// The system prompt of `Plan`; the image note only when images are sent.
-    pub fn plan_system(&self, with_images: bool) -> String {
-        let mut parts = vec![
-            self.agent_role.trim(),
-            self.scene_graph.trim(),
-            self.agent_state.trim(),
-        ];
+    /// The system prompt of `Plan`; the image note only when images are sent, the graph's
+    /// description and the action instructions only when a scene graph is.
+    pub fn plan_system(&self, with_images: bool, with_scene_graph: bool) -> String {
+        let mut parts = vec![self.agent_role.trim()];
+        if with_scene_graph {
+            parts.push(self.scene_graph.trim());
+        }
+        parts.push(self.agent_state.trim());
         if with_images {
             parts.push(self.images.trim());
         }
-        parts.push(self.instructions.trim());
+        parts.push(match with_scene_graph {
+            true => self.instructions.trim(),
+            false => self.answer_only.trim(),
+        });
         parts.join("\n\n")
     }
 }
@@ -216,7 +225,9 @@ fn history_lines(history: &[HistoryEntry]) -> String {
     out.trim_end().to_owned()
 }
 
-/// The user message of `Plan`.
+/// The user message of `Plan`. Without a scene graph in the request there is no `SCENE GRAPH`
+/// and no `CURRENT STATE` (it is read from the graph); the history still says where the agent
+/// has been.
 pub fn plan_user(request: &PlanRequest, graph: &SceneGraph) -> String {
     let mut out = format!("QUESTION: {}\n", request.question.trim());
     if request.choices.is_empty() {
@@ -228,15 +239,21 @@ pub fn plan_user(request: &PlanRequest, graph: &SceneGraph) -> String {
             let _ = writeln!(out, "{letter}) {}", choice.trim());
         }
     }
-    let scene = if request.scene_graph_prompt.is_empty() {
-        render_scene_graph(graph)
-    } else {
-        request.scene_graph_prompt.clone()
-    };
+    if request.scene_graph.is_some() {
+        let scene = if request.scene_graph_prompt.is_empty() {
+            render_scene_graph(graph)
+        } else {
+            request.scene_graph_prompt.clone()
+        };
+        let _ = write!(
+            out,
+            "SCENE GRAPH:\n{scene}\nCURRENT STATE: {}\n",
+            agent_state_line(graph)
+        );
+    }
     let _ = write!(
         out,
-        "SCENE GRAPH:\n{scene}\nCURRENT STATE: {}\nHISTORY:\n{}\nPLANNING STEP: {}\n",
-        agent_state_line(graph),
+        "HISTORY:\n{}\nPLANNING STEP: {}\n",
         history_lines(&request.history),
         request.step,
     );
@@ -294,6 +311,46 @@ mod tests {
             value["frontiers"][0]["objects"].as_array().unwrap().len(),
             3
         );
+    }
+
+    #[test]
+    fn without_a_scene_graph_the_prompt_has_no_graph_and_no_actions() {
+        let prompts = Prompts::built_in();
+        let full = prompts.plan_system(true, true);
+        let answer_only = prompts.plan_system(true, false);
+        assert!(full.contains(prompts.scene_graph.trim()));
+        assert!(full.contains(prompts.instructions.trim()));
+        assert!(!answer_only.contains(prompts.scene_graph.trim()));
+        assert!(!answer_only.contains(prompts.instructions.trim()));
+        assert!(answer_only.contains(prompts.answer_only.trim()));
+        assert!(answer_only.contains(prompts.images.trim()));
+        assert!(
+            !prompts
+                .plan_system(false, true)
+                .contains(prompts.images.trim())
+        );
+
+        let request = PlanRequest {
+            question: "Is the stove on?".into(),
+            choices: vec!["yes".into(), "no".into()],
+            images: vec![Default::default()],
+            step: 3,
+            ..Default::default()
+        };
+        let text = plan_user(&request, &SceneGraph::default());
+        assert!(!text.contains("SCENE GRAPH"), "{text}");
+        assert!(!text.contains("CURRENT STATE"), "{text}");
+        assert!(text.contains("A) yes\nB) no\n"), "{text}");
+        assert!(text.contains("HISTORY:\nnone yet"), "{text}");
+        assert!(text.ends_with("PLANNING STEP: 3\n"), "{text}");
+        // With a graph, even an empty one, both sections are there.
+        let with_graph = PlanRequest {
+            scene_graph: Some(SceneGraph::default()),
+            ..request
+        };
+        let text = plan_user(&with_graph, &SceneGraph::default());
+        assert!(text.contains("SCENE GRAPH:\n"), "{text}");
+        assert!(text.contains("CURRENT STATE: The agent's position is not known yet."));
     }
 
     #[test]

@@ -5,6 +5,8 @@
 //! satisfies OpenAI's strict mode: every object has `additionalProperties: false` and lists all
 //! its properties as required, a step is an `anyOf` of the two action objects, and nothing has a
 //! `default`. An action type with nothing to choose is left out of the schema.
+//! [`answer_only_schema`] is the reply to a request without a scene graph: an image description
+//! and the answer, no ids to choose.
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -238,24 +240,10 @@ pub fn plan_schema(space: &ActionSpace, max_enum_values: usize) -> Schema {
             ),
         ]));
     }
-    let answer = if space.answer_letters.is_empty() {
-        string()
-    } else {
-        enum_of(&space.answer_letters)
-    };
     let mut properties = vec![
         ("image_description", string()),
         ("scene_graph_description", string()),
-        (
-            "answer",
-            object(vec![
-                ("explanation_answer", string()),
-                ("answer", answer),
-                ("explanation_confidence", string()),
-                ("confidence_level", Schema::Leaf(json!({"type": "number"}))),
-                ("is_confident", Schema::Leaf(json!({"type": "boolean"}))),
-            ]),
-        ),
+        ("answer", answer_object(&space.answer_letters)),
     ];
     if !actions.is_empty() {
         let item = if actions.len() == 1 {
@@ -272,6 +260,31 @@ pub fn plan_schema(space: &ActionSpace, max_enum_values: usize) -> Schema {
         ));
     }
     object(properties)
+}
+
+/// The answer, its confidence and the reasoning for both: a letter for multiple choice.
+fn answer_object(answer_letters: &[String]) -> Schema {
+    let answer = if answer_letters.is_empty() {
+        string()
+    } else {
+        enum_of(answer_letters)
+    };
+    object(vec![
+        ("explanation_answer", string()),
+        ("answer", answer),
+        ("explanation_confidence", string()),
+        ("confidence_level", Schema::Leaf(json!({"type": "number"}))),
+        ("is_confident", Schema::Leaf(json!({"type": "boolean"}))),
+    ])
+}
+
+/// The schema of a reply to a request without a scene graph (GraphEQA-Vis): the planner
+/// describes the images and answers; there is no graph to describe and no node to go to.
+pub fn answer_only_schema(answer_letters: &[String]) -> Schema {
+    object(vec![
+        ("image_description", string()),
+        ("answer", answer_object(answer_letters)),
+    ])
 }
 
 /// The schema of one room-labelling reply.
@@ -393,10 +406,40 @@ mod tests {
     }
 
     #[test]
+    fn snapshot_of_the_answer_only_schema() {
+        let letters = ActionSpace::new(&SceneGraph::default(), &choices())
+            .unwrap()
+            .answer_letters;
+        insta::assert_snapshot!(
+            serde_json::to_string_pretty(&answer_only_schema(&letters)).unwrap()
+        );
+    }
+
+    #[test]
+    fn the_answer_only_schema_offers_no_ids_and_no_graph() {
+        let schema = serde_json::to_value(answer_only_schema(&["A".into(), "B".into()])).unwrap();
+        let properties = schema["properties"].as_object().unwrap();
+        assert_eq!(
+            properties.keys().collect::<Vec<_>>(),
+            ["answer", "image_description"]
+        );
+        assert_eq!(
+            schema["properties"]["answer"]["properties"]["answer"]["enum"],
+            json!(["A", "B"])
+        );
+        let open = serde_json::to_value(answer_only_schema(&[])).unwrap();
+        assert_eq!(
+            open["properties"]["answer"]["properties"]["answer"],
+            json!({"type": "string"})
+        );
+    }
+
+    #[test]
     fn every_variant_is_strict_mode_compatible() {
         for (f, o) in [(2, 3), (0, 3), (2, 0), (0, 0)] {
             assert_strict(&schema_of(f, o));
         }
+        assert_strict(&serde_json::to_value(answer_only_schema(&choices())).unwrap());
         assert_strict(&serde_json::to_value(room_label_schema(&["kitchen".into()])).unwrap());
     }
 

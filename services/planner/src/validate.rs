@@ -13,6 +13,8 @@ use crate::schema::ActionSpace;
 #[serde(deny_unknown_fields)]
 struct Reply {
     image_description: String,
+    /// Absent from the schema of a request without a scene graph.
+    #[serde(default)]
     scene_graph_description: String,
     answer: Answer,
     #[serde(default)]
