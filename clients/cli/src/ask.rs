@@ -20,6 +20,8 @@ use grapheqa_proto::{
 use grapheqa_runtime::security::{ClientSecurity, authorize};
 use indicatif::{ProgressBar, ProgressStyle};
 
+use crate::variant::{self, VariantArg};
+
 /// Ask a question about a simulator house and watch the agent explore to answer it.
 ///
 /// With no configuration it needs no network and no model: the built-in simulator, the
@@ -41,6 +43,9 @@ pub(crate) struct AskArgs {
     /// Planning step budget (T_max); default from the config (20).
     #[arg(long)]
     pub(crate) max_steps: Option<u32>,
+    /// The method or one of the paper's baselines and ablations; default: full.
+    #[arg(long, value_enum)]
+    pub(crate) variant: Option<VariantArg>,
     /// TOML config file with a table per service (`[planner]`, `[memory]`, ...).
     #[arg(long, env = "GRAPHEQA_CONFIG")]
     pub(crate) config: Option<PathBuf>,
@@ -99,6 +104,7 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
         }),
         overrides: Some(LoopOverrides {
             max_steps: args.max_steps,
+            variant: variant::override_value(args.variant),
             ..Default::default()
         }),
         answer_key: args.answer_key.clone().unwrap_or_default(),

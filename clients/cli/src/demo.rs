@@ -10,7 +10,10 @@ use grapheqa_sim::{
     questions::{QuestionConfig, generate_questions},
 };
 
-use crate::ask::{self, AskArgs};
+use crate::{
+    ask::{self, AskArgs},
+    variant::VariantArg,
+};
 
 /// Run one generated question of a simulator house end to end and compare with the truth.
 ///
@@ -27,6 +30,9 @@ pub(crate) struct DemoArgs {
     /// Planning step budget (T_max); default from the config (20).
     #[arg(long)]
     max_steps: Option<u32>,
+    /// The method or one of the paper's baselines and ablations; default: full.
+    #[arg(long, value_enum)]
+    variant: Option<VariantArg>,
     /// TOML config file with a table per service.
     #[arg(long, env = "GRAPHEQA_CONFIG")]
     config: Option<PathBuf>,
@@ -65,6 +71,7 @@ pub(crate) async fn run(args: DemoArgs) -> anyhow::Result<ExitCode> {
         seed: args.seed,
         answer_key: Some(question.answer.clone()),
         max_steps: args.max_steps,
+        variant: args.variant,
         config: args.config,
         record_dir: args.record_dir,
         orchestrator: None,

@@ -15,6 +15,8 @@ use grapheqa_planner::{BackendKind, PlannerConfig};
 use grapheqa_runtime::security::ClientSecurity;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use crate::variant::VariantArg;
+
 /// Run a benchmark of many episodes, concurrently and resumably; or merge shards; or report.
 #[derive(Debug, Args)]
 #[command(args_conflicts_with_subcommands = true)]
@@ -51,9 +53,13 @@ struct RunArgs {
     /// Planner backend of the in-process services (with --orchestrator: of the judge only).
     #[arg(long, value_enum, default_value_t = Planner::Heuristic)]
     planner: Planner,
-    /// Name recorded on every result line; default: the planner backend's name.
+    /// Name recorded on every result line; default: the planner backend's name, with the
+    /// variant appended unless it is the full method (`heuristic-sg`).
     #[arg(long)]
     label: Option<String>,
+    /// The method or one of the paper's baselines and ablations, for every episode.
+    #[arg(long, value_enum, default_value_t = VariantArg::Full)]
+    variant: VariantArg,
     /// Episodes in flight at once.
     #[arg(long, default_value_t = 1)]
     workers: usize,
@@ -131,9 +137,13 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         Planner::Openai => BackendKind::Openai,
         Planner::Anthropic => BackendKind::Anthropic,
     };
-    let label = args
-        .label
-        .unwrap_or_else(|| format!("{backend:?}").to_lowercase());
+    let label = args.label.unwrap_or_else(|| {
+        let backend = format!("{backend:?}").to_lowercase();
+        match args.variant {
+            VariantArg::Full => backend,
+            variant => format!("{backend}-{}", variant.name()),
+        }
+    });
 
     let mut stack = None;
     let url = match &args.orchestrator {
@@ -185,6 +195,7 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         planner: label,
         shard: args.shard,
         max_steps: args.max_steps,
+        variant: Some(args.variant.proto()),
         judge,
     };
     let outcome = runner::run(specs, &mut results_file, options, &progress).await;

@@ -7,6 +7,7 @@ mod health;
 mod map;
 mod serve;
 mod sim;
+mod variant;
 
 use std::process::ExitCode;
 

@@ -10,7 +10,7 @@ use anyhow::Context as _;
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
     v1::{
-        EnvironmentTarget, LoopOverrides, Pose2D, RunEpisodeRequest, SceneSpec,
+        EnvironmentTarget, LoopOverrides, Pose2D, RunEpisodeRequest, SceneSpec, Variant,
         orchestrator_service_client::OrchestratorServiceClient, run_episode_response::Event,
         scene_spec,
     },
@@ -39,6 +39,8 @@ pub struct RunOptions {
     pub planner: String,
     pub shard: Option<Shard>,
     pub max_steps: Option<u32>,
+    /// The method or a baseline/ablation for every episode; `None` keeps the server's default.
+    pub variant: Option<Variant>,
     /// Grades open-vocabulary answers; required when the specs hold any.
     pub judge: Option<JudgeTarget>,
 }
@@ -59,7 +61,7 @@ impl RunStats {
     }
 }
 
-fn request(spec: &EpisodeSpec, max_steps: Option<u32>) -> RunEpisodeRequest {
+fn request(spec: &EpisodeSpec, options: &RunOptions) -> RunEpisodeRequest {
     let scene = match &spec.scene {
         Scene::HouseSeed(seed) => scene_spec::Scene::HouseSeed(*seed),
         Scene::SceneId(id) => scene_spec::Scene::SceneId(id.clone()),
@@ -78,7 +80,8 @@ fn request(spec: &EpisodeSpec, max_steps: Option<u32>) -> RunEpisodeRequest {
             address: String::new(),
         }),
         overrides: Some(LoopOverrides {
-            max_steps,
+            max_steps: options.max_steps,
+            variant: options.variant.map(Into::into),
             ..Default::default()
         }),
         answer_key: spec.answer_key.clone().unwrap_or_default(),
@@ -97,7 +100,7 @@ async fn run_one(
     bearer: Option<tonic::metadata::AsciiMetadataValue>,
 ) -> anyhow::Result<EpisodeLine> {
     let started = Instant::now();
-    let mut call = tonic::Request::new(request(&spec, options.max_steps));
+    let mut call = tonic::Request::new(request(&spec, &options));
     authorize(&mut call, bearer.as_ref());
     let mut events = client
         .run_episode(call)
