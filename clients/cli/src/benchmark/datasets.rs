@@ -75,6 +75,7 @@ fn specs_from_rows(
             choices: q.choices.clone(),
             answer_key: Some(q.answer.clone()),
             answer_text: q.answer_text().map(str::to_owned),
+            extra_answers: Vec::new(),
             scene: scene(q),
             floor: q.floor,
             start_pose: poses.get(&q.scene_floor()).map(|p| {
@@ -153,6 +154,8 @@ struct OpenEqaRow {
     category: String,
     question_id: String,
     episode_history: String,
+    #[serde(default)]
+    extra_answers: Vec<String>,
 }
 
 /// OpenEQA's HM3D episodes (A-EQA), open-vocabulary.
@@ -179,6 +182,7 @@ pub fn open_eqa(path: &Path) -> Result<Vec<EpisodeSpec>, DatasetError> {
                 choices: Vec::new(),
                 answer_key: None,
                 answer_text: Some(row.answer),
+                extra_answers: row.extra_answers,
                 scene: Scene::SceneId(scene),
                 floor: 0,
                 start_pose: None,
@@ -229,6 +233,10 @@ mod tests {
                 .iter()
                 .all(|s| s.choices.is_empty() && s.answer_text.is_some())
         );
+        // Every object-localization question, and only those, lists further correct answers.
+        let extra = specs.iter().filter(|s| !s.extra_answers.is_empty());
+        assert!(extra.clone().all(|s| s.category == "object localization"));
+        assert_eq!(extra.count(), 103);
         let ids: std::collections::HashSet<_> = specs.iter().map(|s| &s.id).collect();
         assert_eq!(ids.len(), specs.len(), "ids are unique");
     }

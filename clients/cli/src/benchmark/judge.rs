@@ -80,7 +80,7 @@ impl Judge {
         let mut call = tonic::Request::new(JudgeAnswerRequest {
             question: spec.question.clone(),
             reference_answer: reference,
-            extra_answers: Vec::new(),
+            extra_answers: spec.extra_answers.clone(),
             candidate_answer: answer.to_owned(),
         });
         authorize(&mut call, self.bearer.as_ref());

@@ -37,6 +37,9 @@ pub struct EpisodeSpec {
     pub answer_key: Option<String>,
     /// The correct answer's text (the choice, or OpenEQA's free-form answer).
     pub answer_text: Option<String>,
+    /// Further correct free-form answers (OpenEQA's `extra_answers`), shown to the judge.
+    #[serde(default)]
+    pub extra_answers: Vec<String>,
     pub scene: Scene,
     pub floor: u32,
     /// Start pose in the z-up world (x, y metres, yaw radians); none lets the environment pick.

@@ -65,6 +65,7 @@ mod tests {
             choices: vec!["1".into(), "2".into()],
             answer_key: Some("A".into()),
             answer_text: Some("1".into()),
+            extra_answers: Vec::new(),
             scene: crate::benchmark::Scene::HouseSeed(i as u64 / 3),
             floor: 0,
             start_pose: None,
