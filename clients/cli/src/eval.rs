@@ -6,7 +6,7 @@ use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
 use grapheqa_cli::benchmark::judge::{self, JudgeTarget, LocalJudge};
 use grapheqa_cli::{
-    benchmark::{datasets, report, results, runner, shard::Shard},
+    benchmark::{charts, datasets, report, results, runner, shard::Shard},
     client::ClientArgs,
     services,
     stack::{LocalStack, StackConfig},
@@ -31,7 +31,7 @@ pub(crate) struct EvalArgs {
 enum Action {
     /// Join a directory's shard files into episodes.jsonl (refuses missing or overlapping shards).
     Merge { dir: PathBuf },
-    /// Print the paper's tables for a results directory and write report.md and report.csv.
+    /// Print the paper's tables for a results directory; write report.md, report.csv and PNG charts.
     Report { dir: PathBuf },
 }
 
@@ -103,6 +103,14 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
             let markdown = report::markdown(&lines);
             std::fs::write(dir.join("report.md"), &markdown)?;
             std::fs::write(dir.join("report.csv"), report::csv(&lines))?;
+            std::fs::write(
+                dir.join("success_by_category.png"),
+                charts::success_by_category(&lines)?,
+            )?;
+            std::fs::write(
+                dir.join("steps_histogram.png"),
+                charts::steps_histogram(&lines)?,
+            )?;
             std::io::stdout().lock().write_all(markdown.as_bytes())?;
             Ok(ExitCode::SUCCESS)
         }
