@@ -43,12 +43,17 @@ fn mean(total: f64, n: usize) -> f64 {
     if n == 0 { 0.0 } else { total / n as f64 }
 }
 
-/// LLM-Match % of the judged lines among `lines`: mean of (score − 1) / 4 × 100.
+/// One LLM-Match mark (1–5) as OpenEQA's percentage: (score − 1) / 4 × 100.
+pub fn llm_match_percent(score: u32) -> f64 {
+    (f64::from(score) - 1.0) / 4.0 * 100.0
+}
+
+/// LLM-Match % of the judged lines among `lines`: the mean of [`llm_match_percent`].
 fn llm_match_pct<'a>(lines: impl IntoIterator<Item = &'a &'a EpisodeLine>) -> Option<f64> {
     let scores: Vec<f64> = lines
         .into_iter()
         .filter_map(|l| l.llm_match_score)
-        .map(|s| (f64::from(s) - 1.0) / 4.0 * 100.0)
+        .map(llm_match_percent)
         .collect();
     (!scores.is_empty()).then(|| mean(scores.iter().sum(), scores.len()))
 }

@@ -23,6 +23,7 @@ use tonic::transport::Channel;
 use super::{
     EpisodeSpec, Scene,
     judge::{self, Judge, JudgeTarget},
+    report,
     results::EpisodeLine,
     results::ResultsFile,
     shard::Shard,
@@ -200,9 +201,15 @@ pub async fn run(
         failed: 0,
         elapsed: Duration::ZERO,
     };
+    // Sum of LLM-Match % and judged episodes so far, for the progress line.
+    let mut llm_match = (0.0, 0usize);
     let mut record =
         |line: anyhow::Result<EpisodeLine>, stats: &mut RunStats| -> anyhow::Result<()> {
             let line = line?;
+            if let Some(score) = line.llm_match_score {
+                llm_match.0 += report::llm_match_percent(score);
+                llm_match.1 += 1;
+            }
             stats.ran += 1;
             stats.successes += usize::from(line.success == Some(true));
             stats.failed += usize::from(line.failure.is_some());
@@ -210,8 +217,12 @@ pub async fn run(
                 .append(&line)
                 .with_context(|| format!("appending to {}", results.path().display()))?;
             progress.inc(1);
+            let judged = match llm_match {
+                (_, 0) => String::new(),
+                (sum, n) => format!(" LLM-Match {:.1}% of {n}", sum / n as f64),
+            };
             progress.set_message(format!(
-                "success {}/{} failed {}",
+                "success {}/{} failed {}{judged}",
                 stats.successes, stats.ran, stats.failed
             ));
             Ok(())
