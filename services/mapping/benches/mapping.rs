@@ -1,10 +1,14 @@
 //! Mapping speed on simulator frames of a 10-room house (640x480, HFOV 120 degrees, the
-//! paper's camera): TSDF integration per frame, and the occupancy + frontier update per frame.
+//! paper's camera): TSDF integration per frame, the occupancy + frontier update per frame, and
+//! `GetSceneGraph` as the orchestrator calls it (once after integrating a frame).
 //!
 //! `cargo bench -p grapheqa-mapping --bench mapping`. The goals (2 cores) are <= 10 ms for
-//! each. Frames come from the coverage route, every 4th pose, validated before timing.
+//! the first two. Frames come from the coverage route, every 4th pose, validated before timing.
 
 #![allow(clippy::expect_used, reason = "benchmark setup fails loudly")]
+
+use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use grapheqa_mapping::MappingConfig;
@@ -13,6 +17,7 @@ use grapheqa_mapping::frontiers::FrontierLayer;
 use grapheqa_mapping::occupancy::OccupancyGrid;
 use grapheqa_mapping::session::MapSession;
 use grapheqa_mapping::tsdf::{BlockBand, DepthView, TsdfLayer};
+use grapheqa_scene_graph::prompt_form;
 use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer};
 
 /// Seed of the benchmark house.
@@ -88,6 +93,31 @@ fn bench_mapping(c: &mut Criterion) {
             );
             let changes = frontiers.update_frontiers(&grid, agent_m, &config.frontiers);
             (occupancy, changes)
+        });
+    });
+
+    // GetSceneGraph's work (snapshot plus the prompt form) right after each frame of the route
+    // is integrated into a map being built, as in an episode; the integration is not timed.
+    let mut session = MapSession::new("bench", &config).expect("bench config is valid");
+    let mut next = 0;
+    group.bench_function("get_scene_graph_after_a_frame", |b| {
+        b.iter_custom(|iterations| {
+            let mut total = Duration::ZERO;
+            for _ in 0..iterations {
+                if next == frames.len() {
+                    session = MapSession::new("bench", &config).expect("bench config is valid");
+                    next = 0;
+                }
+                session
+                    .integrate_frame(&frames[next], &config)
+                    .expect("integrates");
+                next += 1;
+                let started = Instant::now();
+                let graph = session.scene_graph().expect("scene graph");
+                black_box(prompt_form::to_json(&graph));
+                total += started.elapsed();
+            }
+            total
         });
     });
     group.finish();

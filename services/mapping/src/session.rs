@@ -54,7 +54,7 @@ pub struct MapSession {
     trajectory: Vec<Pose2>,
     frames: u64,
     /// The hierarchical scene graph on top of this map (objects every frame, layout stages
-    /// every `scene_graph.layout_period_frames` and on demand).
+    /// on the first frame and every `scene_graph.layout_period_frames`).
     scene: SceneGraphBuilder,
 }
 
@@ -204,10 +204,12 @@ impl MapSession {
                 })
                 .collect(),
         );
+        // The layout stages run at a lower rate than frames arrive (as Hydra's do): on the
+        // first frame, then every `layout_period_frames`; snapshots in between use the last.
         let period = u64::from(config.scene_graph.layout_period_frames.max(1));
-        if self.frames.is_multiple_of(period) {
+        if self.frames.is_multiple_of(period) || !self.scene.has_layout() {
             self.scene.set_free_space(self.free_space()?);
-            self.scene.update_layout_if_due();
+            self.scene.update_layout();
         }
         Ok(())
     }
@@ -234,20 +236,16 @@ impl MapSession {
         )?)
     }
 
-    /// A consistent scene-graph snapshot of the map as it is now.
+    /// A consistent scene-graph snapshot: objects, frontiers and agent as they are now, places
+    /// and rooms from the last layout (at most `layout_period_frames - 1` frames old). Cached
+    /// until a frame or a room label changes it, so repeated calls cost a clone.
     pub fn scene_graph(&mut self) -> Result<Arc<v1::SceneGraph>, MapError> {
-        if self.frames > 0 {
-            self.scene.set_free_space(self.free_space()?);
-        }
         Ok(self.scene.snapshot())
     }
 
     /// Sets room labels; returns the graph version that carries them. Unknown rooms are refused
     /// and nothing changes.
     pub fn set_room_labels(&mut self, labels: &[(String, String)]) -> Result<u64, MapError> {
-        if self.frames > 0 {
-            self.scene.set_free_space(self.free_space()?);
-        }
         self.scene.set_room_labels(labels)?;
         Ok(self.scene.snapshot().version)
     }
@@ -531,6 +529,31 @@ mod tests {
             expiring.get("a").unwrap_err(),
             MapError::SessionNotFound("a".into())
         );
+    }
+
+    #[test]
+    fn the_layout_runs_on_the_first_frame_and_every_period_and_snapshots_between_reuse_it() {
+        let mut config = MappingConfig::default();
+        config.scene_graph.layout_period_frames = 3;
+        let mut session = MapSession::new("s", &config).unwrap();
+        let laid_out = |s: &MapSession| s.scene.room_cells().map(|(grid, _)| grid.clone());
+
+        session.integrate_frame(&frame(0, 1.5), &config).unwrap();
+        let first = laid_out(&session).expect("laid out on the first frame");
+        let a = session.scene_graph().unwrap();
+        assert!(Arc::ptr_eq(&a, &session.scene_graph().unwrap()), "cached");
+
+        // Frame 2 changes the occupancy; neither it nor a snapshot re-runs the layout.
+        session.integrate_frame(&frame(1, 2.5), &config).unwrap();
+        assert_ne!(session.free_space().unwrap(), first, "the map grew");
+        let b = session.scene_graph().unwrap();
+        assert_eq!(laid_out(&session).unwrap(), first);
+        assert!(b.version > a.version, "objects and agent are current");
+        assert_eq!(b.rooms, a.rooms);
+
+        // Frame 3 is the period: the layout catches up with the map.
+        session.integrate_frame(&frame(2, 3.0), &config).unwrap();
+        assert_eq!(laid_out(&session).unwrap(), session.free_space().unwrap());
     }
 
     #[test]

@@ -49,7 +49,8 @@ pub struct SceneGraphConfig {
     pub frontier_object_count: u32,
     /// d: frontier–object links only within this floor distance, metres.
     pub frontier_object_distance_m: f32,
-    /// Places and rooms are recomputed after this many frames (and whenever a snapshot asks).
+    /// The mapping service recomputes places and rooms on the first frame and every this many
+    /// frames after; snapshots in between reuse the last layout (Hydra's lower rate).
     pub layout_period_frames: u32,
 }
 

@@ -12,7 +12,8 @@
 //!
 //! [`SceneGraphBuilder`] is the entry point: the mapping service feeds it frames (cheap, every
 //! frame), free-space grids, frontiers and the agent pose, and asks it for snapshots; the
-//! expensive layout stages (places, rooms) run every `layout_period_frames` or on demand.
+//! expensive layout stages (places, rooms) run when it hands over a new grid (every
+//! `layout_period_frames` frames).
 
 pub mod accuracy;
 pub mod config;

@@ -1,8 +1,9 @@
 //! Snapshot assembly and the session's scene-graph state. [`SceneGraphBuilder`] runs the cheap
-//! objects stage on every frame and the expensive layout stages (places, rooms) every
-//! `layout_period_frames` frames or when a snapshot needs them; a snapshot is assembled from
-//! one state at one instant (memberships and enrichment recomputed together), so it is always
-//! consistent, and it is cached until something changes.
+//! objects stage on every frame and the expensive layout stages (places, rooms) on the grid it
+//! was last handed, when its owner calls [`SceneGraphBuilder::update_layout`] or a snapshot
+//! finds a grid waiting (the mapping service hands one over every `layout_period_frames`
+//! frames, so snapshots in between reuse the layout); a snapshot is assembled from one state at one instant (memberships and enrichment
+//! recomputed together), so it is always consistent, and it is cached until something changes.
 
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -60,7 +61,6 @@ pub struct SceneGraphBuilder {
     layout: Option<Layout>,
     /// A grid newer than `layout`'s, waiting for the layout stages.
     pending_grid: Option<FreeSpaceGrid>,
-    frames_since_layout: u32,
     frontiers: Vec<Frontier>,
     agent: Option<AgentPose>,
     trajectory_m: Vec<Vec2>,
@@ -82,7 +82,6 @@ impl SceneGraphBuilder {
             room_tracker: RoomTracker::default(),
             layout: None,
             pending_grid: None,
-            frames_since_layout: 0,
             frontiers: Vec::new(),
             agent: None,
             trajectory_m: Vec::new(),
@@ -103,7 +102,6 @@ impl SceneGraphBuilder {
     ) -> Result<ObjectsUpdate, SceneGraphError> {
         frame.validate()?;
         let update = self.objects.integrate(frame, &self.config);
-        self.frames_since_layout += 1;
         self.cached = None;
         Ok(update)
     }
@@ -142,16 +140,9 @@ impl SceneGraphBuilder {
         }
     }
 
-    /// Runs the layout stages if a new grid is waiting and `layout_period_frames` have passed
-    /// since they last ran. Returns whether they ran. Call after every frame.
-    pub fn update_layout_if_due(&mut self) -> bool {
-        let due = self.pending_grid.is_some()
-            && (self.layout.is_none()
-                || self.frames_since_layout >= self.config.layout_period_frames);
-        if due {
-            self.update_layout();
-        }
-        due
+    /// Whether the layout stages have run at least once.
+    pub fn has_layout(&self) -> bool {
+        self.layout.is_some()
     }
 
     /// Runs the layout stages (places, rooms) now on the newest grid, if there is one.
@@ -167,7 +158,6 @@ impl SceneGraphBuilder {
             places,
             rooms,
         });
-        self.frames_since_layout = 0;
         self.cached = None;
     }
 
@@ -237,7 +227,8 @@ impl SceneGraphBuilder {
         ))
     }
 
-    /// A consistent snapshot, running pending layout stages first (on demand).
+    /// A consistent snapshot, running the layout stages first if a grid is waiting (on
+    /// demand).
     pub fn snapshot(&mut self) -> Arc<v1::SceneGraph> {
         if self.pending_grid.is_some() {
             self.update_layout();

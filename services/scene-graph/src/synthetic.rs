@@ -305,7 +305,7 @@ impl GridHouse {
                 yaw_rad: 0.0,
             });
             builder.set_free_space(self.grid.clone());
-            builder.update_layout_if_due();
+            builder.update_layout();
         }
         builder.set_frontiers(self.frontiers());
         Ok(builder)
