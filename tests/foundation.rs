@@ -257,6 +257,10 @@ async fn every_rpc_answers() {
         "LabelRooms",
         client.label_rooms(LabelRoomsRequest::default()).await,
     );
+    assert_answered(
+        "JudgeAnswer",
+        client.judge_answer(JudgeAnswerRequest::default()).await,
+    );
 
     let mut client = OrchestratorServiceClient::new(orchestrator.channel().await);
     assert_answered(
