@@ -122,7 +122,7 @@ fn parse_pose(text: &str) -> anyhow::Result<BasePose> {
     }
 }
 
-fn parse_seeds(text: &str) -> anyhow::Result<Range<u64>> {
+pub(crate) fn parse_seeds(text: &str) -> anyhow::Result<Range<u64>> {
     let (a, b) = text
         .split_once("..")
         .with_context(|| format!("--seeds {text:?}: expected A..B"))?;

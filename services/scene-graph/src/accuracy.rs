@@ -112,6 +112,48 @@ pub fn score_objects(
     }
 }
 
+/// The room of each grid cell as the graph's room polygons say (the first room whose polygon
+/// holds the cell's centre; [`NONE`] outside every room): how a client that only has the
+/// wire graph and the occupancy grid segments the grid, to score it with [`score_rooms`].
+pub fn room_of_cell_from_polygons(grid: &FreeSpaceGrid, graph: &SceneGraph) -> Vec<u32> {
+    let rooms: Vec<(u32, Vec<Vec2>)> = graph
+        .rooms
+        .iter()
+        .filter_map(|r| {
+            let id = crate::ids::number(&r.id, "room_")?;
+            let polygon = r
+                .polygon
+                .iter()
+                .map(|p| Vec2::new(p.x as f32, p.y as f32))
+                .collect();
+            Some((id, polygon))
+        })
+        .collect();
+    (0..grid.cells.len())
+        .map(|c| {
+            let p = grid.center_of(c);
+            rooms
+                .iter()
+                .find(|(_, polygon)| polygon_contains(polygon, p))
+                .map_or(NONE, |(id, _)| *id)
+        })
+        .collect()
+}
+
+/// Even-odd rule: whether `p` is inside the closed polygon.
+fn polygon_contains(polygon: &[Vec2], p: Vec2) -> bool {
+    let mut inside = false;
+    let mut j = polygon.len().wrapping_sub(1);
+    for (i, &a) in polygon.iter().enumerate() {
+        let b = polygon[j];
+        if (a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x {
+            inside = !inside;
+        }
+        j = i;
+    }
+    inside
+}
+
 /// Scores rooms over the grid's free cells: `room_of_cell` is the segmentation
 /// ([`crate::SceneGraphBuilder::room_cells`]); matching is one-to-one, best IoU first.
 pub fn score_rooms(grid: &FreeSpaceGrid, room_of_cell: &[u32], truth: &[TruthRoom]) -> RoomScores {
@@ -156,5 +198,46 @@ pub fn score_rooms(grid: &FreeSpaceGrid, room_of_cell: &[u32], truth: &[TruthRoo
         predicted: ids.len(),
         truth: truth.len(),
         iou,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Cell;
+
+    #[test]
+    fn cells_take_the_room_of_the_polygon_holding_their_centre() {
+        // 4 x 2 cells of 1 m; an L-shaped room covering three of the four cells of row 0 and
+        // the first cell of row 1, a square room on the last cell of row 1.
+        let grid =
+            FreeSpaceGrid::new(1.0, Vec2::ZERO, 4, 2, vec![Cell::Free; 8], vec![true; 8]).unwrap();
+        let v = |x: f64, y: f64| grapheqa_proto::v1::Vec2 { x, y };
+        let graph = SceneGraph {
+            rooms: vec![
+                grapheqa_proto::v1::RoomNode {
+                    id: "room_3".into(),
+                    polygon: vec![
+                        v(0., 0.),
+                        v(3., 0.),
+                        v(3., 1.),
+                        v(1., 1.),
+                        v(1., 2.),
+                        v(0., 2.),
+                    ],
+                    ..Default::default()
+                },
+                grapheqa_proto::v1::RoomNode {
+                    id: "room_5".into(),
+                    polygon: vec![v(3., 1.), v(4., 1.), v(4., 2.), v(3., 2.)],
+                    ..Default::default()
+                },
+            ],
+            ..Default::default()
+        };
+        assert_eq!(
+            room_of_cell_from_polygons(&grid, &graph),
+            [3, 3, 3, NONE, 3, NONE, NONE, 5]
+        );
     }
 }
