@@ -1,0 +1,533 @@
+//! The paper's baselines and ablations end to end: every service on its own loopback port, a
+//! simulator house with small renders, and a scripted OpenAI-compatible VLM on a real HTTP
+//! server that records every request, so each test asserts what the planner was actually sent
+//! under each `LoopOverrides.variant`.
+
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    reason = "a failed step fails the test"
+)]
+
+use std::{
+    collections::BTreeSet,
+    path::Path,
+    sync::{Arc, Mutex},
+};
+
+use grapheqa_orchestrator::{
+    LoopConfig, OrchestratorConfig, ServiceUrls, server::OrchestratorGrpc,
+};
+use grapheqa_planner::{BackendKind, PlannerConfig};
+use grapheqa_proto::{
+    MAX_MESSAGE_BYTES, MessageLimits,
+    v1::{
+        EnvironmentTarget, LoopOverrides, MapCounts, RunEpisodeRequest, RunEpisodeResponse,
+        SceneSpec, Variant, orchestrator_service_client::OrchestratorServiceClient,
+        run_episode_response::Event, scene_spec,
+    },
+};
+use grapheqa_runtime::ServiceSet;
+use grapheqa_sim::SimConfig;
+use grapheqa_tests::TestServer;
+use serde_json::{Value, json};
+use tonic::transport::Channel;
+
+/// The house every test explores.
+const SEED: u64 = 1;
+
+/// One `Plan` call as the VLM received it.
+#[derive(Debug, Clone)]
+struct PlanCall {
+    system: String,
+    user: String,
+    images: usize,
+    schema: Value,
+}
+
+impl PlanCall {
+    fn from_body(body: &Value) -> Self {
+        let messages = body["messages"].as_array().cloned().unwrap_or_default();
+        let text = |message: &Value| match &message["content"] {
+            Value::String(text) => text.clone(),
+            Value::Array(parts) => parts
+                .iter()
+                .filter_map(|p| p["text"].as_str())
+                .collect::<Vec<_>>()
+                .join("\n"),
+            _ => String::new(),
+        };
+        let images = messages
+            .get(1)
+            .and_then(|m| m["content"].as_array())
+            .map_or(0, |parts| {
+                parts.iter().filter(|p| p["type"] == "image_url").count()
+            });
+        Self {
+            system: messages.first().map(text).unwrap_or_default(),
+            user: messages.get(1).map(text).unwrap_or_default(),
+            images,
+            schema: body["response_format"]["json_schema"]["schema"].clone(),
+        }
+    }
+
+    /// The distinct object ids in the scene graph section of the user message.
+    fn object_ids(&self) -> BTreeSet<String> {
+        let Some(start) = self.user.find("SCENE GRAPH:") else {
+            return BTreeSet::new();
+        };
+        let graph = &self.user[start..self.user.find("CURRENT STATE:").unwrap_or(self.user.len())];
+        graph
+            .match_indices("object_")
+            .filter_map(|(at, prefix)| {
+                let digits: String = graph[at + prefix.len()..]
+                    .chars()
+                    .take_while(char::is_ascii_digit)
+                    .collect();
+                (!digits.is_empty()).then(|| format!("object_{digits}"))
+            })
+            .collect()
+    }
+}
+
+/// Every request the scripted VLM received, in order.
+#[derive(Debug, Clone, Default)]
+struct Captured(Arc<Mutex<Vec<Value>>>);
+
+impl Captured {
+    fn bodies(&self) -> Vec<Value> {
+        self.0.lock().unwrap().clone()
+    }
+
+    /// The `Plan` calls (room labelling calls have a `label` property instead).
+    fn plans(&self) -> Vec<PlanCall> {
+        self.bodies()
+            .iter()
+            .filter(|b| {
+                b["response_format"]["json_schema"]["schema"]["properties"]
+                    .get("label")
+                    .is_none()
+            })
+            .map(PlanCall::from_body)
+            .collect()
+    }
+
+    fn label_calls(&self) -> usize {
+        self.bodies().len() - self.plans().len()
+    }
+}
+
+/// A VLM API that never becomes confident: it names the first room label it is offered, and
+/// in a plan reply goes to the first frontier (else the first object) the schema offers, or
+/// answers only when the schema offers no step.
+async fn scripted_vlm() -> (String, Captured) {
+    use axum::{Json, Router, routing::post};
+
+    let captured = Captured::default();
+    let log = captured.clone();
+    let app = Router::new().route(
+        "/v1/chat/completions",
+        post(move |Json(body): Json<Value>| {
+            let log = log.clone();
+            async move {
+                log.0.lock().unwrap().push(body.clone());
+                let schema = &body["response_format"]["json_schema"]["schema"]["properties"];
+                let first = |v: &Value| v["enum"].as_array().and_then(|e| e.first().cloned());
+                let answer = json!({"explanation_answer": "not sure yet", "answer": "A",
+                                    "explanation_confidence": "little seen", "confidence_level": 0.2,
+                                    "is_confident": false});
+                let reply = if schema.get("label").is_some() {
+                    json!({"reasoning": "its objects", "label": first(&schema["label"])})
+                } else if schema.get("steps").is_none() {
+                    json!({"image_description": "a room", "answer": answer})
+                } else {
+                    let items = &schema["steps"]["items"];
+                    let actions = items["anyOf"]
+                        .as_array()
+                        .cloned()
+                        .unwrap_or_else(|| vec![items.clone()]);
+                    let frontier = actions
+                        .iter()
+                        .find_map(|a| first(&a["properties"]["frontier_id"]));
+                    let object = actions.iter().find_map(|a| {
+                        Some((
+                            first(&a["properties"]["room_id"])?,
+                            first(&a["properties"]["object_id"])?,
+                        ))
+                    });
+                    let step = match (frontier, object) {
+                        (Some(frontier), _) => {
+                            json!({"explanation_frontier": "unexplored", "frontier_id": frontier})
+                        }
+                        (None, Some((room, object))) => json!({
+                            "explanation_room": "there", "room_id": room,
+                            "explanation_object": "look", "object_id": object}),
+                        (None, None) => Value::Null,
+                    };
+                    json!({
+                        "image_description": "a room",
+                        "scene_graph_description": "rooms and objects",
+                        "answer": answer,
+                        "steps": if step.is_null() { json!([]) } else { json!([step]) },
+                    })
+                };
+                Json(json!({
+                    "choices": [{"message": {"role": "assistant", "content": reply.to_string()},
+                                 "finish_reason": "stop"}],
+                    "usage": {"prompt_tokens": 100, "completion_tokens": 10},
+                    "model": "scripted",
+                }))
+            }
+        }),
+    );
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let url = format!("http://{}/v1", listener.local_addr().unwrap());
+    tokio::spawn(async move { axum::serve(listener, app).await.unwrap() });
+    (url, captured)
+}
+
+/// Every service on its own port, the planner on the scripted VLM, small renders.
+struct Stack {
+    _servers: Vec<TestServer>,
+    orchestrator: TestServer,
+    vlm: Captured,
+}
+
+async fn start_stack(record_dir: &Path, episode: LoopConfig) -> Stack {
+    let (vlm_url, vlm) = scripted_vlm().await;
+    let mut sim_config = SimConfig::default();
+    sim_config.camera.width = 160;
+    sim_config.camera.height = 120;
+    let sim = TestServer::start(
+        ServiceSet::new().add_service(grapheqa_sim::server::SimGrpc::server(&sim_config)),
+    )
+    .await;
+    let mapping = TestServer::start(ServiceSet::new().add_service(
+        grapheqa_mapping::server::MappingGrpc::server(&Default::default()),
+    ))
+    .await;
+    let memory = TestServer::start(
+        ServiceSet::new()
+            .add_service(grapheqa_memory::server::MemoryGrpc::server(&Default::default()).unwrap()),
+    )
+    .await;
+    let mut planner_config = PlannerConfig {
+        backend: BackendKind::Openai,
+        ..PlannerConfig::default()
+    };
+    planner_config.openai.base_url = vlm_url;
+    planner_config.openai.api_key_env = String::new();
+    let planner = TestServer::start(
+        ServiceSet::new()
+            .add_service(grapheqa_planner::server::PlannerGrpc::server(&planner_config).unwrap()),
+    )
+    .await;
+    let config = OrchestratorConfig {
+        services: ServiceUrls {
+            environment: sim.url(),
+            mapping: mapping.url(),
+            memory: memory.url(),
+            planner: planner.url(),
+        },
+        episode,
+        record_dir: record_dir.to_owned(),
+        ..OrchestratorConfig::default()
+    };
+    let orchestrator = TestServer::start(
+        ServiceSet::new().add_service(OrchestratorGrpc::server(&config).unwrap()),
+    )
+    .await;
+    Stack {
+        _servers: vec![sim, mapping, memory, planner],
+        orchestrator,
+        vlm,
+    }
+}
+
+/// What one episode did.
+struct Run {
+    events: Vec<RunEpisodeResponse>,
+    plans: Vec<PlanCall>,
+    label_calls: usize,
+    record: std::path::PathBuf,
+}
+
+impl Run {
+    fn finished(&self) -> grapheqa_proto::v1::EpisodeResult {
+        match self.events.last().and_then(|e| e.event.clone()) {
+            Some(Event::Finished(finished)) => finished.result.unwrap(),
+            other => panic!("the episode did not finish: {other:?}"),
+        }
+    }
+
+    fn walked_targets(&self) -> Vec<String> {
+        self.events
+            .iter()
+            .filter_map(|e| match &e.event {
+                Some(Event::TrajectoryExecuted(t)) => Some(t.target_id.clone()),
+                _ => None,
+            })
+            .collect()
+    }
+
+    fn first_counts(&self) -> MapCounts {
+        self.events
+            .iter()
+            .find_map(|e| match &e.event {
+                Some(Event::MapUpdated(m)) => m.counts,
+                _ => None,
+            })
+            .unwrap()
+    }
+}
+
+fn request(variant: Variant, max_steps: u32) -> RunEpisodeRequest {
+    RunEpisodeRequest {
+        question: "Is there a bed in the house?".into(),
+        choices: vec!["Yes".into(), "No".into()],
+        environment: Some(EnvironmentTarget {
+            scene: Some(SceneSpec {
+                scene: Some(scene_spec::Scene::HouseSeed(SEED)),
+                floor: 0,
+            }),
+            ..Default::default()
+        }),
+        overrides: Some(LoopOverrides {
+            max_steps: Some(max_steps),
+            variant: Some(variant.into()),
+            ..Default::default()
+        }),
+        answer_key: "A".into(),
+        episode_id: String::new(),
+    }
+}
+
+impl Stack {
+    async fn client(&self) -> OrchestratorServiceClient<Channel> {
+        OrchestratorServiceClient::new(self.orchestrator.channel().await)
+            .with_message_limits(MAX_MESSAGE_BYTES)
+    }
+
+    /// Runs one episode to its end; the VLM calls it made are those after the previous run's.
+    async fn run(&self, records: &Path, variant: Variant, max_steps: u32) -> Run {
+        let (plans_before, labels_before) = (self.vlm.plans().len(), self.vlm.label_calls());
+        let mut stream = self
+            .client()
+            .await
+            .run_episode(request(variant, max_steps))
+            .await
+            .unwrap()
+            .into_inner();
+        let mut events = Vec::new();
+        while let Some(event) = stream.message().await.unwrap() {
+            events.push(event);
+        }
+        let record = records.join(&events[0].episode_id);
+        // The record is renamed into place after the final event is queued.
+        for _ in 0..100 {
+            if record.join("result.json").is_file() {
+                break;
+            }
+            tokio::time::sleep(std::time::Duration::from_millis(20)).await;
+        }
+        Run {
+            events,
+            plans: self.vlm.plans()[plans_before..].to_vec(),
+            label_calls: self.vlm.label_calls() - labels_before,
+            record,
+        }
+    }
+}
+
+fn result_json(run: &Run) -> Value {
+    serde_json::from_slice(&std::fs::read(run.record.join("result.json")).unwrap()).unwrap()
+}
+
+fn small_loop() -> LoopConfig {
+    OrchestratorConfig::default().episode
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_unknown_variant_is_invalid_argument_naming_the_field() {
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack(records.path(), small_loop()).await;
+    let mut bad = request(Variant::Full, 1);
+    bad.overrides.as_mut().unwrap().variant = Some(99);
+    let status = stack.client().await.run_episode(bad).await.unwrap_err();
+    assert_eq!(status.code(), tonic::Code::InvalidArgument);
+    assert!(
+        status.message().starts_with("overrides.variant"),
+        "{status:?}"
+    );
+    assert!(stack.vlm.bodies().is_empty());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn scene_graph_only_sends_the_graph_and_no_images() {
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack(records.path(), small_loop()).await;
+    let run = stack.run(records.path(), Variant::SceneGraphOnly, 2).await;
+    assert_eq!(run.finished().planning_steps, 2);
+    assert_eq!(run.plans.len(), 2);
+    for plan in &run.plans {
+        assert_eq!(plan.images, 0, "GraphEQA-SG sends no image");
+        assert!(plan.user.contains("SCENE GRAPH:\n"), "{}", plan.user);
+        assert!(plan.schema["properties"].get("steps").is_some());
+        assert!(!plan.system.contains("ABOUT THE IMAGES"));
+    }
+    assert!(!run.plans[0].object_ids().is_empty());
+    assert!(run.label_calls > 0, "rooms are labelled for the graph");
+    let steps: Vec<_> = std::fs::read_dir(run.record.join("steps/00"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(!steps.iter().any(|n| n.starts_with("image_")), "{steps:?}");
+    assert_eq!(result_json(&run)["variant"], "VARIANT_SCENE_GRAPH_ONLY");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn vision_only_sends_images_and_no_graph_and_walks_to_random_frontiers() {
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack(records.path(), small_loop()).await;
+    let run = stack.run(records.path(), Variant::VisionOnly, 3).await;
+    let result = run.finished();
+    assert_eq!(
+        run.plans.len(),
+        3,
+        "answered at every step, never confident"
+    );
+    for plan in &run.plans {
+        assert!(plan.images >= 1, "images are the only evidence");
+        assert!(!plan.user.contains("SCENE GRAPH:"), "{}", plan.user);
+        assert!(!plan.user.contains("CURRENT STATE:"), "{}", plan.user);
+        assert!(!plan.user.contains("\"rooms\""), "{}", plan.user);
+        assert!(plan.object_ids().is_empty());
+        assert!(!plan.system.contains("HOW TO READ THE SCENE GRAPH"));
+        assert!(plan.system.contains("NO SCENE GRAPH IN THIS RUN"));
+        // Answer and confidence only: no ids to choose, no graph to describe.
+        let properties = plan.schema["properties"].as_object().unwrap();
+        assert_eq!(
+            properties.keys().collect::<BTreeSet<_>>(),
+            BTreeSet::from([&"answer".to_owned(), &"image_description".to_owned()])
+        );
+    }
+    assert_eq!(run.label_calls, 0, "no graph shown, no rooms labelled");
+    // The loop, not the planner, explores: every walk goes to a frontier.
+    let walked = run.walked_targets();
+    assert!(!walked.is_empty());
+    assert!(
+        walked.iter().all(|t| t.starts_with("frontier_")),
+        "{walked:?}"
+    );
+    assert!(result.trajectory_length_m > 0.0);
+    // The history names the random frontiers, so the planner sees where the agent went.
+    let history: Value =
+        serde_json::from_slice(&std::fs::read(run.record.join("history.json")).unwrap()).unwrap();
+    assert_eq!(
+        history[0]["action"]["gotoFrontier"]["frontierId"].as_str(),
+        Some(walked[0].as_str())
+    );
+    assert!(
+        history[0]["agentState"]
+            .as_str()
+            .unwrap()
+            .starts_with("The agent is currently at position")
+    );
+    assert_eq!(result_json(&run)["variant"], "VARIANT_VISION_ONLY");
+    // The random walk is seeded from the request: the same request walks the same way.
+    let again = stack.run(records.path(), Variant::VisionOnly, 3).await;
+    assert_eq!(again.walked_targets(), walked);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn current_view_sends_one_image_where_the_full_method_sends_top_k_too() {
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack(records.path(), small_loop()).await;
+    let full = stack.run(records.path(), Variant::Full, 1).await;
+    assert_eq!(full.plans.len(), 1);
+    // K = 2 task-relevant frames of the look-around, then the current view.
+    assert_eq!(full.plans[0].images, 3);
+    assert!(full.plans[0].user.contains("SCENE GRAPH:\n"));
+    assert_eq!(result_json(&full)["variant"], "VARIANT_FULL");
+
+    let current = stack.run(records.path(), Variant::CurrentView, 2).await;
+    assert_eq!(current.plans.len(), 2);
+    for plan in &current.plans {
+        assert_eq!(plan.images, 1, "the current view only");
+        assert!(plan.user.contains("SCENE GRAPH:\n"));
+    }
+    assert_eq!(result_json(&current)["variant"], "VARIANT_CURRENT_VIEW");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn no_enrichment_leaves_frontier_object_edges_out_of_the_prompt() {
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack(records.path(), small_loop()).await;
+    // The prompt form lists a frontier's linked objects under "near".
+    let full = stack.run(records.path(), Variant::Full, 2).await;
+    assert!(
+        full.plans.iter().any(|p| p.user.contains("\"near\"")),
+        "the full method's graph links frontiers to objects"
+    );
+    let bare = stack.run(records.path(), Variant::NoEnrichment, 2).await;
+    assert_eq!(bare.plans.len(), 2);
+    for plan in &bare.plans {
+        assert!(plan.user.contains("SCENE GRAPH:\n"));
+        assert!(!plan.user.contains("\"near\""), "{}", plan.user);
+        assert!(plan.images >= 1);
+    }
+    // Frontiers are still there to choose; only their links are gone.
+    assert!(bare.first_counts().frontiers > 0);
+    let recorded =
+        std::fs::read_to_string(bare.record.join("steps/00/scene_graph.prompt.json")).unwrap();
+    assert!(!recorded.contains("\"near\""));
+    assert_eq!(result_json(&bare)["variant"], "VARIANT_NO_ENRICHMENT");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn map_first_plans_its_first_step_on_an_explored_house() {
+    let records = tempfile::tempdir().unwrap();
+    // A short mapping walk keeps the test quick; it still covers several rooms.
+    let episode = LoopConfig {
+        map_first_max_trips: 6,
+        ..small_loop()
+    };
+    let stack = start_stack(records.path(), episode).await;
+    let full = stack.run(records.path(), Variant::Full, 1).await;
+    let mapped = stack.run(records.path(), Variant::MapFirst, 1).await;
+    let result = mapped.finished();
+    assert_eq!(mapped.plans.len(), 1);
+
+    // The first plan already sees far more of the house than the full method's first plan.
+    let (full_counts, mapped_counts) = (full.first_counts(), mapped.first_counts());
+    assert!(
+        mapped_counts.objects > full_counts.objects,
+        "{mapped_counts:?} vs {full_counts:?}"
+    );
+    assert!(mapped_counts.rooms >= full_counts.rooms);
+    assert!(mapped.plans[0].object_ids().len() > full.plans[0].object_ids().len());
+
+    // The walk happened before step 0's planning and counts in the trajectory length.
+    let walk: Value =
+        serde_json::from_slice(&std::fs::read(mapped.record.join("map_first.json")).unwrap())
+            .unwrap();
+    let trips = walk["trips"].as_array().unwrap();
+    assert!(!trips.is_empty() && trips.len() <= 6, "{walk}");
+    let walk_m = walk["length_m"].as_f64().unwrap();
+    assert!(walk_m > 0.0);
+    let walked_after: f64 = mapped
+        .events
+        .iter()
+        .filter_map(|e| match &e.event {
+            Some(Event::TrajectoryExecuted(t)) => Some(t.length_m),
+            _ => None,
+        })
+        .sum();
+    assert!(
+        (result.trajectory_length_m - (walk_m + walked_after)).abs() < 1e-6,
+        "{result:?} {walk}"
+    );
+    let latencies: BTreeSet<_> = result.latencies.iter().map(|l| l.stage.as_str()).collect();
+    assert!(latencies.contains("map_first"), "{latencies:?}");
+    assert_eq!(result_json(&mapped)["variant"], "VARIANT_MAP_FIRST");
+}
