@@ -11,7 +11,7 @@ use std::collections::{BTreeSet, HashMap};
 use glam::Vec2;
 
 use crate::grid::{NONE, labelled, spread_labels};
-use crate::{FreeSpaceGrid, SceneGraphConfig};
+use crate::{Cell, FreeSpaceGrid, SceneGraphConfig};
 
 /// One room.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,7 +22,8 @@ pub struct Room {
     pub cells: Vec<usize>,
     /// Mean of its cell centres, floor metres.
     pub centroid_m: Vec2,
-    /// Convex hull of its cells, counter-clockwise, floor metres.
+    /// Outline of its floor (its free cells and the walls and furniture nearest them),
+    /// counter-clockwise, floor metres; follows the cells, so an L-shaped room is an L.
     pub polygon_m: Vec<Vec2>,
     /// Rooms whose free cells touch this one's (through a doorway).
     pub neighbour_ids: Vec<u32>,
@@ -128,6 +129,13 @@ impl RoomTracker {
                 }
             }
         }
+        // A room's floor: its free cells plus the known cells (walls, furniture) they reach
+        // first; walls between two rooms split down the middle.
+        let mut floor = labels.clone();
+        let seeds = labelled(&floor);
+        spread_labels(grid, &mut floor, seeds, |c| {
+            grid.cells[c] != Cell::Unexplored
+        });
         let mut rooms: Vec<Room> = cells_of
             .into_iter()
             .zip(&ids)
@@ -137,7 +145,7 @@ impl RoomTracker {
                     cells.iter().map(|&c| grid.center_of(c)).sum::<Vec2>() / cells.len() as f32;
                 Room {
                     id,
-                    polygon_m: hull_of_cells(grid, &cells),
+                    polygon_m: outline_of_cells(grid, |c| floor[c] == id),
                     centroid_m,
                     neighbour_ids: neighbours
                         .remove(&id)
@@ -239,55 +247,115 @@ fn components(grid: &FreeSpaceGrid, inside: impl Fn(usize) -> bool) -> Vec<Vec<u
     out
 }
 
-/// Convex hull (Andrew's monotone chain) of the outer corners of each row's extreme cells.
-fn hull_of_cells(grid: &FreeSpaceGrid, cells: &[usize]) -> Vec<Vec2> {
-    let mut rows: HashMap<usize, (usize, usize)> = HashMap::new();
-    for &c in cells {
-        let (x, y) = (c % grid.width, c / grid.width);
-        let e = rows.entry(y).or_insert((x, x));
-        e.0 = e.0.min(x);
-        e.1 = e.1.max(x);
-    }
-    let s = grid.cell_size_m;
-    let mut points: Vec<Vec2> = rows
-        .into_iter()
-        .flat_map(|(y, (x0, x1))| {
-            let (y0, y1) = (y as f32 * s, (y + 1) as f32 * s);
-            let (xa, xb) = (x0 as f32 * s, (x1 + 1) as f32 * s);
-            [
-                Vec2::new(xa, y0),
-                Vec2::new(xa, y1),
-                Vec2::new(xb, y0),
-                Vec2::new(xb, y1),
-            ]
-        })
-        .map(|p| p + grid.origin_m)
-        .collect();
-    points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-    points.dedup();
-    if points.len() < 3 {
-        return points;
-    }
-    let cross = |o: Vec2, a: Vec2, b: Vec2| (a - o).perp_dot(b - o);
-    let mut hull: Vec<Vec2> = Vec::with_capacity(points.len() * 2);
-    for pass in 0..2 {
-        let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &Vec2>> = if pass == 0 {
-            Box::new(points.iter())
-        } else {
-            Box::new(points.iter().rev())
-        };
-        for &p in iter {
-            while hull.len() >= start + 2
-                && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0
-            {
-                hull.pop();
+/// The outer boundary of the cells where `inside` holds, counter-clockwise, floor metres:
+/// cell edges with the inside on their left chained into loops, the loop enclosing the largest
+/// area kept (holes and stray pieces dropped), straight runs merged and the staircases of
+/// diagonal boundaries simplified to within one cell, the grid's resolution (Douglas–Peucker).
+fn outline_of_cells(grid: &FreeSpaceGrid, inside: impl Fn(usize) -> bool) -> Vec<Vec2> {
+    let (w, h) = (grid.width as i32, grid.height as i32);
+    let is_in = |x: i32, y: i32| x >= 0 && y >= 0 && x < w && y < h && inside((y * w + x) as usize);
+    // Directed boundary edges between cell corners, keyed by their start corner.
+    let mut edges: HashMap<(i32, i32), Vec<(i32, i32)>> = HashMap::new();
+    for y in 0..h {
+        for x in 0..w {
+            if !is_in(x, y) {
+                continue;
             }
-            hull.push(p);
+            let sides = [
+                (!is_in(x, y - 1), (x, y), (x + 1, y)),
+                (!is_in(x + 1, y), (x + 1, y), (x + 1, y + 1)),
+                (!is_in(x, y + 1), (x + 1, y + 1), (x, y + 1)),
+                (!is_in(x - 1, y), (x, y + 1), (x, y)),
+            ];
+            for (open, a, b) in sides {
+                if open {
+                    edges.entry(a).or_default().push(b);
+                }
+            }
         }
-        hull.pop();
     }
-    hull
+    let mut starts: Vec<(i32, i32)> = edges.keys().copied().collect();
+    starts.sort_unstable();
+    let mut best: (i64, Vec<(i32, i32)>) = (0, Vec::new());
+    for start in starts {
+        while let Some(first) = edges.get_mut(&start).and_then(Vec::pop) {
+            let mut ring = vec![start];
+            let (mut from, mut at) = (start, first);
+            while at != start {
+                ring.push(at);
+                let Some(out) = edges.get_mut(&at).filter(|o| !o.is_empty()) else {
+                    break;
+                };
+                // Where two pieces touch at a corner, turn left: each piece closes on its own.
+                let heading = (at.0 - from.0, at.1 - from.1);
+                let turn = |to: &(i32, i32)| {
+                    let d = (to.0 - at.0, to.1 - at.1);
+                    heading.0 * d.1 - heading.1 * d.0
+                };
+                let pick = (0..out.len()).max_by_key(|&i| turn(&out[i])).unwrap_or(0);
+                let next = out.swap_remove(pick);
+                (from, at) = (at, next);
+            }
+            let area2: i64 = (0..ring.len())
+                .map(|i| {
+                    let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
+                    i64::from(a.0) * i64::from(b.1) - i64::from(b.0) * i64::from(a.1)
+                })
+                .sum();
+            if area2 > best.0 {
+                best = (area2, ring);
+            }
+        }
+    }
+    let corners: Vec<Vec2> = best
+        .1
+        .iter()
+        .map(|&(x, y)| grid.origin_m + Vec2::new(x as f32, y as f32) * grid.cell_size_m)
+        .collect();
+    simplify_ring(&corners, grid.cell_size_m)
+}
+
+/// Douglas–Peucker on a closed ring: split at the vertex farthest from the first, simplify both
+/// chains to within `tolerance_m`.
+fn simplify_ring(ring: &[Vec2], tolerance_m: f32) -> Vec<Vec2> {
+    if ring.len() <= 4 {
+        return ring.to_vec();
+    }
+    let far = (1..ring.len())
+        .max_by(|&a, &b| {
+            ring[a]
+                .distance_squared(ring[0])
+                .total_cmp(&ring[b].distance_squared(ring[0]))
+        })
+        .unwrap_or(ring.len() / 2);
+    let mut keep = vec![false; ring.len()];
+    keep[0] = true;
+    keep[far] = true;
+    let closed: Vec<Vec2> = ring.iter().copied().chain([ring[0]]).collect();
+    let mut stack = vec![(0, far), (far, ring.len())];
+    while let Some((a, b)) = stack.pop() {
+        let (p, q) = (closed[a], closed[b]);
+        let distance = |v: Vec2| {
+            let d = q - p;
+            if d.length_squared() == 0.0 {
+                v.distance(p)
+            } else {
+                (v - p).perp_dot(d).abs() / d.length()
+            }
+        };
+        let worst = (a + 1..b).max_by(|&i, &j| distance(closed[i]).total_cmp(&distance(closed[j])));
+        if let Some(i) = worst
+            && distance(closed[i]) > tolerance_m
+        {
+            keep[i] = true;
+            stack.push((a, i));
+            stack.push((i, b));
+        }
+    }
+    ring.iter()
+        .zip(keep)
+        .filter_map(|(&p, k)| k.then_some(p))
+        .collect()
 }
 
 #[cfg(test)]
@@ -342,7 +410,7 @@ mod tests {
         assert!(iou(&grid, &b.cells, Vec2::new(4.2, 0.2), Vec2::new(7.0, 7.0)) > 0.9);
         assert_eq!(a.neighbour_ids, vec![b.id]);
         assert_eq!(b.neighbour_ids, vec![a.id]);
-        // Every free cell is in a room; hulls are counter-clockwise.
+        // Every free cell is in a room; outlines are counter-clockwise.
         for c in (0..grid.cells.len()).filter(|&c| grid.is_free(c)) {
             assert_ne!(rooms.room_of_cell[c], NONE);
         }
@@ -353,6 +421,68 @@ mod tests {
                 .sum();
             assert!(area2 > 0.0);
         }
+    }
+
+    /// Twice the signed area of a ring (positive: counter-clockwise).
+    fn area2(p: &[Vec2]) -> f32 {
+        (0..p.len())
+            .map(|i| p[i].perp_dot(p[(i + 1) % p.len()]))
+            .sum()
+    }
+
+    #[test]
+    fn an_l_shaped_room_has_an_l_shaped_outline() {
+        // 0.25 m cells: a 2 m square missing its top-right 1 m quadrant, and a stray cell
+        // touching it at a corner only, which is not part of the outline.
+        let n = 9;
+        let mut cells = vec![Cell::Unexplored; n * n];
+        for y in 0..8 {
+            for x in 0..8 {
+                if x < 4 || y < 4 {
+                    cells[y * n + x] = Cell::Free;
+                }
+            }
+        }
+        cells[8 * n + 8] = Cell::Free;
+        let grid = FreeSpaceGrid::new(0.25, Vec2::new(10.0, 20.0), n, n, cells, vec![true; n * n])
+            .unwrap();
+        let outline = outline_of_cells(&grid, |c| grid.is_free(c));
+        let v = |x: f32, y: f32| Vec2::new(10.0 + x, 20.0 + y);
+        let l = [
+            v(0., 0.),
+            v(2., 0.),
+            v(2., 1.),
+            v(1., 1.),
+            v(1., 2.),
+            v(0., 2.),
+        ];
+        let start = l
+            .iter()
+            .position(|p| *p == outline[0])
+            .expect("starts on a corner");
+        let expected: Vec<Vec2> = l.iter().cycle().skip(start).take(6).copied().collect();
+        assert_eq!(outline, expected);
+        assert!((area2(&outline) / 2.0 - 3.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn a_diagonal_boundary_is_simplified_to_a_few_vertices() {
+        // A right triangle of cells under the diagonal y = x of a 20 x 20 grid.
+        let n = 20;
+        let cells = (0..n * n)
+            .map(|c| {
+                if c % n <= c / n {
+                    Cell::Free
+                } else {
+                    Cell::Unexplored
+                }
+            })
+            .collect();
+        let grid = FreeSpaceGrid::new(0.1, Vec2::ZERO, n, n, cells, vec![true; n * n]).unwrap();
+        let outline = outline_of_cells(&grid, |c| grid.is_free(c));
+        assert!(outline.len() <= 5, "{outline:?}");
+        let area = area2(&outline) / 2.0;
+        assert!((area - 2.1).abs() < 0.15, "area {area}");
     }
 
     #[test]
