@@ -332,4 +332,44 @@ mod tests {
         assert_eq!(value["agent"]["room"], json!(agent.room_id));
         assert_eq!(value["agent"]["region"], json!(agent.region_id));
     }
+
+    #[test]
+    fn the_planner_prompt_describes_every_key_the_prompt_form_uses() {
+        const PROMPT: &str = include_str!("../../../prompts/scene_graph.txt");
+        let mut graph = (*graph(2, 1)).clone();
+        // An object outside every room, so "outside rooms" appears too.
+        let mut stray = graph.objects[0].clone();
+        stray.id = "object_99".into();
+        stray.room_id.clear();
+        stray.region_id.clear();
+        graph.objects.push(stray);
+        let value: Value = serde_json::from_str(&to_json(&graph)).unwrap();
+        let is_id = |key: &str| {
+            ["object_", "region_", "room_", "frontier_"]
+                .iter()
+                .any(|p| ids::number(key, p).is_some())
+        };
+        let mut keys = std::collections::BTreeSet::new();
+        let mut stack = vec![&value];
+        while let Some(v) = stack.pop() {
+            if let Value::Object(map) = v {
+                for (key, child) in map {
+                    if !is_id(key) {
+                        keys.insert(key.clone());
+                    }
+                    stack.push(child);
+                }
+            }
+        }
+        assert!(
+            keys.contains("outside rooms") && keys.contains("near"),
+            "{keys:?}"
+        );
+        for key in keys {
+            assert!(
+                PROMPT.contains(&format!("\"{key}\"")),
+                "{key:?} is not described"
+            );
+        }
+    }
 }
