@@ -50,6 +50,10 @@ struct RunArgs {
     /// synth:A..B (simulator seeds), hm-eqa:DIR or open-eqa:FILE.json.
     #[arg(long)]
     dataset: Option<String>,
+    /// OpenEQA only: a JSON file mapping question_id to {"choices": [...], "answer": "B"};
+    /// the questions it names are asked as multiple choice and scored by exact match.
+    #[arg(long)]
+    choices: Option<PathBuf>,
     /// Planner backend of the in-process services (with --orchestrator: of the judge only).
     #[arg(long, value_enum, default_value_t = Planner::Heuristic)]
     planner: Planner,
@@ -131,6 +135,9 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         .dataset
         .context("--dataset is required (e.g. synth:0..49)")?;
     let mut specs = datasets::load(&dataset)?;
+    if let Some(path) = &args.choices {
+        specs = datasets::with_choices(specs, path)?;
+    }
     if let Some(shard) = args.shard {
         specs = shard.select(specs);
     }

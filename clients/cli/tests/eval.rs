@@ -24,7 +24,8 @@ const CONFIG: &str = "[sim.camera]\nwidth = 96\nheight = 72\n";
 fn eval_command(dir: &Path) -> Command {
     let mut command = Command::new(BIN);
     command
-        .args(["eval", "--dataset", "synth:0..0", "--shard", "0/3", "--workers", "2"])
+        .args(["eval", "--dataset", "synth:0..0", "--shard", "0/3"])
+        .args(["--workers", "2"])
         .args(["--max-steps", "1", "--out"])
         .arg(dir.join("results"))
         .arg("--config")
@@ -37,7 +38,8 @@ fn eval_command(dir: &Path) -> Command {
 /// The complete (newline-terminated) lines of the results file; a torn last line is left out,
 /// as the runner drops it on reopen.
 fn lines(dir: &Path) -> Vec<String> {
-    let text = std::fs::read_to_string(dir.join("results/episodes.shard-0-of-3.jsonl")).unwrap_or_default();
+    let text = std::fs::read_to_string(dir.join("results/episodes.shard-0-of-3.jsonl"))
+        .unwrap_or_default();
     let complete = text.rfind('\n').map_or("", |end| &text[..end]);
     complete.lines().map(str::to_owned).collect()
 }

@@ -191,6 +191,64 @@ pub fn open_eqa(path: &Path) -> Result<Vec<EpisodeSpec>, DatasetError> {
         .collect())
 }
 
+/// One question's options in an OpenEQA choices file.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ChoiceRow {
+    choices: Vec<String>,
+    /// The correct option's letter, `A` for the first.
+    answer: String,
+}
+
+/// Turns OpenEQA questions into multiple choice from a JSON file mapping OpenEQA's
+/// `question_id` to `{"choices": [...], "answer": "B"}`; questions the file leaves out stay
+/// open-vocabulary (graded by LLM-Match). Ids the dataset does not have are an error, so a
+/// choices file for another split is not silently ignored.
+pub fn with_choices(
+    mut specs: Vec<EpisodeSpec>,
+    path: &Path,
+) -> Result<Vec<EpisodeSpec>, DatasetError> {
+    let text = std::fs::read_to_string(path).map_err(|e| file_error(path, e))?;
+    let mut rows: HashMap<String, ChoiceRow> =
+        serde_json::from_str(&text).map_err(|e| file_error(path, e))?;
+    for spec in specs.iter_mut().filter(|s| s.dataset == "open-eqa") {
+        let question_id = spec.id.trim_start_matches("open-eqa-");
+        let Some(row) = rows.remove(question_id) else {
+            continue;
+        };
+        let letter = row.answer.trim().to_ascii_uppercase();
+        let index = match letter.as_bytes() {
+            [b] if b.is_ascii_uppercase() => usize::from(b - b'A'),
+            _ => usize::MAX,
+        };
+        let answer = row.choices.get(index).ok_or_else(|| {
+            file_error(
+                path,
+                format!(
+                    "{question_id}.answer: {:?} is not one of the {} choices' letters",
+                    row.answer,
+                    row.choices.len()
+                ),
+            )
+        })?;
+        spec.answer_text = Some(answer.clone());
+        spec.answer_key = Some(letter);
+        spec.choices = row.choices;
+    }
+    let mut unknown: Vec<String> = rows.into_keys().collect();
+    unknown.sort();
+    match unknown.first() {
+        Some(first) => Err(file_error(
+            path,
+            format!(
+                "{} question ids are not in the dataset (first: {first})",
+                unknown.len()
+            ),
+        )),
+        None => Ok(specs),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -239,6 +297,37 @@ mod tests {
         assert_eq!(extra.count(), 103);
         let ids: std::collections::HashSet<_> = specs.iter().map(|s| &s.id).collect();
         assert_eq!(ids.len(), specs.len(), "ids are unique");
+    }
+
+    #[test]
+    fn a_choices_file_makes_open_eqa_questions_multiple_choice() {
+        let specs = open_eqa(&shared("open-eqa/open-eqa-v0.json")).unwrap();
+        let first = specs[0].id.trim_start_matches("open-eqa-").to_owned();
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("choices.json");
+        let write = |text: String| std::fs::write(&path, text).unwrap();
+
+        write(format!(
+            r#"{{"{first}": {{"choices": ["red", "blue"], "answer": "b"}}}}"#
+        ));
+        let mixed = with_choices(specs.clone(), &path).unwrap();
+        assert_eq!(mixed[0].choices, ["red", "blue"]);
+        assert_eq!(mixed[0].answer_key.as_deref(), Some("B"));
+        assert_eq!(mixed[0].answer_text.as_deref(), Some("blue"));
+        // The others stay open-vocabulary.
+        assert!(mixed[1..].iter().all(|s| s.choices.is_empty()));
+
+        write(format!(
+            r#"{{"{first}": {{"choices": ["red"], "answer": "C"}}}}"#
+        ));
+        let error = with_choices(specs.clone(), &path).unwrap_err().to_string();
+        assert!(error.contains(&format!("{first}.answer")), "{error}");
+        write(r#"{"no-such-question": {"choices": ["a"], "answer": "A"}}"#.into());
+        let error = with_choices(specs, &path).unwrap_err().to_string();
+        assert!(
+            error.contains("not in the dataset (first: no-such-question)"),
+            "{error}"
+        );
     }
 
     #[test]
