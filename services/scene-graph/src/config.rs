@@ -33,6 +33,9 @@ pub struct SceneGraphConfig {
     pub object_min_observations: u32,
     /// Labels that are structure, not objects.
     pub object_ignored_labels: Vec<String>,
+    /// A segment whose voxels lie this much (fraction within one voxel) on voxels seen as
+    /// structure is a wall, floor or ceiling the segmenter mislabelled, and is no object.
+    pub object_structure_overlap: f32,
     /// Spacing of regions along the free-space skeleton, metres.
     pub region_spacing_m: f32,
     /// Skeleton cells with less clearance than this carry no region, metres.
@@ -68,6 +71,7 @@ impl Default for SceneGraphConfig {
             object_min_voxels: 8,
             object_min_observations: 2,
             object_ignored_labels: ["wall", "floor", "ceiling"].map(String::from).to_vec(),
+            object_structure_overlap: 0.8,
             region_spacing_m: 1.5,
             region_min_clearance_m: 0.2,
             room_clearance_min_m: 0.5,
@@ -106,6 +110,7 @@ impl SceneGraphConfig {
             ),
             ("object_relabel_overlap", self.object_relabel_overlap),
             ("object_merge_overlap", self.object_merge_overlap),
+            ("object_structure_overlap", self.object_structure_overlap),
         ];
         for (field, value) in fractions {
             if !(0.0..=1.0).contains(&value) {

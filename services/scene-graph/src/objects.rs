@@ -2,6 +2,8 @@
 //! associated to tracked objects by label and 3D box overlap. Instance ids are only used to
 //! group pixels within one frame, never across frames (segmenters renumber them). Same-label
 //! objects that come to overlap are merged; objects with too few voxels stay out of the graph.
+//! Voxels seen as structure (walls, floor, ceiling) are remembered too, so that a segment of
+//! structure the segmenter gave an object's label is recognised and not made an object.
 
 use std::collections::{BTreeMap, HashMap, HashSet};
 
@@ -128,6 +130,8 @@ pub struct ObjectsUpdate {
     pub segments: usize,
     pub created: usize,
     pub merged: usize,
+    /// Segments ignored as mislabelled structure.
+    pub structure: usize,
 }
 
 /// Every tracked object of a session.
@@ -135,18 +139,26 @@ pub struct ObjectsUpdate {
 pub struct ObjectMap {
     objects: BTreeMap<u32, TrackedObject>,
     next_id: u32,
+    /// Voxels seen with a structure label (`object_ignored_labels`).
+    structure: HashSet<IVec3>,
 }
 
 impl ObjectMap {
     /// Associates the frame's segments to objects (creating new ones), then merges duplicates.
     pub fn integrate(&mut self, frame: &FrameView<'_>, config: &SceneGraphConfig) -> ObjectsUpdate {
-        let segments = extract_segments(frame, config);
+        let (segments, structure) = extract_segments(frame, config);
+        self.structure.extend(structure);
         let mut update = ObjectsUpdate {
             segments: segments.len(),
             ..ObjectsUpdate::default()
         };
         let mut seen_this_frame = HashSet::new();
         for segment in segments {
+            if surface_overlap(&segment.voxels, &self.structure) >= config.object_structure_overlap
+            {
+                update.structure += 1;
+                continue;
+            }
             let bounds = voxel_bounds(&segment.voxels, config.object_voxel_size_m);
             let id = match self.associate(&segment, bounds, config) {
                 Some(id) => id,
@@ -306,7 +318,12 @@ fn voxel_bounds(voxels: &HashSet<IVec3>, voxel_size_m: f32) -> Aabb {
 
 /// Groups the frame's pixels by instance id, keeping only pixels whose four neighbours share
 /// the id (depth at segment borders often belongs to the background), and back-projects them.
-fn extract_segments(frame: &FrameView<'_>, config: &SceneGraphConfig) -> Vec<Segment> {
+/// Pixels with a structure label are returned apart, as voxels.
+fn extract_segments(
+    frame: &FrameView<'_>,
+    config: &SceneGraphConfig,
+) -> (Vec<Segment>, HashSet<IVec3>) {
+    let mut structure = HashSet::new();
     let k = frame.intrinsics;
     let (width, height) = (k.width, k.height);
     let stride = config.object_pixel_stride.max(1) as usize;
@@ -331,12 +348,13 @@ fn extract_segments(frame: &FrameView<'_>, config: &SceneGraphConfig) -> Vec<Seg
             let Some(label) = frame.instance_labels.get(&id) else {
                 continue;
             };
-            if config.object_ignored_labels.iter().any(|l| l == label) {
-                continue;
-            }
             let point_m = frame
                 .world_from_camera
                 .transform_point3(k.unproject(u, v, depth_m));
+            if config.object_ignored_labels.iter().any(|l| l == label) {
+                structure.insert((point_m / config.object_voxel_size_m).floor().as_ivec3());
+                continue;
+            }
             let (segment, point_sum, points) = by_id.entry(id).or_insert_with(|| {
                 (
                     Segment {
@@ -377,7 +395,7 @@ fn extract_segments(frame: &FrameView<'_>, config: &SceneGraphConfig) -> Vec<Seg
             .cmp(&b.label)
             .then(a.voxels.len().cmp(&b.voxels.len()).reverse())
     });
-    segments
+    (segments, structure)
 }
 
 /// The nearest of a few colour names a person would use, by distance in sRGB.
@@ -514,6 +532,40 @@ mod tests {
         centroids.sort_by(|a, b| a.x.total_cmp(&b.x));
         assert_eq!(centroids.len(), 2, "{centroids:?}");
         assert!((centroids[0].x - 0.25).abs() < 0.1 && (centroids[1].x - 1.25).abs() < 0.1);
+    }
+
+    #[test]
+    fn the_floor_seen_again_under_an_object_label_is_no_object() {
+        let chair = BoxObject::new(
+            Vec3::new(0.75, 0.75, 0.0),
+            Vec3::new(1.25, 1.25, 0.9),
+            "chair",
+            [186, 40, 40],
+        );
+        let center = Vec3::new(1.0, 1.0, 0.0);
+        let eyes = ring(center, 2.5, 4);
+        let k = intrinsics(120, 90);
+        let mut map = ObjectMap::default();
+        // Two laps round the chair; on the second the segmenter calls the floor a bed.
+        for lap in 0..2 {
+            for (i, eye) in eyes.iter().enumerate() {
+                let frame = (lap * eyes.len() + i) as u32;
+                let id = |box_index: usize| box_index as u32 + 1 + 10 * frame;
+                let mut decoded = render(
+                    std::slice::from_ref(&chair),
+                    look_at(*eye, center + Vec3::Z * 0.4),
+                    k,
+                    id,
+                );
+                if lap == 1 {
+                    decoded.instance_labels.insert(id(1), "bed".into());
+                }
+                let update = map.integrate(&decoded.view(), &config());
+                assert_eq!(update.structure, lap, "frame {frame}");
+            }
+        }
+        let labels: Vec<&str> = map.visible(&config()).map(|o| o.label()).collect();
+        assert_eq!(labels, ["chair"]);
     }
 
     #[test]
