@@ -1,21 +1,29 @@
 //! The heuristic baseline: a transparent rule-based planner over the same inputs a VLM gets, with
 //! no network and no model. It is a baseline, not a VLM; its replies say so and go through the
-//! same schema validation as a model's.
+//! same schema validation as a model's. It reads the scene graph only, never a simulator's truth.
 //!
+//! * Scope: the question's target (the labels it mentions, or its object phrase before the graph
+//!   holds that label) and the room type it names. Rooms are typed from their objects under a
+//!   small co-occurrence prior ([`ROOM_PRIORS`], which knows more room types than the label
+//!   vocabulary), else by their label; only objects in rooms of the named type count.
 //! * Answer: the question is classified (counting, existence, location, colour, state,
-//!   identification) and answered from the graph's labels, counts, colour names and rooms.
+//!   identification) and answered from the graph's labels, counts, mean colours, support
+//!   geometry ("what is on …") and room types.
 //! * Confidence rises only once the objects the answer rests on were seen from close by
-//!   (`closest_view_m <= close_view_m`); counting and "it is not there" also need every frontier
-//!   explored. State (on/off, open/closed) is not in the scene graph, so state questions stay
+//!   (`closest_view_m <= close_view_m`) or walked to; counting and "it is not there" also need
+//!   the named room found with no frontier opening onto it (the whole house when no room is
+//!   named). State (on/off, open/closed) is not in the scene graph, so state questions stay
 //!   unconfident: the baseline walks to the object but cannot read its state.
-//! * Action, room first: the nearest evidence object not yet seen from close by; else the
-//!   frontier whose linked objects are most related to the question under a small room
-//!   co-occurrence prior ([`ROOM_PRIORS`]); else the most related unvisited object. Actions already
-//!   in the history are avoided while others remain.
+//! * Action, room first: the nearest evidence object not yet verified; else an unvisited
+//!   frontier, those opening onto the named room first, then those whose linked objects relate
+//!   most to the question; else the most related unvisited object.
 
-use std::collections::BTreeSet;
+use std::{
+    collections::{BTreeMap, BTreeSet},
+    sync::LazyLock,
+};
 
-use grapheqa_proto::v1::{HistoryEntry, ObjectNode, PlanRequest, SceneGraph, planner_step::Step};
+use grapheqa_proto::v1::{FrontierNode, ObjectNode, PlanRequest, SceneGraph, planner_step::Step};
 use serde_json::{Value, json};
 
 use crate::{config::HeuristicConfig, schema::ActionSpace};
@@ -75,6 +83,7 @@ pub const ROOM_PRIORS: &[(&str, &[&str])] = &[
             "couch",
             "armchair",
             "tv",
+            "tv stand",
             "coffee table",
             "cushion",
             "rug",
@@ -110,11 +119,26 @@ pub const ROOM_PRIORS: &[(&str, &[&str])] = &[
     ("workshop", &["workbench", "tool", "toolbox", "drill"]),
     ("closet", &["clothes", "shoe", "hanger", "box"]),
     ("lobby", &["bench", "coat rack", "door"]),
+    (
+        "hallway",
+        &["coat rack", "shoe rack", "bench", "umbrella stand"],
+    ),
     ("staircase", &["stairs", "railing"]),
     ("patio", &["grill", "umbrella", "outdoor chair"]),
     ("porch", &["bench", "door"]),
     ("laboratory", &["microscope", "lab bench"]),
-    ("laundry room", &["washing machine", "dryer", "basket"]),
+    (
+        "laundry room",
+        &[
+            "washing machine",
+            "dryer",
+            "clothes dryer",
+            "basket",
+            "laundry basket",
+            "ironing board",
+            "towel",
+        ],
+    ),
 ];
 
 /// The word pairs treated as one.
@@ -124,6 +148,38 @@ const SYNONYMS: &[(&str, &str)] = &[
     ("television", "tv"),
     ("colour", "color"),
     ("wc", "toilet"),
+    ("corridor", "hallway"),
+    ("restroom", "bathroom"),
+    ("washroom", "bathroom"),
+];
+
+/// Colour names and their sRGB, as a person would name a mean colour; options are matched to
+/// an object's mean colour through these.
+const PALETTE: [(&str, [u8; 3]); 18] = [
+    ("white", [236, 236, 232]),
+    ("black", [34, 34, 36]),
+    ("gray", [128, 128, 130]),
+    ("grey", [128, 128, 130]),
+    ("silver", [192, 196, 202]),
+    ("brown", [134, 86, 48]),
+    ("dark brown", [78, 50, 30]),
+    ("beige", [214, 196, 160]),
+    ("red", [186, 40, 40]),
+    ("orange", [232, 128, 36]),
+    ("yellow", [232, 200, 48]),
+    ("green", [60, 156, 64]),
+    ("dark green", [34, 92, 44]),
+    ("blue", [44, 84, 196]),
+    ("dark blue", [28, 38, 104]),
+    ("light blue", [150, 192, 232]),
+    ("pink", [232, 150, 184]),
+    ("purple", [118, 58, 150]),
+];
+
+/// The words of [`PALETTE`]'s names, left out of object phrases ("the white towel").
+const COLOUR_WORDS: [&str; 16] = [
+    "white", "black", "gray", "grey", "silver", "brown", "dark", "beige", "red", "orange",
+    "yellow", "green", "blue", "light", "pink", "purple",
 ];
 
 const NUMBER_WORDS: [&str; 13] = [
@@ -183,10 +239,20 @@ fn first_mention(text: &[String], phrase: &str) -> usize {
         .unwrap_or(usize::MAX)
 }
 
-fn room_types_of(label: &str) -> impl Iterator<Item = &'static str> + '_ {
+/// [`ROOM_PRIORS`] with its object labels normalised, so "clothes dryer" meets a graph's
+/// "Clothes Dryers".
+static NORMALISED_PRIORS: LazyLock<Vec<(&'static str, BTreeSet<String>)>> = LazyLock::new(|| {
     ROOM_PRIORS
         .iter()
-        .filter(move |(_, objects)| objects.contains(&label))
+        .map(|(room, objects)| (*room, objects.iter().map(|o| normalise(o)).collect()))
+        .collect()
+});
+
+/// The room types whose prior holds `label` (normalised).
+fn room_types_of(label: &str) -> impl Iterator<Item = &'static str> + '_ {
+    NORMALISED_PRIORS
+        .iter()
+        .filter(move |(_, objects)| objects.contains(label))
         .map(|(room, _)| *room)
 }
 
@@ -299,8 +365,9 @@ struct Conclusion<'g> {
     choice: Option<usize>,
     explanation: String,
     evidence: Vec<&'g ObjectNode>,
-    /// Whether the answer needs the whole house explored (counts, absence).
-    needs_complete_map: bool,
+    /// Whether the answer needs the question's scope (its room, else the house) fully explored:
+    /// counts and absence.
+    needs_scope_explored: bool,
     /// Whether the answer can be read from the graph at all.
     observable: bool,
 }
@@ -337,24 +404,128 @@ fn nearest_named<'g>(
         .min_by(|a, b| a.2.total_cmp(&b.2))
 }
 
-/// The rule-based planner.
-#[derive(Debug, Clone)]
-pub struct Heuristic {
-    config: HeuristicConfig,
+/// The objects resting on `support`: their bottom within a hand's breadth of its top and their
+/// centre over its footprint.
+fn resting_on<'g>(graph: &'g SceneGraph, support: &ObjectNode) -> Vec<&'g ObjectNode> {
+    const MARGIN_M: f64 = 0.1;
+    let Some(base) = support.bounding_box.as_ref() else {
+        return Vec::new();
+    };
+    let (Some(lo), Some(hi)) = (base.min, base.max) else {
+        return Vec::new();
+    };
+    graph
+        .objects
+        .iter()
+        .filter(|o| o.id != support.id)
+        .filter(|o| {
+            let (Some(c), Some(bottom)) = (o.centroid, o.bounding_box.and_then(|b| b.min)) else {
+                return false;
+            };
+            c.x >= lo.x - MARGIN_M
+                && c.x <= hi.x + MARGIN_M
+                && c.y >= lo.y - MARGIN_M
+                && c.y <= hi.y + MARGIN_M
+                && c.z > hi.z - MARGIN_M
+                && (bottom.z - hi.z).abs() <= 2.0 * MARGIN_M
+        })
+        .collect()
 }
 
-impl Heuristic {
-    pub fn new(config: HeuristicConfig) -> Self {
-        Self { config }
-    }
+/// The question's object phrase, without colour words: the words after the first determiner up
+/// to a preposition or verb ("Is there a tv stand in the living room?" → "tv stand", "Where is
+/// the white towel?" → "towel"). It names the target even before the graph holds the label.
+fn object_phrase(question: &[String]) -> Option<String> {
+    const DETERMINERS: [&str; 5] = ["a", "an", "the", "many", "any"];
+    const ENDS: [&str; 20] = [
+        "in", "on", "at", "of", "by", "near", "next", "between", "are", "is", "there", "turned",
+        "switched", "open", "closed", "located", "with", "under", "above", "inside",
+    ];
+    let start = question
+        .iter()
+        .position(|w| DETERMINERS.contains(&w.as_str()))?
+        + 1;
+    let phrase: Vec<&str> = question[start..]
+        .iter()
+        .map(String::as_str)
+        .take_while(|w| !ENDS.contains(w))
+        .filter(|w| !COLOUR_WORDS.contains(w))
+        .collect();
+    (!phrase.is_empty()).then(|| phrase.join(" "))
+}
 
-    fn close(&self, object: &ObjectNode) -> bool {
-        object.closest_view_m > 0.0 && object.closest_view_m <= self.config.close_view_m
-    }
+/// The colour a question qualifies its object with ("the white towel"), longest name first.
+fn question_colour(question: &[String]) -> Option<&'static str> {
+    PALETTE
+        .iter()
+        .map(|(name, _)| *name)
+        .filter(|name| mentions(question, name))
+        .max_by_key(|name| name.len())
+}
 
-    /// The reply, as the JSON a model would send; the caller validates it like any reply.
-    pub fn plan(&self, request: &PlanRequest, graph: &SceneGraph, space: &ActionSpace) -> String {
+/// The usable option naming the colour nearest to `rgb`, when options name colours.
+fn nearest_colour_option(choices: &[String], rgb: [u32; 3]) -> Option<usize> {
+    let distance = |p: [u8; 3]| -> u32 {
+        (0..3)
+            .map(|c| rgb[c].abs_diff(u32::from(p[c])).pow(2))
+            .sum()
+    };
+    choices
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| usable(c))
+        .filter_map(|(i, c)| {
+            let text = normalise(c);
+            PALETTE
+                .iter()
+                .find(|(name, _)| text == *name)
+                .map(|(_, p)| (i, distance(*p)))
+        })
+        .min_by_key(|(_, d)| *d)
+        .map(|(i, _)| i)
+}
+
+/// The best room type for a room holding `labels` among `candidates`, with its prior score.
+fn best_room_type<'c>(
+    labels: &[String],
+    candidates: impl IntoIterator<Item = &'c str>,
+) -> Option<(&'c str, f64)> {
+    let types: Vec<Vec<&str>> = labels.iter().map(|l| room_types_of(l).collect()).collect();
+    let mut best: Option<(&str, f64)> = None;
+    for room in candidates {
+        let room_norm = normalise(room);
+        // An object typical of few room types is stronger evidence.
+        let score: f64 = types
+            .iter()
+            .filter(|t| t.contains(&room_norm.as_str()))
+            .map(|t| 1.0 / t.len() as f64)
+            .sum();
+        if score > 0.0 && best.is_none_or(|(_, s)| score > s) {
+            best = Some((room, score));
+        }
+    }
+    best
+}
+
+/// What the question is about, read from its words and the graph.
+struct Scope<'g> {
+    /// The labels the question mentions, what it asks about first.
+    targets: Vec<String>,
+    /// The room type the question names, if any.
+    room: Option<String>,
+    /// Room id → type: from the room's objects under [`ROOM_PRIORS`] (which knows more room
+    /// types than the label vocabulary), else its label.
+    room_types: BTreeMap<&'g str, String>,
+    /// Rooms of the question's type.
+    rooms: BTreeSet<&'g str>,
+    /// Ids the history already went to.
+    visited: BTreeSet<&'g str>,
+}
+
+impl<'g> Scope<'g> {
+    fn new(request: &'g PlanRequest, graph: &'g SceneGraph) -> Self {
         let question = words(&request.question);
+        let phrase = object_phrase(&question);
         let mut vocabulary: BTreeSet<String> =
             graph.objects.iter().map(|o| normalise(&o.label)).collect();
         vocabulary.extend(
@@ -362,12 +533,28 @@ impl Heuristic {
                 .iter()
                 .flat_map(|(_, objects)| objects.iter().map(|o| (*o).to_owned())),
         );
+        vocabulary.extend(phrase.clone());
+        let room_names: BTreeSet<String> = graph
+            .rooms
+            .iter()
+            .map(|r| normalise(&r.label))
+            .filter(|l| !l.is_empty())
+            .chain(ROOM_PRIORS.iter().map(|(room, _)| (*room).to_owned()))
+            .collect();
+        // The room the question names first ("the door between the kitchen and the hallway").
+        let room = room_names
+            .iter()
+            .filter(|r| mentions(&question, r))
+            .min_by_key(|r| first_mention(&question, r))
+            .cloned();
         // The labels the question mentions, in the order it mentions them; a label inside a
-        // longer one ("table" in "dining table") is dropped. The first is what the question asks
-        // about ("How many chairs are at the dining table?" counts chairs).
+        // longer one ("table" in "dining table") and the room's name are dropped. The first is
+        // what the question asks about ("How many chairs are at the dining table?" counts
+        // chairs).
         let mentioned: Vec<String> = vocabulary
             .into_iter()
             .filter(|l| mentions(&question, l))
+            .filter(|l| room.as_deref().is_none_or(|r| !mentions(&words(r), l)))
             .collect();
         let mut targets: Vec<String> = mentioned
             .iter()
@@ -379,60 +566,150 @@ impl Heuristic {
             .cloned()
             .collect();
         targets.sort_by_key(|t| first_mention(&question, t));
-        let room_names: BTreeSet<String> = graph
+        let room_types: BTreeMap<&str, String> = graph
             .rooms
             .iter()
-            .map(|r| normalise(&r.label))
-            .filter(|l| !l.is_empty())
-            .chain(ROOM_PRIORS.iter().map(|(room, _)| (*room).to_owned()))
+            .map(|r| {
+                let labels: Vec<String> = graph
+                    .objects
+                    .iter()
+                    .filter(|o| o.room_id == r.id)
+                    .map(|o| normalise(&o.label))
+                    .collect();
+                let inferred = best_room_type(&labels, ROOM_PRIORS.iter().map(|(t, _)| *t));
+                (
+                    r.id.as_str(),
+                    inferred.map_or_else(|| normalise(&r.label), |(t, _)| t.to_owned()),
+                )
+            })
             .collect();
-        let question_room = room_names.iter().find(|r| mentions(&question, r)).cloned();
-        // Objects in the question's room when it names one whose label the graph carries.
-        let rooms_named: BTreeSet<&str> = graph
-            .rooms
+        let rooms = room_types
             .iter()
-            .filter(|r| question_room.as_deref() == Some(normalise(&r.label).as_str()))
-            .map(|r| r.id.as_str())
+            .filter(|(_, t)| room.as_ref() == Some(*t))
+            .map(|(id, _)| *id)
             .collect();
-        let in_scope =
-            |o: &&ObjectNode| rooms_named.is_empty() || rooms_named.contains(o.room_id.as_str());
-        let matching: Vec<&ObjectNode> = graph
+        let visited = request
+            .history
+            .iter()
+            .filter_map(|h| h.action.as_ref()?.step.as_ref())
+            .map(|step| match step {
+                Step::GotoObject(s) => s.object_id.as_str(),
+                Step::GotoFrontier(s) => s.frontier_id.as_str(),
+            })
+            .collect();
+        Self {
+            targets,
+            room,
+            room_types,
+            rooms,
+            visited,
+        }
+    }
+
+    /// Whether `object` lies where the question asks (its room, or anywhere when it names none).
+    fn holds(&self, object: &ObjectNode) -> bool {
+        self.room.is_none() || self.rooms.contains(object.room_id.as_str())
+    }
+
+    fn room_type(&self, room_id: &str) -> &str {
+        self.room_types.get(room_id).map_or("", String::as_str)
+    }
+
+    /// Whether `frontier` opens onto the question's room: in one of its rooms, or near one of
+    /// their regions.
+    fn borders_room(&self, graph: &SceneGraph, frontier: &FrontierNode) -> bool {
+        const NEAR_M: f64 = 2.0;
+        if self.rooms.contains(frontier.room_id.as_str()) {
+            return true;
+        }
+        let at = frontier.position.unwrap_or_default();
+        graph
+            .regions
+            .iter()
+            .filter(|r| self.rooms.contains(r.room_id.as_str()))
+            .any(|r| {
+                let p = r.position.unwrap_or_default();
+                (p.x - at.x).hypot(p.y - at.y) <= NEAR_M
+            })
+    }
+
+    /// Whether all of the question's scope is explored: its room found with no frontier opening
+    /// onto it, or (no room named) no frontier left.
+    fn explored(&self, graph: &SceneGraph) -> bool {
+        match self.room {
+            None => graph.frontiers.is_empty(),
+            Some(_) => {
+                !self.rooms.is_empty()
+                    && !graph.frontiers.iter().any(|f| self.borders_room(graph, f))
+            }
+        }
+    }
+}
+
+/// The rule-based planner.
+#[derive(Debug, Clone)]
+pub struct Heuristic {
+    config: HeuristicConfig,
+}
+
+impl Heuristic {
+    pub fn new(config: HeuristicConfig) -> Self {
+        Self { config }
+    }
+
+    /// Seen from close by, or walked to already (as close as the agent gets).
+    fn verified(&self, object: &ObjectNode, scope: &Scope<'_>) -> bool {
+        (object.closest_view_m > 0.0 && object.closest_view_m <= self.config.close_view_m)
+            || scope.visited.contains(object.id.as_str())
+    }
+
+    /// The reply, as the JSON a model would send; the caller validates it like any reply.
+    pub fn plan(&self, request: &PlanRequest, graph: &SceneGraph, space: &ActionSpace) -> String {
+        let scope = Scope::new(request, graph);
+        let colour = question_colour(&words(&request.question));
+        let mut matching: Vec<&ObjectNode> = graph
             .objects
             .iter()
-            .filter(|o| targets.first() == Some(&normalise(&o.label)))
-            .filter(in_scope)
+            .filter(|o| scope.targets.first() == Some(&normalise(&o.label)))
+            .filter(|o| scope.holds(o))
             .collect();
+        // "The white towel": the matching objects of that colour, when the graph has any.
+        if let Some(colour) = colour
+            && matching.iter().any(|o| normalise(&o.color_name) == colour)
+        {
+            matching.retain(|o| normalise(&o.color_name) == colour);
+        }
 
         let kind = classify(&request.question, &request.choices);
-        let conclusion = self.conclude(kind, request, graph, &matching, in_scope);
+        let conclusion = self.conclude(kind, request, graph, &matching, &scope);
 
-        // No frontier left means the house is explored, unless no graph was sent at all.
-        let no_frontiers = request.scene_graph.is_some() && graph.frontiers.is_empty();
-        let all_close =
-            !conclusion.evidence.is_empty() && conclusion.evidence.iter().all(|o| self.close(o));
+        // Without a graph nothing counts as explored.
+        let explored = request.scene_graph.is_some() && scope.explored(graph);
+        let all_verified = !conclusion.evidence.is_empty()
+            && conclusion.evidence.iter().all(|o| self.verified(o, &scope));
         let (confidence, reason) = if !conclusion.observable || conclusion.choice.is_none() {
             (
                 self.config.unseen_confidence,
                 "the scene graph does not hold this answer",
             )
         } else if conclusion.evidence.is_empty() {
-            if no_frontiers {
+            if explored {
                 (
                     self.config.verified_confidence,
-                    "the whole house is explored and the target was never seen",
+                    "the question's room (or house) is explored and the target was never seen",
                 )
             } else {
                 (
                     self.config.unseen_confidence,
-                    "the target is not in the graph yet and unexplored space remains",
+                    "the target is not in the graph yet and the question's room (or house) is not explored",
                 )
             }
-        } else if all_close && (!conclusion.needs_complete_map || no_frontiers) {
+        } else if all_verified && (!conclusion.needs_scope_explored || explored) {
             (
                 self.config.verified_confidence,
                 "every object the answer rests on was seen from close by",
             )
-        } else if all_close {
+        } else if all_verified {
             (
                 self.config.distant_confidence,
                 "more instances may lie in unexplored space",
@@ -461,8 +738,8 @@ impl Heuristic {
             "scene_graph_description": format!(
                 "{} rooms, {} objects, {} frontiers; question targets: {}{}.",
                 graph.rooms.len(), graph.objects.len(), graph.frontiers.len(),
-                if targets.is_empty() { "none recognised".to_owned() } else { targets.join(", ") },
-                question_room.as_ref().map(|r| format!(" in the {r}")).unwrap_or_default(),
+                if scope.targets.is_empty() { "none recognised".to_owned() } else { scope.targets.join(", ") },
+                scope.room.as_ref().map(|r| format!(" in the {r} ({} found)", scope.rooms.len())).unwrap_or_default(),
             ),
             "answer": {
                 "explanation_answer": format!("Heuristic baseline ({kind:?} question): {}", conclusion.explanation),
@@ -473,14 +750,7 @@ impl Heuristic {
             },
         });
         if space.offers_objects() || space.offers_frontiers() {
-            let step = self.next_step(
-                graph,
-                space,
-                &request.history,
-                &conclusion.evidence,
-                &targets,
-                question_room.as_deref(),
-            );
+            let step = self.next_step(graph, space, &scope, &conclusion.evidence);
             reply["steps"] = json!(step.into_iter().collect::<Vec<_>>());
         }
         reply.to_string()
@@ -492,29 +762,21 @@ impl Heuristic {
         request: &PlanRequest,
         graph: &'g SceneGraph,
         matching: &[&'g ObjectNode],
-        in_scope: impl Fn(&&ObjectNode) -> bool,
+        scope: &Scope<'_>,
     ) -> Conclusion<'g> {
         let choices = &request.choices;
         let find = |pred: &dyn Fn(&str) -> bool| choices.iter().position(|c| usable(c) && pred(c));
-        let room_label = |room_id: &str| {
-            graph
-                .rooms
-                .iter()
-                .find(|r| r.id == room_id)
-                .map(|r| normalise(&r.label))
-                .unwrap_or_default()
-        };
         let mut conclusion = Conclusion {
             choice: None,
             explanation: String::new(),
             evidence: matching.to_vec(),
-            needs_complete_map: false,
+            needs_scope_explored: false,
             observable: true,
         };
         match kind {
             Kind::Counting => {
                 let n = matching.len();
-                conclusion.needs_complete_map = true;
+                conclusion.needs_scope_explored = true;
                 conclusion.choice = find(&|c| number_of(c) == Some(n)).or_else(|| {
                     choices
                         .iter()
@@ -528,7 +790,7 @@ impl Heuristic {
             }
             Kind::Existence => {
                 let found = !matching.is_empty();
-                conclusion.needs_complete_map = !found;
+                conclusion.needs_scope_explored = !found;
                 let yes = |c: &str| c.trim().to_lowercase().starts_with("yes");
                 conclusion.choice = if found {
                     find(&yes)
@@ -543,11 +805,18 @@ impl Heuristic {
             }
             Kind::Location => {
                 if let Some(object) = matching.first() {
-                    let room = room_label(&object.room_id);
-                    let text = |c: &str| normalise(c);
-                    conclusion.choice = (!room.is_empty())
-                        .then(|| find(&|c| mentions(&words(c), &room) || text(c) == room))
-                        .flatten();
+                    // The room's type from its objects, else its label.
+                    let label = graph
+                        .rooms
+                        .iter()
+                        .find(|r| r.id == object.room_id)
+                        .map(|r| normalise(&r.label))
+                        .unwrap_or_default();
+                    let room = scope.room_type(&object.room_id).to_owned();
+                    conclusion.choice = [&room, &label]
+                        .into_iter()
+                        .filter(|r| !r.is_empty())
+                        .find_map(|r| find(&|c| mentions(&words(c), r) || normalise(c) == *r));
                     conclusion.evidence = vec![object];
                     // "Next to the TV": the option naming the object nearest the target.
                     if conclusion.choice.is_none()
@@ -565,18 +834,28 @@ impl Heuristic {
                         "{} is in {} ({})",
                         object.id,
                         object.room_id,
-                        if room.is_empty() { "unlabelled" } else { &room }
+                        if room.is_empty() { "untyped" } else { &room }
                     );
                 } else {
                     conclusion.explanation = "the object is not in the graph yet".into();
                 }
             }
             Kind::Colour => {
-                if let Some(object) = matching.iter().find(|o| !o.color_name.is_empty()) {
+                // The most observed instance: its mean colour is the steadiest.
+                if let Some(object) = matching
+                    .iter()
+                    .filter(|o| !o.color_name.is_empty())
+                    .max_by_key(|o| o.observation_count)
+                {
                     let colour = normalise(&object.color_name);
-                    conclusion.choice = find(&|c| mentions(&words(c), &colour));
+                    conclusion.choice = find(&|c| normalise(c) == colour).or_else(|| {
+                        nearest_colour_option(
+                            choices,
+                            [object.color_r, object.color_g, object.color_b],
+                        )
+                    });
                     conclusion.evidence = vec![object];
-                    conclusion.explanation = format!("{} is {colour}", object.id);
+                    conclusion.explanation = format!("{} looks {colour}", object.id);
                 } else {
                     conclusion.explanation =
                         "no matching object with a colour is in the graph".into();
@@ -589,6 +868,32 @@ impl Heuristic {
                         .into();
             }
             Kind::Identification => {
+                // "What is on the table?": the option naming what rests on the target.
+                if let Some(support) = matching.first() {
+                    let on = resting_on(graph, support);
+                    let named = choices
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, c)| usable(c))
+                        .find_map(|(i, c)| {
+                            let text = words(c);
+                            let items: Vec<&'g ObjectNode> = on
+                                .iter()
+                                .copied()
+                                .filter(|o| mentions(&text, &normalise(&o.label)))
+                                .collect();
+                            (!items.is_empty()).then_some((i, items))
+                        });
+                    if let Some((i, items)) = named {
+                        conclusion.choice = Some(i);
+                        conclusion.explanation = format!(
+                            "{} ({}) rests on {} ({})",
+                            items[0].id, items[0].label, support.id, support.label
+                        );
+                        conclusion.evidence = std::iter::once(*support).chain(items).collect();
+                        return conclusion;
+                    }
+                }
                 // The option whose label is present (in the question's room when it names one).
                 let present: Vec<(usize, &'g ObjectNode)> = choices
                     .iter()
@@ -599,7 +904,7 @@ impl Heuristic {
                         graph
                             .objects
                             .iter()
-                            .filter(|o| in_scope(o))
+                            .filter(|o| scope.holds(o))
                             .find(|o| {
                                 let l = normalise(&o.label);
                                 !l.is_empty() && (l == label || mentions(&words(c), &l))
@@ -632,19 +937,12 @@ impl Heuristic {
         &self,
         graph: &SceneGraph,
         space: &ActionSpace,
-        history: &[HistoryEntry],
+        scope: &Scope<'_>,
         evidence: &[&ObjectNode],
-        targets: &[String],
-        question_room: Option<&str>,
     ) -> Option<Value> {
-        let visited: BTreeSet<&str> = history
-            .iter()
-            .filter_map(|h| h.action.as_ref()?.step.as_ref())
-            .map(|step| match step {
-                Step::GotoObject(s) => s.object_id.as_str(),
-                Step::GotoFrontier(s) => s.frontier_id.as_str(),
-            })
-            .collect();
+        let targets = &scope.targets;
+        let question_room = scope.room.as_deref();
+        let visited = &scope.visited;
         let agent = graph
             .agent
             .as_ref()
@@ -670,24 +968,22 @@ impl Heuristic {
             }))
         };
 
-        // 1. Verify the evidence from close by, nearest first.
+        // 1. Verify the evidence from close by, nearest first; an object already walked to is
+        //    as close as the agent gets.
         let mut unverified: Vec<&&ObjectNode> = evidence
             .iter()
-            .filter(|o| !self.close(o) && space.room_of(&o.id).is_some())
+            .filter(|o| !self.verified(o, scope) && space.room_of(&o.id).is_some())
             .collect();
         unverified.sort_by(|a, b| distance(a.centroid).total_cmp(&distance(b.centroid)));
-        let pick = unverified
-            .iter()
-            .find(|o| !visited.contains(o.id.as_str()))
-            .or(unverified.first());
-        if let Some(object) = pick {
+        if let Some(object) = unverified.first() {
             return object_step(
                 object,
                 "is what the answer rests on and has not been seen from close by",
             );
         }
 
-        // 2. The frontier whose linked objects relate most to the question.
+        // 2. A frontier: unvisited first, then those opening onto the question's room, then
+        //    those whose linked objects relate most to the question, then the larger and nearer.
         let label_of = |id: &str| {
             graph
                 .objects
@@ -695,7 +991,7 @@ impl Heuristic {
                 .find(|o| o.id == id)
                 .map(|o| normalise(&o.label))
         };
-        let score = |f: &grapheqa_proto::v1::FrontierNode| {
+        let score = |f: &FrontierNode| {
             f.object_ids
                 .iter()
                 .filter_map(|id| label_of(id))
@@ -706,6 +1002,11 @@ impl Heuristic {
         frontiers.sort_by(|a, b| {
             (visited.contains(a.id.as_str()))
                 .cmp(&visited.contains(b.id.as_str()))
+                .then(
+                    scope
+                        .borders_room(graph, b)
+                        .cmp(&scope.borders_room(graph, a)),
+                )
                 .then(score(b).total_cmp(&score(a)))
                 .then(b.unexplored_area_m2.total_cmp(&a.unexplored_area_m2))
                 .then(distance(a.position).total_cmp(&distance(b.position)))
@@ -718,8 +1019,9 @@ impl Heuristic {
                 .collect();
             return Some(json!({
                 "explanation_frontier": format!(
-                    "{} links to {} (relatedness {:.1}) and borders {:.1} m2 unexplored.",
+                    "{} {}links to {} (relatedness {:.1}) and borders {:.1} m2 unexplored.",
                     frontier.id,
+                    if scope.borders_room(graph, frontier) { "opens onto the question's room, " } else { "" },
                     if linked.is_empty() { "no objects".to_owned() } else { linked.join(", ") },
                     score(frontier),
                     frontier.unexplored_area_m2,
@@ -753,22 +1055,7 @@ impl Heuristic {
     /// send; `None` when no object is evidence for any allowed label.
     pub fn label_room(&self, object_labels: &[String], vocabulary: &[String]) -> Option<String> {
         let labels: Vec<String> = object_labels.iter().map(|l| normalise(l)).collect();
-        let mut best: Option<(&String, f64)> = None;
-        for room in vocabulary {
-            let room_norm = normalise(room);
-            let mut score = 0.0;
-            for label in &labels {
-                let types: Vec<&str> = room_types_of(label).collect();
-                if types.contains(&room_norm.as_str()) {
-                    // An object typical of few room types is stronger evidence.
-                    score += 1.0 / types.len() as f64;
-                }
-            }
-            if score > 0.0 && best.is_none_or(|(_, s)| score > s) {
-                best = Some((room, score));
-            }
-        }
-        let (label, score) = best?;
+        let (label, score) = best_room_type(&labels, vocabulary.iter().map(String::as_str))?;
         Some(
             json!({
                 "reasoning": format!("Heuristic baseline: object prior score {score:.2} for {label}."),
@@ -842,5 +1129,267 @@ mod tests {
         assert_eq!(label(&["bed", "lamp"]).as_deref(), Some("bedroom"));
         assert_eq!(label(&["Sofa", "tv"]).as_deref(), Some("living room"));
         assert_eq!(label(&["spaceship"]), None);
+    }
+
+    use grapheqa_proto::v1::{
+        Box3, FrontierNode, GotoObjectStep, PlannerStep, RegionNode, RoomNode, Vec3,
+    };
+
+    fn v(x: f64, y: f64, z: f64) -> Vec3 {
+        Vec3 { x, y, z }
+    }
+
+    /// An object of `size_m` centred at (x, y, z), seen from 3 m away.
+    fn object(id: &str, label: &str, room: &str, at: [f64; 3], size_m: f64) -> ObjectNode {
+        let h = size_m / 2.0;
+        ObjectNode {
+            id: id.into(),
+            label: label.into(),
+            centroid: Some(v(at[0], at[1], at[2])),
+            bounding_box: Some(Box3 {
+                min: Some(v(at[0] - h, at[1] - h, at[2] - h)),
+                max: Some(v(at[0] + h, at[1] + h, at[2] + h)),
+            }),
+            color_name: "gray".into(),
+            color_r: 128,
+            color_g: 128,
+            color_b: 130,
+            observation_count: 5,
+            closest_view_m: 3.0,
+            room_id: room.into(),
+            ..Default::default()
+        }
+    }
+
+    fn room(id: &str, label: &str, x: f64) -> RoomNode {
+        RoomNode {
+            id: id.into(),
+            label: label.into(),
+            centroid: Some(v(x, 0.0, 0.0)),
+            ..Default::default()
+        }
+    }
+
+    fn region(id: &str, room: &str, x: f64) -> RegionNode {
+        RegionNode {
+            id: id.into(),
+            position: Some(v(x, 0.0, 0.0)),
+            room_id: room.into(),
+            ..Default::default()
+        }
+    }
+
+    fn frontier(id: &str, x: f64) -> FrontierNode {
+        FrontierNode {
+            id: id.into(),
+            position: Some(v(x, 0.0, 0.0)),
+            unexplored_area_m2: 4.0,
+            ..Default::default()
+        }
+    }
+
+    /// A living room at x = 0 (couch, tv) and, at x = 6, a room the label vocabulary called
+    /// a bathroom that holds a washing machine and a dryer (a laundry room) with a towel.
+    fn house() -> SceneGraph {
+        SceneGraph {
+            version: 1,
+            rooms: vec![
+                room("room_0", "living room", 0.0),
+                room("room_1", "bathroom", 6.0),
+            ],
+            regions: vec![
+                region("region_0", "room_0", 0.0),
+                region("region_1", "room_1", 6.0),
+            ],
+            objects: vec![
+                object("object_0", "couch", "room_0", [0.0, 1.0, 0.4], 0.8),
+                object("object_1", "tv", "room_0", [0.5, -1.0, 0.9], 0.5),
+                object(
+                    "object_2",
+                    "washing machine",
+                    "room_1",
+                    [6.0, 1.0, 0.4],
+                    0.8,
+                ),
+                object("object_3", "clothes dryer", "room_1", [6.8, 1.0, 0.4], 0.8),
+                object("object_4", "towel", "room_1", [6.0, -1.0, 0.9], 0.3),
+            ],
+            frontiers: vec![frontier("frontier_0", 12.0)],
+            agent: Some(grapheqa_proto::v1::AgentNode {
+                position: Some(v(0.0, 0.0, 0.0)),
+                ..Default::default()
+            }),
+            ..Default::default()
+        }
+    }
+
+    /// The baseline's answer letter, confidence and first step for `question`.
+    fn ask(
+        graph: &SceneGraph,
+        question: &str,
+        choices: &[&str],
+        history: Vec<HistoryEntry>,
+    ) -> (String, f64, Value) {
+        let choices: Vec<String> = choices.iter().map(|c| (*c).to_owned()).collect();
+        let request = PlanRequest {
+            question: question.into(),
+            choices: choices.clone(),
+            scene_graph: Some(graph.clone()),
+            history,
+            ..Default::default()
+        };
+        let space = ActionSpace::new(graph, &choices).unwrap();
+        let reply: Value = serde_json::from_str(
+            &Heuristic::new(HeuristicConfig::default()).plan(&request, graph, &space),
+        )
+        .unwrap();
+        (
+            reply["answer"]["answer"].as_str().unwrap().to_owned(),
+            reply["answer"]["confidence_level"].as_f64().unwrap(),
+            reply["steps"][0].clone(),
+        )
+    }
+
+    use grapheqa_proto::v1::HistoryEntry;
+
+    #[test]
+    fn object_phrases_name_the_target_without_colours() {
+        let phrase = |q: &str| object_phrase(&words(q));
+        assert_eq!(
+            phrase("Is there a tv stand in the living room?").as_deref(),
+            Some("tv stand")
+        );
+        assert_eq!(
+            phrase("How many towels are there in the bathroom?").as_deref(),
+            Some("towel")
+        );
+        assert_eq!(
+            phrase("Where is the white towel?").as_deref(),
+            Some("towel")
+        );
+        assert_eq!(
+            phrase("Is the lamp in the dining room turned on?").as_deref(),
+            Some("lamp")
+        );
+        assert_eq!(
+            question_colour(&words("Where is the dark blue pillow?")),
+            Some("dark blue")
+        );
+    }
+
+    #[test]
+    fn only_the_named_room_counts_and_rooms_are_typed_by_their_objects() {
+        let graph = house();
+        let yes_no = ["Yes", "No", "(Do not choose this option)"];
+        // The tv is in the living room, not the bathroom: no, but the house is not explored.
+        let (answer, confidence, _) =
+            ask(&graph, "Is there a tv in the bathroom?", &yes_no, vec![]);
+        assert_eq!(answer, "B");
+        assert!(confidence < 0.9, "{confidence}");
+        // room_1 is typed a laundry room from its machines, whatever its label says.
+        let (answer, _, _) = ask(
+            &graph,
+            "Where is the towel?",
+            &["In the bathroom", "In the laundry room", "In the kitchen"],
+            vec![],
+        );
+        assert_eq!(answer, "B");
+        let (answer, _, _) = ask(
+            &graph,
+            "How many towels are there in the laundry room?",
+            &["None", "One", "Two"],
+            vec![],
+        );
+        assert_eq!(answer, "B");
+        // The tv stand is not in the graph's labels yet: its phrase still names it, so the tv
+        // does not stand in for it.
+        let (answer, _, _) = ask(
+            &graph,
+            "Is there a tv stand in the living room?",
+            &yes_no,
+            vec![],
+        );
+        assert_eq!(answer, "B");
+    }
+
+    #[test]
+    fn absence_is_confident_once_the_named_room_has_no_frontier() {
+        let mut graph = house();
+        let yes_no = ["Yes", "No"];
+        // The frontier opens onto the living room: keep exploring, towards it.
+        graph.frontiers = vec![frontier("frontier_0", 1.0), frontier("frontier_1", 12.0)];
+        let (answer, confidence, step) = ask(
+            &graph,
+            "Is there a bed in the living room?",
+            &yes_no,
+            vec![],
+        );
+        assert_eq!((answer.as_str(), confidence < 0.9), ("B", true));
+        assert_eq!(step["frontier_id"], "frontier_0", "{step}");
+        // Only a frontier far from it: the living room is explored, and has no bed.
+        graph.frontiers = vec![frontier("frontier_1", 12.0)];
+        let (answer, confidence, _) = ask(
+            &graph,
+            "Is there a bed in the living room?",
+            &yes_no,
+            vec![],
+        );
+        assert_eq!(answer, "B");
+        assert!(confidence >= 0.9, "{confidence}");
+        // A room the graph has not found yet is never explored.
+        let (_, confidence, _) = ask(&graph, "Is there a bed in the bedroom?", &yes_no, vec![]);
+        assert!(confidence < 0.9, "{confidence}");
+    }
+
+    #[test]
+    fn an_object_walked_to_counts_as_seen_and_is_not_chosen_again() {
+        let graph = house();
+        let question = "Is there a tv in the living room?";
+        let (answer, confidence, step) = ask(&graph, question, &["Yes", "No"], vec![]);
+        assert_eq!((answer.as_str(), confidence < 0.9), ("A", true));
+        assert_eq!(step["object_id"], "object_1");
+        let walked = HistoryEntry {
+            action: Some(PlannerStep {
+                step: Some(Step::GotoObject(GotoObjectStep {
+                    room_id: "room_0".into(),
+                    object_id: "object_1".into(),
+                    ..Default::default()
+                })),
+            }),
+            ..Default::default()
+        };
+        let (answer, confidence, step) = ask(&graph, question, &["Yes", "No"], vec![walked]);
+        assert_eq!(answer, "A");
+        assert!(confidence >= 0.9, "{confidence}");
+        assert_ne!(step["object_id"], "object_1", "{step}");
+    }
+
+    #[test]
+    fn what_rests_on_a_support_and_colours_by_mean_rgb() {
+        let mut graph = house();
+        let mut table = object("object_5", "coffee table", "room_0", [1.0, 0.0, 0.2], 0.4);
+        table.closest_view_m = 1.0;
+        let mut cup = object("object_6", "cup", "room_0", [1.0, 0.0, 0.45], 0.1);
+        cup.closest_view_m = 1.0;
+        graph.objects.extend([table, cup]);
+        let (answer, _, _) = ask(
+            &graph,
+            "What is on the coffee table?",
+            &["A book", "A cup", "A vase", "A couch"],
+            vec![],
+        );
+        // "A couch" is present in the room too; the cup is the one resting on the table.
+        assert_eq!(answer, "B");
+        // A dim red couch whose colour name came out "dark brown": the nearest option is red.
+        let couch = &mut graph.objects[0];
+        couch.color_name = "dark brown".into();
+        (couch.color_r, couch.color_g, couch.color_b) = (120, 40, 36);
+        let (answer, _, _) = ask(
+            &graph,
+            "What color is the couch?",
+            &["Blue", "Red", "Green", "White"],
+            vec![],
+        );
+        assert_eq!(answer, "B");
     }
 }
