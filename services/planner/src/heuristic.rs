@@ -507,6 +507,31 @@ fn best_room_type<'c>(
     best
 }
 
+/// The answers an open-vocabulary question of `kind` can get from the graph, as options for
+/// the multiple-choice rules; empty where the graph cannot answer (object states).
+fn open_candidates(kind: Kind, graph: &SceneGraph, scope: &Scope<'_>) -> Vec<String> {
+    let distinct = |labels: &mut dyn Iterator<Item = String>| -> Vec<String> {
+        let set: BTreeSet<String> = labels.filter(|l| !l.is_empty()).collect();
+        set.into_iter().collect()
+    };
+    match kind {
+        Kind::Counting => (0..=MAX_OPEN_COUNT).map(|n| n.to_string()).collect(),
+        Kind::Existence => vec!["yes".into(), "no".into()],
+        Kind::Location => distinct(
+            &mut graph
+                .rooms
+                .iter()
+                .map(|r| scope.room_type(&r.id).to_owned()),
+        ),
+        Kind::Colour => distinct(&mut graph.objects.iter().map(|o| normalise(&o.color_name))),
+        Kind::Identification => distinct(&mut graph.objects.iter().map(|o| normalise(&o.label))),
+        Kind::State => Vec::new(),
+    }
+}
+
+/// The largest count offered as an open-vocabulary answer.
+const MAX_OPEN_COUNT: usize = 30;
+
 /// What the question is about, read from its words and the graph.
 struct Scope<'g> {
     /// The labels the question mentions, what it asks about first.
@@ -681,7 +706,14 @@ impl Heuristic {
         }
 
         let kind = classify(&request.question, &request.choices);
-        let conclusion = self.conclude(kind, request, graph, &matching, &scope);
+        // An open-vocabulary question is answered as multiple choice over what the graph can
+        // say: numbers, yes/no, its rooms' types, its colours or its labels.
+        let candidates = request
+            .choices
+            .is_empty()
+            .then(|| open_candidates(kind, graph, &scope));
+        let choices = candidates.as_deref().unwrap_or(&request.choices);
+        let conclusion = self.conclude(kind, choices, graph, &matching, &scope);
 
         // Without a graph nothing counts as explored.
         let explored = request.scene_graph.is_some() && scope.explored(graph);
@@ -722,11 +754,12 @@ impl Heuristic {
         };
         let is_confident = confidence >= self.config.verified_confidence;
 
-        let answer = match conclusion.choice {
-            Some(i) => ActionSpace::letter(i).map(String::from).unwrap_or_default(),
-            None if space.answer_letters.is_empty() => "unknown".into(),
+        let answer = match (conclusion.choice, &candidates) {
+            (Some(i), Some(candidates)) => candidates[i].clone(),
+            (Some(i), None) => ActionSpace::letter(i).map(String::from).unwrap_or_default(),
+            (None, _) if space.answer_letters.is_empty() => "unknown".into(),
             // No rule applied: the first real option, with the unseen confidence.
-            None => request
+            (None, _) => request
                 .choices
                 .iter()
                 .position(|c| usable(c))
@@ -759,12 +792,11 @@ impl Heuristic {
     fn conclude<'g>(
         &self,
         kind: Kind,
-        request: &PlanRequest,
+        choices: &[String],
         graph: &'g SceneGraph,
         matching: &[&'g ObjectNode],
         scope: &Scope<'_>,
     ) -> Conclusion<'g> {
-        let choices = &request.choices;
         let find = |pred: &dyn Fn(&str) -> bool| choices.iter().position(|c| usable(c) && pred(c));
         let mut conclusion = Conclusion {
             choice: None,
@@ -1251,6 +1283,26 @@ mod tests {
     }
 
     use grapheqa_proto::v1::HistoryEntry;
+
+    #[test]
+    fn open_vocabulary_questions_get_answers_in_words() {
+        let graph = house();
+        let answer = |question: &str| ask(&graph, question, &[], vec![]).0;
+        assert_eq!(
+            answer("How many towels are there in the laundry room?"),
+            "1"
+        );
+        assert_eq!(answer("How many chairs are there?"), "0");
+        assert_eq!(answer("Is there a tv in the living room?"), "yes");
+        assert_eq!(answer("Is there a tv in the bathroom?"), "no");
+        assert_eq!(answer("Where is the towel?"), "laundry room");
+        assert_eq!(
+            answer("What color is the couch?"),
+            normalise(&graph.objects[0].color_name)
+        );
+        // Object states are not in the graph: no answer is invented.
+        assert_eq!(answer("Is the tv on?"), "unknown");
+    }
 
     #[test]
     fn object_phrases_name_the_target_without_colours() {
