@@ -18,7 +18,7 @@ use grapheqa_proto::{
     v1::{
         CloseEnvironmentSessionRequest, CloseEnvironmentSessionResponse, EnvironmentTarget,
         ExecuteRequest, ExecuteResponse, ListMapSessionsRequest, ListMemorySessionsRequest,
-        LoopOverrides, ResetRequest, ResetResponse, RunEpisodeRequest, RunEpisodeResponse,
+        LoopOverrides, Pose2D, ResetRequest, ResetResponse, RunEpisodeRequest, RunEpisodeResponse,
         SceneSpec,
         environment_service_client::EnvironmentServiceClient,
         environment_service_server::{EnvironmentService, EnvironmentServiceServer},
@@ -264,6 +264,59 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
         history.as_array().unwrap().len() as u32,
         result.planning_steps
     );
+    stack.assert_sessions_freed().await;
+}
+
+/// Generated questions the heuristic baseline answers right and confidently within a few
+/// steps, one per category it can read from the graph: (house seed, index among the house's
+/// generated questions, what it asks). The question is regenerated and its own answer key
+/// checked, so a change to the generator shows up as a mismatch of the named question.
+const EASY_QUESTIONS: [(u64, usize, &str); 4] = [
+    (0, 0, "What color is the coffee table?"),
+    (3, 1, "How many lamps are there in the bedroom?"),
+    (2, 2, "Is there a microwave in the kitchen?"),
+    (2, 9, "Where is the backpack?"),
+];
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_heuristic_baseline_answers_easy_generated_questions_right() {
+    let records = tempfile::tempdir().unwrap();
+    let stack = start_stack(records.path(), None).await;
+    let mut client = stack.client().await;
+    for (seed, index, asked) in EASY_QUESTIONS {
+        let house = House::generate(seed);
+        let generated = generate_questions(&house, &QuestionConfig::default());
+        let question = &generated.questions[index];
+        assert_eq!(question.question, asked, "house {seed} question {index}");
+        let start = generated.start.base_pose();
+        let mut request = episode(
+            &question.question,
+            &question.choices,
+            seed,
+            &question.answer,
+        );
+        // Where the generated question starts the agent, as `grapheqa eval` does.
+        request.environment.as_mut().unwrap().start_pose = Some(Pose2D {
+            x: f64::from(start.x),
+            y: f64::from(start.y),
+            yaw_rad: f64::from(start.yaw_rad),
+        });
+        let events = collect(&mut client, request).await;
+        assert_ordered(&events);
+        let Some(Event::Finished(finished)) = events.last().unwrap().event.clone() else {
+            panic!("house {seed}: {asked} failed: {:?}", events.last());
+        };
+        let result = finished.result.unwrap();
+        assert_eq!(
+            result.success,
+            Some(true),
+            "house {seed}: {asked} answered {:?}, the key is {} ({:?})",
+            result.answer,
+            question.answer,
+            question.answer_text()
+        );
+        assert!(result.confident, "house {seed}: {asked}: {result:?}");
+    }
     stack.assert_sessions_freed().await;
 }
 
