@@ -65,8 +65,8 @@ struct BuildArgs {
 
 #[derive(Debug, Args)]
 struct EvalArgs {
-    /// House seeds, A..B (B excluded: 0..20 is twenty houses).
-    #[arg(long, default_value = "0..20")]
+    /// House seeds, A..B with both included (0..19 is twenty houses).
+    #[arg(long, default_value = "0..19")]
     seeds: String,
     /// Exactly this many rooms (4-10) instead of each seed's choice.
     #[arg(long)]

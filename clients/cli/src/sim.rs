@@ -1,7 +1,7 @@
 //! `grapheqa sim`: simulator tools (floor plans, single frames, question sets, the renderer
 //! benchmark). All logic lives in `grapheqa-sim`; this module parses arguments and writes files.
 
-use std::ops::Range;
+use std::ops::RangeInclusive;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -82,8 +82,8 @@ enum SimCommand {
     },
     /// Write a synthetic HM-EQA: questions.csv and scene_init_poses.csv for a range of seeds.
     Questions {
-        /// Seeds as `A..B` (B excluded), e.g. `0..50`.
-        #[arg(long, default_value = "0..50")]
+        /// Seeds as `A..B`, both included, e.g. `0..49`.
+        #[arg(long, default_value = "0..49")]
         seeds: String,
         /// Output directory.
         #[arg(long)]
@@ -122,15 +122,10 @@ fn parse_pose(text: &str) -> anyhow::Result<BasePose> {
     }
 }
 
-pub(crate) fn parse_seeds(text: &str) -> anyhow::Result<Range<u64>> {
-    let (a, b) = text
-        .split_once("..")
-        .with_context(|| format!("--seeds {text:?}: expected A..B"))?;
-    let range = a.trim().parse()?..b.trim().parse()?;
-    if range.is_empty() {
-        bail!("--seeds {text:?} is empty");
-    }
-    Ok(range)
+/// `--seeds A..B`, both ends included.
+pub(crate) fn parse_seeds(text: &str) -> anyhow::Result<RangeInclusive<u64>> {
+    grapheqa_cli::benchmark::datasets::seed_range(text)
+        .with_context(|| format!("--seeds {text:?}: expected A..B with A <= B (both included)"))
 }
 
 fn write(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
@@ -314,8 +309,9 @@ mod tests {
                 .contains("--pose")
         );
         assert!(parse_pose("1,nan,2").is_err());
-        assert_eq!(parse_seeds("0..50").unwrap(), 0..50);
-        assert!(parse_seeds("5..5").is_err());
+        assert_eq!(parse_seeds("0..49").unwrap(), 0..=49);
+        assert_eq!(parse_seeds("5..5").unwrap(), 5..=5);
+        assert!(parse_seeds("5..4").is_err());
     }
 
     #[test]

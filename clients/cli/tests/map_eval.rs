@@ -15,7 +15,7 @@ const BIN: &str = env!("CARGO_BIN_EXE_grapheqa");
 fn map_eval(extra: &[&str]) -> String {
     let output = Command::new(BIN)
         .args([
-            "map", "eval", "--seeds", "1..3", "--rooms", "4", "--width", "160", "--every", "3",
+            "map", "eval", "--seeds", "1..2", "--rooms", "4", "--width", "160", "--every", "3",
         ])
         .args(extra)
         .output()
@@ -85,7 +85,7 @@ fn map_eval_prints_every_figure_per_house_and_overall() {
 #[test]
 fn an_empty_seed_range_is_refused() {
     let output = Command::new(BIN)
-        .args(["map", "eval", "--seeds", "3..3"])
+        .args(["map", "eval", "--seeds", "3..2"])
         .output()
         .unwrap();
     assert!(!output.status.success());

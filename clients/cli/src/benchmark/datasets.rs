@@ -5,7 +5,7 @@
 //! asked open-vocabulary), `hm-eqa:DIR` (`questions.csv` and `scene_init_poses.csv`),
 //! `open-eqa:FILE.json`.
 
-use std::{collections::HashMap, path::Path};
+use std::{collections::HashMap, ops::RangeInclusive, path::Path};
 
 use grapheqa_sim::{
     House,
@@ -33,18 +33,22 @@ fn file_error(path: &Path, message: impl std::fmt::Display) -> DatasetError {
 }
 
 /// Loads the episodes a spec string names, in a fixed order.
+/// Simulator seeds written `A..B`, both ends included (`0..49` is fifty houses), the one
+/// convention of `synth:`, `grapheqa sim questions` and `grapheqa map eval`.
+pub fn seed_range(text: &str) -> Option<RangeInclusive<u64>> {
+    let (first, last) = text.split_once("..")?;
+    let range = first.trim().parse().ok()?..=last.trim().parse().ok()?;
+    (!range.is_empty()).then_some(range)
+}
+
 pub fn load(spec: &str) -> Result<Vec<EpisodeSpec>, DatasetError> {
     let (kind, argument) = spec
         .split_once(':')
         .ok_or_else(|| DatasetError::Spec(spec.into()))?;
     match kind {
         "synth" | "synth-open" => {
-            let (first, last) = argument
-                .split_once("..")
-                .and_then(|(a, b)| Some((a.parse::<u64>().ok()?, b.parse::<u64>().ok()?)))
-                .filter(|(a, b)| a <= b)
-                .ok_or_else(|| DatasetError::Spec(spec.into()))?;
-            let specs = synthetic(first..=last);
+            let seeds = seed_range(argument).ok_or_else(|| DatasetError::Spec(spec.into()))?;
+            let specs = synthetic(seeds);
             Ok(if kind == "synth" {
                 specs
             } else {
@@ -91,7 +95,7 @@ fn specs_from_rows(
 }
 
 /// The simulator's questions for each seed (the generator is deterministic per seed).
-pub fn synthetic(seeds: std::ops::RangeInclusive<u64>) -> Vec<EpisodeSpec> {
+pub fn synthetic(seeds: RangeInclusive<u64>) -> Vec<EpisodeSpec> {
     let config = QuestionConfig::default();
     seeds
         .flat_map(|seed| {
