@@ -2,14 +2,13 @@
 //! candidate policy, and bounded memory (features for up to `max_frames` frames, pixels only
 //! for the `pixel_budget_frames` best for the latest task, plus the current view).
 
-use std::collections::VecDeque;
+use std::{collections::VecDeque, sync::Arc};
 
 use glam::Affine3A;
-use image::RgbImage;
 
 use crate::{
-    BufferConfig, BufferPolicy, MemoryError,
-    frame::{Frame, black_fraction},
+    BufferConfig, BufferPolicy, ImageFormat, MemoryError,
+    frame::{Frame, FramePixels, black_fraction},
     scorer::{FrameFeatures, QueryFeatures, Scorer},
     task::Query,
 };
@@ -31,7 +30,7 @@ struct Entry {
     world_from_camera: Affine3A,
     features: FrameFeatures,
     /// `None` once the frame fell out of the pixel budget.
-    pixels: Option<RgbImage>,
+    pixels: Option<Arc<FramePixels>>,
     /// Against the latest query, once one was asked.
     score: Option<f32>,
 }
@@ -42,7 +41,7 @@ pub struct RankedFrame {
     pub frame_index: u64,
     pub score: f32,
     pub world_from_camera: Affine3A,
-    pub rgb: RgbImage,
+    pub pixels: Arc<FramePixels>,
 }
 
 /// The answer to a top-K request.
@@ -66,6 +65,8 @@ pub struct SessionBuffer {
     current: Option<(Frame, Option<FrameFeatures>)>,
     /// The latest query's text and features.
     query: Option<(String, QueryFeatures)>,
+    /// Whether the latest `TopK` asked for separate images, so the next one will too.
+    separate_images: bool,
 }
 
 impl SessionBuffer {
@@ -78,6 +79,7 @@ impl SessionBuffer {
             pending: Vec::new(),
             current: None,
             query: None,
+            separate_images: false,
         }
     }
 
@@ -88,6 +90,31 @@ impl SessionBuffer {
 
     pub fn is_empty(&self) -> bool {
         self.len() == 0
+    }
+
+    /// Remembers the layout of the latest `TopK`: [`Self::encode_ahead`] follows it.
+    pub fn set_separate_images(&mut self, separate: bool) {
+        self.separate_images = separate;
+    }
+
+    /// At the end of a frame stream, encodes what the next `TopK` can send: the current view
+    /// and, once a question ranks the frames, every frame still holding pixels (the best for
+    /// it). Frames encoded before are skipped, so each is encoded once, while the map is still
+    /// integrating the same frames rather than on the planning step's path. Nothing is done
+    /// before a `TopK` asked for separate images (a composite is drawn from the pixels).
+    pub fn encode_ahead(&self, format: ImageFormat, quality: u8) -> Result<(), MemoryError> {
+        if !self.separate_images {
+            return Ok(());
+        }
+        if let Some((frame, _)) = &self.current {
+            frame.pixels.encoded(format, quality)?;
+        }
+        if self.query.is_some() {
+            for pixels in self.entries.iter().filter_map(|e| e.pixels.as_ref()) {
+                pixels.encoded(format, quality)?;
+            }
+        }
+        Ok(())
     }
 
     /// Frames whose pixels are kept, not counting the current view.
@@ -113,7 +140,7 @@ impl SessionBuffer {
         if !position.is_multiple_of(u64::from(self.config.sample_every_n_frames)) {
             return Ok(Intake::DroppedBySampling);
         }
-        if black_fraction(&frame.rgb, self.config.black_max_intensity)
+        if black_fraction(&frame.pixels.rgb, self.config.black_max_intensity)
             >= self.config.black_fraction_max
         {
             return Ok(Intake::DroppedBlack);
@@ -176,7 +203,7 @@ impl SessionBuffer {
                 trajectory,
                 world_from_camera: frame.world_from_camera,
                 features,
-                pixels: Some(frame.rgb),
+                pixels: Some(frame.pixels),
                 score,
             });
         }
@@ -253,7 +280,7 @@ impl SessionBuffer {
                     frame_index: e.frame_index,
                     score: e.score.unwrap_or(0.0),
                     world_from_camera: e.world_from_camera,
-                    rgb: e.pixels.clone()?,
+                    pixels: e.pixels.clone()?,
                 })
             })
             .collect();
@@ -290,7 +317,7 @@ impl SessionBuffer {
             frame_index: frame.index,
             score,
             world_from_camera: frame.world_from_camera,
-            rgb: frame.rgb.clone(),
+            pixels: frame.pixels.clone(),
         };
         if let Some((_, slot)) = self.current.as_mut() {
             *slot = Some(features);
@@ -502,6 +529,32 @@ mod tests {
         // Trajectory: only frame 2 competes (3 is the current view); frame 2 is not a duplicate
         // of frame 0 because duplicates are only checked within the trajectory.
         assert_eq!(run(BufferPolicy::Trajectory), [2]);
+    }
+
+    #[test]
+    fn the_end_of_a_stream_encodes_what_the_next_top_k_sends() {
+        let mut buffer = SessionBuffer::new(config());
+        let encoded = |buffer: &SessionBuffer| -> Vec<u64> {
+            buffer
+                .entries
+                .iter()
+                .filter(|e| e.pixels.as_ref().is_some_and(|p| p.is_encoded()))
+                .map(|e| e.frame_index)
+                .collect()
+        };
+        buffer.offer(frame(0, 0.0, "sofa"), false, &LabelOverlap).unwrap();
+        buffer.offer(frame(1, 1.0, "bed"), false, &LabelOverlap).unwrap();
+        // Before any separate-image `TopK`, nothing is encoded ahead (a composite may follow).
+        buffer.encode_ahead(ImageFormat::Jpeg, 90).unwrap();
+        assert!(encoded(&buffer).is_empty());
+        buffer.set_separate_images(true);
+        buffer.top_k(&query(&["sofa"]), 2, &LabelOverlap).unwrap();
+        buffer.offer(frame(2, 2.0, "sofa"), true, &LabelOverlap).unwrap();
+        buffer.flush(&LabelOverlap).unwrap();
+        buffer.encode_ahead(ImageFormat::Jpeg, 90).unwrap();
+        // Every frame holding pixels for the question, and the current view (frame 2).
+        assert_eq!(encoded(&buffer), [0, 1, 2]);
+        assert!(buffer.current.as_ref().unwrap().0.pixels.is_encoded());
     }
 
     #[test]

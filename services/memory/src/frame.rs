@@ -1,13 +1,16 @@
 //! Intake: a wire `SensorFrame` checked and turned into the pieces memory uses (RGB pixels,
 //! camera pose, optional segmentation). Depth is not used by memory and is ignored.
 
-use std::collections::HashMap;
+use std::{
+    collections::HashMap,
+    sync::{Arc, OnceLock},
+};
 
 use glam::Affine3A;
 use grapheqa_proto::{geometry::affine_from_proto, v1};
 use image::RgbImage;
 
-use crate::MemoryError;
+use crate::{ImageFormat, MemoryError, composite};
 
 /// The largest accepted image side, pixels (16 MiB messages cannot carry more anyway).
 pub const MAX_IMAGE_SIDE_PX: u32 = 8192;
@@ -17,8 +20,46 @@ pub const MAX_IMAGE_SIDE_PX: u32 = 8192;
 pub struct Frame {
     pub index: u64,
     pub world_from_camera: Affine3A,
-    pub rgb: RgbImage,
+    /// Shared by the buffer entry and the current view, so both use one encoding.
+    pub pixels: Arc<FramePixels>,
     pub segmentation: Option<Segmentation>,
+}
+
+/// A frame's RGB pixels and, once a `TopK` answer carried them, their encoded form: a frame is
+/// encoded at most once however many answers return it. The store encodes every image with
+/// its one configured format and quality, so the cache needs no key.
+#[derive(Debug)]
+pub struct FramePixels {
+    pub rgb: RgbImage,
+    encoded: OnceLock<v1::EncodedImage>,
+}
+
+impl FramePixels {
+    pub fn new(rgb: RgbImage) -> Self {
+        Self {
+            rgb,
+            encoded: OnceLock::new(),
+        }
+    }
+
+    /// Whether [`Self::encoded`] ran already.
+    #[cfg(test)]
+    pub fn is_encoded(&self) -> bool {
+        self.encoded.get().is_some()
+    }
+
+    /// The encoded image, encoding it on the first call (the bytes are shared, not copied).
+    pub fn encoded(
+        &self,
+        format: ImageFormat,
+        quality: u8,
+    ) -> Result<v1::EncodedImage, MemoryError> {
+        if let Some(encoded) = self.encoded.get() {
+            return Ok(encoded.clone());
+        }
+        let encoded = composite::encode(&self.rgb, format, quality)?;
+        Ok(self.encoded.get_or_init(|| encoded).clone())
+    }
 }
 
 /// Instance ids per pixel (same size as the RGB image) and their labels.
@@ -59,7 +100,7 @@ impl Frame {
         Ok(Self {
             index: frame.index,
             world_from_camera,
-            rgb: rgb_image,
+            pixels: Arc::new(FramePixels::new(rgb_image)),
             segmentation,
         })
     }

@@ -99,11 +99,13 @@ impl MemoryStore {
         Ok(())
     }
 
-    /// Computes features of the frames a stream left waiting for a full batch.
+    /// Computes features of the frames a stream left waiting for a full batch, and encodes
+    /// ahead what the next `TopK` will send.
     pub fn finish_stream(&self, session_id: &str) -> Result<(), MemoryError> {
         let session = self.session(session_id)?;
         let mut buffer = session.lock().unwrap_or_else(PoisonError::into_inner);
-        buffer.flush(&*self.scorer)
+        buffer.flush(&*self.scorer)?;
+        buffer.encode_ahead(self.config.image_format, self.config.jpeg_quality)
     }
 
     /// The K most relevant frames and the current view, encoded as the request asks.
@@ -130,21 +132,22 @@ impl MemoryStore {
         let layout = ImageLayout::try_from(request.layout).map_err(|_| {
             MemoryError::invalid("layout", format!("unknown value {}", request.layout))
         })?;
+        let separate = layout != ImageLayout::Composite;
         let session = self.session(&request.session_id)?;
-        let top = session
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .top_k(&query, k, &*self.scorer)?;
+        let top = {
+            let mut buffer = session.lock().unwrap_or_else(PoisonError::into_inner);
+            buffer.set_separate_images(separate);
+            buffer.top_k(&query, k, &*self.scorer)?
+        };
 
         let (format, quality) = (self.config.image_format, self.config.jpeg_quality);
-        let separate = layout != ImageLayout::Composite;
         let scored = |f: &RankedFrame| -> Result<ScoredFrame, MemoryError> {
             Ok(ScoredFrame {
                 frame_index: f.frame_index,
                 score: f64::from(f.score),
                 world_from_camera: Some(f.world_from_camera.into()),
                 image: if separate {
-                    Some(composite::encode(&f.rgb, format, quality)?)
+                    Some(f.pixels.encoded(format, quality)?)
                 } else {
                     None
                 },
@@ -157,7 +160,7 @@ impl MemoryStore {
                 .frames
                 .iter()
                 .chain(std::iter::once(&top.current_view))
-                .map(|f| &f.rgb)
+                .map(|f| &f.pixels.rgb)
                 .collect();
             Some(composite::encode(
                 &composite::compose(&images),
@@ -305,6 +308,48 @@ mod tests {
         assert!(top.frames.iter().all(|f| f.image.is_none()));
         let indices: Vec<u64> = top.frames.iter().map(|f| f.frame_index).collect();
         assert_eq!(indices, [2, 0], "ties go to the newer frame");
+    }
+
+    #[test]
+    fn each_frame_is_encoded_once_across_answers() {
+        let store = store();
+        for (i, label) in ["sofa", "bed", "sink"].into_iter().enumerate() {
+            add(&store, "a", i as u64, label).unwrap();
+        }
+        let ask = || {
+            store
+                .top_k(&request("a", "Where is the couch?", ImageLayout::Separate))
+                .unwrap()
+        };
+        let bytes = |top: &TopKResponse| -> Vec<(u64, usize)> {
+            top.frames
+                .iter()
+                .chain(&top.current_view)
+                .map(|f| {
+                    (
+                        f.frame_index,
+                        f.image.as_ref().unwrap().data.as_ptr() as usize,
+                    )
+                })
+                .collect()
+        };
+        let first = ask();
+        // The same buffers come back: nothing was encoded a second time.
+        assert_eq!(bytes(&ask()), bytes(&first));
+        // A new current view is encoded; the frames answered before keep their bytes.
+        add(&store, "a", 3, "sofa").unwrap();
+        let third = ask();
+        let current = third.current_view.as_ref().unwrap();
+        assert_eq!(current.frame_index, 3);
+        for (index, ptr) in bytes(&third) {
+            if let Some((_, before)) = bytes(&first).into_iter().find(|(i, _)| *i == index) {
+                assert_eq!(ptr, before, "frame {index} was encoded again");
+            }
+        }
+        assert!(
+            image::load_from_memory(&current.image.as_ref().unwrap().data).is_ok(),
+            "the cached bytes are a decodable image"
+        );
     }
 
     #[test]

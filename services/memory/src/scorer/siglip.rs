@@ -358,7 +358,7 @@ impl Scorer for SigLip {
     }
 
     fn embed_frames(&self, frames: &[&Frame]) -> Result<Vec<FrameFeatures>, MemoryError> {
-        let images: Vec<&image::RgbImage> = frames.iter().map(|f| &f.rgb).collect();
+        let images: Vec<&image::RgbImage> = frames.iter().map(|f| &f.pixels.rgb).collect();
         Ok(self
             .embed_images(&images)?
             .into_iter()
