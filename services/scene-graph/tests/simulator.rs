@@ -187,8 +187,9 @@ fn objects_and_rooms_match_the_simulator_ground_truth() {
     assert!(clean.precision >= 0.9, "clean object precision");
     assert!(clean.recall >= recall_goal, "clean object recall");
     assert!(clean.rooms_matched >= 0.9, "clean rooms");
-    // The goal is within 0.05 of clean; measured at 320 x 240 the gap is 0.14 in
-    // precision and 0.07 in recall (see the crate README), so this guards against regressions.
+    // The goal is within 0.05 of clean, measured through the service by `grapheqa map
+    // eval --noise` (figures in the crate README); at this test's small default images a looser
+    // bound guards against regressions.
     assert!(noisy.precision >= clean.precision - 0.2, "noisy precision");
     assert!(noisy.recall >= clean.recall - 0.15, "noisy recall");
 }
