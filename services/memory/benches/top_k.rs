@@ -1,5 +1,5 @@
 //! `TopK` on simulator frames (640x480, the paper's camera), the memory share of a planning
-//! step's overhead: a session holding the kept frames of 120 views of a 10-room house answers
+//! step's overhead: a session holding the kept frames of a 10-room house's coverage route answers
 //! the question with K = 2 frames plus the current view, each a separate JPEG as the
 //! orchestrator asks.
 //!
@@ -49,7 +49,8 @@ fn request() -> TopKRequest {
 
 fn top_k(c: &mut Criterion) {
     let frames = simulator_frames();
-    let (kept, arriving) = frames.split_at(120);
+    // Three quarters fill the session; the rest arrive one trajectory per step.
+    let (kept, arriving) = frames.split_at(frames.len() * 3 / 4);
     let store = MemoryStore::new(MemoryConfig::default()).expect("label-overlap store");
     let mut summary = AddFramesResponse::default();
     for frame in kept {
