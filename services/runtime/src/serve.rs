@@ -179,7 +179,12 @@ pub async fn serve(
             span
         })
         .add_routes(routes)
-        .serve_with_incoming_shutdown(TcpIncoming::from(listener), drain)
+        // Without TCP_NODELAY a small response waits out the peer's delayed ACK (~40 ms):
+        // tonic sets it on accepted sockets only when asked, whatever the Server builder says.
+        .serve_with_incoming_shutdown(
+            TcpIncoming::from(listener).with_nodelay(Some(true)),
+            drain,
+        )
         .await?;
     Ok(())
 }
