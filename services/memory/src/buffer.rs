@@ -542,14 +542,20 @@ mod tests {
                 .map(|e| e.frame_index)
                 .collect()
         };
-        buffer.offer(frame(0, 0.0, "sofa"), false, &LabelOverlap).unwrap();
-        buffer.offer(frame(1, 1.0, "bed"), false, &LabelOverlap).unwrap();
+        buffer
+            .offer(frame(0, 0.0, "sofa"), false, &LabelOverlap)
+            .unwrap();
+        buffer
+            .offer(frame(1, 1.0, "bed"), false, &LabelOverlap)
+            .unwrap();
         // Before any separate-image `TopK`, nothing is encoded ahead (a composite may follow).
         buffer.encode_ahead(ImageFormat::Jpeg, 90).unwrap();
         assert!(encoded(&buffer).is_empty());
         buffer.set_separate_images(true);
         buffer.top_k(&query(&["sofa"]), 2, &LabelOverlap).unwrap();
-        buffer.offer(frame(2, 2.0, "sofa"), true, &LabelOverlap).unwrap();
+        buffer
+            .offer(frame(2, 2.0, "sofa"), true, &LabelOverlap)
+            .unwrap();
         buffer.flush(&LabelOverlap).unwrap();
         buffer.encode_ahead(ImageFormat::Jpeg, 90).unwrap();
         // Every frame holding pixels for the question, and the current view (frame 2).
