@@ -181,10 +181,7 @@ pub async fn serve(
         .add_routes(routes)
         // Without TCP_NODELAY a small response waits out the peer's delayed ACK (~40 ms):
         // tonic sets it on accepted sockets only when asked, whatever the Server builder says.
-        .serve_with_incoming_shutdown(
-            TcpIncoming::from(listener).with_nodelay(Some(true)),
-            drain,
-        )
+        .serve_with_incoming_shutdown(TcpIncoming::from(listener).with_nodelay(Some(true)), drain)
         .await?;
     Ok(())
 }

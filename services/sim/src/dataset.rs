@@ -374,7 +374,10 @@ mod tests {
                     a,0,q,\"['x', 'y']\",f,A,count\r\n\
                     b,zero,q,\"['x']\",f,A,count\r\n";
         let error = read_questions(text).unwrap_err();
-        assert_eq!(read_questions(&text.replace("\r\n", "\n")).unwrap_err(), error);
+        assert_eq!(
+            read_questions(&text.replace("\r\n", "\n")).unwrap_err(),
+            error
+        );
         assert_eq!(
             error,
             DatasetError::Row {
