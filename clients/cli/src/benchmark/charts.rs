@@ -51,6 +51,25 @@ pub fn success_by_category(lines: &[EpisodeLine]) -> Result<Vec<u8>, ChartError>
 
 /// How many finished episodes took each number of planning steps, one bar per planner.
 pub fn steps_histogram(lines: &[EpisodeLine]) -> Result<Vec<u8>, ChartError> {
+    let counts = step_counts(lines);
+    let bins = counts.values().map(Vec::len).max().unwrap_or(1);
+    let highest = counts.values().flatten().fold(1.0_f64, |a, &b| a.max(b));
+    GroupedBars {
+        title: "Planning steps of finished episodes",
+        y_label: "episodes",
+        groups: (1..=bins).map(|s| s.to_string()).collect(),
+        series: counts
+            .into_iter()
+            .map(|(planner, bins)| (planner.to_owned(), bins.into_iter().map(Some).collect()))
+            .collect(),
+        y_max: highest,
+    }
+    .png()
+}
+
+/// Per planner, the number of finished episodes that took 1, 2, ... planning steps (one bin per
+/// step count up to the largest).
+fn step_counts(lines: &[EpisodeLine]) -> BTreeMap<&str, Vec<f64>> {
     let finished: Vec<&EpisodeLine> = lines.iter().filter(|l| l.failure.is_none()).collect();
     let max_steps = finished.iter().map(|l| l.planning_steps).max().unwrap_or(1);
     let mut counts: BTreeMap<&str, Vec<f64>> = BTreeMap::new();
@@ -62,18 +81,7 @@ pub fn steps_histogram(lines: &[EpisodeLine]) -> Result<Vec<u8>, ChartError> {
             bins[bin as usize] += 1.0;
         }
     }
-    let highest = counts.values().flatten().fold(1.0_f64, |a, &b| a.max(b));
-    GroupedBars {
-        title: "Planning steps of finished episodes",
-        y_label: "episodes",
-        groups: (1..=max_steps).map(|s| s.to_string()).collect(),
-        series: counts
-            .into_iter()
-            .map(|(planner, bins)| (planner.to_owned(), bins.into_iter().map(Some).collect()))
-            .collect(),
-        y_max: highest,
-    }
-    .png()
+    counts
 }
 
 /// A bar chart with one bar per series in each group, and a gap between groups.
@@ -209,11 +217,15 @@ mod tests {
     fn steps_histogram_counts_finished_episodes_only() {
         let mut lines = vec![
             line("a", "count", true, 2, 4.0),
-            line("b", "count", true, 2, 4.0),
+            line("b", "count", false, 2, 4.0),
+            line("c", "state", true, 3, 4.0),
+            line("d", "state", true, 5, 4.0),
         ];
-        let two = bar_pixels(&decoded(&steps_histogram(&lines).unwrap()));
-        lines[1].failure = Some("planner: down".into());
-        let one = bar_pixels(&decoded(&steps_histogram(&lines).unwrap()));
-        assert!(one > 0 && two > one, "{one} {two}");
+        lines[3].failure = Some("planner: down".into());
+        // d failed: three finished episodes, bins for 1..=3 steps.
+        assert_eq!(step_counts(&lines)["heuristic"], [0.0, 2.0, 1.0]);
+        let png = decoded(&steps_histogram(&lines).unwrap());
+        assert_eq!((png.width(), png.height()), (WIDTH_PX, HEIGHT_PX));
+        assert!(bar_pixels(&png) > 1_000);
     }
 }
