@@ -182,9 +182,30 @@ const COLOUR_WORDS: [&str; 16] = [
     "yellow", "green", "blue", "light", "pink", "purple",
 ];
 
-const NUMBER_WORDS: [&str; 13] = [
-    "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
-    "eleven", "twelve",
+/// Number words up to twenty, read as their digits ("two" is 2), by the baseline and the
+/// string-match judge alike.
+pub(crate) const NUMBER_WORDS: [&str; 21] = [
+    "zero",
+    "one",
+    "two",
+    "three",
+    "four",
+    "five",
+    "six",
+    "seven",
+    "eight",
+    "nine",
+    "ten",
+    "eleven",
+    "twelve",
+    "thirteen",
+    "fourteen",
+    "fifteen",
+    "sixteen",
+    "seventeen",
+    "eighteen",
+    "nineteen",
+    "twenty",
 ];
 
 /// Lower case, singular, synonyms merged: "Sofas" → "couch".

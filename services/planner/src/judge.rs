@@ -16,6 +16,7 @@ use serde_json::{Value, json};
 
 use crate::{
     error::{PlanError, SetupError},
+    heuristic::NUMBER_WORDS,
     schema::Schema,
 };
 
@@ -142,37 +143,12 @@ const STOPWORDS: [&str; 16] = [
     "there", "this",
 ];
 
-/// Number words up to twenty, read as digits so "two" matches "2".
-const NUMBERS: [&str; 21] = [
-    "zero",
-    "one",
-    "two",
-    "three",
-    "four",
-    "five",
-    "six",
-    "seven",
-    "eight",
-    "nine",
-    "ten",
-    "eleven",
-    "twelve",
-    "thirteen",
-    "fourteen",
-    "fifteen",
-    "sixteen",
-    "seventeen",
-    "eighteen",
-    "nineteen",
-    "twenty",
-];
-
 /// Lower case, punctuation as spaces, number words as digits, stopwords dropped.
 fn tokens(text: &str) -> Vec<String> {
     text.to_lowercase()
         .split(|c: char| !c.is_alphanumeric())
         .filter(|word| !word.is_empty() && !STOPWORDS.contains(word))
-        .map(|word| match NUMBERS.iter().position(|n| *n == word) {
+        .map(|word| match NUMBER_WORDS.iter().position(|n| *n == word) {
             Some(n) => n.to_string(),
             None => word.to_owned(),
         })
