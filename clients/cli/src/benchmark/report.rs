@@ -283,37 +283,70 @@ fn write_llm_match(out: &mut String, lines: &[EpisodeLine]) {
     }
 }
 
-/// Table 1 as CSV.
+/// Table 1 as CSV, written by the `csv` crate so a comma or quote in a planner or model name
+/// stays inside its field.
 pub fn csv(lines: &[EpisodeLine]) -> String {
-    let mut out = String::from(
-        "planner,episodes,failed,scored,successes,success_pct,mean_steps_successes,mean_length_successes_m,prompt_tokens_per_step,completion_tokens_per_step,judged,llm_match_pct\n",
-    );
-    for s in summaries(lines) {
-        let _ = writeln!(
-            out,
-            "{},{},{},{},{},{:.2},{:.3},{:.3},{:.1},{:.1},{},{}",
-            s.planner,
-            s.episodes,
-            s.failed,
-            s.scored,
-            s.successes,
-            s.success_pct,
-            s.mean_steps_successes,
-            s.mean_length_successes_m,
-            s.prompt_tokens_per_step,
-            s.completion_tokens_per_step,
-            s.judged,
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    let rows = std::iter::once(
+        [
+            "planner",
+            "episodes",
+            "failed",
+            "scored",
+            "successes",
+            "success_pct",
+            "mean_steps_successes",
+            "mean_length_successes_m",
+            "prompt_tokens_per_step",
+            "completion_tokens_per_step",
+            "judged",
+            "llm_match_pct",
+        ]
+        .map(String::from),
+    )
+    .chain(summaries(lines).into_iter().map(|s| {
+        [
+            s.planner.clone(),
+            s.episodes.to_string(),
+            s.failed.to_string(),
+            s.scored.to_string(),
+            s.successes.to_string(),
+            format!("{:.2}", s.success_pct),
+            format!("{:.3}", s.mean_steps_successes),
+            format!("{:.3}", s.mean_length_successes_m),
+            format!("{:.1}", s.prompt_tokens_per_step),
+            format!("{:.1}", s.completion_tokens_per_step),
+            s.judged.to_string(),
             s.llm_match_pct
-                .map_or_else(String::new, |p| format!("{p:.2}"))
-        );
+                .map_or_else(String::new, |p| format!("{p:.2}")),
+        ]
+    }));
+    for row in rows {
+        // Writing to a Vec cannot fail.
+        let _ = writer.write_record(&row);
     }
-    out
+    writer
+        .into_inner()
+        .ok()
+        .and_then(|bytes| String::from_utf8(bytes).ok())
+        .unwrap_or_default()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::benchmark::results::tests::line;
+
+    #[test]
+    fn a_comma_in_a_planner_name_stays_in_its_csv_field() {
+        let mut lines = vec![line("a", "count", true, 2, 4.0)];
+        lines[0].planner = "vlm \"q\", v2".into();
+        let text = csv(&lines);
+        let mut reader = csv::Reader::from_reader(text.as_bytes());
+        let row = reader.records().next().unwrap().unwrap();
+        assert_eq!(&row[0], "vlm \"q\", v2");
+        assert_eq!(row.len(), 12, "{text}");
+    }
 
     #[test]
     fn table_one_divides_by_successes_as_computed_by_hand() {
