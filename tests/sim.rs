@@ -2,11 +2,11 @@
 //! frames and ground-truth distance on Execute, collision refusal before moving, sessions
 //! kept apart.
 
-use grapheqa_proto::MessageLimits;
 use grapheqa_proto::v1::{
     CloseEnvironmentSessionRequest, ExecuteRequest, ExecuteResponse, Pose2D, ResetRequest,
     ResetResponse, SceneSpec, environment_service_client::EnvironmentServiceClient, scene_spec,
 };
+use grapheqa_proto::{MessageLimits, ServiceError};
 use grapheqa_runtime::ServiceSet;
 use grapheqa_sim::house::StructureKind;
 use grapheqa_sim::{CameraConfig, House, SimConfig, server::SimGrpc};
@@ -165,6 +165,9 @@ async fn colliding_or_outside_poses_are_refused_before_moving() {
     assert_eq!(error.code(), Code::InvalidArgument);
     assert!(error.message().contains("poses[2]"), "{}", error.message());
     assert!(error.message().contains("collides"), "{}", error.message());
+    // The refused pose is a typed detail, so a caller walks the poses before it without
+    // reading the message.
+    assert_eq!(ServiceError::from(error).refused_pose(), Some(2));
 
     let outside = vec![pose(lo.x - 2.0, lo.y - 2.0, 0.0)];
     let error = execute(&mut client, &id, outside).await.unwrap_err();
@@ -182,6 +185,7 @@ async fn colliding_or_outside_poses_are_refused_before_moving() {
         "{}",
         error.message()
     );
+    assert_eq!(ServiceError::from(error).refused_pose(), Some(0));
 
     // Nothing moved: staying put costs no distance and frames continue from index 1.
     let stay = execute(&mut client, &id, vec![pose(route[0].x, route[0].y, 1.0)])

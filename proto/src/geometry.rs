@@ -23,6 +23,17 @@ pub enum GeometryError {
     NonUnitQuaternion { field: String, norm: f64 },
 }
 
+impl GeometryError {
+    /// The field that failed, as named on the wire.
+    pub fn field(&self) -> &str {
+        match self {
+            Self::Missing { field }
+            | Self::NotFinite { field }
+            | Self::NonUnitQuaternion { field, .. } => field,
+        }
+    }
+}
+
 /// Reads a point, refusing NaN and infinities.
 pub fn vec3_from_proto(v: Option<&v1::Vec3>, field: &str) -> Result<Vec3, GeometryError> {
     let v = v.ok_or_else(|| GeometryError::Missing {

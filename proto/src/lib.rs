@@ -1,12 +1,17 @@
 //! The gRPC contracts of GraphEQA-rs: package `grapheqa.v1`, generated from `proto/grapheqa/v1`.
 //!
 //! Entry points: the message and service types in [`v1`] (with serde in the canonical protobuf
-//! JSON mapping), the wire ↔ glam conversions in
-//! [`geometry`], the encoded
-//! [`FILE_DESCRIPTOR_SET`] for server reflection, and [`MessageLimits`] to give every generated
-//! server and client the project's message size limit ([`MAX_MESSAGE_BYTES`]).
+//! JSON mapping), the one error model [`ServiceError`] (a code, a message and a typed
+//! [`ErrorDetail`] carried as gRPC status details), the wire ↔ glam conversions in
+//! [`geometry`], the encoded [`FILE_DESCRIPTOR_SET`] for server reflection, and
+//! [`MessageLimits`] to give every generated server and client the project's message size
+//! limit ([`MAX_MESSAGE_BYTES`]).
 
 pub mod geometry;
+
+mod error;
+
+pub use error::{ERROR_DOMAIN, ErrorCode, ErrorDetail, ServiceError};
 
 /// Generated messages, servers (`*_server`) and clients (`*_client`) of `grapheqa.v1`.
 #[allow(

@@ -1,5 +1,5 @@
 //! The gRPC edge of the mapping service: converts messages, runs the library on blocking
-//! threads, and maps [`MapError`] to status codes in one place (`From<MapError> for Status`).
+//! threads, and maps [`MapError`] to the service error model in one place (`From<MapError> for ServiceError`).
 //!
 //! `Integrate` is bidirectional streaming: the client streams frames and gets one
 //! acknowledgement per frame as soon as that frame is fused, with its timings and map counts.
@@ -19,6 +19,7 @@ use grapheqa_proto::v1::{
     mapping_service_server::{MappingService, MappingServiceServer},
     plan_path_request::Target,
 };
+use grapheqa_proto::{ErrorCode, ServiceError};
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 use tonic::codegen::BoxStream;
@@ -26,7 +27,7 @@ use tonic::{Request, Response, Status, Streaming};
 
 use grapheqa_scene_graph::{SceneGraphError, enrichment, prompt_form, spark_dsg};
 
-use crate::frame::{Frame, Pose2};
+use crate::frame::{Frame, FrameError, Pose2};
 use crate::paths::PathOutcome;
 use crate::render::{self, render_top_down};
 use crate::session::{MapSession, PathTarget, SessionStore, lock};
@@ -71,22 +72,42 @@ impl MappingGrpc {
     }
 }
 
-/// The one mapping from library errors to gRPC codes.
-impl From<MapError> for Status {
+/// The one mapping from library errors to the service error model (and so to gRPC codes).
+impl From<MapError> for ServiceError {
     fn from(error: MapError) -> Self {
         let message = error.to_string();
         match error {
-            MapError::InvalidFrame(_)
-            | MapError::InvalidRequest { .. }
-            | MapError::UnknownSessionForFrame { .. } => Status::invalid_argument(message),
-            MapError::SessionNotFound(_) | MapError::NodeNotFound(_) => Status::not_found(message),
-            MapError::MemoryBound { .. } | MapError::TooManySessions(_) => {
-                Status::resource_exhausted(message)
+            MapError::InvalidFrame(
+                FrameError::Missing { field } | FrameError::Invalid { field, .. },
+            )
+            | MapError::SceneGraph(
+                SceneGraphError::Missing { field } | SceneGraphError::Invalid { field, .. },
+            ) => ServiceError::invalid_field(field, message),
+            MapError::InvalidFrame(FrameError::Geometry(error))
+            | MapError::SceneGraph(SceneGraphError::Geometry(error)) => {
+                ServiceError::invalid_field(error.field(), message)
             }
-            MapError::SceneGraph(SceneGraphError::UnknownRoom { .. }) => Status::not_found(message),
-            MapError::SceneGraph(_) => Status::invalid_argument(message),
+            MapError::InvalidRequest { field, .. } => ServiceError::invalid_field(field, message),
+            MapError::UnknownSessionForFrame { .. } => {
+                ServiceError::invalid_field("session_id", message)
+            }
+            MapError::SessionNotFound(session_id) => {
+                ServiceError::session_not_found(session_id, message)
+            }
+            MapError::NodeNotFound(node_id) => ServiceError::node_not_found(node_id, message),
+            MapError::MemoryBound { .. } => {
+                ServiceError::new(ErrorCode::ResourceExhausted, message)
+            }
+            MapError::TooManySessions(max) => ServiceError::too_many_sessions(max, message),
+            MapError::SceneGraph(SceneGraphError::UnknownRoom { room_id }) => {
+                ServiceError::node_not_found(room_id, message)
+            }
         }
     }
+}
+
+fn status(error: MapError) -> Status {
+    ServiceError::from(error).into()
 }
 
 async fn blocking<T: Send + 'static>(
@@ -95,7 +116,7 @@ async fn blocking<T: Send + 'static>(
     tokio::task::spawn_blocking(work)
         .await
         .map_err(|error| Status::internal(format!("mapping worker failed: {error}")))?
-        .map_err(Status::from)
+        .map_err(status)
 }
 
 /// Validates and fuses one request; the frame is checked before any session is created.
@@ -288,7 +309,7 @@ impl MappingService for MappingGrpc {
         request: Request<PlanPathRequest>,
     ) -> Result<Response<PlanPathResponse>, Status> {
         let request = request.into_inner();
-        let target = path_target(&request).map_err(Status::from)?;
+        let target = path_target(&request).map_err(status)?;
         self.with_session(request.session_id, move |session, config| {
             Ok(match session.plan_path(&target, config)? {
                 PathOutcome::Found(path) => PlanPathResponse {
@@ -334,7 +355,7 @@ impl MappingService for MappingGrpc {
             0.0 => render::DEFAULT_PIXELS_PER_M,
             p if p.is_finite() && p > 0.0 => p as f32,
             p => {
-                return Err(Status::from(MapError::InvalidRequest {
+                return Err(status(MapError::InvalidRequest {
                     field: "pixels_per_m".into(),
                     reason: format!("{p} is not a positive number"),
                 }));
@@ -389,7 +410,7 @@ impl MappingService for MappingGrpc {
     ) -> Result<Response<DeleteMapSessionResponse>, Status> {
         self.store
             .delete(&request.into_inner().session_id)
-            .map_err(Status::from)?;
+            .map_err(status)?;
         Ok(Response::new(DeleteMapSessionResponse {}))
     }
 }

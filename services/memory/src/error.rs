@@ -1,4 +1,4 @@
-//! The memory service's one error type; [`crate::server`] maps it to gRPC codes.
+//! The memory service's one error type; [`crate::server`] maps it to the service error model.
 
 /// Why a memory request failed. Every variant says what was wrong; none touches another
 /// session's state.
@@ -11,9 +11,12 @@ pub enum MemoryError {
     #[error("memory session {0:?} does not exist")]
     UnknownSession(String),
     /// The request is well-formed but the service cannot serve it in its current state
-    /// (maps to `FailedPrecondition`): a session without frames, too many sessions.
+    /// (maps to `FailedPrecondition`): a session without frames.
     #[error("{0}")]
     NotReady(String),
+    /// No room for another session (maps to `ResourceExhausted`).
+    #[error("memory already holds max_sessions = {0} sessions; delete one first")]
+    TooManySessions(usize),
     /// The configured model cannot be loaded or is not a SigLIP pair (maps to
     /// `FailedPrecondition`).
     #[error("SigLIP model: {0}")]

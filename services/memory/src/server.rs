@@ -9,6 +9,7 @@ use grapheqa_proto::v1::{
     ListMemorySessionsRequest, ListMemorySessionsResponse, TopKRequest, TopKResponse,
     memory_service_server::{MemoryService, MemoryServiceServer},
 };
+use grapheqa_proto::{ErrorCode, ServiceError};
 use tonic::{Request, Response, Status, Streaming};
 
 use crate::{MemoryConfig, MemoryError, store::MemoryStore};
@@ -34,26 +35,29 @@ impl MemoryGrpc {
     async fn blocking<T: Send + 'static>(
         &self,
         work: impl FnOnce(&MemoryStore) -> Result<T, MemoryError> + Send + 'static,
-    ) -> Result<T, Status> {
+    ) -> Result<T, ServiceError> {
         let store = self.store.clone();
         tokio::task::spawn_blocking(move || work(&store))
             .await
-            .map_err(|e| Status::internal(format!("memory worker failed: {e}")))?
-            .map_err(Status::from)
+            .map_err(|e| ServiceError::internal(format!("memory worker failed: {e}")))?
+            .map_err(ServiceError::from)
     }
 }
 
-/// The one mapping from memory errors to gRPC status codes.
-impl From<MemoryError> for Status {
+/// The one mapping from memory errors to the service error model (and so to gRPC codes).
+impl From<MemoryError> for ServiceError {
     fn from(error: MemoryError) -> Self {
         let message = error.to_string();
         match error {
-            MemoryError::InvalidField { .. } => Status::invalid_argument(message),
-            MemoryError::UnknownSession(_) => Status::not_found(message),
-            MemoryError::NotReady(_) | MemoryError::Model(_) => {
-                Status::failed_precondition(message)
+            MemoryError::InvalidField { field, .. } => ServiceError::invalid_field(field, message),
+            MemoryError::UnknownSession(session_id) => {
+                ServiceError::session_not_found(session_id, message)
             }
-            MemoryError::Encode(_) => Status::internal(message),
+            MemoryError::TooManySessions(max) => ServiceError::too_many_sessions(max, message),
+            MemoryError::NotReady(_) | MemoryError::Model(_) => {
+                ServiceError::new(ErrorCode::FailedPrecondition, message)
+            }
+            MemoryError::Encode(_) => ServiceError::internal(message),
         }
     }
 }
@@ -94,8 +98,9 @@ impl MemoryService for MemoryGrpc {
                         .map(|()| summary)
                 })
                 .await
-                .map_err(|s| {
-                    Status::new(s.code(), format!("message {position}: {}", s.message()))
+                .map_err(|e| {
+                    let message = format!("message {position}: {}", e.message());
+                    Status::from(e.with_message(message))
                 })?;
             position += 1;
         }
@@ -111,9 +116,9 @@ impl MemoryService for MemoryGrpc {
 
     async fn top_k(&self, request: Request<TopKRequest>) -> Result<Response<TopKResponse>, Status> {
         let request = request.into_inner();
-        self.blocking(move |store| store.top_k(&request))
-            .await
-            .map(Response::new)
+        Ok(Response::new(
+            self.blocking(move |store| store.top_k(&request)).await?,
+        ))
     }
 
     async fn list_memory_sessions(
@@ -129,7 +134,9 @@ impl MemoryService for MemoryGrpc {
         &self,
         request: Request<DeleteMemorySessionRequest>,
     ) -> Result<Response<DeleteMemorySessionResponse>, Status> {
-        self.store.delete(&request.into_inner().session_id)?;
+        self.store
+            .delete(&request.into_inner().session_id)
+            .map_err(ServiceError::from)?;
         Ok(Response::new(DeleteMemorySessionResponse::default()))
     }
 }

@@ -64,10 +64,7 @@ impl MemoryStore {
             return Ok(session.clone());
         }
         if sessions.len() >= self.config.max_sessions {
-            return Err(MemoryError::NotReady(format!(
-                "memory already holds max_sessions = {} sessions; delete one first",
-                self.config.max_sessions
-            )));
+            return Err(MemoryError::TooManySessions(self.config.max_sessions));
         }
         let session = Arc::new(Mutex::new(SessionBuffer::new(self.config.buffer.clone())));
         sessions.insert(session_id.to_owned(), session.clone());
@@ -283,7 +280,7 @@ mod tests {
         // A third session exceeds max_sessions = 2.
         assert!(matches!(
             add(&store, "c", 0, "bed"),
-            Err(MemoryError::NotReady(_))
+            Err(MemoryError::TooManySessions(2))
         ));
         store.delete("b").unwrap();
         assert_eq!(store.list(), ["a"]);

@@ -10,6 +10,7 @@ use std::{
     time::{Duration, Instant, SystemTime, UNIX_EPOCH},
 };
 
+use grapheqa_proto::ServiceError;
 use grapheqa_proto::v1::{
     CloseEnvironmentSessionRequest, DeleteMapSessionRequest, DeleteMemorySessionRequest,
     EncodedImage, EpisodeResult, ExecuteRequest, GetSceneGraphRequest, GetSceneGraphResponse,
@@ -25,7 +26,7 @@ use rand::{SeedableRng as _, seq::SliceRandom as _};
 use rand_chacha::ChaCha8Rng;
 use tokio::sync::mpsc;
 use tokio_stream::{Stream, StreamExt as _};
-use tonic::{Status, transport::Channel};
+use tonic::transport::Channel;
 
 use crate::{
     Deadlines, LoopConfig,
@@ -66,25 +67,31 @@ impl std::fmt::Display for Stage {
     }
 }
 
-/// Why an episode stopped early.
+/// Why an episode stopped early: the stage, and the upstream service's error as it sent it
+/// (code, message, typed detail).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{stage} failed: {message}")]
+#[error("{stage} failed: {}", self.message())]
 pub struct EpisodeError {
     pub stage: Stage,
-    pub message: String,
+    pub error: ServiceError,
 }
 
 impl EpisodeError {
-    pub fn new(stage: Stage, message: impl Into<String>) -> Self {
+    pub fn new(stage: Stage, error: impl Into<ServiceError>) -> Self {
         Self {
             stage,
-            message: message.into(),
+            error: error.into(),
         }
     }
 
-    /// A failed call, with the gRPC code and the server's message.
-    pub fn status(stage: Stage, status: &Status) -> Self {
-        Self::new(stage, format!("{:?}: {}", status.code(), status.message()))
+    /// The episode record could not be written.
+    pub fn record(message: impl Into<String>) -> Self {
+        Self::new(Stage::Record, ServiceError::internal(message))
+    }
+
+    /// The code and the server's message, as the episode's failure event reports them.
+    pub fn message(&self) -> String {
+        format!("{:?}: {}", self.error.code(), self.error.message())
     }
 }
 
@@ -297,16 +304,6 @@ pub fn step_target(step: &PlannerStep) -> Option<&str> {
     }
 }
 
-/// The index of the first pose an environment refused: `EnvironmentService.Execute` answers
-/// `INVALID_ARGUMENT` with a message that starts with `poses[i]` (see environment.proto).
-fn refused_pose(status: &Status) -> Option<usize> {
-    if status.code() != tonic::Code::InvalidArgument {
-        return None;
-    }
-    let rest = status.message().strip_prefix("poses[")?;
-    rest[..rest.find(']')?].parse().ok()
-}
-
 fn image_extension(image: &EncodedImage) -> &'static str {
     match image.mime_type.as_str() {
         "image/jpeg" => "jpg",
@@ -442,7 +439,7 @@ impl Episode {
             .environment
             .reset(self.upstream.request(reset, deadline))
             .await
-            .map_err(|s| EpisodeError::status(Stage::Environment, &s))?
+            .map_err(|s| EpisodeError::new(Stage::Environment, s))?
             .into_inner();
         // The session exists from here on, whatever fails next.
         self.state.environment_session = Some(self.id.clone());
@@ -506,7 +503,7 @@ impl Episode {
             .mapping
             .get_scene_graph(self.upstream.request(request, self.rpc_deadline()))
             .await
-            .map_err(|s| EpisodeError::status(Stage::Mapping, &s))?
+            .map_err(|s| EpisodeError::new(Stage::Mapping, s))?
             .into_inner();
         self.state.time("mapping.scene_graph", started);
         Ok(response)
@@ -535,7 +532,7 @@ impl Episode {
                     deadline,
                 ))
                 .await
-                .map_err(|s| EpisodeError::status(Stage::Planner, &s))?
+                .map_err(|s| EpisodeError::new(Stage::Planner, s))?
                 .into_inner();
             self.count_usage(labelled.usage.as_ref());
             self.state.time("planner.label_rooms", started);
@@ -550,7 +547,7 @@ impl Episode {
                     self.rpc_deadline(),
                 ))
                 .await
-                .map_err(|s| EpisodeError::status(Stage::Mapping, &s))?;
+                .map_err(|s| EpisodeError::new(Stage::Mapping, s))?;
             self.state.time("mapping.set_room_labels", started);
             for room in rooms {
                 self.state
@@ -614,7 +611,7 @@ impl Episode {
             .memory
             .top_k(self.upstream.request(request, self.rpc_deadline()))
             .await
-            .map_err(|s| EpisodeError::status(Stage::Memory, &s))?
+            .map_err(|s| EpisodeError::new(Stage::Memory, s))?
             .into_inner();
         self.state.time("memory.top_k", started);
         let top_k = match self.inputs.top_k_frames {
@@ -658,7 +655,7 @@ impl Episode {
             .planner
             .plan(self.upstream.request(request, deadline))
             .await
-            .map_err(|s| EpisodeError::status(Stage::Planner, &s))?
+            .map_err(|s| EpisodeError::new(Stage::Planner, s))?
             .into_inner();
         self.state.time("planner.plan", started);
         self.count_usage(response.usage.as_ref());
@@ -670,7 +667,7 @@ impl Episode {
         )
         .await?;
         let decision = serde_json::to_vec_pretty(&response.decision)
-            .map_err(|e| EpisodeError::new(Stage::Record, e.to_string()))?;
+            .map_err(|e| EpisodeError::record(e.to_string()))?;
         self.write(&format!("{dir}/decision.json"), &decision)
             .await?;
         Ok(response)
@@ -715,7 +712,7 @@ impl Episode {
                 Err(status) if status.code() == tonic::Code::NotFound => {
                     tracing::info!(episode = %self.id, target, "target unknown to mapping; trying the next step");
                 }
-                Err(status) => return Err(EpisodeError::status(Stage::Path, &status)),
+                Err(status) => return Err(EpisodeError::new(Stage::Path, status)),
             }
         }
         Ok(None)
@@ -765,8 +762,8 @@ impl Episode {
             "length_m": self.state.trajectory_length_m,
             "stopped": stopped,
         });
-        let json = serde_json::to_vec_pretty(&summary)
-            .map_err(|e| EpisodeError::new(Stage::Record, e.to_string()))?;
+        let json =
+            serde_json::to_vec_pretty(&summary).map_err(|e| EpisodeError::record(e.to_string()))?;
         self.write("map_first.json", &json).await
     }
 
@@ -816,13 +813,16 @@ impl Episode {
                 Ok(stream) => break stream,
                 // The environment sees an obstacle the map does not (yet): walk up to it, as a
                 // robot stops short, and let the new frames correct the map.
-                Err(status) => match refused_pose(&status) {
-                    Some(index) if index > 0 && index < poses.len() => {
-                        tracing::info!(episode = %self.id, index, "environment refused a pose; walking the path up to it");
-                        poses.truncate(index);
+                Err(status) => {
+                    let error = ServiceError::from(status);
+                    match error.refused_pose() {
+                        Some(index) if index > 0 && index < poses.len() => {
+                            tracing::info!(episode = %self.id, index, "environment refused a pose; walking the path up to it");
+                            poses.truncate(index);
+                        }
+                        _ => return Err(EpisodeError::new(Stage::Environment, error)),
                     }
-                    _ => return Err(EpisodeError::status(Stage::Environment, &status)),
-                },
+                }
             }
         };
         let frames = stream.into_inner().map(|item| {
@@ -835,7 +835,7 @@ impl Episode {
         self.record
             .write(relative, bytes)
             .await
-            .map_err(|e| EpisodeError::new(Stage::Record, format!("{relative}: {e}")))
+            .map_err(|e| EpisodeError::record(format!("{relative}: {e}")))
     }
 
     /// The metrics of the paper's Table 1 as reached so far.
@@ -1041,17 +1041,6 @@ mod tests {
         labelled.insert("room_0".to_string(), vec!["fridge".to_string()]);
         let changed = rooms_to_label(&graph, &labelled);
         assert!(changed.iter().any(|r| r.room_id == "room_0"));
-    }
-
-    #[test]
-    fn refused_poses_are_read_from_the_environment_status() {
-        let refusal = Status::invalid_argument("poses[35]: pose (6.96, 7.32) collides with a wall");
-        assert_eq!(refused_pose(&refusal), Some(35));
-        assert_eq!(
-            refused_pose(&Status::invalid_argument("session_id: unknown")),
-            None
-        );
-        assert_eq!(refused_pose(&Status::not_found("poses[3]: gone")), None);
     }
 
     #[test]

@@ -49,8 +49,7 @@ pub async fn fan_out(
         let mut frames = pin!(frames);
         let mut summary = FanoutSummary::default();
         while let Some(item) = frames.next().await {
-            let (frame, distance_m) =
-                item.map_err(|s| EpisodeError::status(Stage::Environment, &s))?;
+            let (frame, distance_m) = item.map_err(|s| EpisodeError::new(Stage::Environment, s))?;
             summary.frames += 1;
             summary.distance_m = distance_m;
             let to_mapping_ok = to_mapping
@@ -80,13 +79,13 @@ pub async fn fan_out(
         let mut acks = mapping
             .integrate(ReceiverStream::new(mapping_frames))
             .await
-            .map_err(|s| EpisodeError::status(Stage::Mapping, &s))?
+            .map_err(|s| EpisodeError::new(Stage::Mapping, s))?
             .into_inner();
         let mut totals = (None, 0.0, 0.0);
         while let Some(ack) = acks
             .message()
             .await
-            .map_err(|s| EpisodeError::status(Stage::Mapping, &s))?
+            .map_err(|s| EpisodeError::new(Stage::Mapping, s))?
         {
             totals.0 = ack.counts;
             totals.1 += ack.integrate_ms;
@@ -100,7 +99,7 @@ pub async fn fan_out(
             .add_frames(ReceiverStream::new(memory_frames))
             .await
             .map(tonic::Response::into_inner)
-            .map_err(|s| EpisodeError::status(Stage::Memory, &s))
+            .map_err(|s| EpisodeError::new(Stage::Memory, s))
     };
 
     let (mut summary, (counts, integrate_ms, update_ms), memory) =

@@ -217,7 +217,7 @@ impl Orchestrator {
                         EpisodeState::Failed,
                         Some(Event::Failed(EpisodeFailed {
                             stage: error.stage.as_str().into(),
-                            message: error.message.clone(),
+                            message: error.message(),
                             partial: Some(result.clone()),
                         })),
                         Some(error),
@@ -235,7 +235,7 @@ impl Orchestrator {
                 "result": result,
                 "failure": failure.map(|e| serde_json::json!({
                     "stage": e.stage.as_str(),
-                    "message": e.message,
+                    "message": e.message(),
                 })),
             });
             let written = match serde_json::to_vec_pretty(&summary) {

@@ -7,6 +7,7 @@ use grapheqa_proto::v1::{
     RunEpisodeRequest, RunEpisodeResponse,
     orchestrator_service_server::{OrchestratorService, OrchestratorServiceServer},
 };
+use grapheqa_proto::{ErrorCode, ServiceError};
 use tokio_stream::{StreamExt as _, wrappers::ReceiverStream};
 use tonic::{Request, Response, Status, codegen::BoxStream};
 
@@ -30,15 +31,17 @@ impl OrchestratorGrpc {
     }
 }
 
-impl From<RunError> for Status {
+/// The one mapping from orchestrator errors to the service error model.
+impl From<RunError> for ServiceError {
     fn from(error: RunError) -> Self {
         let message = error.to_string();
-        match error {
-            RunError::InvalidArgument(_) => Status::invalid_argument(message),
-            RunError::AlreadyExists(_) => Status::already_exists(message),
-            RunError::Busy(_) => Status::resource_exhausted(message),
-            RunError::Record(_) => Status::internal(message),
-        }
+        let code = match error {
+            RunError::InvalidArgument(_) => ErrorCode::InvalidArgument,
+            RunError::AlreadyExists(_) => ErrorCode::AlreadyExists,
+            RunError::Busy(_) => ErrorCode::ResourceExhausted,
+            RunError::Record(_) => ErrorCode::Internal,
+        };
+        ServiceError::new(code, message)
     }
 }
 
@@ -50,7 +53,11 @@ impl OrchestratorService for OrchestratorGrpc {
         &self,
         request: Request<RunEpisodeRequest>,
     ) -> Result<Response<Self::RunEpisodeStream>, Status> {
-        let (id, events) = self.orchestrator.run_episode(request.into_inner()).await?;
+        let (id, events) = self
+            .orchestrator
+            .run_episode(request.into_inner())
+            .await
+            .map_err(ServiceError::from)?;
         tracing::info!(episode = %id, "episode started");
         Ok(Response::new(Box::pin(ReceiverStream::new(events).map(Ok))))
     }
@@ -60,11 +67,12 @@ impl OrchestratorService for OrchestratorGrpc {
         request: Request<GetEpisodeRequest>,
     ) -> Result<Response<GetEpisodeResponse>, Status> {
         let id = request.into_inner().episode_id;
-        let record = self
-            .orchestrator
-            .registry()
-            .get(&id)
-            .ok_or_else(|| Status::not_found(format!("episode_id {id:?}: no such episode")))?;
+        let record = self.orchestrator.registry().get(&id).ok_or_else(|| {
+            ServiceError::new(
+                ErrorCode::NotFound,
+                format!("episode_id {id:?}: no such episode"),
+            )
+        })?;
         Ok(Response::new(GetEpisodeResponse {
             record: Some(record),
         }))

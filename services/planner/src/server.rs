@@ -7,6 +7,7 @@ use grapheqa_proto::v1::{
     PlanResponse,
     planner_service_server::{PlannerService, PlannerServiceServer},
 };
+use grapheqa_proto::{ErrorCode, ServiceError};
 use tonic::{Request, Response, Status};
 
 use crate::{BackendError, PlanError, Planner, PlannerConfig, SetupError};
@@ -27,17 +28,22 @@ impl PlannerGrpc {
     }
 }
 
-/// The one mapping from planner errors to gRPC codes.
-fn status(error: &PlanError) -> Status {
-    let message = error.to_string();
-    match error {
-        PlanError::InvalidArgument { .. } => Status::invalid_argument(message),
-        PlanError::Backend(BackendError::Timeout { .. }) => Status::deadline_exceeded(message),
-        PlanError::Backend(BackendError::RateLimited { .. }) => Status::resource_exhausted(message),
-        // A key, model or schema the API refuses: fix the configuration.
-        PlanError::Backend(BackendError::Rejected { .. }) => Status::failed_precondition(message),
-        PlanError::Backend(BackendError::Unavailable { .. } | BackendError::Decode(_))
-        | PlanError::NoValidReply { .. } => Status::unavailable(message),
+/// The one mapping from planner errors to the service error model (and so to gRPC codes).
+impl From<PlanError> for ServiceError {
+    fn from(error: PlanError) -> Self {
+        let message = error.to_string();
+        let code = match error {
+            PlanError::InvalidArgument { field, .. } => {
+                return ServiceError::invalid_field(field, message);
+            }
+            PlanError::Backend(BackendError::Timeout { .. }) => ErrorCode::DeadlineExceeded,
+            PlanError::Backend(BackendError::RateLimited { .. }) => ErrorCode::ResourceExhausted,
+            // A key, model or schema the API refuses: fix the configuration.
+            PlanError::Backend(BackendError::Rejected { .. }) => ErrorCode::FailedPrecondition,
+            PlanError::Backend(BackendError::Unavailable { .. } | BackendError::Decode(_))
+            | PlanError::NoValidReply { .. } => ErrorCode::Unavailable,
+        };
+        ServiceError::new(code, message)
     }
 }
 
@@ -50,7 +56,7 @@ impl PlannerService for PlannerGrpc {
             result.as_ref().ok().and_then(|r| r.usage.as_ref()),
             result.is_ok(),
         );
-        Ok(Response::new(result.map_err(|e| status(&e))?))
+        Ok(Response::new(result.map_err(ServiceError::from)?))
     }
 
     async fn label_rooms(
@@ -60,7 +66,7 @@ impl PlannerService for PlannerGrpc {
         let result = self.planner.label_rooms(request.get_ref()).await;
         let usage = result.as_ref().ok().and_then(|r| r.usage.as_ref());
         metrics::record("label_rooms", usage, result.is_ok());
-        Ok(Response::new(result.map_err(|e| status(&e))?))
+        Ok(Response::new(result.map_err(ServiceError::from)?))
     }
 
     async fn judge_answer(
@@ -70,7 +76,7 @@ impl PlannerService for PlannerGrpc {
         let result = self.planner.judge_answer(request.get_ref()).await;
         let usage = result.as_ref().ok().and_then(|r| r.usage.as_ref());
         metrics::record("judge_answer", usage, result.is_ok());
-        Ok(Response::new(result.map_err(|e| status(&e))?))
+        Ok(Response::new(result.map_err(ServiceError::from)?))
     }
 }
 
@@ -177,7 +183,7 @@ mod tests {
             ),
         ];
         for (error, code) in cases {
-            let status = status(&error);
+            let status = Status::from(ServiceError::from(error.clone()));
             assert_eq!(status.code(), code, "{error}");
             assert_eq!(status.message(), error.to_string());
         }

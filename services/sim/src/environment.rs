@@ -32,6 +32,13 @@ pub enum EnvironmentError {
         y: f32,
         reason: String,
     },
+    /// `poses[index]` of an `Execute` cannot be walked to; `reason` (whose message names the
+    /// field) says why. The poses before it can.
+    #[error("{reason}")]
+    PoseRefused {
+        index: usize,
+        reason: Box<EnvironmentError>,
+    },
     #[error("session {0:?} is not open")]
     UnknownSession(String),
     #[error("{0} sessions are open, the configured maximum; close one first")]
@@ -193,9 +200,14 @@ impl Environments {
         let mut travelled = 0.0_f64;
         for (i, pose) in poses.iter().enumerate() {
             let field = format!("poses[{i}]");
-            let pose = pose.clone()?;
-            self.check_pose(&world.house, pose, &field)?;
-            check_step(&world.house, at.position(), pose.position(), &field)?;
+            let refused = |reason: EnvironmentError| EnvironmentError::PoseRefused {
+                index: i,
+                reason: Box::new(reason),
+            };
+            let pose = pose.clone().map_err(|e| refused(e.into()))?;
+            self.check_pose(&world.house, pose, &field)
+                .map_err(refused)?;
+            check_step(&world.house, at.position(), pose.position(), &field).map_err(refused)?;
             travelled += f64::from(at.position().distance(pose.position()));
             distance_m.push(travelled);
             checked.push(pose);

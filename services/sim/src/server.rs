@@ -1,5 +1,5 @@
-//! The gRPC edge of the sim service: converts messages, maps [`EnvironmentError`] to status
-//! codes once, and streams frames rendered off the async runtime.
+//! The gRPC edge of the sim service: converts messages, maps [`EnvironmentError`] to the
+//! service error model once, and streams frames rendered off the async runtime.
 
 use std::sync::Arc;
 
@@ -9,14 +9,15 @@ use grapheqa_proto::v1::{
     environment_service_server::{EnvironmentService, EnvironmentServiceServer},
     scene_spec,
 };
+use grapheqa_proto::{ErrorCode, ServiceError};
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 use tonic::codegen::BoxStream;
 use tonic::{Request, Response, Status};
 
-use crate::SimConfig;
 use crate::camera::BasePose;
 use crate::environment::{EnvironmentError, Environments, Plan, Scene};
+use crate::{SimConfig, SimError};
 
 /// Implements `grapheqa.v1.EnvironmentService` over [`Environments`].
 #[derive(Debug, Clone)]
@@ -33,14 +34,30 @@ impl SimGrpc {
     }
 }
 
-fn status(error: &EnvironmentError) -> Status {
-    match error {
-        EnvironmentError::UnknownSession(_) => Status::not_found(error.to_string()),
-        EnvironmentError::TooManySessions(_) => Status::failed_precondition(error.to_string()),
-        EnvironmentError::Invalid(_)
-        | EnvironmentError::Blocked { .. }
-        | EnvironmentError::TooManyPoses { .. } => Status::invalid_argument(error.to_string()),
+/// The one mapping from environment errors to the service error model (and so to gRPC codes).
+impl From<EnvironmentError> for ServiceError {
+    fn from(error: EnvironmentError) -> Self {
+        let message = error.to_string();
+        match error {
+            EnvironmentError::UnknownSession(session_id) => {
+                ServiceError::session_not_found(session_id, message)
+            }
+            EnvironmentError::TooManySessions(max) => ServiceError::too_many_sessions(max, message),
+            EnvironmentError::PoseRefused { index, .. } => {
+                ServiceError::pose_refused(index, message)
+            }
+            EnvironmentError::Blocked { field, .. } => ServiceError::invalid_field(field, message),
+            EnvironmentError::TooManyPoses { .. } => ServiceError::invalid_field("poses", message),
+            EnvironmentError::Invalid(SimError::InvalidPose { field, .. }) => {
+                ServiceError::invalid_field(field, message)
+            }
+            EnvironmentError::Invalid(_) => ServiceError::new(ErrorCode::InvalidArgument, message),
+        }
     }
+}
+
+fn status(error: EnvironmentError) -> Status {
+    ServiceError::from(error).into()
 }
 
 /// Frames buffered ahead of a slow client.
@@ -112,7 +129,7 @@ impl EnvironmentService for SimGrpc {
             .as_ref()
             .map(|p| BasePose::from_proto(Some(p), "start_pose"))
             .transpose()
-            .map_err(|e| status(&e.into()))?;
+            .map_err(|e| status(e.into()))?;
         let session_id = (!request.session_id.is_empty()).then_some(request.session_id);
         let environments = self.environments.clone();
         let look = request.look_around_frames;
@@ -120,7 +137,7 @@ impl EnvironmentService for SimGrpc {
             tokio::task::spawn_blocking(move || environments.reset(scene, start, look, session_id))
                 .await
                 .map_err(|e| Status::internal(format!("reset task failed: {e}")))?
-                .map_err(|e| status(&e))?;
+                .map_err(status)?;
         Ok(Response::new(stream(
             plan,
             self.environments.config(),
@@ -152,7 +169,7 @@ impl EnvironmentService for SimGrpc {
             tokio::task::spawn_blocking(move || environments.execute(&request.session_id, &poses))
                 .await
                 .map_err(|e| Status::internal(format!("execute task failed: {e}")))?
-                .map_err(|e| status(&e))?;
+                .map_err(status)?;
         Ok(Response::new(stream(
             plan,
             self.environments.config(),
@@ -169,7 +186,7 @@ impl EnvironmentService for SimGrpc {
     ) -> Result<Response<CloseEnvironmentSessionResponse>, Status> {
         self.environments
             .close(&request.into_inner().session_id)
-            .map_err(|e| status(&e))?;
+            .map_err(status)?;
         Ok(Response::new(CloseEnvironmentSessionResponse {}))
     }
 }
