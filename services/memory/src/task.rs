@@ -4,10 +4,12 @@
 //! Derivation: lower-case words; drop stop words (question words, pronouns, auxiliaries,
 //! prepositions, yes/no, numbers and the "(Do not choose this option)" placeholder choices);
 //! singularise plurals; keep the rest (objects, rooms, colours, states) in order, once each.
-//! [`canonical_label`] maps synonyms onto one label-vocabulary word ("couch" → "sofa") for the
-//! label-overlap scorer.
+//! Singular forms and number words are the shared [`grapheqa_core::vocabulary`]'s; its
+//! synonyms ("sofa" → "couch") are applied by the label-overlap scorer.
 
 use std::collections::HashSet;
+
+use grapheqa_core::vocabulary::{number_value, singular};
 
 use crate::MemoryError;
 
@@ -78,7 +80,8 @@ fn words(text: &str) -> impl Iterator<Item = String> + '_ {
         .filter(|w| !w.is_empty())
 }
 
-/// Question words, pronouns, auxiliaries, prepositions, quantifiers, answers and number words.
+/// Question words, pronouns, auxiliaries, prepositions, quantifiers and answers; number words
+/// are the vocabulary's.
 const STOP_WORDS: &[&str] = &[
     "a",
     "about",
@@ -264,16 +267,6 @@ const STOP_WORDS: &[&str] = &[
     "yet",
     "you",
     "your",
-    "zero",
-    "two",
-    "three",
-    "four",
-    "five",
-    "six",
-    "seven",
-    "eight",
-    "nine",
-    "ten",
     "once",
     "twice",
     "option",
@@ -320,84 +313,11 @@ const STOP_WORDS: &[&str] = &[
     "already",
     "house",
     "piece",
-    "twenty",
     "currently",
 ];
 
 fn is_stop_word(word: &str) -> bool {
-    STOP_WORDS.contains(&word)
-}
-
-/// Plurals whose singular the suffix rules below would get wrong, and words they must leave be.
-const IRREGULAR: &[(&str, &str)] = &[
-    ("shelves", "shelf"),
-    ("knives", "knife"),
-    ("leaves", "leaf"),
-    ("loaves", "loaf"),
-    ("people", "person"),
-    ("children", "child"),
-    ("feet", "foot"),
-    ("teeth", "tooth"),
-    ("mice", "mouse"),
-    ("clothes", "clothes"),
-    ("stairs", "stairs"),
-    ("glasses", "glasses"),
-    ("blinds", "blinds"),
-    ("dishes", "dish"),
-    ("series", "series"),
-];
-
-/// A conservative singular: "chairs" → "chair", "boxes" → "box", "bodies" → "body".
-pub fn singular(word: &str) -> String {
-    if let Some((_, s)) = IRREGULAR.iter().find(|(p, _)| *p == word) {
-        return (*s).to_owned();
-    }
-    let keep = ["ss", "us", "is", "os", "as", "ys"];
-    if word.len() <= 3 || keep.iter().any(|k| word.ends_with(k)) {
-        return word.to_owned();
-    }
-    if let Some(stem) = word.strip_suffix("ies") {
-        return format!("{stem}y");
-    }
-    for es in ["ches", "shes", "sses", "xes", "zes"] {
-        if word.ends_with(es) {
-            return word[..word.len() - 2].to_owned();
-        }
-    }
-    word.strip_suffix('s').unwrap_or(word).to_owned()
-}
-
-/// Synonym groups; the first word of each is the canonical label word.
-const SYNONYMS: &[&[&str]] = &[
-    &["sofa", "couch", "settee", "loveseat"],
-    &["television", "tv", "telly"],
-    &["refrigerator", "fridge"],
-    &["rug", "carpet"],
-    &["bin", "trashcan", "wastebasket", "garbage", "trash"],
-    &["cabinet", "cupboard"],
-    &["sink", "basin", "washbasin"],
-    &["picture", "painting", "artwork", "photo", "poster"],
-    &["plant", "houseplant"],
-    &["curtain", "drape"],
-    &["stove", "cooktop", "hob"],
-    &["bathtub", "tub", "bath"],
-    &["faucet", "tap"],
-    &["countertop", "counter"],
-    &["clothes", "clothing", "garment"],
-    &["washer", "washing"],
-    &["nightstand", "bedside"],
-    &["computer", "laptop", "pc"],
-    &["lamp", "lampshade"],
-    &["pillow", "cushion"],
-    &["grey", "gray"],
-];
-
-/// The canonical label word for `word` (itself when it has no synonym).
-pub fn canonical_label(word: &str) -> &str {
-    SYNONYMS
-        .iter()
-        .find(|group| group.contains(&word))
-        .map_or(word, |group| group[0])
+    STOP_WORDS.contains(&word) || number_value(word).is_some()
 }
 
 #[cfg(test)]
@@ -446,21 +366,9 @@ mod tests {
     }
 
     #[test]
-    fn singulars_and_synonyms() {
-        for (plural, one) in [
-            ("chairs", "chair"),
-            ("boxes", "box"),
-            ("shelves", "shelf"),
-            ("bodies", "body"),
-            ("glass", "glass"),
-            ("stairs", "stairs"),
-            ("cushions", "cushion"),
-        ] {
-            assert_eq!(singular(plural), one);
-        }
-        assert_eq!(canonical_label("couch"), "sofa");
-        assert_eq!(canonical_label("sofa"), "sofa");
-        assert_eq!(canonical_label("chair"), "chair");
+    fn plurals_and_number_words_are_read_through_the_vocabulary() {
+        let q = Query::from_task("How many shelves hold twelve boxes?", &[], &[]).unwrap();
+        assert_eq!(q.keywords, s(&["shelf", "hold", "box"]));
     }
 
     /// Reads `questions.csv` of HM-EQA: scene,floor,question,choices,... with `choices` a Python

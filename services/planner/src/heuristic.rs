@@ -18,230 +18,16 @@
 //!   frontier, those opening onto the named room first, then those whose linked objects relate
 //!   most to the question; else the most related unvisited object.
 
-use std::{
-    collections::{BTreeMap, BTreeSet},
-    sync::LazyLock,
-};
+use std::collections::{BTreeMap, BTreeSet};
 
+use grapheqa_core::vocabulary::{
+    PALETTE, ROOM_PRIORS, colour_rgb, is_colour_word, normal_words, normalise, number_value,
+    room_types_of,
+};
 use grapheqa_proto::v1::{FrontierNode, ObjectNode, PlanRequest, SceneGraph, planner_step::Step};
 use serde_json::{Value, json};
 
 use crate::{config::HeuristicConfig, schema::ActionSpace};
-
-/// Which objects each room type typically holds: the co-occurrence prior behind frontier choice
-/// and room labelling. Labels are singular and lower case, as [`normalise`] makes them.
-pub const ROOM_PRIORS: &[(&str, &[&str])] = &[
-    (
-        "kitchen",
-        &[
-            "stove",
-            "oven",
-            "refrigerator",
-            "microwave",
-            "sink",
-            "kettle",
-            "pan",
-            "pot",
-            "toaster",
-            "dishwasher",
-            "counter",
-            "cabinet",
-            "cup",
-            "bottle",
-            "plate",
-            "bowl",
-        ],
-    ),
-    (
-        "bathroom",
-        &[
-            "toilet",
-            "bathtub",
-            "shower",
-            "sink",
-            "towel",
-            "mirror",
-            "toothbrush",
-            "soap",
-        ],
-    ),
-    (
-        "bedroom",
-        &[
-            "bed",
-            "pillow",
-            "nightstand",
-            "wardrobe",
-            "dresser",
-            "lamp",
-            "blanket",
-        ],
-    ),
-    (
-        "living room",
-        &[
-            "couch",
-            "armchair",
-            "tv",
-            "tv stand",
-            "coffee table",
-            "cushion",
-            "rug",
-            "fireplace",
-            "plant",
-            "lamp",
-            "picture",
-        ],
-    ),
-    (
-        "dining room",
-        &["dining table", "chair", "table", "plate", "vase", "bowl"],
-    ),
-    (
-        "office",
-        &[
-            "desk",
-            "laptop",
-            "computer",
-            "monitor",
-            "keyboard",
-            "office chair",
-            "printer",
-            "book",
-            "shelf",
-        ],
-    ),
-    (
-        "study room",
-        &["desk", "book", "bookshelf", "shelf", "lamp", "laptop"],
-    ),
-    ("garage", &["car", "bicycle", "tool", "toolbox", "box"]),
-    ("workshop", &["workbench", "tool", "toolbox", "drill"]),
-    ("closet", &["clothes", "shoe", "hanger", "box"]),
-    ("lobby", &["bench", "coat rack", "door"]),
-    (
-        "hallway",
-        &["coat rack", "shoe rack", "bench", "umbrella stand"],
-    ),
-    ("staircase", &["stairs", "railing"]),
-    ("patio", &["grill", "umbrella", "outdoor chair"]),
-    ("porch", &["bench", "door"]),
-    ("laboratory", &["microscope", "lab bench"]),
-    (
-        "laundry room",
-        &[
-            "washing machine",
-            "dryer",
-            "clothes dryer",
-            "basket",
-            "laundry basket",
-            "ironing board",
-            "towel",
-        ],
-    ),
-];
-
-/// The word pairs treated as one.
-const SYNONYMS: &[(&str, &str)] = &[
-    ("sofa", "couch"),
-    ("fridge", "refrigerator"),
-    ("television", "tv"),
-    ("colour", "color"),
-    ("wc", "toilet"),
-    ("corridor", "hallway"),
-    ("restroom", "bathroom"),
-    ("washroom", "bathroom"),
-];
-
-/// Colour names and their sRGB, as a person would name a mean colour; options are matched to
-/// an object's mean colour through these.
-const PALETTE: [(&str, [u8; 3]); 18] = [
-    ("white", [236, 236, 232]),
-    ("black", [34, 34, 36]),
-    ("gray", [128, 128, 130]),
-    ("grey", [128, 128, 130]),
-    ("silver", [192, 196, 202]),
-    ("brown", [134, 86, 48]),
-    ("dark brown", [78, 50, 30]),
-    ("beige", [214, 196, 160]),
-    ("red", [186, 40, 40]),
-    ("orange", [232, 128, 36]),
-    ("yellow", [232, 200, 48]),
-    ("green", [60, 156, 64]),
-    ("dark green", [34, 92, 44]),
-    ("blue", [44, 84, 196]),
-    ("dark blue", [28, 38, 104]),
-    ("light blue", [150, 192, 232]),
-    ("pink", [232, 150, 184]),
-    ("purple", [118, 58, 150]),
-];
-
-/// The words of [`PALETTE`]'s names, left out of object phrases ("the white towel").
-const COLOUR_WORDS: [&str; 16] = [
-    "white", "black", "gray", "grey", "silver", "brown", "dark", "beige", "red", "orange",
-    "yellow", "green", "blue", "light", "pink", "purple",
-];
-
-/// Number words up to twenty, read as their digits ("two" is 2), by the baseline and the
-/// string-match judge alike.
-pub(crate) const NUMBER_WORDS: [&str; 21] = [
-    "zero",
-    "one",
-    "two",
-    "three",
-    "four",
-    "five",
-    "six",
-    "seven",
-    "eight",
-    "nine",
-    "ten",
-    "eleven",
-    "twelve",
-    "thirteen",
-    "fourteen",
-    "fifteen",
-    "sixteen",
-    "seventeen",
-    "eighteen",
-    "nineteen",
-    "twenty",
-];
-
-/// Lower case, singular, synonyms merged: "Sofas" → "couch".
-fn normalise_word(word: &str) -> String {
-    let w = word.to_lowercase();
-    let singular = if let Some(stem) = w.strip_suffix("ies").filter(|s| s.len() > 1) {
-        format!("{stem}y")
-    } else if ["ches", "shes", "xes", "sses"]
-        .iter()
-        .any(|s| w.ends_with(s))
-    {
-        w[..w.len() - 2].to_owned()
-    } else if w.len() > 2 && w.ends_with('s') && !["ss", "us", "is"].iter().any(|s| w.ends_with(s))
-    {
-        w[..w.len() - 1].to_owned()
-    } else {
-        w
-    };
-    SYNONYMS
-        .iter()
-        .find(|(from, _)| *from == singular)
-        .map_or(singular, |(_, to)| (*to).to_owned())
-}
-
-/// The normalised words of `text`.
-fn words(text: &str) -> Vec<String> {
-    text.split(|c: char| !c.is_alphanumeric())
-        .filter(|w| !w.is_empty())
-        .map(normalise_word)
-        .collect()
-}
-
-/// A label in its normalised form: "Dining Tables" → "dining table".
-pub fn normalise(label: &str) -> String {
-    words(label).join(" ")
-}
 
 /// Whether the word sequence of `phrase` occurs in `text`.
 fn mentions(text: &[String], phrase: &str) -> bool {
@@ -258,23 +44,6 @@ fn first_mention(text: &[String], phrase: &str) -> usize {
     text.windows(phrase.len())
         .position(|window| window.iter().zip(&phrase).all(|(a, b)| a == b))
         .unwrap_or(usize::MAX)
-}
-
-/// [`ROOM_PRIORS`] with its object labels normalised, so "clothes dryer" meets a graph's
-/// "Clothes Dryers".
-static NORMALISED_PRIORS: LazyLock<Vec<(&'static str, BTreeSet<String>)>> = LazyLock::new(|| {
-    ROOM_PRIORS
-        .iter()
-        .map(|(room, objects)| (*room, objects.iter().map(|o| normalise(o)).collect()))
-        .collect()
-});
-
-/// The room types whose prior holds `label` (normalised).
-fn room_types_of(label: &str) -> impl Iterator<Item = &'static str> + '_ {
-    NORMALISED_PRIORS
-        .iter()
-        .filter(move |(_, objects)| objects.contains(label))
-        .map(|(room, _)| *room)
 }
 
 /// How related an object label is to what the question is about, in [0, 1].
@@ -359,7 +128,7 @@ fn number_of(choice: &str) -> Option<usize> {
     choice.split(|c: char| !c.is_alphanumeric()).find_map(|w| {
         w.parse()
             .ok()
-            .or_else(|| NUMBER_WORDS.iter().position(|n| w.eq_ignore_ascii_case(n)))
+            .or_else(|| number_value(w))
             .or_else(|| w.eq_ignore_ascii_case("none").then_some(0))
     })
 }
@@ -407,7 +176,7 @@ fn nearest_named<'g>(
         .enumerate()
         .filter(|(_, c)| usable(c))
         .flat_map(|(i, c)| {
-            let text = words(c);
+            let text = normal_words(c);
             graph
                 .objects
                 .iter()
@@ -470,7 +239,7 @@ fn object_phrase(question: &[String]) -> Option<String> {
         .iter()
         .map(String::as_str)
         .take_while(|w| !ENDS.contains(w))
-        .filter(|w| !COLOUR_WORDS.contains(w))
+        .filter(|w| !is_colour_word(w))
         .collect();
     (!phrase.is_empty()).then(|| phrase.join(" "))
 }
@@ -495,13 +264,7 @@ fn nearest_colour_option(choices: &[String], rgb: [u32; 3]) -> Option<usize> {
         .iter()
         .enumerate()
         .filter(|(_, c)| usable(c))
-        .filter_map(|(i, c)| {
-            let text = normalise(c);
-            PALETTE
-                .iter()
-                .find(|(name, _)| text == *name)
-                .map(|(_, p)| (i, distance(*p)))
-        })
+        .filter_map(|(i, c)| colour_rgb(&normalise(c)).map(|p| (i, distance(p))))
         .min_by_key(|(_, d)| *d)
         .map(|(i, _)| i)
 }
@@ -570,14 +333,14 @@ struct Scope<'g> {
 
 impl<'g> Scope<'g> {
     fn new(request: &'g PlanRequest, graph: &'g SceneGraph) -> Self {
-        let question = words(&request.question);
+        let question = normal_words(&request.question);
         let phrase = object_phrase(&question);
         let mut vocabulary: BTreeSet<String> =
             graph.objects.iter().map(|o| normalise(&o.label)).collect();
         vocabulary.extend(
             ROOM_PRIORS
                 .iter()
-                .flat_map(|(_, objects)| objects.iter().map(|o| (*o).to_owned())),
+                .flat_map(|(_, objects)| objects.iter().map(|(o, _)| (*o).to_owned())),
         );
         vocabulary.extend(phrase.clone());
         let room_names: BTreeSet<String> = graph
@@ -600,14 +363,17 @@ impl<'g> Scope<'g> {
         let mentioned: Vec<String> = vocabulary
             .into_iter()
             .filter(|l| mentions(&question, l))
-            .filter(|l| room.as_deref().is_none_or(|r| !mentions(&words(r), l)))
+            .filter(|l| {
+                room.as_deref()
+                    .is_none_or(|r| !mentions(&normal_words(r), l))
+            })
             .collect();
         let mut targets: Vec<String> = mentioned
             .iter()
             .filter(|t| {
                 !mentioned
                     .iter()
-                    .any(|other| other != *t && mentions(&words(other), t))
+                    .any(|other| other != *t && mentions(&normal_words(other), t))
             })
             .cloned()
             .collect();
@@ -712,7 +478,7 @@ impl Heuristic {
     /// The reply, as the JSON a model would send; the caller validates it like any reply.
     pub fn plan(&self, request: &PlanRequest, graph: &SceneGraph, space: &ActionSpace) -> String {
         let scope = Scope::new(request, graph);
-        let colour = question_colour(&words(&request.question));
+        let colour = question_colour(&normal_words(&request.question));
         let mut matching: Vec<&ObjectNode> = graph
             .objects
             .iter()
@@ -869,7 +635,9 @@ impl Heuristic {
                     conclusion.choice = [&room, &label]
                         .into_iter()
                         .filter(|r| !r.is_empty())
-                        .find_map(|r| find(&|c| mentions(&words(c), r) || normalise(c) == *r));
+                        .find_map(|r| {
+                            find(&|c| mentions(&normal_words(c), r) || normalise(c) == *r)
+                        });
                     conclusion.evidence = vec![object];
                     // "Next to the TV": the option naming the object nearest the target.
                     if conclusion.choice.is_none()
@@ -929,7 +697,7 @@ impl Heuristic {
                         .enumerate()
                         .filter(|(_, c)| usable(c))
                         .find_map(|(i, c)| {
-                            let text = words(c);
+                            let text = normal_words(c);
                             let items: Vec<&'g ObjectNode> = on
                                 .iter()
                                 .copied()
@@ -960,7 +728,7 @@ impl Heuristic {
                             .filter(|o| scope.holds(o))
                             .find(|o| {
                                 let l = normalise(&o.label);
-                                !l.is_empty() && (l == label || mentions(&words(c), &l))
+                                !l.is_empty() && (l == label || mentions(&normal_words(c), &l))
                             })
                             .map(|o| (i, o))
                     })
@@ -1124,18 +892,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn words_are_singular_lower_case_and_merged() {
-        assert_eq!(normalise("Sofas"), "couch");
-        assert_eq!(normalise("Dining Tables"), "dining table");
-        assert_eq!(normalise("shelves"), "shelve");
-        assert_eq!(normalise("glasses"), "glass");
-        assert_eq!(normalise("bus"), "bus");
-        assert_eq!(normalise("TVs"), "tv");
+    fn phrases_are_matched_as_whole_normalised_words() {
         assert!(mentions(
-            &words("How many chairs are at the dining table?"),
+            &normal_words("How many chairs are at the dining table?"),
             "dining table"
         ));
-        assert!(!mentions(&words("a tablet"), "table"));
+        assert!(!mentions(&normal_words("a tablet"), "table"));
     }
 
     #[test]
@@ -1327,7 +1089,7 @@ mod tests {
 
     #[test]
     fn object_phrases_name_the_target_without_colours() {
-        let phrase = |q: &str| object_phrase(&words(q));
+        let phrase = |q: &str| object_phrase(&normal_words(q));
         assert_eq!(
             phrase("Is there a tv stand in the living room?").as_deref(),
             Some("tv stand")
@@ -1345,7 +1107,7 @@ mod tests {
             Some("lamp")
         );
         assert_eq!(
-            question_colour(&words("Where is the dark blue pillow?")),
+            question_colour(&normal_words("Where is the dark blue pillow?")),
             Some("dark blue")
         );
     }

@@ -14,9 +14,10 @@ use std::{collections::HashMap, path::Path};
 use grapheqa_proto::v1::JudgeAnswerRequest;
 use serde_json::{Value, json};
 
+use grapheqa_core::vocabulary::number_value;
+
 use crate::{
     error::{PlanError, SetupError},
-    heuristic::NUMBER_WORDS,
     schema::Schema,
 };
 
@@ -148,10 +149,7 @@ fn tokens(text: &str) -> Vec<String> {
     text.to_lowercase()
         .split(|c: char| !c.is_alphanumeric())
         .filter(|word| !word.is_empty() && !STOPWORDS.contains(word))
-        .map(|word| match NUMBER_WORDS.iter().position(|n| *n == word) {
-            Some(n) => n.to_string(),
-            None => word.to_owned(),
-        })
+        .map(|word| number_value(word).map_or_else(|| word.to_owned(), |n| n.to_string()))
         .collect()
 }
 

@@ -3,6 +3,7 @@
 //! (used until the planner's room labelling sets one).
 
 use glam::Vec2;
+use grapheqa_core::vocabulary::ROOM_PRIORS;
 use grapheqa_proto::v1::SceneGraph;
 
 /// The ids of the objects within `distance_m` (floor distance) of `frontier_m`, nearest first,
@@ -37,52 +38,24 @@ pub fn without_frontier_object_edges(graph: &SceneGraph) -> SceneGraph {
     graph
 }
 
-/// Object categories that say what a room is, with the weight of their vote.
-const ROOM_EVIDENCE: &[(&str, &str, u32)] = &[
-    ("bed", "bedroom", 3),
-    ("nightstand", "bedroom", 2),
-    ("wardrobe", "bedroom", 1),
-    ("dresser", "bedroom", 1),
-    ("toilet", "bathroom", 3),
-    ("bathtub", "bathroom", 3),
-    ("shower", "bathroom", 3),
-    ("towel", "bathroom", 1),
-    ("refrigerator", "kitchen", 3),
-    ("stove", "kitchen", 3),
-    ("oven", "kitchen", 2),
-    ("microwave", "kitchen", 2),
-    ("kettle", "kitchen", 1),
-    ("pan", "kitchen", 1),
-    ("counter", "kitchen", 1),
-    ("couch", "living room", 3),
-    ("tv", "living room", 2),
-    ("tv stand", "living room", 2),
-    ("coffee table", "living room", 2),
-    ("table", "dining room", 2),
-    ("desk", "office", 3),
-    ("office chair", "office", 2),
-    ("monitor", "office", 1),
-    ("laptop", "office", 1),
-    ("washing machine", "laundry room", 3),
-    ("clothes dryer", "laundry room", 3),
-    ("laundry basket", "laundry room", 1),
-    ("shoe rack", "hallway", 2),
-    ("coat rack", "hallway", 2),
-];
-
-/// The room type most of the room's objects point to, or `None` without evidence. A baseline
-/// for offline runs: the planner's LLM room labelling replaces it.
+/// The room type most of the room's objects point to by the weights of [`ROOM_PRIORS`] (labels
+/// as sent, matched exactly), or `None` without evidence. A baseline for offline runs: the
+/// planner's LLM room labelling replaces it.
 pub fn room_label_from_objects<'a>(
     labels: impl IntoIterator<Item = &'a str>,
 ) -> Option<&'static str> {
     let mut votes: Vec<(&'static str, u32)> = Vec::new();
     for label in labels {
-        for &(object, room, weight) in ROOM_EVIDENCE {
-            if object == label {
-                match votes.iter_mut().find(|(r, _)| *r == room) {
-                    Some((_, v)) => *v += weight,
-                    None => votes.push((room, weight)),
-                }
+        let evidence = ROOM_PRIORS.iter().flat_map(|(room, objects)| {
+            objects
+                .iter()
+                .filter(|&&(object, weight)| object == label && weight > 0)
+                .map(move |&(_, weight)| (*room, weight))
+        });
+        for (room, weight) in evidence {
+            match votes.iter_mut().find(|(r, _)| *r == room) {
+                Some((_, v)) => *v += weight,
+                None => votes.push((room, weight)),
             }
         }
     }

@@ -398,42 +398,11 @@ fn extract_segments(
     (segments, structure)
 }
 
-/// The nearest of a few colour names a person would use, by distance in sRGB.
-pub fn color_name(rgb: [u8; 3]) -> &'static str {
-    const PALETTE: [(&str, [u8; 3]); 17] = [
-        ("white", [236, 236, 232]),
-        ("black", [34, 34, 36]),
-        ("gray", [128, 128, 130]),
-        ("silver", [192, 196, 202]),
-        ("brown", [134, 86, 48]),
-        ("dark brown", [78, 50, 30]),
-        ("beige", [214, 196, 160]),
-        ("red", [186, 40, 40]),
-        ("orange", [232, 128, 36]),
-        ("yellow", [232, 200, 48]),
-        ("green", [60, 156, 64]),
-        ("dark green", [34, 92, 44]),
-        ("blue", [44, 84, 196]),
-        ("dark blue", [28, 38, 104]),
-        ("light blue", [150, 192, 232]),
-        ("pink", [232, 150, 184]),
-        ("purple", [118, 58, 150]),
-    ];
-    let distance = |p: [u8; 3]| -> i32 {
-        (0..3)
-            .map(|c| (i32::from(rgb[c]) - i32::from(p[c])).pow(2))
-            .sum()
-    };
-    PALETTE
-        .iter()
-        .min_by_key(|(_, p)| distance(*p))
-        .map_or("gray", |(name, _)| name)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::synthetic::{BoxObject, intrinsics, look_at, render};
+    use grapheqa_core::vocabulary::nearest_colour_name;
 
     /// Single views count, so each test can see what one frame does.
     fn config() -> SceneGraphConfig {
@@ -499,7 +468,7 @@ mod tests {
                 < 0.12,
             "{b:?}"
         );
-        assert_eq!(color_name(o.mean_color()), "red");
+        assert_eq!(nearest_colour_name(o.mean_color()), "red");
         // Seen from 2.5 m horizontally and ~1.05 m above the box centre.
         let expected = (2.5f32.powi(2) + 1.05f32.powi(2)).sqrt();
         assert!(
@@ -670,13 +639,5 @@ mod tests {
         );
         assert_eq!(map.visible(&config()).count(), 1);
         assert_eq!(map.visible(&SceneGraphConfig::default()).count(), 0);
-    }
-
-    #[test]
-    fn colour_names_are_the_nearest_palette_entry() {
-        assert_eq!(color_name([250, 250, 250]), "white");
-        assert_eq!(color_name([20, 20, 20]), "black");
-        assert_eq!(color_name([200, 30, 30]), "red");
-        assert_eq!(color_name([140, 90, 50]), "brown");
     }
 }

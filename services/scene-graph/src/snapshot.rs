@@ -9,10 +9,11 @@ use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use glam::{Vec2, Vec3};
+use grapheqa_core::vocabulary::nearest_colour_name;
 use grapheqa_proto::v1;
 
 use crate::grid::NONE;
-use crate::objects::{ObjectMap, ObjectsUpdate, color_name};
+use crate::objects::{ObjectMap, ObjectsUpdate};
 use crate::places::{PlaceTracker, Places, clearance_m};
 use crate::rooms::{RoomTracker, Rooms};
 use crate::{
@@ -274,7 +275,7 @@ impl SceneGraphBuilder {
                     color_r: u32::from(r),
                     color_g: u32::from(g),
                     color_b: u32::from(b),
-                    color_name: color_name([r, g, b]).to_string(),
+                    color_name: nearest_colour_name([r, g, b]).to_string(),
                     observation_count: o.observation_count,
                     closest_view_m: f64::from(o.closest_view_m),
                     region_id: region_of(centroid.truncate()),

@@ -4,11 +4,13 @@
 
 use std::collections::HashSet;
 
+use grapheqa_core::vocabulary::normal_words;
+
 use super::{FrameFeatures, QueryFeatures, Scorer};
 use crate::{
     MemoryError,
     frame::{Frame, Segmentation},
-    task::{Query, canonical_label, singular},
+    task::Query,
 };
 
 /// Scores by matching segmentation labels against query words.
@@ -17,11 +19,7 @@ pub struct LabelOverlap;
 
 /// "Kitchen Cabinets" → ["kitchen", "cabinet"].
 fn label_words(label: &str) -> Vec<String> {
-    label
-        .split(|c: char| !c.is_alphanumeric())
-        .filter(|w| !w.is_empty())
-        .map(|w| canonical_label(&singular(&w.to_lowercase())).to_owned())
-        .collect()
+    normal_words(label)
 }
 
 fn segmentation(frame: &Frame) -> Result<&Segmentation, MemoryError> {
