@@ -97,15 +97,16 @@ fn surface(hw: f32, hd: f32, z: f32) -> Surface {
     }
 }
 
-/// Options that change a template beyond its category.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub(crate) struct Variant {
+/// Which form of a category to build: most have one; a lamp and a towel also have a small one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Size {
+    Standard,
     /// A table lamp rather than a floor lamp; a folded towel rather than a hanging one.
-    pub small: bool,
+    Small,
 }
 
 /// A template for `category` with a colour and state drawn from `rng`.
-pub(crate) fn template(category: Category, variant: Variant, rng: &mut ChaCha8Rng) -> Template {
+pub(crate) fn template(category: Category, size: Size, rng: &mut ChaCha8Rng) -> Template {
     let palette = category.colours();
     let colour = palette[rng.random_range(0..palette.len())];
     let state = match category {
@@ -126,7 +127,7 @@ pub(crate) fn template(category: Category, variant: Variant, rng: &mut ChaCha8Rn
         }),
         _ => None,
     };
-    let (parts, surfaces) = geometry(category, colour, state, variant, rng);
+    let (parts, surfaces) = geometry(category, colour, state, size, rng);
     Template {
         category,
         colour,
@@ -182,7 +183,7 @@ fn geometry(
     category: Category,
     colour: ColourName,
     state: Option<ObjectState>,
-    variant: Variant,
+    size: Size,
     rng: &mut ChaCha8Rng,
 ) -> (Vec<Part>, Vec<Surface>) {
     let c = colour.rgb();
@@ -232,7 +233,7 @@ fn geometry(
         }
         Category::Lamp => {
             let shade = if on { [255, 236, 170] } else { c };
-            let (base, pole, sw, sh) = if variant.small {
+            let (base, pole, sw, sh) = if size == Size::Small {
                 (0.07, 0.28, 0.13, 0.2)
             } else {
                 (0.15, 1.3, 0.21, 0.32)
@@ -586,7 +587,7 @@ fn geometry(
                 );
         }
         Category::Towel => {
-            if variant.small {
+            if size == Size::Small {
                 g.b([-0.15, -0.12, 0.0], [0.15, 0.12, 0.08], c);
             } else {
                 g.b([-0.25, -0.01, 0.62], [0.25, 0.03, 0.66], STEEL).b(

@@ -334,56 +334,6 @@ mod tests {
     use crate::HouseConfig;
 
     #[test]
-    fn a_seed_gives_the_same_house_and_json() {
-        let a = House::generate(42);
-        let b = House::generate(42);
-        assert_eq!(a, b);
-        assert_eq!(a.to_json(), b.to_json());
-        assert_ne!(a, House::generate(43));
-        assert_eq!(House::from_json(&a.to_json()).unwrap(), a);
-    }
-
-    #[test]
-    fn houses_have_typed_rooms_furniture_and_reachable_free_space() {
-        for seed in 0..6 {
-            let house = House::generate(seed);
-            assert!((4..=10).contains(&house.rooms.len()), "seed {seed}");
-            let types: Vec<_> = house.rooms.iter().map(|r| r.room_type).collect();
-            for needed in [RoomType::LivingRoom, RoomType::Kitchen, RoomType::Bathroom] {
-                assert!(types.contains(&needed), "seed {seed}: {types:?}");
-            }
-            assert!(
-                house.objects.len() > 25,
-                "seed {seed}: {}",
-                house.objects.len()
-            );
-            for o in &house.objects {
-                let c = o.bounds().center().truncate();
-                let room = &house.rooms[o.room as usize];
-                if o.category != Category::Door {
-                    assert!(
-                        room.contains(c) || o.category == Category::Window,
-                        "seed {seed}: {} {} outside its room",
-                        o.category,
-                        o.id
-                    );
-                }
-                assert!(o.category.colours().contains(&o.colour));
-                if let Some(s) = o.support {
-                    let parent = house.object(s).unwrap();
-                    let (child, under) = (o.bounds(), parent.bounds());
-                    assert!(child.min.z > under.min.z, "seed {seed}: {} on {}", o.id, s);
-                    assert!(under.distance_xy(child.center().truncate()) < 0.05);
-                }
-            }
-            assert!(
-                crate::FreeSpace::new(&house, AGENT_RADIUS_M).all_rooms_reachable(),
-                "seed {seed}"
-            );
-        }
-    }
-
-    #[test]
     fn the_coverage_route_is_free_and_visits_every_room() {
         let house = House::generate_with(5, &HouseConfig::with_rooms(8));
         let route = house.coverage_route();

@@ -719,6 +719,18 @@ mod tests {
         assert_eq!(a.questions[0].scene_floor(), a.start.scene_floor);
     }
 
+    /// The files `grapheqa sim questions --seeds 3..3` wrote before the house generator was
+    /// split into stages: a change to houses, visibility or wording shows here.
+    #[test]
+    fn the_questions_of_seed_3_are_pinned() {
+        let generated = generate_questions(&House::generate(3), &QuestionConfig::default());
+        let questions = write_questions(&generated.questions);
+        let poses = write_start_poses(&[generated.start]);
+        let fnv1a = crate::generate::fnv1a;
+        assert_eq!(fnv1a(questions.as_bytes()), 0x1239_0f8f_9a58_3649);
+        assert_eq!(fnv1a(poses.as_bytes()), 0x268c_40cc_9467_2606);
+    }
+
     #[test]
     fn questions_ask_only_about_objects_the_renderer_shows() {
         let house = House::generate(2);
