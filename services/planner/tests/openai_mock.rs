@@ -372,13 +372,27 @@ async fn truncated_and_refused_replies_are_failures() {
     );
 }
 
-/// A log sink shared with the test.
-#[derive(Clone, Default)]
-struct Captured(Arc<Mutex<Vec<u8>>>);
+/// The log lines of the current thread, while a [`Capture`] is alive. A process-wide subscriber
+/// (installed once, every level enabled) routes each line to its thread's capture, so no test's
+/// capture depends on which callsites another test of the binary hit first: a thread-local
+/// `set_default` subscriber does, through tracing's process-wide callsite interest cache.
+struct Capture(Arc<Mutex<Vec<u8>>>);
 
-impl Write for Captured {
+thread_local! {
+    static CAPTURE: std::cell::RefCell<Option<Arc<Mutex<Vec<u8>>>>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// Where a log line goes: its thread's capture, or nowhere.
+struct ThreadSink;
+
+impl Write for ThreadSink {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        self.0.lock().unwrap().extend_from_slice(buf);
+        CAPTURE.with_borrow(|sink| {
+            if let Some(sink) = sink {
+                sink.lock().unwrap().extend_from_slice(buf);
+            }
+        });
         Ok(buf.len())
     }
     fn flush(&mut self) -> std::io::Result<()> {
@@ -386,15 +400,38 @@ impl Write for Captured {
     }
 }
 
+impl Capture {
+    /// Starts capturing this thread's log lines (a `#[tokio::test]` runs on one thread).
+    fn start() -> Self {
+        static INSTALL: std::sync::Once = std::sync::Once::new();
+        INSTALL.call_once(|| {
+            tracing_subscriber::fmt()
+                .with_max_level(tracing::Level::TRACE)
+                .with_writer(|| ThreadSink)
+                .init();
+        });
+        let sink = Arc::new(Mutex::new(Vec::new()));
+        CAPTURE.with_borrow_mut(|capture| *capture = Some(sink.clone()));
+        Self(sink)
+    }
+
+    /// What was logged so far.
+    fn text(&self) -> String {
+        String::from_utf8(self.0.lock().unwrap().clone()).unwrap()
+    }
+}
+
+impl Drop for Capture {
+    fn drop(&mut self) {
+        CAPTURE.with_borrow_mut(|capture| *capture = None);
+    }
+}
+
 #[tokio::test]
 async fn the_api_key_is_never_logged() {
-    let captured = Captured::default();
-    let sink = captured.clone();
-    let subscriber = tracing_subscriber::fmt()
-        .with_max_level(tracing::Level::TRACE)
-        .with_writer(move || sink.clone())
-        .finish();
-    let _guard = tracing::subscriber::set_default(subscriber);
+    // Regression: with a thread-local `set_default` subscriber this failed whenever the other
+    // tests of this binary ran in the same process (plain `cargo test`), never alone.
+    let capture = Capture::start();
 
     let mock = MockApi::start(vec![
         Canned::status(500, "boom"),
@@ -417,7 +454,7 @@ async fn the_api_key_is_never_logged() {
         format!("Bearer {KEY}")
     );
 
-    let logs = String::from_utf8(captured.0.lock().unwrap().clone()).unwrap();
+    let logs = capture.text();
     assert!(
         logs.contains("retrying model API call") && logs.contains("model reply rejected"),
         "{logs}"
