@@ -69,8 +69,7 @@ async fn start_stack_with(
     )
     .await;
     let planner = TestServer::start(
-        ServiceSet::new()
-            .add_service(grapheqa_planner::server::PlannerGrpc::server(planner).unwrap()),
+        ServiceSet::new().add_service(grapheqa_planner::PlannerGrpc::server(planner).unwrap()),
     )
     .await;
     let config = OrchestratorConfig {

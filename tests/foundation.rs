@@ -43,7 +43,7 @@ fn all_services() -> Vec<(&'static str, ServiceSet)> {
         (
             "grapheqa.v1.PlannerService",
             ServiceSet::new().add_service(
-                grapheqa_planner::server::PlannerGrpc::server(&Default::default())
+                grapheqa_planner::PlannerGrpc::server(&Default::default())
                     .expect("the default planner needs no files or keys"),
             ),
         ),

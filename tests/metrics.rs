@@ -7,7 +7,7 @@
     reason = "a failed step fails the test"
 )]
 
-use grapheqa_planner::server::PlannerGrpc;
+use grapheqa_planner::PlannerGrpc;
 use grapheqa_proto::v1::{PlanRequest, planner_service_client::PlannerServiceClient};
 use grapheqa_runtime::ServiceSet;
 use grapheqa_tests::TestServer;

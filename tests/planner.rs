@@ -8,7 +8,7 @@
     reason = "a failed step fails the test"
 )]
 
-use grapheqa_planner::{PlannerConfig, fixture, server::PlannerGrpc};
+use grapheqa_planner::{PlannerConfig, PlannerGrpc, fixture};
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
     v1::{

@@ -10,7 +10,7 @@
 use std::sync::{Arc, Mutex};
 
 use axum::{Router, http::HeaderMap, http::StatusCode, routing::post};
-use grapheqa_planner::{BackendKind, PlannerConfig, server::PlannerGrpc};
+use grapheqa_planner::{BackendKind, PlannerConfig, PlannerGrpc};
 use grapheqa_proto::v1::{PlanRequest, planner_service_client::PlannerServiceClient};
 use grapheqa_runtime::{LogFormat, ServiceSet};
 use grapheqa_tests::TestServer;

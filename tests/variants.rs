@@ -219,7 +219,7 @@ async fn start_stack(record_dir: &Path, episode: LoopConfig) -> Stack {
     planner_config.openai.api_key_env = String::new();
     let planner = TestServer::start(
         ServiceSet::new()
-            .add_service(grapheqa_planner::server::PlannerGrpc::server(&planner_config).unwrap()),
+            .add_service(grapheqa_planner::PlannerGrpc::server(&planner_config).unwrap()),
     )
     .await;
     let config = OrchestratorConfig {

@@ -8,7 +8,7 @@ use clap::ValueEnum;
 use grapheqa_mapping::{MappingConfig, server::MappingGrpc};
 use grapheqa_memory::{MemoryConfig, server::MemoryGrpc};
 use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
-use grapheqa_planner::{PlannerConfig, server::PlannerGrpc};
+use grapheqa_planner::{PlannerConfig, PlannerGrpc};
 use grapheqa_runtime::{ServerConfig, ServiceConfig, ServiceSet, config};
 use grapheqa_sim::{SimConfig, server::SimGrpc};
 

@@ -31,7 +31,7 @@ struct ToolBody<'c> {
 
 /// The client of the Anthropic messages API.
 #[derive(Debug)]
-pub struct AnthropicClient {
+pub(crate) struct AnthropicClient {
     http: HttpClient,
     config: AnthropicConfig,
     url: String,
@@ -40,7 +40,7 @@ pub struct AnthropicClient {
 
 impl AnthropicClient {
     /// Reads the API key from `config.api_key_env` (unless empty).
-    pub fn new(
+    pub(crate) fn new(
         config: &AnthropicConfig,
         http: &HttpConfig,
         env: &Env<'_>,
@@ -105,7 +105,7 @@ impl AnthropicClient {
         }
     }
 
-    pub async fn complete(
+    pub(crate) async fn complete(
         &self,
         conversation: &Conversation<'_>,
     ) -> Result<ModelReply, BackendError> {

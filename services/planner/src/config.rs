@@ -138,7 +138,7 @@ pub struct HeuristicConfig {
 }
 
 /// The reference implementation's room vocabulary.
-pub const REFERENCE_ROOM_LABELS: [&str; 15] = [
+pub(crate) const REFERENCE_ROOM_LABELS: [&str; 15] = [
     "bedroom",
     "bathroom",
     "living room",

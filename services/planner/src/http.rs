@@ -18,11 +18,11 @@ use crate::{
 };
 
 /// Looks up an environment variable.
-pub type Env<'a> = dyn Fn(&str) -> Option<String> + 'a;
+pub(crate) type Env<'a> = dyn Fn(&str) -> Option<String> + 'a;
 
 /// An API key read from the environment. Its `Debug` never shows it.
 #[derive(Clone)]
-pub struct ApiKey(String);
+pub(crate) struct ApiKey(String);
 
 impl std::fmt::Debug for ApiKey {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -33,7 +33,7 @@ impl std::fmt::Debug for ApiKey {
 impl ApiKey {
     /// Reads `env_var` through `env` (the process environment in production); `None` when
     /// `env_var` is empty (servers without keys).
-    pub fn from_env(env_var: &str, env: &Env<'_>) -> Result<Option<Self>, SetupError> {
+    pub(crate) fn from_env(env_var: &str, env: &Env<'_>) -> Result<Option<Self>, SetupError> {
         if env_var.is_empty() {
             return Ok(None);
         }
@@ -44,7 +44,7 @@ impl ApiKey {
     }
 
     /// A header value carrying `prefix` + the key, marked sensitive so it is never printed.
-    pub fn header(&self, prefix: &str) -> Result<HeaderValue, SetupError> {
+    pub(crate) fn header(&self, prefix: &str) -> Result<HeaderValue, SetupError> {
         let mut value = HeaderValue::from_str(&format!("{prefix}{}", self.0)).map_err(|_| {
             SetupError::Http("the API key holds characters not allowed in a header".into())
         })?;
@@ -55,14 +55,14 @@ impl ApiKey {
 
 /// A JSON-over-HTTP client with the configured timeouts and retry policy.
 #[derive(Debug, Clone)]
-pub struct HttpClient {
+pub(crate) struct HttpClient {
     client: reqwest::Client,
     config: HttpConfig,
 }
 
 /// A successful reply and how many HTTP requests it took.
 #[derive(Debug)]
-pub struct HttpReply {
+pub(crate) struct HttpReply {
     pub body: Value,
     pub requests: u32,
 }
@@ -90,7 +90,7 @@ fn retry_after(headers: &HeaderMap) -> Option<Duration> {
 }
 
 impl HttpClient {
-    pub fn new(config: &HttpConfig) -> Result<Self, SetupError> {
+    pub(crate) fn new(config: &HttpConfig) -> Result<Self, SetupError> {
         let client = reqwest::Client::builder()
             .connect_timeout(Duration::from_secs_f64(config.connect_timeout_s))
             .timeout(Duration::from_secs_f64(config.request_timeout_s))
@@ -116,7 +116,7 @@ impl HttpClient {
     }
 
     /// POSTs `body` to `url` and parses the JSON reply, retrying transient failures.
-    pub async fn post_json(
+    pub(crate) async fn post_json(
         &self,
         url: &str,
         headers: &HeaderMap,

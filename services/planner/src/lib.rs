@@ -4,27 +4,34 @@
 //!
 //! Pipeline of one step: [`prompt`] assembles the prompt from the text files of `prompts/`;
 //! [`schema`] builds the reply's JSON Schema from the graph's ids; a backend answers — the
-//! [`heuristic`] baseline offline, or a model over HTTP ([`openai`], [`anthropic`], both on
-//! [`http`]'s timeouts and retries); [`validate`] checks the reply and [`planner::Planner`] retries
+//! `heuristic` baseline offline, or a model over HTTP (`openai`, `anthropic`, both on
+//! `http`'s timeouts and retries); `validate` checks the reply and [`Planner`] retries
 //! with the error fed back. [`judge`] grades open-vocabulary answers (OpenEQA's LLM-Match).
-//! Entry types: [`PlannerConfig`] (the `[planner]` table),
-//! [`planner::Planner`] (the logic) and [`server::PlannerGrpc`] (the gRPC edge).
+//! Entry types: [`PlannerConfig`] (the `[planner]` table), [`Planner`] (the logic) and
+//! [`PlannerGrpc`] (the gRPC edge); [`prompt`], [`schema`] and [`judge`] are public for tools
+//! that measure or reuse one stage. Test fixtures ([`fixture`]) need the `testsuite` feature.
 
-pub mod anthropic;
-pub mod config;
-pub mod error;
+mod anthropic;
+mod config;
+mod error;
+#[cfg(any(test, feature = "testsuite"))]
 pub mod fixture;
-pub mod heuristic;
-pub mod http;
+mod heuristic;
+mod http;
 pub mod judge;
-pub mod model;
-pub mod openai;
-pub mod planner;
+mod model;
+mod openai;
+mod planner;
 pub mod prompt;
 pub mod schema;
-pub mod server;
-pub mod validate;
+mod server;
+mod validate;
 
-pub use config::{BackendKind, PlannerConfig};
+pub use config::{
+    AnthropicConfig, BackendKind, HeuristicConfig, HttpConfig, OpenAiConfig, PlannerConfig,
+    ResponseFormat,
+};
 pub use error::{BackendError, PlanError, ReplyError, SetupError};
+pub use judge::STRING_MATCH_MODEL;
 pub use planner::Planner;
+pub use server::PlannerGrpc;

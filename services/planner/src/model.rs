@@ -13,7 +13,7 @@ use crate::{
 /// One structured-output exchange: the first user turn, then each rejected reply with the
 /// feedback the model reads before trying again.
 #[derive(Debug, Clone)]
-pub struct Conversation<'a> {
+pub(crate) struct Conversation<'a> {
     pub system: String,
     pub user: String,
     /// Sent with the first user turn, in order.
@@ -27,7 +27,7 @@ pub struct Conversation<'a> {
 
 /// A rejected reply and the feedback sent after it.
 #[derive(Debug, Clone)]
-pub struct Retry {
+pub(crate) struct Retry {
     pub reply: String,
     /// The Anthropic tool call the reply came in, answered with an error result.
     pub tool_use_id: Option<String>,
@@ -36,7 +36,7 @@ pub struct Retry {
 
 /// One model reply.
 #[derive(Debug, Clone)]
-pub struct ModelReply {
+pub(crate) struct ModelReply {
     /// The JSON text (a tool call's input, re-serialised).
     pub text: String,
     pub tool_use_id: Option<String>,
@@ -51,14 +51,14 @@ pub struct ModelReply {
 
 /// A remote structured-output model.
 #[derive(Debug)]
-pub enum Model {
+pub(crate) enum Model {
     OpenAi(OpenAiClient),
     Anthropic(AnthropicClient),
 }
 
 impl Model {
     /// The schema in the form this server accepts.
-    pub fn prepare(&self, schema: Schema) -> Box<RawValue> {
+    pub(crate) fn prepare(&self, schema: Schema) -> Box<RawValue> {
         match self {
             Self::OpenAi(client) if !client.sends_additional_properties() => {
                 schema.without("additionalProperties").to_raw()
@@ -67,7 +67,7 @@ impl Model {
         }
     }
 
-    pub async fn complete(
+    pub(crate) async fn complete(
         &self,
         conversation: &Conversation<'_>,
     ) -> Result<ModelReply, BackendError> {

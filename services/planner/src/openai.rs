@@ -18,7 +18,7 @@ use crate::{
 
 /// The client of one OpenAI-compatible server.
 #[derive(Debug)]
-pub struct OpenAiClient {
+pub(crate) struct OpenAiClient {
     http: HttpClient,
     config: OpenAiConfig,
     url: String,
@@ -57,7 +57,7 @@ pub(crate) fn data_url(mime_type: &str, data: &[u8]) -> String {
 
 impl OpenAiClient {
     /// Reads the API key from `config.api_key_env` (unless empty).
-    pub fn new(
+    pub(crate) fn new(
         config: &OpenAiConfig,
         http: &HttpConfig,
         env: &Env<'_>,
@@ -75,7 +75,7 @@ impl OpenAiClient {
     }
 
     /// Whether schemas keep `additionalProperties` (config quirk).
-    pub fn sends_additional_properties(&self) -> bool {
+    pub(crate) fn sends_additional_properties(&self) -> bool {
         self.config.additional_properties
     }
 
@@ -121,7 +121,7 @@ impl OpenAiClient {
         }
     }
 
-    pub async fn complete(
+    pub(crate) async fn complete(
         &self,
         conversation: &Conversation<'_>,
     ) -> Result<ModelReply, BackendError> {

@@ -29,7 +29,7 @@ use crate::{
 };
 
 /// The model name reported in [`Usage`] for the rule-based baseline.
-pub const HEURISTIC_MODEL: &str = "heuristic-baseline";
+pub(crate) const HEURISTIC_MODEL: &str = "heuristic-baseline";
 
 /// MIME types accepted for images (what every backend can decode).
 const IMAGE_TYPES: [&str; 2] = ["image/png", "image/jpeg"];

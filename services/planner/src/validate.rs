@@ -65,7 +65,7 @@ fn unfence(text: &str) -> &str {
 }
 
 /// Parses and checks one planner reply against the ids offered in `space`.
-pub fn validate_plan(text: &str, space: &ActionSpace) -> Result<PlannerDecision, String> {
+pub(crate) fn validate_plan(text: &str, space: &ActionSpace) -> Result<PlannerDecision, String> {
     let reply: Reply = serde_json::from_str(unfence(text))
         .map_err(|e| format!("invalid JSON for the schema: {e}"))?;
     let answer = reply.answer;
@@ -161,7 +161,7 @@ struct LabelReply {
 }
 
 /// Parses and checks one room-labelling reply.
-pub fn validate_label(text: &str, vocabulary: &[String]) -> Result<String, String> {
+pub(crate) fn validate_label(text: &str, vocabulary: &[String]) -> Result<String, String> {
     let reply: LabelReply = serde_json::from_str(unfence(text))
         .map_err(|e| format!("invalid JSON for the schema: {e}"))?;
     if vocabulary.contains(&reply.label) {

@@ -14,7 +14,7 @@ mod mock;
 use std::net::SocketAddr;
 
 use grapheqa_planner::{
-    BackendKind, PlanError, Planner, PlannerConfig, ReplyError, judge, server::PlannerGrpc,
+    BackendKind, PlanError, Planner, PlannerConfig, PlannerGrpc, ReplyError, judge,
 };
 use grapheqa_proto::v1::{JudgeAnswerRequest, planner_service_client::PlannerServiceClient};
 use grapheqa_runtime::ServiceSet;

@@ -20,9 +20,8 @@ use std::{
 
 use base64::Engine as _;
 use grapheqa_planner::{
-    BackendError, BackendKind, PlanError, Planner, PlannerConfig, ReplyError, SetupError,
-    config::{HttpConfig, ResponseFormat},
-    fixture,
+    BackendError, BackendKind, HttpConfig, PlanError, Planner, PlannerConfig, ReplyError,
+    ResponseFormat, SetupError, fixture,
     schema::{ActionSpace, plan_schema},
 };
 use grapheqa_proto::v1::{

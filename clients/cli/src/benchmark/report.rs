@@ -12,7 +12,7 @@ use std::{
     fmt::Write as _,
 };
 
-use grapheqa_planner::judge::STRING_MATCH_MODEL;
+use grapheqa_planner::STRING_MATCH_MODEL;
 
 use super::results::EpisodeLine;
 

@@ -40,13 +40,13 @@ use scope::{Scope, best_room_type};
 
 /// The rule-based planner.
 #[derive(Debug, Clone)]
-pub struct Heuristic {
+pub(crate) struct Heuristic {
     config: HeuristicConfig,
 }
 
 impl Heuristic {
     /// A planner with the thresholds of `config`.
-    pub fn new(config: HeuristicConfig) -> Self {
+    pub(crate) fn new(config: HeuristicConfig) -> Self {
         Self { config }
     }
 
@@ -57,7 +57,12 @@ impl Heuristic {
     }
 
     /// The reply, as the JSON a model would send; the caller validates it like any reply.
-    pub fn plan(&self, request: &PlanRequest, graph: &SceneGraph, space: &ActionSpace) -> String {
+    pub(crate) fn plan(
+        &self,
+        request: &PlanRequest,
+        graph: &SceneGraph,
+        space: &ActionSpace,
+    ) -> String {
         let scope = Scope::new(request, graph);
         let colour = question_colour(&normal_words(&request.question));
         let mut matching: Vec<&ObjectNode> = graph
@@ -170,7 +175,11 @@ impl Heuristic {
 
     /// The label of a room from its objects under [`ROOM_PRIORS`](grapheqa_core::vocabulary::ROOM_PRIORS), as the JSON a model would
     /// send; `None` when no object is evidence for any allowed label.
-    pub fn label_room(&self, object_labels: &[String], vocabulary: &[String]) -> Option<String> {
+    pub(crate) fn label_room(
+        &self,
+        object_labels: &[String],
+        vocabulary: &[String],
+    ) -> Option<String> {
         let labels: Vec<String> = object_labels.iter().map(|l| normalise(l)).collect();
         let (label, score) = best_room_type(&labels, vocabulary.iter().map(String::as_str))?;
         Some(
