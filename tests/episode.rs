@@ -30,10 +30,7 @@ use grapheqa_proto::{
     },
 };
 use grapheqa_runtime::ServiceSet;
-use grapheqa_sim::{
-    House,
-    questions::{QuestionConfig, generate_questions},
-};
+use grapheqa_sim::{House, QuestionConfig, generate_questions};
 use grapheqa_tests::TestServer;
 use tonic::{Request, Response, Status, codegen::BoxStream, transport::Channel};
 
@@ -56,7 +53,7 @@ async fn start_stack_with(
     planner: &PlannerConfig,
 ) -> Stack {
     let sim = TestServer::start(
-        ServiceSet::new().add_service(grapheqa_sim::server::SimGrpc::server(&Default::default())),
+        ServiceSet::new().add_service(grapheqa_sim::SimGrpc::server(&Default::default())),
     )
     .await;
     let mapping = TestServer::start(ServiceSet::new().add_service(
@@ -432,7 +429,7 @@ impl EnvironmentService for RefusingEnvironment {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_environment_refusing_a_path_fails_the_episode_cleanly() {
     let sim = TestServer::start(
-        ServiceSet::new().add_service(grapheqa_sim::server::SimGrpc::server(&Default::default())),
+        ServiceSet::new().add_service(grapheqa_sim::SimGrpc::server(&Default::default())),
     )
     .await;
     let refusing = TestServer::start(

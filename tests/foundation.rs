@@ -56,8 +56,7 @@ fn all_services() -> Vec<(&'static str, ServiceSet)> {
         ),
         (
             "grapheqa.v1.EnvironmentService",
-            ServiceSet::new()
-                .add_service(grapheqa_sim::server::SimGrpc::server(&Default::default())),
+            ServiceSet::new().add_service(grapheqa_sim::SimGrpc::server(&Default::default())),
         ),
     ]
 }

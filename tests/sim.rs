@@ -8,8 +8,7 @@ use grapheqa_proto::v1::{
 };
 use grapheqa_proto::{MessageLimits, ServiceError};
 use grapheqa_runtime::ServiceSet;
-use grapheqa_sim::house::StructureKind;
-use grapheqa_sim::{CameraConfig, House, SimConfig, server::SimGrpc};
+use grapheqa_sim::{CameraConfig, House, SimConfig, SimGrpc, StructureKind};
 use grapheqa_tests::TestServer;
 use tokio_stream::StreamExt;
 use tonic::{Code, transport::Channel};
@@ -153,7 +152,7 @@ async fn colliding_or_outside_poses_are_refused_before_moving() {
         .structure
         .iter()
         .filter(|s| s.kind == StructureKind::Wall)
-        .map(|s| s.part.bounds.center())
+        .map(|s| s.part.bounds.centre())
         .find(|c| c.x > lo.x + 0.5 && c.x < hi.x - 0.5 && c.y > lo.y + 0.5 && c.y < hi.y - 0.5)
         .expect("an inside wall");
     let into_wall = vec![

@@ -199,7 +199,7 @@ async fn start_stack(record_dir: &Path, episode: LoopConfig) -> Stack {
     sim_config.camera.width = 160;
     sim_config.camera.height = 120;
     let sim = TestServer::start(
-        ServiceSet::new().add_service(grapheqa_sim::server::SimGrpc::server(&sim_config)),
+        ServiceSet::new().add_service(grapheqa_sim::SimGrpc::server(&sim_config)),
     )
     .await;
     let mapping = TestServer::start(ServiceSet::new().add_service(

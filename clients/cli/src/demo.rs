@@ -5,10 +5,7 @@ use std::{io::Write as _, path::PathBuf, process::ExitCode};
 
 use anyhow::Context as _;
 use clap::Args;
-use grapheqa_sim::{
-    House,
-    questions::{QuestionConfig, generate_questions},
-};
+use grapheqa_sim::{House, QuestionConfig, generate_questions};
 
 use crate::{
     ask::{self, AskArgs},

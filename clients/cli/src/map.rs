@@ -367,7 +367,7 @@ async fn eval_house(
             let b = o.bounds();
             TruthObject {
                 label: o.category.label().to_string(),
-                center_m: b.center(),
+                center_m: b.centre(),
                 size_m: b.size(),
             }
         })

@@ -10,7 +10,7 @@ use grapheqa_memory::{MemoryConfig, server::MemoryGrpc};
 use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
 use grapheqa_planner::{PlannerConfig, PlannerGrpc};
 use grapheqa_runtime::{ServerConfig, ServiceConfig, ServiceSet, config};
-use grapheqa_sim::{SimConfig, server::SimGrpc};
+use grapheqa_sim::{SimConfig, SimGrpc};
 
 /// A service `grapheqa serve` can run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

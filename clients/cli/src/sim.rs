@@ -8,8 +8,8 @@ use std::process::ExitCode;
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
 use grapheqa_sim::{
-    BasePose, CameraConfig, House, HouseConfig, QuestionConfig, Renderer, bench, dataset,
-    generate_questions, images,
+    BasePose, CameraConfig, House, HouseConfig, QuestionConfig, Renderer, bench_renderer,
+    frame_files, generate_questions, topdown_png, write_questions, write_start_poses,
 };
 
 #[derive(Debug, Args)]
@@ -132,7 +132,6 @@ fn write(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
     std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
 }
 
-#[allow(clippy::print_stdout, reason = "a command-line tool reports on stdout")]
 pub(crate) fn run(args: SimArgs) -> anyhow::Result<ExitCode> {
     match args.command {
         SimCommand::Topdown {
@@ -140,26 +139,7 @@ pub(crate) fn run(args: SimArgs) -> anyhow::Result<ExitCode> {
             out,
             json,
             px_per_m,
-        } => {
-            let house = house.load()?;
-            write(&out, &images::topdown_png(&house, px_per_m)?)?;
-            if let Some(json) = json {
-                write(&json, house.to_json().as_bytes())?;
-            }
-            let rooms: Vec<String> = house
-                .rooms
-                .iter()
-                .map(|r| format!("{} {}", r.id, r.room_type))
-                .collect();
-            println!(
-                "{}: {} rooms ({}), {} objects -> {}",
-                house.scene_name(),
-                house.rooms.len(),
-                rooms.join(", "),
-                house.objects.len(),
-                out.display()
-            );
-        }
+        } => topdown(&house, &out, json.as_deref(), px_per_m)?,
         SimCommand::Render {
             house,
             pose,
@@ -167,131 +147,178 @@ pub(crate) fn run(args: SimArgs) -> anyhow::Result<ExitCode> {
             out,
             width,
             height,
-        } => {
-            let house = house.load()?;
-            let pose = match pose {
-                Some(text) => parse_pose(&text)?,
-                None => {
-                    let route = house.coverage_route();
-                    let n = view.unwrap_or(0);
-                    *route.get(n).with_context(|| {
-                        format!("--view {n}: the coverage route has {} poses", route.len())
-                    })?
-                }
-            };
-            if !house.is_free(pose.x, pose.y) {
-                bail!(
-                    "--pose ({}, {}) is not free floor in {}",
-                    pose.x,
-                    pose.y,
-                    house.scene_name()
-                );
-            }
-            let camera = CameraConfig {
-                width,
-                height,
-                ..CameraConfig::default()
-            };
-            let frame = Renderer::new(&house, camera)?.render(pose);
-            std::fs::create_dir_all(&out)?;
-            for (name, bytes) in images::frame_files(&frame)? {
-                write(&out.join(name), &bytes)?;
-            }
-            println!(
-                "{} at ({:.2}, {:.2}, {:.2} rad): {} labels -> {}",
-                house.scene_name(),
-                pose.x,
-                pose.y,
-                pose.yaw_rad,
-                frame.labels.len(),
-                out.display()
-            );
-        }
+        } => render(&house, pose.as_deref(), view, &out, width, height)?,
         SimCommand::Questions {
             seeds,
             out,
             per_house,
             save_houses,
-        } => {
-            let seeds = parse_seeds(&seeds)?;
-            std::fs::create_dir_all(&out)?;
-            if save_houses {
-                std::fs::create_dir_all(out.join("houses"))?;
-            }
-            let config = QuestionConfig {
-                per_house,
-                ..QuestionConfig::default()
-            };
-            let (mut questions, mut starts) = (Vec::new(), Vec::new());
-            for seed in seeds {
-                let house = House::generate(seed);
-                let generated = generate_questions(&house, &config);
-                if save_houses {
-                    let path = out
-                        .join("houses")
-                        .join(format!("{}.json", house.scene_name()));
-                    write(&path, house.to_json().as_bytes())?;
-                }
-                questions.extend(generated.questions);
-                starts.push(generated.start);
-            }
-            write(
-                &out.join("questions.csv"),
-                dataset::write_questions(&questions).as_bytes(),
-            )?;
-            write(
-                &out.join("scene_init_poses.csv"),
-                dataset::write_start_poses(&starts).as_bytes(),
-            )?;
-            let mut by_label = std::collections::BTreeMap::<&str, usize>::new();
-            for q in &questions {
-                *by_label.entry(q.label.as_str()).or_default() += 1;
-            }
-            println!(
-                "{} questions over {} houses {by_label:?} -> {}",
-                questions.len(),
-                starts.len(),
-                out.display()
-            );
-        }
+        } => questions(&seeds, &out, per_house, save_houses)?,
         SimCommand::Bench {
             seed,
             rooms,
             frames,
             width,
             height,
-        } => {
-            let house = House::generate_with(seed, &HouseConfig::with_rooms(rooms));
-            let camera = CameraConfig {
-                width,
-                height,
-                ..CameraConfig::default()
-            };
-            let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-            let threads: Vec<usize> = if cores > 1 { vec![1, cores] } else { vec![1] };
-            let rows = bench::bench(&house, &camera, frames, &threads)?;
-            println!(
-                "{}: {} rooms, {} objects; {width}x{height} RGB + depth + instance ids",
-                house.scene_name(),
-                house.rooms.len(),
-                house.objects.len()
-            );
-            println!("| threads | frames | seconds | frames/s | vs 1 thread |");
-            println!("|--------:|-------:|--------:|---------:|------------:|");
-            let base = rows.first().map_or(1.0, |r| r.frames_per_s);
-            for r in &rows {
-                println!(
-                    "| {} | {} | {:.2} | {:.1} | {:.2}x |",
-                    r.threads,
-                    r.frames,
-                    r.seconds,
-                    r.frames_per_s,
-                    r.frames_per_s / base
-                );
-            }
-        }
+        } => bench(seed, rooms, frames, width, height)?,
     }
     Ok(ExitCode::SUCCESS)
+}
+
+#[allow(clippy::print_stdout, reason = "a command-line tool reports on stdout")]
+fn topdown(
+    house: &HouseArgs,
+    out: &Path,
+    json: Option<&Path>,
+    px_per_m: f32,
+) -> anyhow::Result<()> {
+    let house = house.load()?;
+    write(out, &topdown_png(&house, px_per_m)?)?;
+    if let Some(json) = json {
+        write(json, house.to_json().as_bytes())?;
+    }
+    let rooms: Vec<String> = house
+        .rooms
+        .iter()
+        .map(|r| format!("{} {}", r.id, r.room_type))
+        .collect();
+    println!(
+        "{}: {} rooms ({}), {} objects -> {}",
+        house.scene_name(),
+        house.rooms.len(),
+        rooms.join(", "),
+        house.objects.len(),
+        out.display()
+    );
+    Ok(())
+}
+
+#[allow(clippy::print_stdout, reason = "a command-line tool reports on stdout")]
+fn render(
+    house: &HouseArgs,
+    pose: Option<&str>,
+    view: Option<usize>,
+    out: &Path,
+    width: u32,
+    height: u32,
+) -> anyhow::Result<()> {
+    let house = house.load()?;
+    let pose = match pose {
+        Some(text) => parse_pose(text)?,
+        None => {
+            let route = house.coverage_route();
+            let n = view.unwrap_or(0);
+            *route.get(n).with_context(|| {
+                format!("--view {n}: the coverage route has {} poses", route.len())
+            })?
+        }
+    };
+    if !house.is_free(pose.x, pose.y) {
+        bail!(
+            "--pose ({}, {}) is not free floor in {}",
+            pose.x,
+            pose.y,
+            house.scene_name()
+        );
+    }
+    let camera = CameraConfig {
+        width,
+        height,
+        ..CameraConfig::default()
+    };
+    let frame = Renderer::new(&house, camera)?.render(pose);
+    std::fs::create_dir_all(out)?;
+    for (name, bytes) in frame_files(&frame)? {
+        write(&out.join(name), &bytes)?;
+    }
+    println!(
+        "{} at ({:.2}, {:.2}, {:.2} rad): {} labels -> {}",
+        house.scene_name(),
+        pose.x,
+        pose.y,
+        pose.yaw_rad,
+        frame.labels.len(),
+        out.display()
+    );
+    Ok(())
+}
+
+#[allow(clippy::print_stdout, reason = "a command-line tool reports on stdout")]
+fn questions(seeds: &str, out: &Path, per_house: usize, save_houses: bool) -> anyhow::Result<()> {
+    let seeds = parse_seeds(seeds)?;
+    std::fs::create_dir_all(out)?;
+    if save_houses {
+        std::fs::create_dir_all(out.join("houses"))?;
+    }
+    let config = QuestionConfig {
+        per_house,
+        ..QuestionConfig::default()
+    };
+    let (mut questions, mut starts) = (Vec::new(), Vec::new());
+    for seed in seeds {
+        let house = House::generate(seed);
+        let generated = generate_questions(&house, &config);
+        if save_houses {
+            let path = out
+                .join("houses")
+                .join(format!("{}.json", house.scene_name()));
+            write(&path, house.to_json().as_bytes())?;
+        }
+        questions.extend(generated.questions);
+        starts.push(generated.start);
+    }
+    write(
+        &out.join("questions.csv"),
+        write_questions(&questions).as_bytes(),
+    )?;
+    write(
+        &out.join("scene_init_poses.csv"),
+        write_start_poses(&starts).as_bytes(),
+    )?;
+    let mut by_label = std::collections::BTreeMap::<&str, usize>::new();
+    for q in &questions {
+        *by_label.entry(q.label.as_str()).or_default() += 1;
+    }
+    println!(
+        "{} questions over {} houses {by_label:?} -> {}",
+        questions.len(),
+        starts.len(),
+        out.display()
+    );
+    Ok(())
+}
+
+#[allow(clippy::print_stdout, reason = "a command-line tool reports on stdout")]
+fn bench(seed: u64, rooms: usize, frames: usize, width: u32, height: u32) -> anyhow::Result<()> {
+    let house = House::generate_with(seed, &HouseConfig::with_rooms(rooms));
+    let camera = CameraConfig {
+        width,
+        height,
+        ..CameraConfig::default()
+    };
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let threads: Vec<usize> = if cores > 1 { vec![1, cores] } else { vec![1] };
+    let rows = bench_renderer(&house, &camera, frames, &threads)?;
+    println!(
+        "{}: {} rooms, {} objects; {width}x{height} RGB + depth + instance ids",
+        house.scene_name(),
+        house.rooms.len(),
+        house.objects.len()
+    );
+    println!("| threads | frames | seconds | frames/s | vs 1 thread |");
+    println!("|--------:|-------:|--------:|---------:|------------:|");
+    let base = rows.first().map_or(1.0, |r| r.frames_per_s);
+    for r in &rows {
+        println!(
+            "| {} | {} | {:.2} | {:.1} | {:.2}x |",
+            r.threads,
+            r.frames,
+            r.seconds,
+            r.frames_per_s,
+            r.frames_per_s / base
+        );
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -109,7 +109,7 @@ fn run(seed: u64, width: u32, noise: &SensorNoiseConfig) -> Figures {
             let b = o.bounds();
             TruthObject {
                 label: o.category.label().to_string(),
-                center_m: b.center(),
+                center_m: b.centre(),
                 size_m: b.size(),
             }
         })

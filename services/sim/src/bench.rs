@@ -19,7 +19,7 @@ pub struct BenchRow {
 
 /// Renders `frames` frames of the coverage route (after two warm-up frames) once per entry of
 /// `threads`, each on its own rayon pool of that size.
-pub fn bench(
+pub fn bench_renderer(
     house: &House,
     camera: &CameraConfig,
     frames: usize,

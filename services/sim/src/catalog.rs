@@ -210,9 +210,6 @@ impl Category {
     }
 }
 
-/// Labels of the structural instances the renderer also segments.
-pub const STRUCTURE_LABELS: [&str; 3] = ["wall", "floor", "ceiling"];
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,7 +11,7 @@
 use crate::camera::BasePose;
 
 /// The padding HM-EQA uses to make every question four-choice.
-pub const PADDING_CHOICE: &str = "(Do not choose this option)";
+pub(crate) const PADDING_CHOICE: &str = "(Do not choose this option)";
 
 /// A malformed file, naming the line and column.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -52,7 +52,7 @@ impl EqaQuestion {
 }
 
 /// HM-EQA's prompt form: `Q? A) a B) b C) c D) d. Answer:`.
-pub fn format_question(question: &str, choices: &[String]) -> String {
+pub(crate) fn format_question(question: &str, choices: &[String]) -> String {
     let lettered: Vec<String> = choices
         .iter()
         .enumerate()
@@ -245,7 +245,7 @@ fn write_csv<const N: usize>(rows: impl IntoIterator<Item = [String; N]>) -> Str
 }
 
 /// Parses a Python list of string literals (`['a', "b's"]`).
-pub fn parse_python_list(text: &str) -> Result<Vec<String>, String> {
+pub(crate) fn parse_python_list(text: &str) -> Result<Vec<String>, String> {
     let inner = text
         .trim()
         .strip_prefix('[')
@@ -289,7 +289,7 @@ pub fn parse_python_list(text: &str) -> Result<Vec<String>, String> {
 }
 
 /// Python's `repr` of a list of strings.
-pub fn python_list(items: &[String]) -> String {
+pub(crate) fn python_list(items: &[String]) -> String {
     let repr = |s: &String| {
         let quote = if s.contains('\'') && !s.contains('"') {
             '"'

@@ -20,7 +20,7 @@ pub enum Scene {
     Json(String),
 }
 
-/// A bad request or a missing session, each naming the field or id at fault.
+/// Everything the environment service answers with an error, naming the field or id at fault.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EnvironmentError {
     #[error("{0}")]
@@ -45,6 +45,22 @@ pub enum EnvironmentError {
     TooManySessions(usize),
     #[error("poses has {given} entries, more than the {max} allowed per call")]
     TooManyPoses { given: usize, max: usize },
+    /// A request field is missing or asks for what the simulator does not have.
+    #[error("{field} {reason}")]
+    Request { field: String, reason: String },
+    /// The simulator itself failed (a rendering task panicked).
+    #[error("{0}")]
+    Internal(String),
+}
+
+impl EnvironmentError {
+    /// A bad request field.
+    pub fn request(field: &str, reason: impl Into<String>) -> Self {
+        Self::Request {
+            field: field.into(),
+            reason: reason.into(),
+        }
+    }
 }
 
 /// A house with its renderer, shared by the sessions in it.
@@ -64,7 +80,7 @@ struct Session {
 /// Frames to render for one call: the poses in order, the first frame's session index, and the
 /// ground-truth distance travelled up to and including each pose.
 #[derive(Debug)]
-pub struct Plan {
+pub struct RenderJob {
     pub session_id: String,
     pub world: Arc<World>,
     pub first_frame: u64,
@@ -112,7 +128,7 @@ impl Environments {
         start: Option<BasePose>,
         look_around_frames: u32,
         session_id: Option<String>,
-    ) -> Result<Plan, EnvironmentError> {
+    ) -> Result<RenderJob, EnvironmentError> {
         let house = match scene {
             Scene::Seed(seed) => House::generate_with(seed, &self.config.house),
             Scene::Json(json) => House::from_json(&json)?,
@@ -166,7 +182,7 @@ impl Environments {
                 next_frame: frames,
             },
         );
-        Ok(Plan {
+        Ok(RenderJob {
             session_id: id,
             world,
             first_frame: 0,
@@ -181,7 +197,7 @@ impl Environments {
         &self,
         session_id: &str,
         poses: &[Result<BasePose, SimError>],
-    ) -> Result<Plan, EnvironmentError> {
+    ) -> Result<RenderJob, EnvironmentError> {
         if poses.len() > self.config.max_poses_per_execute {
             return Err(EnvironmentError::TooManyPoses {
                 given: poses.len(),
@@ -223,7 +239,7 @@ impl Environments {
         }
         s.pose = at;
         s.next_frame = first_frame + checked.len() as u64;
-        Ok(Plan {
+        Ok(RenderJob {
             session_id: session_id.into(),
             world,
             first_frame,

@@ -10,12 +10,12 @@ use crate::camera::BasePose;
 use crate::house::{AGENT_RADIUS_M, House};
 
 /// Grid resolution, metres.
-pub const CELL_M: f32 = 0.1;
+pub(crate) const CELL_M: f32 = 0.1;
 /// Spacing of poses along coverage-route paths, metres (the paper samples every 0.2 m; a
 /// little more keeps the route short).
-pub const ROUTE_STEP_M: f32 = 0.25;
+pub(crate) const ROUTE_STEP_M: f32 = 0.25;
 /// In-place turns at each room's viewpoint on the coverage route.
-pub const ROUTE_TURNS: usize = 6;
+pub(crate) const ROUTE_TURNS: usize = 6;
 
 /// Where the agent's base fits, on a grid over the house.
 #[derive(Debug, Clone)]
@@ -144,7 +144,7 @@ impl FreeSpace {
 
     /// The free cell of `room` nearest its centre among those reachable per `cost`.
     fn viewpoint_cell(&self, house: &House, room: u32, cost: &[u32]) -> Option<usize> {
-        let centre = house.room(room)?.center();
+        let centre = house.room(room)?.centre();
         (0..self.free.len())
             .filter(|&c| self.room[c] == Some(room) && cost[c] != u32::MAX)
             .min_by(|&a, &b| {
@@ -219,7 +219,7 @@ impl FreeSpace {
 
 /// Poses every `step_m` along a polyline, each facing along its travel direction; the first
 /// point is not repeated.
-pub fn resample(points: &[Vec2], step_m: f32) -> Vec<BasePose> {
+pub(crate) fn resample(points: &[Vec2], step_m: f32) -> Vec<BasePose> {
     let mut out = Vec::new();
     let mut carried = 0.0;
     for w in points.windows(2) {
@@ -247,7 +247,7 @@ pub fn resample(points: &[Vec2], step_m: f32) -> Vec<BasePose> {
 }
 
 /// `turns` poses turning in place through a full circle, starting after `pose`'s yaw.
-pub fn look_around(pose: BasePose, turns: usize) -> Vec<BasePose> {
+pub(crate) fn look_around(pose: BasePose, turns: usize) -> Vec<BasePose> {
     let step = std::f32::consts::TAU / turns.max(1) as f32;
     (1..=turns)
         .map(|k| BasePose::new(pose.x, pose.y, wrap_angle(pose.yaw_rad + step * k as f32)))
@@ -255,7 +255,7 @@ pub fn look_around(pose: BasePose, turns: usize) -> Vec<BasePose> {
 }
 
 /// An angle in `(-pi, pi]`.
-pub fn wrap_angle(a: f32) -> f32 {
+pub(crate) fn wrap_angle(a: f32) -> f32 {
     let t = std::f32::consts::TAU;
     let w = a - t * (a / t).round();
     if w <= -std::f32::consts::PI { w + t } else { w }

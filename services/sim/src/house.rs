@@ -13,9 +13,9 @@ pub const AGENT_RADIUS_M: f32 = 0.18;
 
 /// Obstacles are what overlaps this height band above the floor (rugs are below it, door
 /// lintels above it).
-pub const BODY_MIN_Z_M: f32 = 0.05;
+pub(crate) const BODY_MIN_Z_M: f32 = 0.05;
 /// See [`BODY_MIN_Z_M`].
-pub const BODY_MAX_Z_M: f32 = 1.9;
+pub(crate) const BODY_MAX_Z_M: f32 = 1.9;
 
 /// An axis-aligned box in the world frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -33,7 +33,7 @@ impl Box3 {
         }
     }
 
-    pub fn center(&self) -> Vec3 {
+    pub fn centre(&self) -> Vec3 {
         (self.min + self.max) * 0.5
     }
 
@@ -146,7 +146,7 @@ impl Room {
         ]
     }
 
-    pub fn center(&self) -> Vec2 {
+    pub fn centre(&self) -> Vec2 {
         (self.min + self.max) * 0.5
     }
 
@@ -365,7 +365,7 @@ mod tests {
             .iter()
             .find(|s| s.kind == StructureKind::Wall)
             .unwrap();
-        let c = wall.part.bounds.center();
+        let c = wall.part.bounds.centre();
         assert!(!house.is_free(c.x, c.y));
         let bed_or_couch = house
             .objects
@@ -377,7 +377,7 @@ mod tests {
                 )
             })
             .unwrap();
-        let c = bed_or_couch.bounds().center();
+        let c = bed_or_couch.bounds().centre();
         assert!(!house.is_free(c.x, c.y));
     }
 }

@@ -29,7 +29,7 @@ fn size(frame: &Frame) -> (u32, u32) {
 }
 
 /// The colour image as PNG.
-pub fn rgb_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
+pub(crate) fn rgb_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
     let (w, h) = size(frame);
     let image = RgbImage::from_raw(w, h, frame.rgb.clone())
         .ok_or_else(|| SimError::Image("rgb buffer does not match the frame size".into()))?;
@@ -37,7 +37,7 @@ pub fn rgb_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
 }
 
 /// Depth as a 16-bit grey PNG in millimetres (0 = no measurement), the usual RGB-D format.
-pub fn depth_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
+pub(crate) fn depth_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
     let (w, h) = size(frame);
     let image: ImageBuffer<Luma<u16>, Vec<u16>> = ImageBuffer::from_raw(w, h, frame.depth_mm())
         .ok_or_else(|| SimError::Image("depth buffer does not match the frame size".into()))?;
@@ -45,7 +45,7 @@ pub fn depth_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
 }
 
 /// A stable, well-spread colour for an instance id (0 is black).
-pub fn id_colour(id: u32) -> [u8; 3] {
+pub(crate) fn id_colour(id: u32) -> [u8; 3] {
     if id == 0 {
         return [0, 0, 0];
     }
@@ -61,7 +61,7 @@ pub fn id_colour(id: u32) -> [u8; 3] {
 }
 
 /// The instance image with one colour per id.
-pub fn segmentation_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
+pub(crate) fn segmentation_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
     let (w, h) = size(frame);
     let data = frame
         .instance_ids

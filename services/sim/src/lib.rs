@@ -17,35 +17,50 @@
 //!   [`Frame::to_proto`] gives a `grapheqa_proto::v1::SensorFrame`. Object ids are
 //!   [`Object::id`]; walls, floors and ceilings are [`WALL_ID`], [`FLOOR_ID`], [`CEILING_ID`].
 //!
-//! * Questions: [`generate_questions`] writes HM-EQA rows ([`dataset::EqaQuestion`]) and a
-//!   start pose ([`dataset::StartPose`]); [`dataset::read_questions`] /
-//!   [`dataset::read_start_poses`] load the real HM-EQA files and the synthetic ones alike.
+//! * Questions: [`generate_questions`] writes HM-EQA rows ([`EqaQuestion`]) and a start pose
+//!   ([`StartPose`]); [`read_questions`] / [`read_start_poses`] load the real HM-EQA files and
+//!   the synthetic ones alike, [`write_questions`] / [`write_start_poses`] write them.
+//! * Tools: [`topdown_png`] (a floor plan), [`frame_files`] (a frame as PNGs and its pose),
+//!   [`bench_renderer`] (frames per second).
 //!
-//! Entry types for the service: [`SimConfig`] (the `[sim]` table) and [`server::SimGrpc`].
+//! Entry types for the service: [`SimConfig`] (the `[sim]` table), [`Environments`] (every
+//! session without gRPC: [`Environments::reset`] and [`Environments::execute`] validate and
+//! return the [`RenderJob`] to stream) and [`SimGrpc`], the gRPC edge.
 
-pub mod bench;
-pub mod camera;
-pub mod catalog;
-pub mod dataset;
-pub mod environment;
-pub mod freespace;
+mod bench;
+mod camera;
+mod catalog;
+mod dataset;
+mod environment;
+mod freespace;
 mod furniture;
 mod generate;
-pub mod house;
-pub mod images;
-pub mod noise;
-pub mod questions;
-pub mod render;
-pub mod server;
+mod house;
+mod images;
+mod noise;
+mod questions;
+mod render;
+mod server;
 
+pub use bench::{BenchRow, bench_renderer};
 pub use camera::{BasePose, CameraConfig, Intrinsics};
 pub use catalog::{Category, ColourName, RoomType};
+pub use dataset::{
+    DatasetError, EqaQuestion, StartPose, read_questions, read_start_poses, write_questions,
+    write_start_poses,
+};
+pub use environment::{EnvironmentError, Environments, RenderJob, Scene, World};
 pub use freespace::FreeSpace;
 pub use generate::HouseConfig;
-pub use house::{Box3, House, Object, ObjectState, Opening, Part, Room};
+pub use house::{
+    AGENT_RADIUS_M, Box3, House, Object, ObjectState, Opening, Part, Room, StructureKind,
+    StructurePart,
+};
+pub use images::{frame_files, topdown_png};
 pub use noise::SensorNoiseConfig;
-pub use questions::{QuestionConfig, generate_questions};
+pub use questions::{HouseQuestions, QuestionConfig, generate_questions};
 pub use render::{CEILING_ID, FLOOR_ID, Frame, Renderer, WALL_ID};
+pub use server::SimGrpc;
 
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
@@ -96,7 +111,7 @@ impl Default for SimConfig {
             house: HouseConfig::default(),
             noise: SensorNoiseConfig::default(),
             look_around_frames: 8,
-            agent_radius_m: house::AGENT_RADIUS_M,
+            agent_radius_m: AGENT_RADIUS_M,
             max_sessions: 64,
             max_poses_per_execute: 2000,
             frame_period_ms: 100,

@@ -40,9 +40,6 @@ impl Default for QuestionConfig {
     }
 }
 
-/// The HM-EQA categories, as its `label` column spells them.
-pub const LABELS: [&str; 5] = ["identification", "count", "existence", "state", "location"];
-
 /// One house's questions and start pose.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HouseQuestions {
@@ -109,7 +106,7 @@ fn kin(a: Category, b: Category) -> bool {
 }
 
 /// Number words as HM-EQA writes them.
-pub const NUMBER_WORDS: [&str; 11] = [
+pub(crate) const NUMBER_WORDS: [&str; 11] = [
     "None", "One", "Two", "Three", "Four", "Five", "Six", "Seven", "Eight", "Nine", "Ten",
 ];
 
@@ -123,7 +120,7 @@ fn capitalised(s: &str) -> String {
 
 /// Which object ids are seen well enough from the coverage route's viewpoints: the most
 /// pixels each covers in any one frame.
-pub fn visible_pixels(house: &House, camera: &CameraConfig) -> BTreeMap<u32, u32> {
+pub(crate) fn visible_pixels(house: &House, camera: &CameraConfig) -> BTreeMap<u32, u32> {
     let Ok(renderer) = Renderer::new(house, camera.clone()) else {
         return BTreeMap::new();
     };
@@ -695,7 +692,9 @@ mod tests {
                     q.choices.iter().filter(|c| *c != PADDING_CHOICE).collect();
                 assert_eq!(distinct.len(), real, "{q:?}");
                 assert_eq!(q.answer_text(), Some(derive(&house, q).as_str()), "{q:?}");
-                assert!(LABELS.contains(&q.label.as_str()));
+                // The HM-EQA categories, as its `label` column spells them.
+                let kinds = ["identification", "count", "existence", "state", "location"];
+                assert!(kinds.contains(&q.label.as_str()));
                 labels.insert(q.label.clone());
             }
             let start = generated.start.base_pose();

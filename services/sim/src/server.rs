@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use grapheqa_proto::v1::{
     CloseEnvironmentSessionRequest, CloseEnvironmentSessionResponse, ExecuteRequest,
-    ExecuteResponse, ResetRequest, ResetResponse,
+    ExecuteResponse, ResetRequest, ResetResponse, SceneSpec,
     environment_service_server::{EnvironmentService, EnvironmentServiceServer},
     scene_spec,
 };
@@ -16,7 +16,7 @@ use tonic::codegen::BoxStream;
 use tonic::{Request, Response, Status};
 
 use crate::camera::BasePose;
-use crate::environment::{EnvironmentError, Environments, Plan, Scene};
+use crate::environment::{EnvironmentError, Environments, RenderJob, Scene};
 use crate::{SimConfig, SimError};
 
 /// Implements `grapheqa.v1.EnvironmentService` over [`Environments`].
@@ -52,6 +52,8 @@ impl From<EnvironmentError> for ServiceError {
                 ServiceError::invalid_field(field, message)
             }
             EnvironmentError::Invalid(_) => ServiceError::new(ErrorCode::InvalidArgument, message),
+            EnvironmentError::Request { field, .. } => ServiceError::invalid_field(field, message),
+            EnvironmentError::Internal(_) => ServiceError::internal(message),
         }
     }
 }
@@ -60,12 +62,42 @@ fn status(error: EnvironmentError) -> Status {
     ServiceError::from(error).into()
 }
 
+/// The house a `Reset` asks for.
+fn scene(spec: Option<SceneSpec>) -> Result<Scene, EnvironmentError> {
+    let spec = spec.ok_or_else(|| EnvironmentError::request("scene", "is missing"))?;
+    if spec.floor != 0 {
+        return Err(EnvironmentError::request(
+            "scene.floor",
+            format!("is {}: simulator houses have one floor (0)", spec.floor),
+        ));
+    }
+    match spec.scene {
+        Some(scene_spec::Scene::HouseSeed(seed)) => Ok(Scene::Seed(seed)),
+        Some(scene_spec::Scene::HouseJson(json)) => Ok(Scene::Json(json)),
+        Some(scene_spec::Scene::SceneId(id)) => Err(EnvironmentError::request(
+            "scene.scene_id",
+            format!("{id:?}: the simulator has no named scenes; use house_seed or house_json"),
+        )),
+        None => Err(EnvironmentError::request("scene.scene", "is missing")),
+    }
+}
+
+/// Runs `work` on a blocking thread (house generation and pose checks are CPU-bound).
+async fn blocking<T: Send + 'static>(
+    what: &str,
+    work: impl FnOnce() -> Result<T, EnvironmentError> + Send + 'static,
+) -> Result<T, EnvironmentError> {
+    tokio::task::spawn_blocking(work)
+        .await
+        .map_err(|e| EnvironmentError::Internal(format!("{what} task failed: {e}")))?
+}
+
 /// Frames buffered ahead of a slow client.
 const FRAMES_IN_FLIGHT: usize = 2;
 
-/// Renders `plan`'s poses on a blocking thread and streams them as `make(frame, distance)`.
+/// Renders `job`'s poses on a blocking thread and streams them as `make(frame, distance)`.
 fn stream<T: Send + 'static>(
-    plan: Plan,
+    job: RenderJob,
     config: &SimConfig,
     make: impl Fn(&str, grapheqa_proto::v1::SensorFrame, f64) -> T + Send + 'static,
 ) -> BoxStream<T> {
@@ -75,18 +107,14 @@ fn stream<T: Send + 'static>(
         .unwrap_or(i64::MAX / 1_000_000)
         .saturating_mul(1_000_000);
     tokio::task::spawn_blocking(move || {
-        for (k, (pose, distance)) in plan.poses.iter().zip(&plan.distance_m).enumerate() {
-            let index = plan.first_frame + k as u64;
-            let mut frame = plan.world.renderer.render(*pose);
+        for (k, (pose, distance)) in job.poses.iter().zip(&job.distance_m).enumerate() {
+            let index = job.first_frame + k as u64;
+            let mut frame = job.world.renderer.render(*pose);
             noise.apply(&mut frame, index);
             let timestamp = i64::try_from(index)
                 .unwrap_or(i64::MAX)
                 .saturating_mul(period_ns);
-            let message = make(
-                &plan.session_id,
-                frame.to_proto(index, timestamp),
-                *distance,
-            );
+            let message = make(&job.session_id, frame.to_proto(index, timestamp), *distance);
             // The client went away: stop rendering.
             if sender.blocking_send(Ok(message)).is_err() {
                 break;
@@ -94,6 +122,44 @@ fn stream<T: Send + 'static>(
         }
     });
     Box::pin(ReceiverStream::new(receiver))
+}
+
+/// The requests as the library's calls, every failure an [`EnvironmentError`].
+impl SimGrpc {
+    /// Opens the session and plans the look-around turn.
+    async fn reset_job(&self, request: ResetRequest) -> Result<RenderJob, EnvironmentError> {
+        let scene = scene(request.scene)?;
+        let start = request
+            .start_pose
+            .as_ref()
+            .map(|p| BasePose::from_proto(Some(p), "start_pose"))
+            .transpose()?;
+        let session_id = (!request.session_id.is_empty()).then_some(request.session_id);
+        let environments = self.environments.clone();
+        let look = request.look_around_frames;
+        blocking("reset", move || {
+            environments.reset(scene, start, look, session_id)
+        })
+        .await
+    }
+
+    /// Checks the poses and moves the session.
+    async fn execute_job(&self, request: ExecuteRequest) -> Result<RenderJob, EnvironmentError> {
+        if request.session_id.is_empty() {
+            return Err(EnvironmentError::request("session_id", "is empty"));
+        }
+        let poses: Vec<_> = request
+            .poses
+            .iter()
+            .enumerate()
+            .map(|(i, p)| BasePose::from_proto(Some(p), &format!("poses[{i}]")))
+            .collect();
+        let environments = self.environments.clone();
+        blocking("execute", move || {
+            environments.execute(&request.session_id, &poses)
+        })
+        .await
+    }
 }
 
 #[tonic::async_trait]
@@ -104,42 +170,9 @@ impl EnvironmentService for SimGrpc {
         &self,
         request: Request<ResetRequest>,
     ) -> Result<Response<Self::ResetStream>, Status> {
-        let request = request.into_inner();
-        let spec = request
-            .scene
-            .ok_or_else(|| Status::invalid_argument("scene is missing"))?;
-        if spec.floor != 0 {
-            return Err(Status::invalid_argument(format!(
-                "scene.floor is {}: simulator houses have one floor (0)",
-                spec.floor
-            )));
-        }
-        let scene = match spec.scene {
-            Some(scene_spec::Scene::HouseSeed(seed)) => Scene::Seed(seed),
-            Some(scene_spec::Scene::HouseJson(json)) => Scene::Json(json),
-            Some(scene_spec::Scene::SceneId(id)) => {
-                return Err(Status::invalid_argument(format!(
-                    "scene.scene_id {id:?}: the simulator has no named scenes; use house_seed or house_json"
-                )));
-            }
-            None => return Err(Status::invalid_argument("scene.scene is missing")),
-        };
-        let start = request
-            .start_pose
-            .as_ref()
-            .map(|p| BasePose::from_proto(Some(p), "start_pose"))
-            .transpose()
-            .map_err(|e| status(e.into()))?;
-        let session_id = (!request.session_id.is_empty()).then_some(request.session_id);
-        let environments = self.environments.clone();
-        let look = request.look_around_frames;
-        let plan =
-            tokio::task::spawn_blocking(move || environments.reset(scene, start, look, session_id))
-                .await
-                .map_err(|e| Status::internal(format!("reset task failed: {e}")))?
-                .map_err(status)?;
+        let job = self.reset_job(request.into_inner()).await.map_err(status)?;
         Ok(Response::new(stream(
-            plan,
+            job,
             self.environments.config(),
             |id, frame, _| ResetResponse {
                 session_id: id.to_owned(),
@@ -154,24 +187,12 @@ impl EnvironmentService for SimGrpc {
         &self,
         request: Request<ExecuteRequest>,
     ) -> Result<Response<Self::ExecuteStream>, Status> {
-        let request = request.into_inner();
-        if request.session_id.is_empty() {
-            return Err(Status::invalid_argument("session_id is empty"));
-        }
-        let poses: Vec<_> = request
-            .poses
-            .iter()
-            .enumerate()
-            .map(|(i, p)| BasePose::from_proto(Some(p), &format!("poses[{i}]")))
-            .collect();
-        let environments = self.environments.clone();
-        let plan =
-            tokio::task::spawn_blocking(move || environments.execute(&request.session_id, &poses))
-                .await
-                .map_err(|e| Status::internal(format!("execute task failed: {e}")))?
-                .map_err(status)?;
+        let job = self
+            .execute_job(request.into_inner())
+            .await
+            .map_err(status)?;
         Ok(Response::new(stream(
-            plan,
+            job,
             self.environments.config(),
             |_, frame, distance_m| ExecuteResponse {
                 frame: Some(frame),

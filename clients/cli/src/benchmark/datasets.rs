@@ -8,9 +8,8 @@
 use std::{collections::HashMap, ops::RangeInclusive, path::Path};
 
 use grapheqa_sim::{
-    House,
-    dataset::{self, EqaQuestion, StartPose},
-    questions::{QuestionConfig, generate_questions},
+    EqaQuestion, House, QuestionConfig, StartPose, generate_questions, read_questions,
+    read_start_poses,
 };
 use serde::Deserialize;
 
@@ -135,9 +134,9 @@ pub fn hm_eqa(dir: &Path) -> Result<Vec<EpisodeSpec>, DatasetError> {
     let questions_path = dir.join("questions.csv");
     let poses_path = dir.join("scene_init_poses.csv");
     let read = |path: &Path| std::fs::read_to_string(path).map_err(|e| file_error(path, e));
-    let questions = dataset::read_questions(&read(&questions_path)?)
-        .map_err(|e| file_error(&questions_path, e))?;
-    let poses = dataset::read_start_poses(&read(&poses_path)?)
+    let questions =
+        read_questions(&read(&questions_path)?).map_err(|e| file_error(&questions_path, e))?;
+    let poses = read_start_poses(&read(&poses_path)?)
         .map_err(|e| file_error(&poses_path, e))?
         .into_iter()
         .map(|p| (p.scene_floor.clone(), p))

@@ -418,7 +418,7 @@ mod tests {
                 assert_eq!(door.category, Category::Door);
                 assert_eq!(door.room, o.rooms[0]);
                 let b = door.bounds();
-                let c = b.center().truncate();
+                let c = b.centre().truncate();
                 match door.state {
                     // Closed: the panel fills the gap in the wall.
                     Some(ObjectState::Closed) => {

@@ -124,7 +124,7 @@ impl<'a> Furnisher<'a> {
             .filter(|o| o.category == Category::Door)
             .map(|o| (o.id, o.bounds()))
             .filter(|(_, b)| {
-                let c = b.center().truncate();
+                let c = b.centre().truncate();
                 c.cmpge(min).all() && c.cmple(max).all()
             })
             .collect();
@@ -580,7 +580,7 @@ mod tests {
                     o.id,
                     parent.category
                 );
-                assert_eq!(under.distance_xy(child.center().truncate()), 0.0);
+                assert_eq!(under.distance_xy(child.centre().truncate()), 0.0);
             }
         }
     }
