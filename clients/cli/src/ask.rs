@@ -13,8 +13,8 @@ use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
     v1::{
         EnvironmentTarget, EpisodeResult, LoopOverrides, PlannerDecided, RunEpisodeRequest,
-        SceneSpec, orchestrator_service_client::OrchestratorServiceClient, planner_step,
-        run_episode_response::Event, scene_spec,
+        RunEpisodeResponse, SceneSpec, orchestrator_service_client::OrchestratorServiceClient,
+        planner_step, run_episode_response::Event, scene_spec,
     },
 };
 use grapheqa_runtime::security::{ClientSecurity, authorize};
@@ -69,9 +69,8 @@ pub(crate) async fn run(args: AskArgs) -> anyhow::Result<ExitCode> {
 
 /// Runs the episode and prints it; returns its result.
 pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
-    let mut stack = None;
-    let url = match &args.orchestrator {
-        Some(url) => url.clone(),
+    let (stack, url) = match &args.orchestrator {
+        Some(url) => (None, url.clone()),
         None => {
             let mut config = StackConfig::load(args.config.as_deref())?;
             if let Some(dir) = &args.record_dir {
@@ -79,8 +78,7 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
             }
             let started = LocalStack::start(config).await?;
             let url = started.orchestrator_url.clone();
-            stack = Some(started);
-            url
+            (Some(started), url)
         }
     };
     let security = ClientSecurity::from(&args.client);
@@ -92,7 +90,21 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
         .await
         .with_context(|| format!("connecting to the orchestrator at {url}"))?;
     let mut client = OrchestratorServiceClient::new(channel).with_message_limits(MAX_MESSAGE_BYTES);
-    let request = RunEpisodeRequest {
+    let mut request = tonic::Request::new(episode_request(args));
+    authorize(&mut request, bearer.as_ref());
+    let events = client.run_episode(request).await?.into_inner();
+    let (episode_id, outcome) = watch(events, args.max_steps.unwrap_or(20)).await?;
+    if let Some(stack) = stack {
+        stack.stop().await?;
+    }
+    let result = outcome.context("the orchestrator ended the stream without a result")??;
+    print_result(args, &result, &episode_id)?;
+    Ok(result)
+}
+
+/// The episode `args` ask for, in a simulator house.
+fn episode_request(args: &AskArgs) -> RunEpisodeRequest {
+    RunEpisodeRequest {
         question: args.question.clone(),
         choices: args.choices.clone(),
         environment: Some(EnvironmentTarget {
@@ -109,12 +121,16 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
         }),
         answer_key: args.answer_key.clone().unwrap_or_default(),
         episode_id: String::new(),
-    };
-    let mut request = tonic::Request::new(request);
-    authorize(&mut request, bearer.as_ref());
-    let mut events = client.run_episode(request).await?.into_inner();
+    }
+}
 
-    let progress = ProgressBar::new(u64::from(args.max_steps.unwrap_or(20)));
+/// Shows the episode's events as they arrive, on a progress line of `max_steps` steps; returns
+/// the episode id and how it ended (`None` when the stream ended without an outcome).
+async fn watch(
+    mut events: tonic::Streaming<RunEpisodeResponse>,
+    max_steps: u32,
+) -> anyhow::Result<(String, Option<anyhow::Result<EpisodeResult>>)> {
+    let progress = ProgressBar::new(u64::from(max_steps));
     progress.set_style(
         ProgressStyle::with_template("{spinner} step {pos}/{len} {elapsed} {msg}")
             .unwrap_or_else(|_| ProgressStyle::default_spinner()),
@@ -158,10 +174,11 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
         }
     }
     progress.finish_and_clear();
-    if let Some(stack) = stack {
-        stack.stop().await?;
-    }
-    let result = outcome.context("the orchestrator ended the stream without a result")??;
+    Ok((episode_id, outcome))
+}
+
+/// The answer, whether it is right (when the key is known) and where the record is.
+fn print_result(args: &AskArgs, result: &EpisodeResult, episode_id: &str) -> anyhow::Result<()> {
     let mut stdout = std::io::stdout().lock();
     let choice = answer_text(&args.choices, &result.answer);
     writeln!(
@@ -185,9 +202,9 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
             .record_dir
             .clone()
             .unwrap_or_else(|| PathBuf::from("episodes"));
-        writeln!(stdout, "record: {}", dir.join(&episode_id).display())?;
+        writeln!(stdout, "record: {}", dir.join(episode_id).display())?;
     }
-    Ok(result)
+    Ok(())
 }
 
 /// Prints a step line above the progress line, or plainly when stderr is not a terminal (the
