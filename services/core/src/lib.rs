@@ -1,4 +1,20 @@
 //! The small core below the services: what mapping, memory, the scene graph, the planner and
 //! the simulator all read, written once. No gRPC, no I/O; each module is one shared idea.
+//!
+//! * [`Frame`]: the one decoder of the wire `SensorFrame`, with one label rule.
+//! * [`Intrinsics`], [`world_from_mounted_camera`]: the camera and the optical convention.
+//! * [`FreeSpaceGrid`], [`Frontier`], [`BasePose`]: the floor types mapping hands the scene graph.
+//! * [`StableIds`]: ids that survive re-derivation (frontiers, regions, rooms).
 
+mod camera;
+mod frame;
+mod grid;
+mod ids;
 pub mod vocabulary;
+
+pub use camera::{Intrinsics, base_pose_below, world_from_mounted_camera};
+pub use frame::{
+    Frame, FrameError, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE_PX, Segmentation, normalize_label,
+};
+pub use grid::{BasePose, CellState, FreeSpaceGrid, Frontier, FrontierId, GridError};
+pub use ids::{Assignment, StableIds};
