@@ -9,13 +9,13 @@ use std::process::ExitCode;
 
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
+use grapheqa_core::FreeSpaceGrid;
 use grapheqa_mapping::MappingConfig;
 use grapheqa_proto::v1::{
     CellState, GetOccupancyRequest, GetOccupancyResponse, GetSceneGraphRequest, IntegrateRequest,
     IntegrateResponse, RenderTopDownRequest, mapping_service_client::MappingServiceClient,
 };
 use grapheqa_runtime::ServeError;
-use grapheqa_scene_graph::FreeSpaceGrid;
 use grapheqa_scene_graph::accuracy::{
     TruthObject, TruthRoom, room_of_cell_from_polygons, score_objects, score_rooms,
 };

@@ -61,11 +61,7 @@ impl FrameError {
     pub fn field(&self) -> &str {
         match self {
             Self::Missing { field } | Self::Invalid { field, .. } => field,
-            Self::Geometry(
-                GeometryError::Missing { field }
-                | GeometryError::NotFinite { field }
-                | GeometryError::NonUnitQuaternion { field, .. },
-            ) => field,
+            Self::Geometry(error) => error.field(),
         }
     }
 }

@@ -9,41 +9,13 @@
 //! kept frontier, keep `min/max_agent_distance_m` from the agent, at most `max_count`.
 
 use std::collections::VecDeque;
-use std::fmt;
 
 use glam::{IVec2, Vec2};
+use grapheqa_core::StableIds;
+pub use grapheqa_core::{Frontier, FrontierId};
 
 use crate::FrontierConfig;
 use crate::occupancy::{CellState, NEIGHBOURS_8, OccupancyGrid, disc};
-
-/// A frontier's id; printed `frontier_<n>`, the form prompts and `PlanPath` use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct FrontierId(pub u32);
-
-impl fmt::Display for FrontierId {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "frontier_{}", self.0)
-    }
-}
-
-impl FrontierId {
-    /// Parses `frontier_<n>`.
-    pub fn parse(id: &str) -> Option<Self> {
-        id.strip_prefix("frontier_")?.parse().ok().map(Self)
-    }
-}
-
-/// One frontier.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Frontier {
-    pub id: FrontierId,
-    /// A navigable frontier cell's centre on the floor, metres.
-    pub position_m: Vec2,
-    /// Frontier cells in the cluster.
-    pub cells: usize,
-    /// Unexplored area within `area_radius_m` of the position, square metres.
-    pub unexplored_area_m2: f32,
-}
 
 /// What one update changed.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -54,10 +26,20 @@ pub struct FrontierChanges {
 }
 
 /// The frontiers of one map.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct FrontierLayer {
     frontiers: Vec<Frontier>,
-    next_id: u32,
+    ids: StableIds,
+}
+
+impl Default for FrontierLayer {
+    /// No frontiers yet; the first one will be `frontier_1`.
+    fn default() -> Self {
+        Self {
+            frontiers: Vec::new(),
+            ids: StableIds::starting_at(1),
+        }
+    }
 }
 
 impl FrontierLayer {
@@ -88,30 +70,27 @@ impl FrontierLayer {
             }
         }
         pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut new_taken = vec![false; found.len()];
-        let mut old_taken = vec![false; self.frontiers.len()];
-        let mut changes = FrontierChanges::default();
-        for (_, new_index, old_index) in pairs {
-            if new_taken[new_index] || old_taken[old_index] {
-                continue;
-            }
-            new_taken[new_index] = true;
-            old_taken[old_index] = true;
-            found[new_index].id = self.frontiers[old_index].id;
-            changes.kept.push(found[new_index].id);
+        let old_ids: Vec<FrontierId> = self.frontiers.iter().map(|f| f.id).collect();
+        let candidates = pairs
+            .into_iter()
+            .map(|(_, new_index, old_index)| (new_index, old_ids[old_index].0));
+        let assignment = self.ids.assign(found.len(), candidates);
+        for (frontier, &id) in found.iter_mut().zip(&assignment.ids) {
+            frontier.id = FrontierId(id);
         }
-        for (frontier, taken) in found.iter_mut().zip(&new_taken) {
-            if !taken {
-                self.next_id += 1;
-                frontier.id = FrontierId(self.next_id);
-                changes.added.push(frontier.id);
-            }
-        }
-        for (old, taken) in self.frontiers.iter().zip(&old_taken) {
-            if !taken {
-                changes.removed.push(old.id);
-            }
-        }
+        let kept: Vec<FrontierId> = assignment.kept.iter().map(|&i| found[i].id).collect();
+        let changes = FrontierChanges {
+            added: found
+                .iter()
+                .map(|f| f.id)
+                .filter(|id| !kept.contains(id))
+                .collect(),
+            removed: old_ids
+                .into_iter()
+                .filter(|id| !kept.contains(id))
+                .collect(),
+            kept,
+        };
         self.frontiers = found;
         changes
     }

@@ -42,8 +42,11 @@ impl LabelVocabulary {
 
     /// How many names of `frame` this vocabulary would have to add.
     pub fn new_names_in(&self, frame: &Frame) -> usize {
-        let mut new: Vec<&str> = frame
-            .instance_labels
+        let Some(segmentation) = &frame.segmentation else {
+            return 0;
+        };
+        let mut new: Vec<&str> = segmentation
+            .labels
             .values()
             .map(String::as_str)
             .filter(|name| !name.is_empty() && !self.ids.contains_key(*name))
@@ -61,13 +64,14 @@ impl LabelVocabulary {
     /// Interns the frame's labels and returns the label of every pixel, or `None` when the
     /// frame has no segmentation. Callers check [`Self::capacity_left`] first.
     pub fn pixel_labels(&mut self, frame: &Frame) -> Option<Vec<LabelId>> {
-        let instance_ids = frame.instance_ids.as_ref()?;
+        let segmentation = frame.segmentation.as_ref()?;
         let mut by_instance: HashMap<u32, LabelId> = HashMap::new();
-        for (&instance, name) in &frame.instance_labels {
+        for (&instance, name) in &segmentation.labels {
             by_instance.insert(instance, self.intern(name));
         }
         Some(
-            instance_ids
+            segmentation
+                .instance_ids
                 .iter()
                 .map(|id| by_instance.get(id).copied().unwrap_or(LabelId::UNLABELLED))
                 .collect(),

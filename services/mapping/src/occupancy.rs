@@ -9,19 +9,11 @@
 use std::collections::VecDeque;
 
 use glam::{IVec2, IVec3, Vec2};
+pub use grapheqa_core::CellState;
 use rustc_hash::FxHashSet;
 
 use crate::OccupancyConfig;
 use crate::tsdf::{BLOCK_SIDE, BlockIndex, TsdfLayer};
-
-/// State of one cell; the values are the wire's `CellState`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[repr(u8)]
-pub enum CellState {
-    Unexplored = 1,
-    Free = 2,
-    Occupied = 3,
-}
 
 /// What one update changed.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]

@@ -8,8 +8,8 @@ use glam::{IVec2, Vec2};
 use pathfinding::prelude::astar;
 
 use crate::PathConfig;
-use crate::frame::Pose2;
 use crate::occupancy::{CellState, NEIGHBOURS_8, OccupancyGrid, line_cells};
+use grapheqa_core::BasePose;
 
 /// Where a path must end.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -26,7 +26,7 @@ pub enum Goal {
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannedPath {
     /// From the agent's position to the goal, each facing the target.
-    pub poses: Vec<Pose2>,
+    pub poses: Vec<BasePose>,
     pub length_m: f32,
 }
 
@@ -182,7 +182,7 @@ fn resample(points: &[Vec2], target_m: Vec2, spacing_m: f32) -> PlannedPath {
             } else if let Some(next) = next {
                 heading = (next - position_m).y.atan2((next - position_m).x);
             }
-            Pose2 {
+            BasePose {
                 position_m,
                 yaw_rad: heading,
             }

@@ -27,7 +27,9 @@ use tonic::{Request, Response, Status, Streaming};
 
 use grapheqa_scene_graph::{SceneGraphError, enrichment, prompt_form, spark_dsg};
 
-use crate::frame::{Frame, FrameError, Pose2};
+use grapheqa_core::{BasePose, GridError};
+
+use crate::frame::Frame;
 use crate::paths::PathOutcome;
 use crate::render::{self, render_top_down};
 use crate::session::{MapSession, PathTarget, SessionStore, lock};
@@ -77,16 +79,11 @@ impl From<MapError> for ServiceError {
     fn from(error: MapError) -> Self {
         let message = error.to_string();
         match error {
-            MapError::InvalidFrame(
-                FrameError::Missing { field } | FrameError::Invalid { field, .. },
-            )
-            | MapError::SceneGraph(
-                SceneGraphError::Missing { field } | SceneGraphError::Invalid { field, .. },
+            MapError::InvalidFrame(error) => ServiceError::invalid_field(error.field(), message),
+            MapError::SceneGraph(
+                SceneGraphError::Invalid { field, .. }
+                | SceneGraphError::Grid(GridError { field, .. }),
             ) => ServiceError::invalid_field(field, message),
-            MapError::InvalidFrame(FrameError::Geometry(error))
-            | MapError::SceneGraph(SceneGraphError::Geometry(error)) => {
-                ServiceError::invalid_field(error.field(), message)
-            }
             MapError::InvalidRequest { field, .. } => ServiceError::invalid_field(field, message),
             MapError::UnknownSessionForFrame { .. } => {
                 ServiceError::invalid_field("session_id", message)
@@ -146,7 +143,7 @@ fn integrate_one(
     })
 }
 
-fn pose2d(pose: Pose2) -> v1::Pose2D {
+fn pose2d(pose: BasePose) -> v1::Pose2D {
     v1::Pose2D {
         x: f64::from(pose.position_m.x),
         y: f64::from(pose.position_m.y),

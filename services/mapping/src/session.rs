@@ -6,17 +6,18 @@ use std::sync::{Arc, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
 use glam::{Vec2, Vec3};
+use grapheqa_core::{FreeSpaceGrid, FrontierId};
 use grapheqa_proto::v1;
-use grapheqa_scene_graph::{
-    AgentPose, Cell, FrameView, FreeSpaceGrid, Frontier as GraphFrontier, SceneGraphBuilder, ids,
-};
+use grapheqa_scene_graph::{FrameView, SceneGraphBuilder, SceneGraphError, ids};
 
 use crate::MappingConfig;
 use crate::error::MapError;
-use crate::frame::{Frame, Pose2};
-use crate::frontiers::{FrontierChanges, FrontierId, FrontierLayer};
+use grapheqa_core::BasePose;
+
+use crate::frame::Frame;
+use crate::frontiers::{FrontierChanges, FrontierLayer};
 use crate::labels::LabelVocabulary;
-use crate::occupancy::{CellState, OccupancyGrid, OccupancyUpdate};
+use crate::occupancy::{OccupancyGrid, OccupancyUpdate};
 use crate::paths::{self, Goal, PathOutcome};
 use crate::tsdf::{DepthView, IntegrationStats, TsdfLayer};
 
@@ -51,7 +52,7 @@ pub struct MapSession {
     occupancy: OccupancyGrid,
     frontiers: FrontierLayer,
     labels: LabelVocabulary,
-    trajectory: Vec<Pose2>,
+    trajectory: Vec<BasePose>,
     frames: u64,
     /// The hierarchical scene graph on top of this map (objects every frame, layout stages
     /// on the first frame and every `scene_graph.layout_period_frames`).
@@ -68,7 +69,7 @@ impl MapSession {
             labels: LabelVocabulary::default(),
             trajectory: Vec::new(),
             frames: 0,
-            scene: SceneGraphBuilder::new(config.scene_graph.clone())?,
+            scene: SceneGraphBuilder::new(config.scene_graph.clone(), config.occupancy.floor_z_m)?,
         })
     }
 
@@ -93,11 +94,11 @@ impl MapSession {
     }
 
     /// Base poses of every integrated frame, oldest first.
-    pub fn trajectory(&self) -> &[Pose2] {
+    pub fn trajectory(&self) -> &[BasePose] {
         &self.trajectory
     }
 
-    pub fn agent_pose(&self) -> Option<Pose2> {
+    pub fn agent_pose(&self) -> Option<BasePose> {
         self.trajectory.last().copied()
     }
 
@@ -176,34 +177,19 @@ impl MapSession {
         frame: &Frame,
         config: &MappingConfig,
     ) -> Result<(), MapError> {
-        if let Some(instance_ids) = &frame.instance_ids {
+        if let Some(segmentation) = &frame.segmentation {
             let view = FrameView {
                 world_from_camera: frame.world_from_camera,
                 intrinsics: frame.intrinsics,
                 depth_m: &frame.depth_m,
-                instance_ids,
-                instance_labels: &frame.instance_labels,
+                instance_ids: &segmentation.instance_ids,
+                instance_labels: &segmentation.labels,
                 rgb: frame.rgb.as_deref(),
             };
             self.scene.integrate_frame(&view)?;
         }
-        let floor_z = config.occupancy.floor_z_m;
-        let agent = frame.agent_pose;
-        self.scene.set_agent(AgentPose {
-            position_m: agent.position_m.extend(floor_z),
-            yaw_rad: agent.yaw_rad,
-        });
-        self.scene.set_frontiers(
-            self.frontiers
-                .frontiers()
-                .iter()
-                .map(|f| GraphFrontier {
-                    id: f.id.0,
-                    position_m: f.position_m.extend(floor_z),
-                    unexplored_area_m2: f.unexplored_area_m2,
-                })
-                .collect(),
-        );
+        self.scene.set_agent(frame.agent_pose);
+        self.scene.set_frontiers(self.frontiers.frontiers());
         // The layout stages run at a lower rate than frames arrive (as Hydra's do): on the
         // first frame, then every `layout_period_frames`; snapshots in between use the last.
         let period = u64::from(config.scene_graph.layout_period_frames.max(1));
@@ -217,23 +203,15 @@ impl MapSession {
     /// The occupancy grid as the scene graph reads it.
     fn free_space(&self) -> Result<FreeSpaceGrid, MapError> {
         let grid = &self.occupancy;
-        let cells = grid
-            .cells()
-            .iter()
-            .map(|c| match c {
-                CellState::Unexplored => Cell::Unexplored,
-                CellState::Free => Cell::Free,
-                CellState::Occupied => Cell::Occupied,
-            })
-            .collect();
-        Ok(FreeSpaceGrid::new(
+        FreeSpaceGrid::new(
             grid.cell_size_m(),
             grid.origin_m(),
             grid.width(),
             grid.height(),
-            cells,
+            grid.cells().to_vec(),
             grid.navigable().to_vec(),
-        )?)
+        )
+        .map_err(|e| MapError::SceneGraph(SceneGraphError::from(e)))
     }
 
     /// A consistent scene-graph snapshot: objects, frontiers and agent as they are now, places

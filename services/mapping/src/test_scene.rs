@@ -1,7 +1,7 @@
 //! Analytic ground truth for tests: boxes and a floor, rendered to depth frames by a tiny
 //! reference ray-caster (as nvblox's `primitives/scene.h` does).
 
-use glam::{Affine3A, Mat3, Vec3};
+use glam::{Affine3A, Vec2, Vec3};
 use grapheqa_proto::v1;
 
 /// An axis-aligned box with an instance id and label.
@@ -38,17 +38,7 @@ pub(crate) fn intrinsics() -> v1::CameraIntrinsics {
 
 /// A camera at `(x, y, height_m)` facing `yaw_rad`, pitched by `tilt_rad` (negative = down).
 pub(crate) fn camera(x: f32, y: f32, height_m: f32, yaw_rad: f32, tilt_rad: f32) -> Affine3A {
-    let forward = Vec3::new(
-        yaw_rad.cos() * tilt_rad.cos(),
-        yaw_rad.sin() * tilt_rad.cos(),
-        tilt_rad.sin(),
-    );
-    let right = Vec3::new(yaw_rad.sin(), -yaw_rad.cos(), 0.0);
-    let down = forward.cross(right);
-    Affine3A::from_mat3_translation(
-        Mat3::from_cols(right, down, forward),
-        Vec3::new(x, y, height_m),
-    )
+    grapheqa_core::world_from_mounted_camera(Vec2::new(x, y), height_m, yaw_rad, tilt_rad)
 }
 
 /// The paper's mount: 1.5 m up, tilted 30 degrees down.
@@ -241,7 +231,7 @@ pub(crate) fn spin(
 }
 
 /// Whether the scene has an obstacle in the robot's height band over the cell centred at `p`.
-pub(crate) fn occupied_at(scene: &Scene, p: glam::Vec2) -> bool {
+pub(crate) fn occupied_at(scene: &Scene, p: Vec2) -> bool {
     scene.boxes.iter().any(|b| {
         p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y && b.max.z > 0.2
     })

@@ -6,11 +6,11 @@
 //! blocks in parallel with rayon.
 
 use glam::{Affine3A, IVec3, Vec3, Vec3A};
+use grapheqa_core::Intrinsics;
 use rayon::prelude::*;
 use rustc_hash::{FxHashMap, FxHashSet};
 
 use crate::TsdfConfig;
-use crate::frame::Intrinsics;
 use crate::labels::LabelId;
 
 /// Voxels along one edge of a block.
@@ -209,11 +209,7 @@ impl TsdfLayer {
                 if depth_m < config.min_depth_m || depth_m > config.max_depth_m {
                     continue;
                 }
-                let ray = Vec3::new(
-                    (u as f32 + 0.5 - k.cx) / k.fx,
-                    (v as f32 + 0.5 - k.cy) / k.fy,
-                    1.0,
-                );
+                let ray = k.unproject(u, v, 1.0);
                 let mut last = None;
                 for step in steps {
                     let z = (depth_m + step).max(config.min_depth_m);

@@ -35,3 +35,17 @@ impl MemoryError {
         }
     }
 }
+
+/// A frame the shared decoder refused: a malformed field like any other.
+impl From<grapheqa_core::FrameError> for MemoryError {
+    fn from(error: grapheqa_core::FrameError) -> Self {
+        Self::InvalidField {
+            field: error.field().to_owned(),
+            message: match error {
+                grapheqa_core::FrameError::Invalid { reason, .. } => reason,
+                grapheqa_core::FrameError::Missing { .. } => "is missing".into(),
+                grapheqa_core::FrameError::Geometry(geometry) => geometry.to_string(),
+            },
+        }
+    }
+}

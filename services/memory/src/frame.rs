@@ -1,5 +1,6 @@
-//! Intake: a wire `SensorFrame` checked and turned into the pieces memory uses (RGB pixels,
-//! camera pose, optional segmentation). Depth is not used by memory and is ignored.
+//! Intake: a wire `SensorFrame`, decoded by [`grapheqa_core::Frame`] (the decoder every
+//! service shares, with its one label rule), kept as the pieces memory uses: RGB pixels, the
+//! camera pose, optional segmentation. Memory requires colour; it does not use depth.
 
 use std::{
     collections::HashMap,
@@ -7,13 +8,11 @@ use std::{
 };
 
 use glam::Affine3A;
-use grapheqa_proto::{geometry::affine_from_proto, v1};
+pub use grapheqa_core::Segmentation;
+use grapheqa_proto::v1;
 use image::RgbImage;
 
 use crate::{ImageFormat, MemoryError, composite};
-
-/// The largest accepted image side, pixels (16 MiB messages cannot carry more anyway).
-pub const MAX_IMAGE_SIDE_PX: u32 = 8192;
 
 /// A checked frame.
 #[derive(Debug, Clone)]
@@ -62,121 +61,40 @@ impl FramePixels {
     }
 }
 
-/// Instance ids per pixel (same size as the RGB image) and their labels.
-#[derive(Debug, Clone)]
-pub struct Segmentation {
-    pub instance_ids: Vec<u32>,
-    pub labels: HashMap<u32, String>,
-}
-
 impl Frame {
-    /// Checks sizes, pose and labels; errors name the field (`frame.rgb.data`).
+    /// Decodes `frame` (the one decoder, [`grapheqa_core::Frame`]) and requires its colour;
+    /// errors name the field (`frame.rgb.data`).
     pub fn from_proto(frame: &v1::SensorFrame) -> Result<Self, MemoryError> {
+        let frame = grapheqa_core::Frame::from_proto(frame)?;
         let rgb = frame
             .rgb
-            .as_ref()
             .ok_or_else(|| MemoryError::invalid("frame.rgb", "is missing"))?;
-        let (width, height) = checked_size(rgb.width, rgb.height, "frame.rgb")?;
-        let expected = width as usize * height as usize * 3;
-        if rgb.data.len() != expected {
-            return Err(MemoryError::invalid(
-                "frame.rgb.data",
-                format!(
-                    "has {} bytes, expected {width}x{height}x3 = {expected} (8-bit RGB)",
-                    rgb.data.len()
-                ),
-            ));
-        }
-        let rgb_image = RgbImage::from_raw(width, height, rgb.data.to_vec())
+        let (width, height) = (frame.width as u32, frame.height as u32);
+        let rgb_image = RgbImage::from_raw(width, height, rgb)
             .ok_or_else(|| MemoryError::invalid("frame.rgb.data", "does not fit the image size"))?;
-        let world_from_camera =
-            affine_from_proto(frame.world_from_camera.as_ref(), "frame.world_from_camera")
-                .map_err(|e| MemoryError::invalid("frame.world_from_camera", e.to_string()))?;
-        let segmentation = frame
-            .segmentation
-            .as_ref()
-            .map(|s| Segmentation::from_proto(s, width, height))
-            .transpose()?;
         Ok(Self {
             index: frame.index,
-            world_from_camera,
+            world_from_camera: frame.world_from_camera,
             pixels: Arc::new(FramePixels::new(rgb_image)),
-            segmentation,
+            segmentation: frame.segmentation,
         })
     }
 }
 
-impl Segmentation {
-    fn from_proto(s: &v1::SegmentationImage, width: u32, height: u32) -> Result<Self, MemoryError> {
-        if (s.width, s.height) != (width, height) {
-            return Err(MemoryError::invalid(
-                "frame.segmentation",
-                format!(
-                    "is {}x{}, but frame.rgb is {width}x{height}",
-                    s.width, s.height
-                ),
-            ));
-        }
-        let expected = width as usize * height as usize * 4;
-        if s.data.len() != expected {
-            return Err(MemoryError::invalid(
-                "frame.segmentation.data",
-                format!(
-                    "has {} bytes, expected {width}x{height}x4 = {expected} (u32 ids)",
-                    s.data.len()
-                ),
-            ));
-        }
-        let labels: HashMap<u32, String> = s
-            .labels
-            .iter()
-            .map(|l| (l.instance_id, l.label.trim().to_lowercase()))
-            .collect();
-        let instance_ids: Vec<u32> = s
-            .data
-            .chunks_exact(4)
-            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
-        if let Some(id) = instance_ids
-            .iter()
-            .find(|&&id| id != 0 && !labels.contains_key(&id))
-        {
-            return Err(MemoryError::invalid(
-                "frame.segmentation.labels",
-                format!("instance id {id} appears in the image but has no label"),
-            ));
-        }
-        Ok(Self {
-            instance_ids,
-            labels,
-        })
+/// The share of all pixels covered by each label (unlabelled pixels count in the total).
+pub fn label_shares(segmentation: &Segmentation) -> HashMap<&str, f32> {
+    let mut counts: HashMap<u32, u32> = HashMap::new();
+    for &id in segmentation.instance_ids.iter().filter(|&&id| id != 0) {
+        *counts.entry(id).or_default() += 1;
     }
-
-    /// The share of all pixels covered by each label (unlabelled pixels count in the total).
-    pub fn label_shares(&self) -> HashMap<&str, f32> {
-        let mut counts: HashMap<u32, u32> = HashMap::new();
-        for &id in self.instance_ids.iter().filter(|&&id| id != 0) {
-            *counts.entry(id).or_default() += 1;
+    let total = segmentation.instance_ids.len().max(1) as f32;
+    let mut shares: HashMap<&str, f32> = HashMap::new();
+    for (id, count) in counts {
+        if let Some(label) = segmentation.labels.get(&id) {
+            *shares.entry(label.as_str()).or_default() += count as f32 / total;
         }
-        let total = self.instance_ids.len().max(1) as f32;
-        let mut shares: HashMap<&str, f32> = HashMap::new();
-        for (id, count) in counts {
-            if let Some(label) = self.labels.get(&id) {
-                *shares.entry(label.as_str()).or_default() += count as f32 / total;
-            }
-        }
-        shares
     }
-}
-
-fn checked_size(width: u32, height: u32, field: &str) -> Result<(u32, u32), MemoryError> {
-    if width == 0 || height == 0 || width > MAX_IMAGE_SIDE_PX || height > MAX_IMAGE_SIDE_PX {
-        return Err(MemoryError::invalid(
-            field,
-            format!("size {width}x{height} is outside 1..={MAX_IMAGE_SIDE_PX} pixels per side"),
-        ));
-    }
-    Ok((width, height))
+    shares
 }
 
 /// The share of pixels whose brightest channel is at most `max_intensity`.
@@ -244,7 +162,7 @@ pub(crate) mod tests {
         msg.rgb.as_mut().unwrap().data.truncate(10);
         let err = Frame::from_proto(&msg).unwrap_err().to_string();
         assert!(
-            err.contains("frame.rgb.data") && err.contains("expected 4x3x3 = 36"),
+            err.contains("frame.rgb.data") && err.contains("expected 36"),
             "{err}"
         );
     }
@@ -277,7 +195,7 @@ pub(crate) mod tests {
             Frame::from_proto(&msg)
                 .unwrap_err()
                 .to_string()
-                .contains("is 5x3")
+                .contains("frame.segmentation: 5x3 does not match")
         );
         let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, Some("chair"));
         msg.segmentation.as_mut().unwrap().labels.clear();
@@ -298,12 +216,8 @@ pub(crate) mod tests {
             label: "chair".into(),
         });
         let frame = Frame::from_proto(&msg).unwrap();
-        let shares = frame
-            .segmentation
-            .unwrap()
-            .label_shares()
-            .get("chair")
-            .copied();
+        let segmentation = frame.segmentation.unwrap();
+        let shares = label_shares(&segmentation).get("chair").copied();
         assert_eq!(shares, Some(0.75));
     }
 

@@ -23,7 +23,7 @@ fn update(c: &mut Criterion) {
     // over a change (equal inputs are no-ops that keep the cached snapshot).
     let grids = {
         let mut other = house.grid.clone();
-        other.cells[0] = grapheqa_scene_graph::Cell::Unexplored;
+        other.cells[0] = grapheqa_core::CellState::Unexplored;
         [house.grid.clone(), other]
     };
     let frontier_lists = {
@@ -54,7 +54,7 @@ fn update(c: &mut Criterion) {
     group.bench_function("snapshot_with_enrichment", |b| {
         b.iter(|| {
             turn += 1;
-            builder.set_frontiers(frontier_lists[turn % 2].clone());
+            builder.set_frontiers(&frontier_lists[turn % 2]);
             black_box(builder.snapshot())
         });
     });
@@ -66,7 +66,7 @@ fn update(c: &mut Criterion) {
             turn += 1;
             builder.set_free_space(grids[turn % 2].clone());
             builder.update_layout();
-            builder.set_frontiers(frontier_lists[turn % 2].clone());
+            builder.set_frontiers(&frontier_lists[turn % 2]);
             black_box(builder.snapshot())
         });
     });

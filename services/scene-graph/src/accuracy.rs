@@ -3,9 +3,9 @@
 //! per-room IoU of the segmented rooms' free cells with the true rooms'.
 
 use glam::{Vec2, Vec3};
+use grapheqa_core::FreeSpaceGrid;
 use grapheqa_proto::v1::SceneGraph;
 
-use crate::FreeSpaceGrid;
 use crate::grid::NONE;
 
 /// A true object.
@@ -204,14 +204,21 @@ pub fn score_rooms(grid: &FreeSpaceGrid, room_of_cell: &[u32], truth: &[TruthRoo
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Cell;
+    use grapheqa_core::CellState;
 
     #[test]
     fn cells_take_the_room_of_the_polygon_holding_their_centre() {
         // 4 x 2 cells of 1 m; an L-shaped room covering three of the four cells of row 0 and
         // the first cell of row 1, a square room on the last cell of row 1.
-        let grid =
-            FreeSpaceGrid::new(1.0, Vec2::ZERO, 4, 2, vec![Cell::Free; 8], vec![true; 8]).unwrap();
+        let grid = FreeSpaceGrid::new(
+            1.0,
+            Vec2::ZERO,
+            4,
+            2,
+            vec![CellState::Free; 8],
+            vec![true; 8],
+        )
+        .unwrap();
         let v = |x: f64, y: f64| grapheqa_proto::v1::Vec2 { x, y };
         let graph = SceneGraph {
             rooms: vec![

@@ -11,7 +11,8 @@
 //! for tests and benchmarks.
 //!
 //! [`SceneGraphBuilder`] is the entry point: the mapping service feeds it frames (cheap, every
-//! frame), free-space grids, frontiers and the agent pose, and asks it for snapshots; the
+//! frame), free-space grids, frontiers and the agent pose (the floor types of
+//! [`grapheqa_core`]), and asks it for snapshots; the
 //! expensive layout stages (places, rooms) run when it hands over a new grid (every
 //! `layout_period_frames` frames).
 
@@ -20,7 +21,7 @@ pub mod config;
 pub mod enrichment;
 pub mod error;
 pub mod frame;
-pub mod grid;
+mod grid;
 pub mod objects;
 pub mod places;
 pub mod prompt_form;
@@ -32,9 +33,8 @@ pub mod topdown;
 
 pub use config::SceneGraphConfig;
 pub use error::SceneGraphError;
-pub use frame::{DecodedFrame, FrameView, Intrinsics};
-pub use grid::{Cell, FreeSpaceGrid};
-pub use snapshot::{AgentPose, Frontier, SceneGraphBuilder, UpdateCounts};
+pub use frame::FrameView;
+pub use snapshot::{SceneGraphBuilder, UpdateCounts};
 
 /// DESIGN.md's node ids: short, stable, one prefix per kind.
 pub mod ids {

@@ -7,9 +7,10 @@
 use std::collections::{BTreeSet, HashMap};
 
 use glam::Vec2;
+use grapheqa_core::{FreeSpaceGrid, StableIds};
 
+use crate::SceneGraphConfig;
 use crate::grid::{NONE, labelled, spread_labels};
-use crate::{FreeSpaceGrid, SceneGraphConfig};
 
 /// One region (place) in free space.
 #[derive(Debug, Clone, PartialEq)]
@@ -33,10 +34,19 @@ pub struct Places {
 }
 
 /// Remembers region positions so ids survive re-extraction.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct PlaceTracker {
     previous: Vec<(u32, Vec2)>,
-    next_id: u32,
+    ids: StableIds,
+}
+
+impl Default for PlaceTracker {
+    fn default() -> Self {
+        Self {
+            previous: Vec::new(),
+            ids: StableIds::starting_at(0),
+        }
+    }
 }
 
 /// Distance from each cell to the nearest cell that is not free, metres (infinite if the grid
@@ -215,35 +225,27 @@ impl PlaceTracker {
         }
     }
 
+    /// Each new region, in order, takes the id of the nearest untaken previous region within
+    /// `reuse_within_m`; the rest get new ids.
     fn assign_ids(
         &mut self,
         grid: &FreeSpaceGrid,
         cells: &[usize],
         reuse_within_m: f32,
     ) -> Vec<u32> {
-        let mut taken = vec![false; self.previous.len()];
-        let ids: Vec<u32> = cells
-            .iter()
-            .map(|&cell| {
-                let p = grid.center_of(cell);
-                let nearest = self
-                    .previous
-                    .iter()
-                    .enumerate()
-                    .filter(|(i, (_, q))| !taken[*i] && q.distance(p) <= reuse_within_m)
-                    .min_by(|a, b| a.1.1.distance(p).total_cmp(&b.1.1.distance(p)));
-                match nearest {
-                    Some((i, (id, _))) => {
-                        taken[i] = true;
-                        *id
-                    }
-                    None => {
-                        self.next_id += 1;
-                        self.next_id - 1
-                    }
-                }
-            })
-            .collect();
+        let mut candidates = Vec::new();
+        for (index, &cell) in cells.iter().enumerate() {
+            let p = grid.center_of(cell);
+            let mut near: Vec<(f32, u32)> = self
+                .previous
+                .iter()
+                .filter(|(_, q)| q.distance(p) <= reuse_within_m)
+                .map(|&(id, q)| (q.distance(p), id))
+                .collect();
+            near.sort_by(|a, b| a.0.total_cmp(&b.0));
+            candidates.extend(near.into_iter().map(|(_, id)| (index, id)));
+        }
+        let ids = self.ids.assign(cells.len(), candidates).ids;
         self.previous = cells
             .iter()
             .zip(&ids)
@@ -277,8 +279,8 @@ fn is_ridge(grid: &FreeSpaceGrid, clearance_m: &[f32], cell: usize) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Cell;
     use crate::synthetic::floor_plan;
+    use grapheqa_core::CellState;
 
     /// Two rooms in an L, joined by a 1 m doorway at x = 4.0..4.2.
     pub(crate) fn two_rooms() -> FreeSpaceGrid {
@@ -298,7 +300,7 @@ mod tests {
         let mut grid = two_rooms();
         // Scatter a few obstacles so the field is irregular.
         for c in [812, 1500, 2222, 3001, 4100] {
-            grid.cells[c] = Cell::Occupied;
+            grid.cells[c] = CellState::Occupied;
         }
         let field = clearance_m(&grid);
         let blocked: Vec<usize> = (0..grid.cells.len())

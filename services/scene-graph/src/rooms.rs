@@ -9,9 +9,10 @@
 use std::collections::{BTreeSet, HashMap};
 
 use glam::Vec2;
+use grapheqa_core::{CellState, FreeSpaceGrid, StableIds};
 
+use crate::SceneGraphConfig;
 use crate::grid::{NONE, labelled, spread_labels};
-use crate::{Cell, FreeSpaceGrid, SceneGraphConfig};
 
 /// One room.
 #[derive(Debug, Clone, PartialEq)]
@@ -44,10 +45,19 @@ pub struct Rooms {
 }
 
 /// Remembers which world cells belonged to which room, for stable ids.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct RoomTracker {
     previous: HashMap<(i32, i32), u32>,
-    next_id: u32,
+    ids: StableIds,
+}
+
+impl Default for RoomTracker {
+    fn default() -> Self {
+        Self {
+            previous: HashMap::new(),
+            ids: StableIds::starting_at(0),
+        }
+    }
 }
 
 impl RoomTracker {
@@ -134,7 +144,7 @@ impl RoomTracker {
         let mut floor = labels.clone();
         let seeds = labelled(&floor);
         spread_labels(grid, &mut floor, seeds, |c| {
-            grid.cells[c] != Cell::Unexplored
+            grid.cells[c] != CellState::Unexplored
         });
         let mut rooms: Vec<Room> = cells_of
             .into_iter()
@@ -180,22 +190,8 @@ impl RoomTracker {
             overlaps.extend(counts.into_iter().map(|(id, n)| (n, room, id)));
         }
         overlaps.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
-        let mut ids = vec![None; cells_of.len()];
-        let mut used = BTreeSet::new();
-        for (_, room, id) in overlaps {
-            if ids[room].is_none() && used.insert(id) {
-                ids[room] = Some(id);
-            }
-        }
-        let ids: Vec<u32> = ids
-            .into_iter()
-            .map(|id| {
-                id.unwrap_or_else(|| {
-                    self.next_id += 1;
-                    self.next_id - 1
-                })
-            })
-            .collect();
+        let candidates = overlaps.into_iter().map(|(_, room, id)| (room, id));
+        let ids = self.ids.assign(cells_of.len(), candidates).ids;
         self.previous = cells_of
             .iter()
             .zip(&ids)
@@ -361,9 +357,9 @@ fn simplify_ring(ring: &[Vec2], tolerance_m: f32) -> Vec<Vec2> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Cell;
     use crate::places::clearance_m;
     use crate::synthetic::floor_plan;
+    use grapheqa_core::CellState;
 
     fn two_rooms() -> FreeSpaceGrid {
         floor_plan(
@@ -435,15 +431,15 @@ mod tests {
         // 0.25 m cells: a 2 m square missing its top-right 1 m quadrant, and a stray cell
         // touching it at a corner only, which is not part of the outline.
         let n = 9;
-        let mut cells = vec![Cell::Unexplored; n * n];
+        let mut cells = vec![CellState::Unexplored; n * n];
         for y in 0..8 {
             for x in 0..8 {
                 if x < 4 || y < 4 {
-                    cells[y * n + x] = Cell::Free;
+                    cells[y * n + x] = CellState::Free;
                 }
             }
         }
-        cells[8 * n + 8] = Cell::Free;
+        cells[8 * n + 8] = CellState::Free;
         let grid = FreeSpaceGrid::new(0.25, Vec2::new(10.0, 20.0), n, n, cells, vec![true; n * n])
             .unwrap();
         let outline = outline_of_cells(&grid, |c| grid.is_free(c));
@@ -472,9 +468,9 @@ mod tests {
         let cells = (0..n * n)
             .map(|c| {
                 if c % n <= c / n {
-                    Cell::Free
+                    CellState::Free
                 } else {
-                    Cell::Unexplored
+                    CellState::Unexplored
                 }
             })
             .collect();
@@ -508,7 +504,7 @@ mod tests {
         let mut partial = full.clone();
         for c in 0..partial.cells.len() {
             if partial.center_of(c).x > 4.1 {
-                partial.cells[c] = Cell::Unexplored;
+                partial.cells[c] = CellState::Unexplored;
                 partial.navigable[c] = false;
             }
         }

@@ -8,32 +8,16 @@
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
-use glam::{Vec2, Vec3};
+use glam::Vec2;
 use grapheqa_core::vocabulary::nearest_colour_name;
+use grapheqa_core::{BasePose, FreeSpaceGrid, Frontier};
 use grapheqa_proto::v1;
 
 use crate::grid::NONE;
 use crate::objects::{ObjectMap, ObjectsUpdate};
 use crate::places::{PlaceTracker, Places, clearance_m};
 use crate::rooms::{RoomTracker, Rooms};
-use crate::{
-    FrameView, FreeSpaceGrid, SceneGraphConfig, SceneGraphError, enrichment, ids, topdown,
-};
-
-/// A frontier from the mapping service; `id` persists while the frontier does.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Frontier {
-    pub id: u32,
-    pub position_m: Vec3,
-    pub unexplored_area_m2: f32,
-}
-
-/// The agent's base pose, world frame.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AgentPose {
-    pub position_m: Vec3,
-    pub yaw_rad: f32,
-}
+use crate::{FrameView, SceneGraphConfig, SceneGraphError, enrichment, ids, topdown};
 
 /// Layer sizes, for the mapping service's `MapCounts`.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -62,8 +46,10 @@ pub struct SceneGraphBuilder {
     layout: Option<Layout>,
     /// A grid newer than `layout`'s, waiting for the layout stages.
     pending_grid: Option<FreeSpaceGrid>,
+    /// The floor's height in the world, metres: where frontiers and the agent stand.
+    floor_z_m: f32,
     frontiers: Vec<Frontier>,
-    agent: Option<AgentPose>,
+    agent: Option<BasePose>,
     trajectory_m: Vec<Vec2>,
     room_labels: BTreeMap<u32, String>,
     version: u64,
@@ -74,9 +60,11 @@ pub struct SceneGraphBuilder {
 const TRAJECTORY_SPACING_M: f32 = 0.1;
 
 impl SceneGraphBuilder {
-    pub fn new(config: SceneGraphConfig) -> Result<Self, SceneGraphError> {
+    /// A builder for a map whose floor is at height `floor_z_m`.
+    pub fn new(config: SceneGraphConfig, floor_z_m: f32) -> Result<Self, SceneGraphError> {
         config.validate()?;
         Ok(Self {
+            floor_z_m,
             config,
             objects: ObjectMap::default(),
             place_tracker: PlaceTracker::default(),
@@ -117,17 +105,23 @@ impl SceneGraphBuilder {
         self.cached = None;
     }
 
-    /// Replaces the frontier list (an equal list changes nothing).
-    pub fn set_frontiers(&mut self, frontiers: Vec<Frontier>) {
-        if frontiers != self.frontiers {
-            self.frontiers = frontiers;
+    /// Replaces the frontier list (a list with the same ids, positions and areas changes
+    /// nothing: those are all the graph shows of a frontier).
+    pub fn set_frontiers(&mut self, frontiers: &[Frontier]) {
+        let shown = |f: &Frontier| (f.id, f.position_m, f.unexplored_area_m2);
+        if !frontiers
+            .iter()
+            .map(shown)
+            .eq(self.frontiers.iter().map(shown))
+        {
+            self.frontiers = frontiers.to_vec();
             self.cached = None;
         }
     }
 
     /// Moves the agent and extends its trajectory.
-    pub fn set_agent(&mut self, pose: AgentPose) {
-        let p = pose.position_m.truncate();
+    pub fn set_agent(&mut self, pose: BasePose) {
+        let p = pose.position_m;
         if self
             .trajectory_m
             .last()
@@ -320,12 +314,12 @@ impl SceneGraphBuilder {
             .frontiers
             .iter()
             .map(|f| v1::FrontierNode {
-                id: ids::frontier(f.id),
-                position: Some(f.position_m.into()),
+                id: ids::frontier(f.id.0),
+                position: Some(f.position_m.extend(self.floor_z_m).into()),
                 unexplored_area_m2: f64::from(f.unexplored_area_m2),
-                room_id: room_of(f.position_m.truncate()),
+                room_id: room_of(f.position_m),
                 object_ids: enrichment::nearest_objects(
-                    f.position_m.truncate(),
+                    f.position_m,
                     &object_positions,
                     self.config.frontier_object_count,
                     self.config.frontier_object_distance_m,
@@ -393,10 +387,10 @@ impl SceneGraphBuilder {
                 position: Some(building_m.extend(0.0).into()),
             }),
             agent: self.agent.map(|a| v1::AgentNode {
-                position: Some(a.position_m.into()),
+                position: Some(a.position_m.extend(self.floor_z_m).into()),
                 yaw_rad: f64::from(a.yaw_rad),
-                region_id: region_of(a.position_m.truncate()),
-                room_id: room_of(a.position_m.truncate()),
+                region_id: region_of(a.position_m),
+                room_id: room_of(a.position_m),
             }),
         }
     }
@@ -404,6 +398,9 @@ impl SceneGraphBuilder {
 
 #[cfg(test)]
 mod tests {
+    use glam::Vec3;
+    use grapheqa_core::FrontierId;
+
     use super::*;
     use crate::synthetic::{GridHouse, intrinsics};
 
@@ -413,15 +410,17 @@ mod tests {
         let mut builder = house
             .build(SceneGraphConfig::default(), intrinsics(128, 96))
             .unwrap();
-        builder.set_frontiers(vec![
+        builder.set_frontiers(&[
             Frontier {
-                id: 4,
-                position_m: Vec3::new(1.6, 3.0, 0.0),
+                id: FrontierId(4),
+                position_m: Vec2::new(1.6, 3.0),
+                cells: 1,
                 unexplored_area_m2: 2.5,
             },
             Frontier {
-                id: 9,
-                position_m: Vec3::new(7.5, 1.0, 0.0),
+                id: FrontierId(9),
+                position_m: Vec2::new(7.5, 1.0),
+                cells: 1,
                 unexplored_area_m2: 1.25,
             },
         ]);
@@ -515,8 +514,8 @@ mod tests {
         let a = builder.snapshot();
         let b = builder.snapshot();
         assert!(Arc::ptr_eq(&a, &b));
-        builder.set_agent(AgentPose {
-            position_m: Vec3::new(1.0, 1.0, 0.0),
+        builder.set_agent(BasePose {
+            position_m: Vec2::new(1.0, 1.0),
             yaw_rad: 1.0,
         });
         let c = builder.snapshot();
@@ -525,7 +524,7 @@ mod tests {
         let grid = builder.room_cells().map(|(g, _)| g.clone()).unwrap();
         let frontiers = builder.frontiers.clone();
         builder.set_free_space(grid);
-        builder.set_frontiers(frontiers);
+        builder.set_frontiers(&frontiers);
         builder.set_agent(builder.agent.unwrap());
         assert!(Arc::ptr_eq(&c, &builder.snapshot()));
     }
@@ -593,7 +592,7 @@ mod tests {
 
     #[test]
     fn bad_frames_are_refused_naming_the_field() {
-        let mut builder = SceneGraphBuilder::new(SceneGraphConfig::default()).unwrap();
+        let mut builder = SceneGraphBuilder::new(SceneGraphConfig::default(), 0.0).unwrap();
         let labels = std::collections::HashMap::new();
         let frame = FrameView {
             world_from_camera: glam::Affine3A::IDENTITY,

@@ -6,11 +6,35 @@ use std::collections::HashMap;
 
 use glam::{Affine3A, Mat3, Quat, Vec2, Vec3};
 
+use grapheqa_core::{BasePose, CellState, FreeSpaceGrid, Frontier, FrontierId, Intrinsics};
+
 use crate::objects::Aabb;
-use crate::{
-    AgentPose, Cell, DecodedFrame, FreeSpaceGrid, Frontier, Intrinsics, SceneGraphBuilder,
-    SceneGraphConfig, SceneGraphError,
-};
+use crate::{FrameView, SceneGraphBuilder, SceneGraphConfig, SceneGraphError};
+
+/// A rendered frame: the buffers a [`FrameView`] borrows.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RenderedFrame {
+    pub world_from_camera: Affine3A,
+    pub intrinsics: Intrinsics,
+    pub depth_m: Vec<f32>,
+    pub instance_ids: Vec<u32>,
+    pub instance_labels: HashMap<u32, String>,
+    pub rgb: Option<Vec<u8>>,
+}
+
+impl RenderedFrame {
+    /// Borrows the buffers.
+    pub fn view(&self) -> FrameView<'_> {
+        FrameView {
+            world_from_camera: self.world_from_camera,
+            intrinsics: self.intrinsics,
+            depth_m: &self.depth_m,
+            instance_ids: &self.instance_ids,
+            instance_labels: &self.instance_labels,
+            rgb: self.rgb.as_deref(),
+        }
+    }
+}
 
 /// A box-shaped object.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,7 +86,7 @@ pub fn render(
     world_from_camera: Affine3A,
     k: Intrinsics,
     instance_id_of: impl Fn(usize) -> u32,
-) -> DecodedFrame {
+) -> RenderedFrame {
     let pixels = k.width * k.height;
     let mut depth_m = vec![0.0; pixels];
     let mut instance_ids = vec![0; pixels];
@@ -99,7 +123,7 @@ pub fn render(
             }
         }
     }
-    DecodedFrame {
+    RenderedFrame {
         world_from_camera,
         intrinsics: k,
         depth_m,
@@ -125,7 +149,7 @@ pub fn floor_plan(cell_size_m: f32, size_m: Vec2, free_rects_m: &[(Vec2, Vec2)])
     let width = (size_m.x / cell_size_m).round() as usize;
     let height = (size_m.y / cell_size_m).round() as usize;
     let origin_m = Vec2::ZERO;
-    let cells: Vec<Cell> = (0..width * height)
+    let cells: Vec<CellState> = (0..width * height)
         .map(|c| {
             let p =
                 origin_m + (Vec2::new((c % width) as f32, (c / width) as f32) + 0.5) * cell_size_m;
@@ -133,13 +157,13 @@ pub fn floor_plan(cell_size_m: f32, size_m: Vec2, free_rects_m: &[(Vec2, Vec2)])
                 .iter()
                 .any(|(lo, hi)| p.cmpge(*lo).all() && p.cmple(*hi).all())
             {
-                Cell::Free
+                CellState::Free
             } else {
-                Cell::Occupied
+                CellState::Occupied
             }
         })
         .collect();
-    let navigable = cells.iter().map(|&c| c == Cell::Free).collect();
+    let navigable = cells.iter().map(|&c| c == CellState::Free).collect();
     FreeSpaceGrid {
         cell_size_m,
         origin_m,
@@ -282,8 +306,9 @@ impl GridHouse {
             .iter()
             .enumerate()
             .map(|(i, (lo, hi))| Frontier {
-                id: i as u32 + 1,
-                position_m: Vec3::new(lo.x + 0.4, hi.y - 0.4, 0.0),
+                id: FrontierId(i as u32 + 1),
+                position_m: Vec2::new(lo.x + 0.4, hi.y - 0.4),
+                cells: 1,
                 unexplored_area_m2: 2.0,
             })
             .collect()
@@ -296,23 +321,23 @@ impl GridHouse {
         config: SceneGraphConfig,
         k: Intrinsics,
     ) -> Result<SceneGraphBuilder, SceneGraphError> {
-        let mut builder = SceneGraphBuilder::new(config)?;
+        let mut builder = SceneGraphBuilder::new(config, 0.0)?;
         for i in 0..self.views_m.len() {
             let frame = self.render_view(i, k);
             builder.integrate_frame(&frame.view())?;
-            builder.set_agent(AgentPose {
-                position_m: self.views_m[i].0.truncate().extend(0.0),
+            builder.set_agent(BasePose {
+                position_m: self.views_m[i].0.truncate(),
                 yaw_rad: 0.0,
             });
             builder.set_free_space(self.grid.clone());
             builder.update_layout();
         }
-        builder.set_frontiers(self.frontiers());
+        builder.set_frontiers(&self.frontiers());
         Ok(builder)
     }
 
     /// Renders view `i` with instance ids reshuffled per frame.
-    pub fn render_view(&self, i: usize, k: Intrinsics) -> DecodedFrame {
+    pub fn render_view(&self, i: usize, k: Intrinsics) -> RenderedFrame {
         let (eye, target) = self.views_m[i];
         let offset = (i as u32).wrapping_mul(2_654_435_761) % 1000;
         render(&self.boxes, look_at(eye, target), k, |b| {

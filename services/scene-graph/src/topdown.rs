@@ -4,11 +4,12 @@
 //! heading tick, and its trajectory. Text uses a built-in 3x5 pixel font (upper case, digits).
 
 use glam::Vec2;
+use grapheqa_core::{CellState, FreeSpaceGrid};
 use grapheqa_proto::v1::{self, SceneGraph};
 use image::{ImageFormat, Rgb, RgbImage};
 
 use crate::grid::NONE;
-use crate::{Cell, FreeSpaceGrid, SceneGraphError, ids};
+use crate::{SceneGraphError, ids};
 
 /// Image pixels per grid cell.
 pub const PIXELS_PER_CELL: u32 = 4;
@@ -31,9 +32,9 @@ pub fn render(
     };
     for cell in 0..grid.cells.len() {
         let base = match grid.cells[cell] {
-            Cell::Unexplored => [96, 96, 96],
-            Cell::Occupied => [20, 20, 20],
-            Cell::Free => match room_of_cell.get(cell) {
+            CellState::Unexplored => [96, 96, 96],
+            CellState::Occupied => [20, 20, 20],
+            CellState::Free => match room_of_cell.get(cell) {
                 Some(&room) if room != NONE => tint(room),
                 _ => [235, 235, 235],
             },

@@ -12,10 +12,9 @@
 use std::collections::HashMap;
 
 use glam::Vec2;
+use grapheqa_core::{BasePose, CellState, FreeSpaceGrid, Intrinsics};
 use grapheqa_scene_graph::accuracy::{TruthObject, TruthRoom, score_objects, score_rooms};
-use grapheqa_scene_graph::{
-    AgentPose, Cell, FrameView, FreeSpaceGrid, Intrinsics, SceneGraphBuilder, SceneGraphConfig,
-};
+use grapheqa_scene_graph::{FrameView, SceneGraphBuilder, SceneGraphConfig};
 use grapheqa_sim::{CameraConfig, House, Renderer, SensorNoiseConfig};
 
 const CELL_M: f32 = 0.1;
@@ -36,14 +35,14 @@ fn true_free_space(house: &House) -> FreeSpaceGrid {
         for x in 0..w {
             let p = origin + (Vec2::new(x as f32, y as f32) + 0.5) * CELL_M;
             let cell = if !house.is_inside(p) {
-                Cell::Unexplored
+                CellState::Unexplored
             } else if house.clearance_m(p) > CELL_M / 2.0 {
-                Cell::Free
+                CellState::Free
             } else {
-                Cell::Occupied
+                CellState::Occupied
             };
             cells.push(cell);
-            navigable.push(cell == Cell::Free && house.is_free(p.x, p.y));
+            navigable.push(cell == CellState::Free && house.is_free(p.x, p.y));
         }
     }
     FreeSpaceGrid::new(CELL_M, origin, w, h, cells, navigable).expect("sizes agree")
@@ -71,7 +70,7 @@ fn run(seed: u64, width: u32, noise: &SensorNoiseConfig) -> Figures {
         object_pixel_stride: 1,
         ..SceneGraphConfig::default()
     };
-    let mut builder = SceneGraphBuilder::new(config).expect("config");
+    let mut builder = SceneGraphBuilder::new(config, 0.0).expect("config");
     builder.set_free_space(true_free_space(&house));
     for (index, pose) in house.coverage_route().into_iter().enumerate() {
         let mut frame = renderer.render(pose);
@@ -96,8 +95,8 @@ fn run(seed: u64, width: u32, noise: &SensorNoiseConfig) -> Figures {
         builder
             .integrate_frame(&view)
             .expect("simulator frames are valid");
-        builder.set_agent(AgentPose {
-            position_m: pose.position().extend(0.0),
+        builder.set_agent(BasePose {
+            position_m: pose.position(),
             yaw_rad: pose.yaw_rad,
         });
     }

@@ -1,8 +1,9 @@
 //! The agent's base pose and the camera mounted on it: intrinsics from the field of view and
-//! the one conversion from a base pose to `world_from_camera` (optical convention: x right,
-//! y down, z forward; world z-up).
+//! `world_from_camera` of a base pose, by the one optical convention of
+//! [`grapheqa_core::world_from_mounted_camera`] (x right, y down, z forward; world z-up).
 
-use glam::{Affine3A, Mat3, Vec3};
+use glam::Affine3A;
+use grapheqa_core::world_from_mounted_camera;
 use grapheqa_proto::v1;
 use serde::{Deserialize, Serialize};
 
@@ -150,14 +151,6 @@ impl CameraConfig {
     /// `world_from_camera` for a base pose: the camera `height_m` above the base, looking along
     /// the yaw, pitched by `tilt_rad`.
     pub fn world_from_camera(&self, pose: BasePose) -> Affine3A {
-        let (sy, cy) = pose.yaw_rad.sin_cos();
-        let (st, ct) = self.tilt_rad.sin_cos();
-        let forward = Vec3::new(cy * ct, sy * ct, st);
-        let right = Vec3::new(sy, -cy, 0.0);
-        let down = forward.cross(right);
-        Affine3A::from_mat3_translation(
-            Mat3::from_cols(right, down, forward),
-            Vec3::new(pose.x, pose.y, self.height_m),
-        )
+        world_from_mounted_camera(pose.position(), self.height_m, pose.yaw_rad, self.tilt_rad)
     }
 }

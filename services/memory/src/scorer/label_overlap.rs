@@ -9,7 +9,7 @@ use grapheqa_core::vocabulary::normal_words;
 use super::{FrameFeatures, QueryFeatures, Scorer};
 use crate::{
     MemoryError,
-    frame::{Frame, Segmentation},
+    frame::{Frame, Segmentation, label_shares},
     task::Query,
 };
 
@@ -53,8 +53,7 @@ impl Scorer for LabelOverlap {
             .iter()
             .map(|frame| {
                 Ok(FrameFeatures::LabelShares(
-                    segmentation(frame)?
-                        .label_shares()
+                    label_shares(segmentation(frame)?)
                         .into_iter()
                         .map(|(label, share)| (label_words(label), share))
                         .collect(),
