@@ -9,21 +9,18 @@
     reason = "a failed step fails the test"
 )]
 
-use std::{path::Path, time::Duration};
+use std::path::Path;
 
-use grapheqa_orchestrator::{OrchestratorConfig, ServiceUrls, server::OrchestratorGrpc};
-use grapheqa_planner::{BackendKind, PlannerConfig};
+use grapheqa_cli::stack::StackConfig;
+use grapheqa_planner::PlannerConfig;
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
     v1::{
         CloseEnvironmentSessionRequest, CloseEnvironmentSessionResponse, EnvironmentTarget,
-        ExecuteRequest, ExecuteResponse, ListMapSessionsRequest, ListMemorySessionsRequest,
-        LoopOverrides, Pose2D, ResetRequest, ResetResponse, RunEpisodeRequest, RunEpisodeResponse,
-        SceneSpec,
+        ExecuteRequest, ExecuteResponse, LoopOverrides, Pose2D, ResetRequest, ResetResponse,
+        RunEpisodeRequest, RunEpisodeResponse, SceneSpec,
         environment_service_client::EnvironmentServiceClient,
         environment_service_server::{EnvironmentService, EnvironmentServiceServer},
-        mapping_service_client::MappingServiceClient,
-        memory_service_client::MemoryServiceClient,
         orchestrator_service_client::OrchestratorServiceClient,
         run_episode_response::Event,
         scene_spec,
@@ -31,102 +28,25 @@ use grapheqa_proto::{
 };
 use grapheqa_runtime::ServiceSet;
 use grapheqa_sim::{House, QuestionConfig, generate_questions};
-use grapheqa_tests::TestServer;
+use grapheqa_tests::{MockVlm, Stack, TestServer, vlm::Canned};
 use tonic::{Request, Response, Status, codegen::BoxStream, transport::Channel};
 
 /// Every service on its own port; the orchestrator records under `record_dir`.
-struct Stack {
-    sim: TestServer,
-    mapping: TestServer,
-    memory: TestServer,
-    planner: Option<TestServer>,
-    orchestrator: TestServer,
-}
-
 async fn start_stack(record_dir: &Path, environment: Option<String>) -> Stack {
-    start_stack_with(record_dir, environment, &PlannerConfig::default()).await
+    start_stack_with(record_dir, environment, PlannerConfig::default()).await
 }
 
 async fn start_stack_with(
     record_dir: &Path,
     environment: Option<String>,
-    planner: &PlannerConfig,
+    planner: PlannerConfig,
 ) -> Stack {
-    let sim = TestServer::start(
-        ServiceSet::new().add_service(grapheqa_sim::SimGrpc::server(&Default::default())),
-    )
-    .await;
-    let mapping = TestServer::start(ServiceSet::new().add_service(
-        grapheqa_mapping::server::MappingGrpc::server(&Default::default()),
-    ))
-    .await;
-    let memory = TestServer::start(
-        ServiceSet::new()
-            .add_service(grapheqa_memory::server::MemoryGrpc::server(&Default::default()).unwrap()),
-    )
-    .await;
-    let planner = TestServer::start(
-        ServiceSet::new().add_service(grapheqa_planner::PlannerGrpc::server(planner).unwrap()),
-    )
-    .await;
-    let config = OrchestratorConfig {
-        services: ServiceUrls {
-            environment: environment.unwrap_or_else(|| sim.url()),
-            mapping: mapping.url(),
-            memory: memory.url(),
-            planner: planner.url(),
-        },
-        record_dir: record_dir.to_owned(),
-        ..OrchestratorConfig::default()
+    let mut config = StackConfig {
+        planner,
+        ..StackConfig::default()
     };
-    let orchestrator = TestServer::start(
-        ServiceSet::new().add_service(OrchestratorGrpc::server(&config).unwrap()),
-    )
-    .await;
-    Stack {
-        sim,
-        mapping,
-        memory,
-        planner: Some(planner),
-        orchestrator,
-    }
-}
-
-impl Stack {
-    async fn client(&self) -> OrchestratorServiceClient<Channel> {
-        OrchestratorServiceClient::new(self.orchestrator.channel().await)
-            .with_message_limits(MAX_MESSAGE_BYTES)
-    }
-
-    /// Live sessions in mapping and memory.
-    async fn session_counts(&self) -> (usize, usize) {
-        let mapping = MappingServiceClient::new(self.mapping.channel().await)
-            .list_map_sessions(ListMapSessionsRequest {})
-            .await
-            .unwrap()
-            .into_inner()
-            .session_ids
-            .len();
-        let memory = MemoryServiceClient::new(self.memory.channel().await)
-            .list_memory_sessions(ListMemorySessionsRequest {})
-            .await
-            .unwrap()
-            .into_inner()
-            .session_ids
-            .len();
-        (mapping, memory)
-    }
-
-    /// Waits until the episode's cleanup has freed every session.
-    async fn assert_sessions_freed(&self) {
-        for _ in 0..100 {
-            if self.session_counts().await == (0, 0) {
-                return;
-            }
-            tokio::time::sleep(Duration::from_millis(50)).await;
-        }
-        panic!("sessions left behind: {:?}", self.session_counts().await);
-    }
+    config.orchestrator.record_dir = record_dir.to_owned();
+    Stack::start(config, environment).await
 }
 
 fn episode(question: &str, choices: &[String], seed: u64, answer: &str) -> RunEpisodeRequest {
@@ -463,105 +383,89 @@ async fn an_environment_refusing_a_path_fails_the_episode_cleanly() {
 
 /// A VLM API that walks to a frontier, then to an object, then answers confidently, choosing
 /// the ids from each request's schema (and the object's room from the scene graph it is sent).
-async fn scripted_vlm() -> (String, std::sync::Arc<std::sync::atomic::AtomicU32>) {
-    use axum::{Json, Router, routing::post};
+async fn scripted_vlm() -> (MockVlm, std::sync::Arc<std::sync::atomic::AtomicU32>) {
     use serde_json::{Value, json};
     use std::sync::atomic::{AtomicU32, Ordering};
 
     let plans = std::sync::Arc::new(AtomicU32::new(0));
     let counter = std::sync::Arc::clone(&plans);
-    let app = Router::new().route(
-        "/v1/chat/completions",
-        post(move |Json(body): Json<Value>| {
-            let counter = std::sync::Arc::clone(&counter);
-            async move {
-                let schema = &body["response_format"]["json_schema"]["schema"]["properties"];
-                let enum_of = |v: &Value| v["enum"].as_array().cloned().unwrap_or_default();
-                let reply = if schema.get("label").is_some() {
-                    json!({"reasoning": "its objects", "label": enum_of(&schema["label"])[0]})
-                } else {
-                    let messages = body["messages"].as_array().cloned().unwrap_or_default();
-                    // A retry carries our previous reply and the planner's validation error.
-                    let feedback = (messages.len() > 2)
-                        .then(|| messages.last().unwrap()["content"].to_string());
-                    let call = if feedback.is_some() {
-                        counter.load(Ordering::SeqCst) - 1
-                    } else {
-                        counter.fetch_add(1, Ordering::SeqCst)
-                    };
-                    let items = &schema["steps"]["items"];
-                    let actions: Vec<Value> = items["anyOf"]
-                        .as_array()
-                        .cloned()
-                        .unwrap_or_else(|| vec![items.clone()]);
-                    let frontier = actions
+    let vlm = MockVlm::scripted(move |request| {
+        let body = &request.body;
+        let schema = &body["response_format"]["json_schema"]["schema"]["properties"];
+        let enum_of = |v: &Value| v["enum"].as_array().cloned().unwrap_or_default();
+        let reply = if schema.get("label").is_some() {
+            json!({"reasoning": "its objects", "label": enum_of(&schema["label"])[0]})
+        } else {
+            let messages = body["messages"].as_array().cloned().unwrap_or_default();
+            // A retry carries our previous reply and the planner's validation error.
+            let feedback =
+                (messages.len() > 2).then(|| messages.last().unwrap()["content"].to_string());
+            let call = if feedback.is_some() {
+                counter.load(Ordering::SeqCst) - 1
+            } else {
+                counter.fetch_add(1, Ordering::SeqCst)
+            };
+            let items = &schema["steps"]["items"];
+            let actions: Vec<Value> = items["anyOf"]
+                .as_array()
+                .cloned()
+                .unwrap_or_else(|| vec![items.clone()]);
+            let frontier = actions
+                .iter()
+                .find_map(|a| enum_of(&a["properties"]["frontier_id"]).first().cloned());
+            let object = actions
+                .iter()
+                .find_map(|a| enum_of(&a["properties"]["object_id"]).first().cloned());
+            let step = match (call, frontier, object) {
+                (0, Some(frontier), _) => json!({
+                    "explanation_frontier": "unexplored", "frontier_id": frontier}),
+                (_, _, Some(object)) => {
+                    // The first room offered; if the planner says the object lies in
+                    // another, the retry takes that one (its validation feedback path).
+                    let rooms = actions
                         .iter()
-                        .find_map(|a| enum_of(&a["properties"]["frontier_id"]).first().cloned());
-                    let object = actions
-                        .iter()
-                        .find_map(|a| enum_of(&a["properties"]["object_id"]).first().cloned());
-                    let step = match (call, frontier, object) {
-                        (0, Some(frontier), _) => json!({
-                            "explanation_frontier": "unexplored", "frontier_id": frontier}),
-                        (_, _, Some(object)) => {
-                            // The first room offered; if the planner says the object lies in
-                            // another, the retry takes that one (its validation feedback path).
-                            let rooms = actions
-                                .iter()
-                                .find_map(|a| {
-                                    a["properties"]["room_id"]["enum"].as_array().cloned()
-                                })
-                                .unwrap_or_default();
-                            let corrected = feedback.as_deref().and_then(|text| {
-                                let at = text.find(" is in ")? + " is in ".len();
-                                let rest = &text[at..];
-                                Some(rest[..rest.find(',')?].to_owned())
-                            });
-                            let room = corrected
-                                .map(Value::from)
-                                .unwrap_or_else(|| rooms.first().cloned().unwrap_or_default());
-                            json!({"explanation_room": "there", "room_id": room,
-                                   "explanation_object": "look", "object_id": object})
-                        }
-                        _ => json!({"explanation_frontier": "?", "frontier_id": "frontier_0"}),
-                    };
-                    let confident = call >= 2;
-                    json!({
-                        "image_description": "a room",
-                        "scene_graph_description": "rooms and objects",
-                        "answer": {"explanation_answer": "seen", "answer": "A",
-                                   "explanation_confidence": "close view",
-                                   "confidence_level": if confident { 0.95 } else { 0.3 },
-                                   "is_confident": confident},
-                        "steps": [step],
-                    })
-                };
-                Json(json!({
-                    "choices": [{"message": {"role": "assistant", "content": reply.to_string()},
-                                 "finish_reason": "stop"}],
-                    "usage": {"prompt_tokens": 1000, "completion_tokens": 100},
-                    "model": "scripted",
-                }))
-            }
-        }),
-    );
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let url = format!("http://{}/v1", listener.local_addr().unwrap());
-    tokio::spawn(async move { axum::serve(listener, app).await.unwrap() });
-    (url, plans)
+                        .find_map(|a| a["properties"]["room_id"]["enum"].as_array().cloned())
+                        .unwrap_or_default();
+                    let corrected = feedback.as_deref().and_then(|text| {
+                        let at = text.find(" is in ")? + " is in ".len();
+                        let rest = &text[at..];
+                        Some(rest[..rest.find(',')?].to_owned())
+                    });
+                    let room = corrected
+                        .map(Value::from)
+                        .unwrap_or_else(|| rooms.first().cloned().unwrap_or_default());
+                    json!({"explanation_room": "there", "room_id": room,
+                           "explanation_object": "look", "object_id": object})
+                }
+                _ => json!({"explanation_frontier": "?", "frontier_id": "frontier_0"}),
+            };
+            let confident = call >= 2;
+            json!({
+                "image_description": "a room",
+                "scene_graph_description": "rooms and objects",
+                "answer": {"explanation_answer": "seen", "answer": "A",
+                           "explanation_confidence": "close view",
+                           "confidence_level": if confident { 0.95 } else { 0.3 },
+                           "is_confident": confident},
+                "steps": [step],
+            })
+        };
+        Canned::json(&json!({
+            "choices": [{"message": {"role": "assistant", "content": reply.to_string()},
+                         "finish_reason": "stop"}],
+            "usage": {"prompt_tokens": 1000, "completion_tokens": 100},
+            "model": "scripted",
+        }))
+    })
+    .await;
+    (vlm, plans)
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_vlm_walks_to_a_frontier_then_an_object_then_answers_confidently() {
     let (vlm, plans) = scripted_vlm().await;
-    let mut planner = PlannerConfig {
-        backend: BackendKind::Openai,
-        ..PlannerConfig::default()
-    };
-    planner.openai.base_url = vlm;
-    planner.openai.api_key_env = String::new();
     let records = tempfile::tempdir().unwrap();
-    let stack = start_stack_with(records.path(), None, &planner).await;
+    let stack = start_stack_with(records.path(), None, vlm.planner_config()).await;
     let mut client = stack.client().await;
     let events = collect(
         &mut client,

@@ -7,13 +7,10 @@
     reason = "a failed step fails the test"
 )]
 
-use std::sync::{Arc, Mutex};
-
-use axum::{Router, http::HeaderMap, http::StatusCode, routing::post};
-use grapheqa_planner::{BackendKind, PlannerConfig, PlannerGrpc};
+use grapheqa_planner::PlannerGrpc;
 use grapheqa_proto::v1::{PlanRequest, planner_service_client::PlannerServiceClient};
 use grapheqa_runtime::{LogFormat, ServiceSet};
-use grapheqa_tests::TestServer;
+use grapheqa_tests::{MockVlm, TestServer, vlm::Canned};
 
 #[tokio::test]
 async fn the_incoming_trace_reaches_the_vlm_http_call() {
@@ -21,33 +18,11 @@ async fn the_incoming_trace_reaches_the_vlm_http_call() {
     // The exporter stays off: OTEL_EXPORTER_OTLP_ENDPOINT is unset.
     let _telemetry = grapheqa_runtime::init_tracing("grapheqa-test", LogFormat::Text);
 
-    let seen: Arc<Mutex<Vec<String>>> = Arc::default();
-    let captured = Arc::clone(&seen);
-    let app = Router::new().route(
-        "/v1/chat/completions",
-        post(move |headers: HeaderMap| async move {
-            let traceparent = headers
-                .get("traceparent")
-                .map(|v| v.to_str().unwrap().to_owned())
-                .unwrap_or_default();
-            captured.lock().unwrap().push(traceparent);
-            // A client error: the planner does not retry it, which keeps the test short.
-            (
-                StatusCode::BAD_REQUEST,
-                "{\"error\":{\"message\":\"no model here\"}}",
-            )
-        }),
-    );
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let vlm = format!("http://{}/v1", listener.local_addr().unwrap());
-    tokio::spawn(async move { axum::serve(listener, app).await.unwrap() });
-
-    let mut config = PlannerConfig {
-        backend: BackendKind::Openai,
-        ..PlannerConfig::default()
-    };
-    config.openai.base_url = vlm;
-    config.openai.api_key_env = String::new();
+    // A client error: the planner does not retry it, which keeps the test short.
+    let vlm =
+        MockVlm::scripted(|_| Canned::status(400, "{\"error\":{\"message\":\"no model here\"}}"))
+            .await;
+    let config = vlm.planner_config();
     let planner =
         TestServer::start(ServiceSet::new().add_service(PlannerGrpc::server(&config).unwrap()))
             .await;
@@ -69,7 +44,16 @@ async fn the_incoming_trace_reaches_the_vlm_http_call() {
     let status = client.plan(request).await.unwrap_err();
     assert_eq!(status.code(), tonic::Code::FailedPrecondition, "{status:?}");
 
-    let seen = seen.lock().unwrap().clone();
+    let seen: Vec<String> = vlm
+        .requests()
+        .iter()
+        .map(|r| {
+            r.headers
+                .get("traceparent")
+                .map(|v| v.to_str().unwrap().to_owned())
+                .unwrap_or_default()
+        })
+        .collect();
     assert_eq!(seen.len(), 1, "one model call, not retried: {seen:?}");
     assert!(
         seen[0].starts_with(&format!("00-{trace_id}-")),

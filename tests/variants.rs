@@ -9,29 +9,16 @@
     reason = "a failed step fails the test"
 )]
 
-use std::{
-    collections::BTreeSet,
-    path::Path,
-    sync::{Arc, Mutex},
-};
+use std::{collections::BTreeSet, path::Path};
 
-use grapheqa_orchestrator::{
-    LoopConfig, OrchestratorConfig, ServiceUrls, server::OrchestratorGrpc,
+use grapheqa_cli::stack::StackConfig;
+use grapheqa_orchestrator::{LoopConfig, OrchestratorConfig};
+use grapheqa_proto::v1::{
+    EnvironmentTarget, LoopOverrides, MapCounts, RunEpisodeRequest, RunEpisodeResponse, SceneSpec,
+    Variant, run_episode_response::Event, scene_spec,
 };
-use grapheqa_planner::{BackendKind, PlannerConfig};
-use grapheqa_proto::{
-    MAX_MESSAGE_BYTES, MessageLimits,
-    v1::{
-        EnvironmentTarget, LoopOverrides, MapCounts, RunEpisodeRequest, RunEpisodeResponse,
-        SceneSpec, Variant, orchestrator_service_client::OrchestratorServiceClient,
-        run_episode_response::Event, scene_spec,
-    },
-};
-use grapheqa_runtime::ServiceSet;
-use grapheqa_sim::SimConfig;
-use grapheqa_tests::TestServer;
+use grapheqa_tests::{MockVlm, Stack, vlm::Canned};
 use serde_json::{Value, json};
-use tonic::transport::Channel;
 
 /// The house every test explores.
 const SEED: u64 = 1;
@@ -90,13 +77,10 @@ impl PlanCall {
     }
 }
 
-/// Every request the scripted VLM received, in order.
-#[derive(Debug, Clone, Default)]
-struct Captured(Arc<Mutex<Vec<Value>>>);
-
-impl Captured {
+impl Setup {
+    /// Every request the scripted VLM received, in order.
     fn bodies(&self) -> Vec<Value> {
-        self.0.lock().unwrap().clone()
+        self.vlm.requests().into_iter().map(|r| r.body).collect()
     }
 
     /// The `Plan` calls (room labelling calls have a `label` property instead).
@@ -120,126 +104,77 @@ impl Captured {
 /// A VLM API that never becomes confident: it names the first room label it is offered, and
 /// in a plan reply goes to the first frontier (else the first object) the schema offers, or
 /// answers only when the schema offers no step.
-async fn scripted_vlm() -> (String, Captured) {
-    use axum::{Json, Router, routing::post};
-
-    let captured = Captured::default();
-    let log = captured.clone();
-    let app = Router::new().route(
-        "/v1/chat/completions",
-        post(move |Json(body): Json<Value>| {
-            let log = log.clone();
-            async move {
-                log.0.lock().unwrap().push(body.clone());
-                let schema = &body["response_format"]["json_schema"]["schema"]["properties"];
-                let first = |v: &Value| v["enum"].as_array().and_then(|e| e.first().cloned());
-                let answer = json!({"explanation_answer": "not sure yet", "answer": "A",
-                                    "explanation_confidence": "little seen", "confidence_level": 0.2,
-                                    "is_confident": false});
-                let reply = if schema.get("label").is_some() {
-                    json!({"reasoning": "its objects", "label": first(&schema["label"])})
-                } else if schema.get("steps").is_none() {
-                    json!({"image_description": "a room", "answer": answer})
-                } else {
-                    let items = &schema["steps"]["items"];
-                    let actions = items["anyOf"]
-                        .as_array()
-                        .cloned()
-                        .unwrap_or_else(|| vec![items.clone()]);
-                    let frontier = actions
-                        .iter()
-                        .find_map(|a| first(&a["properties"]["frontier_id"]));
-                    let object = actions.iter().find_map(|a| {
-                        Some((
-                            first(&a["properties"]["room_id"])?,
-                            first(&a["properties"]["object_id"])?,
-                        ))
-                    });
-                    let step = match (frontier, object) {
-                        (Some(frontier), _) => {
-                            json!({"explanation_frontier": "unexplored", "frontier_id": frontier})
-                        }
-                        (None, Some((room, object))) => json!({
-                            "explanation_room": "there", "room_id": room,
-                            "explanation_object": "look", "object_id": object}),
-                        (None, None) => Value::Null,
-                    };
-                    json!({
-                        "image_description": "a room",
-                        "scene_graph_description": "rooms and objects",
-                        "answer": answer,
-                        "steps": if step.is_null() { json!([]) } else { json!([step]) },
-                    })
-                };
-                Json(json!({
-                    "choices": [{"message": {"role": "assistant", "content": reply.to_string()},
-                                 "finish_reason": "stop"}],
-                    "usage": {"prompt_tokens": 100, "completion_tokens": 10},
-                    "model": "scripted",
-                }))
-            }
-        }),
-    );
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
-    let url = format!("http://{}/v1", listener.local_addr().unwrap());
-    tokio::spawn(async move { axum::serve(listener, app).await.unwrap() });
-    (url, captured)
+async fn scripted_vlm() -> MockVlm {
+    MockVlm::scripted(|request| {
+        let body = &request.body;
+        let schema = &body["response_format"]["json_schema"]["schema"]["properties"];
+        let first = |v: &Value| v["enum"].as_array().and_then(|e| e.first().cloned());
+        let answer = json!({"explanation_answer": "not sure yet", "answer": "A",
+                            "explanation_confidence": "little seen", "confidence_level": 0.2,
+                            "is_confident": false});
+        let reply = if schema.get("label").is_some() {
+            json!({"reasoning": "its objects", "label": first(&schema["label"])})
+        } else if schema.get("steps").is_none() {
+            json!({"image_description": "a room", "answer": answer})
+        } else {
+            let items = &schema["steps"]["items"];
+            let actions = items["anyOf"]
+                .as_array()
+                .cloned()
+                .unwrap_or_else(|| vec![items.clone()]);
+            let frontier = actions
+                .iter()
+                .find_map(|a| first(&a["properties"]["frontier_id"]));
+            let object = actions.iter().find_map(|a| {
+                Some((
+                    first(&a["properties"]["room_id"])?,
+                    first(&a["properties"]["object_id"])?,
+                ))
+            });
+            let step = match (frontier, object) {
+                (Some(frontier), _) => {
+                    json!({"explanation_frontier": "unexplored", "frontier_id": frontier})
+                }
+                (None, Some((room, object))) => json!({
+                    "explanation_room": "there", "room_id": room,
+                    "explanation_object": "look", "object_id": object}),
+                (None, None) => Value::Null,
+            };
+            json!({
+                "image_description": "a room",
+                "scene_graph_description": "rooms and objects",
+                "answer": answer,
+                "steps": if step.is_null() { json!([]) } else { json!([step]) },
+            })
+        };
+        Canned::json(&json!({
+            "choices": [{"message": {"role": "assistant", "content": reply.to_string()},
+                         "finish_reason": "stop"}],
+            "usage": {"prompt_tokens": 100, "completion_tokens": 10},
+            "model": "scripted",
+        }))
+    })
+    .await
 }
 
 /// Every service on its own port, the planner on the scripted VLM, small renders.
-struct Stack {
-    _servers: Vec<TestServer>,
-    orchestrator: TestServer,
-    vlm: Captured,
+struct Setup {
+    stack: Stack,
+    vlm: MockVlm,
 }
 
-async fn start_stack(record_dir: &Path, episode: LoopConfig) -> Stack {
-    let (vlm_url, vlm) = scripted_vlm().await;
-    let mut sim_config = SimConfig::default();
-    sim_config.camera.width = 160;
-    sim_config.camera.height = 120;
-    let sim = TestServer::start(
-        ServiceSet::new().add_service(grapheqa_sim::SimGrpc::server(&sim_config)),
-    )
-    .await;
-    let mapping = TestServer::start(ServiceSet::new().add_service(
-        grapheqa_mapping::server::MappingGrpc::server(&Default::default()),
-    ))
-    .await;
-    let memory = TestServer::start(
-        ServiceSet::new()
-            .add_service(grapheqa_memory::server::MemoryGrpc::server(&Default::default()).unwrap()),
-    )
-    .await;
-    let mut planner_config = PlannerConfig {
-        backend: BackendKind::Openai,
-        ..PlannerConfig::default()
+async fn start_stack(record_dir: &Path, episode: LoopConfig) -> Setup {
+    let vlm = scripted_vlm().await;
+    let mut config = StackConfig {
+        planner: vlm.planner_config(),
+        ..StackConfig::default()
     };
-    planner_config.openai.base_url = vlm_url;
-    planner_config.openai.api_key_env = String::new();
-    let planner = TestServer::start(
-        ServiceSet::new()
-            .add_service(grapheqa_planner::PlannerGrpc::server(&planner_config).unwrap()),
-    )
-    .await;
-    let config = OrchestratorConfig {
-        services: ServiceUrls {
-            environment: sim.url(),
-            mapping: mapping.url(),
-            memory: memory.url(),
-            planner: planner.url(),
-        },
-        episode,
-        record_dir: record_dir.to_owned(),
-        ..OrchestratorConfig::default()
-    };
-    let orchestrator = TestServer::start(
-        ServiceSet::new().add_service(OrchestratorGrpc::server(&config).unwrap()),
-    )
-    .await;
-    Stack {
-        _servers: vec![sim, mapping, memory, planner],
-        orchestrator,
+    config.sim.camera.width = 160;
+    config.sim.camera.height = 120;
+    config.orchestrator.episode = episode;
+    config.orchestrator.record_dir = record_dir.to_owned();
+    Setup {
+        stack: Stack::start(config, None).await,
         vlm,
     }
 }
@@ -302,16 +237,12 @@ fn request(variant: Variant, max_steps: u32) -> RunEpisodeRequest {
     }
 }
 
-impl Stack {
-    async fn client(&self) -> OrchestratorServiceClient<Channel> {
-        OrchestratorServiceClient::new(self.orchestrator.channel().await)
-            .with_message_limits(MAX_MESSAGE_BYTES)
-    }
-
+impl Setup {
     /// Runs one episode to its end; the VLM calls it made are those after the previous run's.
     async fn run(&self, records: &Path, variant: Variant, max_steps: u32) -> Run {
-        let (plans_before, labels_before) = (self.vlm.plans().len(), self.vlm.label_calls());
+        let (plans_before, labels_before) = (self.plans().len(), self.label_calls());
         let mut stream = self
+            .stack
             .client()
             .await
             .run_episode(request(variant, max_steps))
@@ -332,8 +263,8 @@ impl Stack {
         }
         Run {
             events,
-            plans: self.vlm.plans()[plans_before..].to_vec(),
-            label_calls: self.vlm.label_calls() - labels_before,
+            plans: self.plans()[plans_before..].to_vec(),
+            label_calls: self.label_calls() - labels_before,
             record,
         }
     }
@@ -353,13 +284,19 @@ async fn an_unknown_variant_is_invalid_argument_naming_the_field() {
     let stack = start_stack(records.path(), small_loop()).await;
     let mut bad = request(Variant::Full, 1);
     bad.overrides.as_mut().unwrap().variant = Some(99);
-    let status = stack.client().await.run_episode(bad).await.unwrap_err();
+    let status = stack
+        .stack
+        .client()
+        .await
+        .run_episode(bad)
+        .await
+        .unwrap_err();
     assert_eq!(status.code(), tonic::Code::InvalidArgument);
     assert!(
         status.message().starts_with("overrides.variant"),
         "{status:?}"
     );
-    assert!(stack.vlm.bodies().is_empty());
+    assert!(stack.bodies().is_empty());
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

@@ -2,13 +2,13 @@
 //! embedded default behind `grapheqa ask`, `grapheqa demo` and the end-to-end tests. The same
 //! servers run one per container in production.
 
-use std::{net::SocketAddr, path::Path};
+use std::path::Path;
 
 use grapheqa_mapping::MappingConfig;
 use grapheqa_memory::MemoryConfig;
 use grapheqa_orchestrator::{OrchestratorConfig, ServiceUrls};
 use grapheqa_planner::PlannerConfig;
-use grapheqa_runtime::{ServeError, ServiceSet};
+use grapheqa_runtime::{LoopbackServer, ServeError, ServiceSet};
 use grapheqa_sim::SimConfig;
 use tokio::{sync::watch, task::JoinHandle};
 
@@ -67,16 +67,13 @@ impl LocalStack {
         let (shutdown, stopped) = watch::channel(false);
         let mut servers = Vec::new();
         let mut start = async |set: ServiceSet| -> anyhow::Result<String> {
-            let listener = grapheqa_runtime::bind(SocketAddr::from(([127, 0, 0, 1], 0))).await?;
-            let url = format!("http://{}", listener.local_addr()?);
             let mut stopped = stopped.clone();
-            servers.push(tokio::spawn(grapheqa_runtime::serve(
-                listener,
-                set,
-                async move {
-                    let _ = stopped.wait_for(|stop| *stop).await;
-                },
-            )));
+            let server = LoopbackServer::spawn(set, async move {
+                let _ = stopped.wait_for(|stop| *stop).await;
+            })
+            .await?;
+            let url = server.url();
+            servers.push(server.task);
             Ok(url)
         };
         let urls = ServiceUrls {

@@ -8,20 +8,18 @@
     reason = "a failed step fails the test"
 )]
 
-mod mock;
-
 use base64::Engine as _;
 use grapheqa_planner::{
     BackendKind, PlanError, Planner, PlannerConfig, ReplyError,
     schema::{ActionSpace, plan_schema},
 };
 use grapheqa_proto::v1::{EncodedImage, PlanRequest, SceneGraph};
-use mock::{Canned, MockApi};
+use grapheqa_tests::vlm::{Canned, MockVlm};
 use serde_json::{Value, json};
 
 const KEY: &str = "sk-ant-test-never-log-me";
 
-fn planner(mock: &MockApi) -> Planner {
+fn planner(mock: &MockVlm) -> Planner {
     let mut config = PlannerConfig {
         backend: BackendKind::Anthropic,
         ..PlannerConfig::default()
@@ -85,7 +83,7 @@ fn tool_reply(object: &str, stop_reason: &str) -> Value {
 #[tokio::test]
 async fn the_schema_is_a_forced_tool_and_images_are_base64_blocks() {
     let (_, object) = kettle();
-    let mock = MockApi::start(vec![Canned::json(&tool_reply(&object, "tool_use"))]).await;
+    let mock = MockVlm::start(vec![Canned::json(&tool_reply(&object, "tool_use"))]).await;
     let response = planner(&mock).plan(&request()).await.unwrap();
 
     let [sent] = &mock.requests()[..] else {
@@ -132,7 +130,7 @@ async fn the_schema_is_a_forced_tool_and_images_are_base64_blocks() {
 #[tokio::test]
 async fn a_rejected_tool_call_gets_an_error_tool_result() {
     let (_, object) = kettle();
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::json(&tool_reply("object_404", "tool_use")),
         Canned::json(&tool_reply(&object, "tool_use")),
     ])
@@ -165,7 +163,7 @@ async fn max_tokens_stops_and_missing_tool_calls_are_failures() {
     let (_, object) = kettle();
     let text_only =
         json!({"content": [{"type": "text", "text": "I think A."}], "stop_reason": "end_turn"});
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::json(&tool_reply(&object, "max_tokens")),
         Canned::json(&text_only),
         Canned::json(&text_only),

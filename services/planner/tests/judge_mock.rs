@@ -9,19 +9,18 @@
     reason = "a failed step fails the test"
 )]
 
-mod mock;
-
-use std::net::SocketAddr;
-
 use grapheqa_planner::{
     BackendKind, PlanError, Planner, PlannerConfig, PlannerGrpc, ReplyError, judge,
 };
 use grapheqa_proto::v1::{JudgeAnswerRequest, planner_service_client::PlannerServiceClient};
 use grapheqa_runtime::ServiceSet;
-use mock::{Canned, MockApi, chat};
+use grapheqa_tests::{
+    TestServer,
+    vlm::{Canned, MockVlm, chat},
+};
 use serde_json::{Value, json};
 
-fn openai(mock: &MockApi) -> Planner {
+fn openai(mock: &MockVlm) -> Planner {
     let mut config = PlannerConfig {
         backend: BackendKind::Openai,
         ..PlannerConfig::default()
@@ -43,7 +42,7 @@ fn request() -> JudgeAnswerRequest {
 
 #[tokio::test]
 async fn the_judge_prompt_is_sent_and_the_mark_parsed() {
-    let mock = MockApi::start(vec![Canned::json(&chat("{\"score\": 4}", "stop"))]).await;
+    let mock = MockVlm::start(vec![Canned::json(&chat("{\"score\": 4}", "stop"))]).await;
     let response = openai(&mock).judge_answer(&request()).await.unwrap();
     assert_eq!(response.score, 4);
     assert_eq!(response.raw_response, "{\"score\": 4}");
@@ -82,7 +81,7 @@ async fn the_judge_prompt_is_sent_and_the_mark_parsed() {
 
 #[tokio::test]
 async fn unusable_marks_are_fed_back_and_retried() {
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::json(&chat("The answer looks good.", "stop")),
         Canned::json(&chat("{\"score\": 9}", "stop")),
         Canned::json(&chat("2", "stop")),
@@ -106,7 +105,7 @@ async fn unusable_marks_are_fed_back_and_retried() {
 
 #[tokio::test]
 async fn garbage_to_the_last_attempt_is_a_typed_error() {
-    let mock = MockApi::start(vec![Canned::json(&chat("{\"score\": 0}", "stop")); 3]).await;
+    let mock = MockVlm::start(vec![Canned::json(&chat("{\"score\": 0}", "stop")); 3]).await;
     let error = openai(&mock).judge_answer(&request()).await.unwrap_err();
     match &error {
         PlanError::NoValidReply {
@@ -120,7 +119,7 @@ async fn garbage_to_the_last_attempt_is_a_typed_error() {
 
 #[tokio::test]
 async fn bad_requests_never_reach_the_model() {
-    let mock = MockApi::start(Vec::new()).await;
+    let mock = MockVlm::start(Vec::new()).await;
     let planner = openai(&mock);
     let empty_reference = JudgeAnswerRequest {
         reference_answer: "  ".into(),
@@ -149,7 +148,7 @@ fn tool_reply(input: &Value) -> Value {
 
 #[tokio::test]
 async fn anthropic_judges_through_a_forced_tool() {
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::json(&tool_reply(&json!({"score": "five"}))),
         Canned::json(&tool_reply(&json!({"score": 5}))),
     ])
@@ -180,17 +179,11 @@ async fn anthropic_judges_through_a_forced_tool() {
 /// The heuristic planner's `JudgeAnswer` over a real gRPC server on loopback.
 #[tokio::test]
 async fn the_heuristic_backend_judges_by_string_match_over_grpc() {
-    let listener = grapheqa_runtime::bind(SocketAddr::from(([127, 0, 0, 1], 0)))
-        .await
-        .unwrap();
-    let url = format!("http://{}", listener.local_addr().unwrap());
-    let set =
-        ServiceSet::new().add_service(PlannerGrpc::server(&PlannerConfig::default()).unwrap());
-    let (stop, stopped) = tokio::sync::oneshot::channel::<()>();
-    let server = tokio::spawn(grapheqa_runtime::serve(listener, set, async move {
-        let _ = stopped.await;
-    }));
-    let mut client = PlannerServiceClient::connect(url).await.unwrap();
+    let server = TestServer::start(
+        ServiceSet::new().add_service(PlannerGrpc::server(&PlannerConfig::default()).unwrap()),
+    )
+    .await;
+    let mut client = PlannerServiceClient::new(server.channel().await);
 
     let response = client.judge_answer(request()).await.unwrap().into_inner();
     assert_eq!(
@@ -219,6 +212,5 @@ async fn the_heuristic_backend_judges_by_string_match_over_grpc() {
     assert_eq!(status.code(), tonic::Code::InvalidArgument);
     assert_eq!(status.message(), "candidate_answer: empty");
 
-    stop.send(()).unwrap();
-    server.await.unwrap().unwrap();
+    server.stop().await.unwrap();
 }

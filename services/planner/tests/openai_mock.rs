@@ -10,8 +10,6 @@
     reason = "a failed step fails the test"
 )]
 
-mod mock;
-
 use std::{
     io::Write,
     sync::{Arc, Mutex},
@@ -28,14 +26,14 @@ use grapheqa_proto::v1::{
     EncodedImage, FrontierNode, LabelRoomsRequest, PlanRequest, RoomObjects, SceneGraph,
     planner_step::Step,
 };
-use mock::{Canned, MockApi, chat};
+use grapheqa_tests::vlm::{Canned, MockVlm, chat};
 use serde_json::{Value, json};
 
 const KEY: &str = "sk-test-never-log-me-0123456789";
 const PNG: &[u8] = &[0x89, b'P', b'N', b'G', 1, 2, 3];
 const JPEG: &[u8] = &[0xff, 0xd8, 0xff, 4, 5, 6];
 
-fn config(mock: &MockApi) -> PlannerConfig {
+fn config(mock: &MockVlm) -> PlannerConfig {
     let mut config = PlannerConfig {
         backend: BackendKind::Openai,
         http: HttpConfig {
@@ -127,7 +125,7 @@ fn valid() -> String {
 
 #[tokio::test]
 async fn the_request_carries_schema_images_and_key() {
-    let mock = MockApi::start(vec![Canned::json(&chat(&valid(), "stop"))]).await;
+    let mock = MockVlm::start(vec![Canned::json(&chat(&valid(), "stop"))]).await;
     let response = planner(&config(&mock)).plan(&request()).await.unwrap();
 
     let [sent] = &mock.requests()[..] else {
@@ -187,7 +185,7 @@ async fn the_request_carries_schema_images_and_key() {
 
 #[tokio::test]
 async fn malformed_json_is_fed_back_and_retried() {
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::json(&chat("{\"answer\": oops", "stop")),
         Canned::json(&chat(&valid(), "stop")),
     ])
@@ -215,7 +213,7 @@ async fn malformed_json_is_fed_back_and_retried() {
 #[tokio::test]
 async fn unknown_ids_exhaust_the_attempts_with_a_typed_error() {
     let bad = reply_to("room_2", "object_999");
-    let mock = MockApi::start(vec![Canned::json(&chat(&bad, "stop")); 3]).await;
+    let mock = MockVlm::start(vec![Canned::json(&chat(&bad, "stop")); 3]).await;
     let error = planner(&config(&mock)).plan(&request()).await.unwrap_err();
     match &error {
         PlanError::NoValidReply {
@@ -235,7 +233,7 @@ async fn unknown_ids_exhaust_the_attempts_with_a_typed_error() {
 #[tokio::test]
 async fn an_object_outside_its_room_is_rejected_then_corrected() {
     let (_, object) = chair();
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::json(&chat(&reply_to("room_0", &object), "stop")),
         Canned::json(&chat(&valid(), "stop")),
     ])
@@ -254,7 +252,7 @@ async fn an_object_outside_its_room_is_rejected_then_corrected() {
 
 #[tokio::test]
 async fn rate_limits_honour_retry_after() {
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::status(429, "{\"error\": \"slow down\"}").header("retry-after", "1"),
         Canned::json(&chat(&valid(), "stop")),
     ])
@@ -272,7 +270,7 @@ async fn rate_limits_honour_retry_after() {
 
 #[tokio::test]
 async fn a_retry_after_beyond_the_cap_fails_at_once() {
-    let mock = MockApi::start(vec![Canned::status(429, "{}").header("retry-after", "120")]).await;
+    let mock = MockVlm::start(vec![Canned::status(429, "{}").header("retry-after", "120")]).await;
     let error = planner(&config(&mock)).plan(&request()).await.unwrap_err();
     assert_eq!(
         error,
@@ -283,7 +281,7 @@ async fn a_retry_after_beyond_the_cap_fails_at_once() {
 
 #[tokio::test]
 async fn server_errors_are_retried_then_reported() {
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::status(500, "boom"),
         Canned::status(503, "busy"),
         Canned::json(&chat(&valid(), "stop")),
@@ -293,7 +291,7 @@ async fn server_errors_are_retried_then_reported() {
     assert_eq!(response.usage.unwrap().attempts, 3);
 
     // The mock answers 500 once its queue is empty: 1 request + 2 retries, then the error.
-    let mock = MockApi::start(Vec::new()).await;
+    let mock = MockVlm::start(Vec::new()).await;
     let error = planner(&config(&mock)).plan(&request()).await.unwrap_err();
     assert!(
         matches!(&error, PlanError::Backend(BackendError::Unavailable { attempts: 3, message }) if message.contains("500")),
@@ -305,17 +303,17 @@ async fn server_errors_are_retried_then_reported() {
 #[tokio::test]
 async fn slow_responses_time_out_and_are_retried() {
     let slow = Canned::json(&chat(&valid(), "stop")).delayed(Duration::from_secs(3));
-    let config_fast = |mock: &MockApi| {
+    let config_fast = |mock: &MockVlm| {
         let mut config = config(mock);
         config.http.request_timeout_s = 0.3;
         config.http.max_retries = 1;
         config
     };
-    let mock = MockApi::start(vec![slow.clone(), Canned::json(&chat(&valid(), "stop"))]).await;
+    let mock = MockVlm::start(vec![slow.clone(), Canned::json(&chat(&valid(), "stop"))]).await;
     let response = planner(&config_fast(&mock)).plan(&request()).await.unwrap();
     assert_eq!(response.usage.unwrap().attempts, 2);
 
-    let mock = MockApi::start(vec![slow.clone(), slow]).await;
+    let mock = MockVlm::start(vec![slow.clone(), slow]).await;
     let error = planner(&config_fast(&mock))
         .plan(&request())
         .await
@@ -328,7 +326,7 @@ async fn slow_responses_time_out_and_are_retried() {
 
 #[tokio::test]
 async fn other_client_errors_are_not_retried() {
-    let mock = MockApi::start(vec![Canned::status(
+    let mock = MockVlm::start(vec![Canned::status(
         400,
         "{\"error\": {\"message\": \"bad schema\"}}",
     )])
@@ -345,7 +343,7 @@ async fn other_client_errors_are_not_retried() {
 async fn truncated_and_refused_replies_are_failures() {
     let refusal = json!({"choices": [{"message": {"role": "assistant", "content": null,
         "refusal": "I cannot help with that."}, "finish_reason": "stop"}]});
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::json(&chat(&valid()[..40], "length")),
         Canned::json(&refusal),
         Canned::json(&chat(&valid(), "stop")),
@@ -360,7 +358,7 @@ async fn truncated_and_refused_replies_are_failures() {
         .to_owned();
     assert!(feedback.contains("cut off"), "{feedback}");
 
-    let mock = MockApi::start(vec![Canned::json(&chat(&valid(), "length")); 3]).await;
+    let mock = MockVlm::start(vec![Canned::json(&chat(&valid(), "length")); 3]).await;
     let error = planner(&config(&mock)).plan(&request()).await.unwrap_err();
     assert_eq!(
         error,
@@ -432,7 +430,7 @@ async fn the_api_key_is_never_logged() {
     // tests of this binary ran in the same process (plain `cargo test`), never alone.
     let capture = Capture::start();
 
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::status(500, "boom"),
         Canned::json(&chat("not json", "stop")),
         Canned::status(401, "{\"error\": \"invalid key\"}"),
@@ -473,7 +471,7 @@ async fn the_api_key_is_never_logged() {
 
 #[tokio::test]
 async fn json_object_mode_and_keyless_servers() {
-    let mock = MockApi::start(vec![Canned::json(&chat(
+    let mock = MockVlm::start(vec![Canned::json(&chat(
         &format!("```json\n{}\n```", valid()),
         "stop",
     ))])
@@ -527,7 +525,7 @@ fn label_reply(label: &str) -> Value {
 
 #[tokio::test]
 async fn room_labels_are_structured_and_cached_by_object_set() {
-    let mock = MockApi::start(vec![
+    let mock = MockVlm::start(vec![
         Canned::json(&chat(
             "{\"reasoning\": \"x\", \"label\": \"attic\"}",
             "stop",
@@ -592,7 +590,7 @@ async fn room_labels_are_structured_and_cached_by_object_set() {
 
 #[tokio::test]
 async fn additional_properties_can_be_left_out_for_servers_that_reject_it() {
-    let mock = MockApi::start(vec![Canned::json(&chat(&valid(), "stop"))]).await;
+    let mock = MockVlm::start(vec![Canned::json(&chat(&valid(), "stop"))]).await;
     let mut config = config(&mock);
     config.openai.additional_properties = false;
     planner(&config).plan(&request()).await.unwrap();

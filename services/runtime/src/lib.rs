@@ -16,7 +16,7 @@ mod serve;
 mod telemetry;
 
 pub use config::{ConfigError, ServerConfig, ServiceConfig};
-pub use serve::{ServeError, ServiceSet, bind, serve};
+pub use serve::{LoopbackServer, ServeError, ServiceSet, bind, serve};
 pub use telemetry::{
     LogFormat, Telemetry, continue_trace, init_tracing, inject_trace_headers,
     inject_trace_metadata, meter, shutdown_signal,

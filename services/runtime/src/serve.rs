@@ -103,6 +103,37 @@ pub async fn bind(addr: SocketAddr) -> Result<TcpListener, ServeError> {
         .map_err(|source| ServeError::Bind { addr, source })
 }
 
+/// A server running on a loopback port the OS picked: the in-process stack of `grapheqa ask` and
+/// every cross-service test start their servers this one way.
+#[derive(Debug)]
+pub struct LoopbackServer {
+    /// `127.0.0.1:<port>`.
+    pub addr: SocketAddr,
+    /// The server's task; it ends with the drain after `shutdown` resolves.
+    pub task: tokio::task::JoinHandle<Result<(), ServeError>>,
+}
+
+impl LoopbackServer {
+    /// Binds `127.0.0.1:0` and serves `services` there in a task until `shutdown` resolves.
+    pub async fn spawn(
+        services: ServiceSet,
+        shutdown: impl Future<Output = ()> + Send + 'static,
+    ) -> Result<Self, ServeError> {
+        let listener = bind(SocketAddr::from(([127, 0, 0, 1], 0))).await?;
+        let addr = listener.local_addr().map_err(|source| ServeError::Bind {
+            addr: SocketAddr::from(([127, 0, 0, 1], 0)),
+            source,
+        })?;
+        let task = tokio::spawn(serve(listener, services, shutdown));
+        Ok(Self { addr, task })
+    }
+
+    /// `http://127.0.0.1:<port>`.
+    pub fn url(&self) -> String {
+        format!("http://{}", self.addr)
+    }
+}
+
 /// Serves `services` on `listener` until `shutdown` resolves, then reports every service
 /// `NOT_SERVING` and drains in-flight requests.
 ///

@@ -1,47 +1,43 @@
-#![allow(
-    clippy::expect_used,
-    reason = "test helpers fail the test on setup errors"
-)]
-//! Helpers for cross-service tests: start a real server on a loopback port and connect to it.
+//! One service set on a loopback port, started and drained the way the binaries do it.
 
-use std::{net::SocketAddr, time::Duration};
+use std::time::Duration;
 
-use grapheqa_runtime::{ServeError, ServiceSet};
-use tokio::{sync::oneshot, task::JoinHandle};
+use grapheqa_runtime::{LoopbackServer, ServeError, ServiceSet};
+use tokio::sync::oneshot;
 use tonic::transport::Channel;
 
 /// A server running on `127.0.0.1` on a port the OS picked.
 #[derive(Debug)]
 pub struct TestServer {
-    pub addr: SocketAddr,
+    pub addr: std::net::SocketAddr,
     shutdown: Option<oneshot::Sender<()>>,
-    task: JoinHandle<Result<(), ServeError>>,
+    server: LoopbackServer,
 }
 
 impl TestServer {
     /// Starts `services` through the same [`grapheqa_runtime::serve`] the binaries use.
+    #[allow(clippy::expect_used, reason = "a test without its server cannot go on")]
     pub async fn start(services: ServiceSet) -> Self {
-        let listener = grapheqa_runtime::bind(SocketAddr::from(([127, 0, 0, 1], 0)))
-            .await
-            .expect("bind a loopback port");
-        let addr = listener.local_addr().expect("local address");
         let (shutdown, stopped) = oneshot::channel::<()>();
-        let task = tokio::spawn(grapheqa_runtime::serve(listener, services, async move {
+        let server = LoopbackServer::spawn(services, async move {
             let _ = stopped.await;
-        }));
+        })
+        .await
+        .expect("serve on a loopback port");
         Self {
-            addr,
+            addr: server.addr,
             shutdown: Some(shutdown),
-            task,
+            server,
         }
     }
 
     /// `http://127.0.0.1:<port>`.
     pub fn url(&self) -> String {
-        format!("http://{}", self.addr)
+        self.server.url()
     }
 
     /// A channel to the server.
+    #[allow(clippy::expect_used, reason = "a test without its server cannot go on")]
     pub async fn channel(&self) -> Channel {
         Channel::from_shared(self.url())
             .expect("valid url")
@@ -52,11 +48,15 @@ impl TestServer {
     }
 
     /// Signals shutdown and waits for the server to drain and return.
+    #[allow(
+        clippy::expect_used,
+        reason = "a server that does not stop fails the test"
+    )]
     pub async fn stop(mut self) -> Result<(), ServeError> {
         if let Some(shutdown) = self.shutdown.take() {
             let _ = shutdown.send(());
         }
-        tokio::time::timeout(Duration::from_secs(10), &mut self.task)
+        tokio::time::timeout(Duration::from_secs(10), &mut self.server.task)
             .await
             .expect("server stops within 10 s")
             .expect("server task does not panic")

@@ -1,0 +1,11 @@
+//! Test support for every test that needs real servers: [`TestServer`] (one service set on a
+//! loopback port), [`Stack`] (every service on its own port, built as `grapheqa serve` builds
+//! them) and [`MockVlm`] (a real HTTP server speaking a model API, canned or scripted).
+
+mod server;
+mod stack;
+pub mod vlm;
+
+pub use server::TestServer;
+pub use stack::Stack;
+pub use vlm::MockVlm;
