@@ -5,11 +5,13 @@
 //! [`ErrorDetail`] carried as gRPC status details), the wire ↔ glam conversions in
 //! [`geometry`], the encoded [`FILE_DESCRIPTOR_SET`] for server reflection, and
 //! [`MessageLimits`] to give every generated server and client the project's message size
-//! limit ([`MAX_MESSAGE_BYTES`]).
+//! limit ([`MAX_MESSAGE_BYTES`]). [`service`] holds one trait per service the orchestrator
+//! calls (`Mapping`, `Memory`, `Planner`, `Environment`).
 
 pub mod geometry;
 
 mod error;
+pub mod service;
 
 pub use error::{ERROR_DOMAIN, ErrorCode, ErrorDetail, ServiceError};
 

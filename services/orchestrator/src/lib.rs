@@ -1,28 +1,31 @@
 //! Orchestrator: the GraphEQA episode loop (paper Fig. 2) across the environment, mapping,
-//! memory and planner services, all reached over gRPC.
+//! memory and planner services.
 //!
 //! Entry types: [`OrchestratorConfig`] (the `[orchestrator]` table), [`Orchestrator`] (runs
-//! episodes, keeps their records), and [`server::OrchestratorGrpc`], the gRPC edge.
+//! episodes, keeps their records), [`server::OrchestratorGrpc`], the gRPC edge, and
+//! [`Episode`], the loop itself, which runs against the service traits of
+//! [`grapheqa_proto::service`] gathered in [`Services`] — gRPC clients in production,
+//! in-process services or fakes elsewhere.
 //!
-//! Pipeline stages, one module each: [`upstream`] (channels and deadlines to the other
-//! services), [`frames`] (fans an environment frame stream out to mapping and memory),
-//! [`episode`] (the loop: scene graph, room labels, memory, plan, path, execute, terminate),
-//! [`record`] (the episode directory, written atomically), [`registry`] (running and finished
-//! episodes for `GetEpisode`/`ListEpisodes`), [`variant`] (the paper's baselines and ablations
-//! as loop options).
+//! Modules: `upstream` (the gRPC clients of the other services), `episode` (the loop, one
+//! module per stage: sense, graph, recall, decide, act, finish), `record` (the episode
+//! directory, written atomically), `registry` (running and finished episodes for
+//! `GetEpisode`/`ListEpisodes`), `variant` (the paper's baselines and ablations as loop
+//! options).
 
-pub mod episode;
-pub mod frames;
-pub mod record;
-pub mod registry;
-pub mod server;
-pub mod upstream;
-pub mod variant;
-
+mod episode;
 mod orchestrator;
+mod record;
+mod registry;
+pub mod server;
+mod upstream;
+mod variant;
 
-pub use episode::{EpisodeError, Stage};
+pub use episode::{Episode, EpisodeError, EventSink, Services, Stage};
 pub use orchestrator::{Orchestrator, RunError};
+pub use record::RecordWriter;
+pub use registry::Registry;
+pub use upstream::UrlError;
 
 use std::path::PathBuf;
 

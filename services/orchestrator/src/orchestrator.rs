@@ -114,6 +114,7 @@ impl Orchestrator {
         let upstream = Upstream::connect_lazy(
             &config.services,
             &config.client,
+            &config.deadlines,
             config.server.max_message_bytes,
         )?;
         Ok(Self {
@@ -143,9 +144,9 @@ impl Orchestrator {
             .as_ref()
             .map(|e| e.address.clone())
             .unwrap_or_default();
-        let environment = self
+        let services = self
             .upstream
-            .environment(&address)
+            .services(&address)
             .map_err(|e| RunError::InvalidArgument(e.to_string()))?;
         let permit = Arc::clone(&self.running)
             .try_acquire_owned()
@@ -185,9 +186,7 @@ impl Orchestrator {
             request,
             params,
             variant,
-            self.config.deadlines.clone(),
-            self.upstream.clone(),
-            environment,
+            services,
             record,
             sink.clone(),
         );

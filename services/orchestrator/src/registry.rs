@@ -10,7 +10,7 @@ use grapheqa_proto::v1::{
 };
 
 /// Refuses ids that could not be a directory name of their own.
-pub fn check_episode_id(id: &str) -> Result<(), String> {
+pub(crate) fn check_episode_id(id: &str) -> Result<(), String> {
     let valid = !id.is_empty()
         && id.len() <= 64
         && !id.starts_with('.')

@@ -1,20 +1,20 @@
-//! Channels to the services the orchestrator calls, with the project's message limits and a
-//! deadline on every request.
+//! The gRPC clients of the services the orchestrator calls, with the project's message limits,
+//! the configured deadlines and the client credentials.
 
 use std::time::Duration;
 
-use grapheqa_proto::{
-    MessageLimits,
-    v1::{
-        environment_service_client::EnvironmentServiceClient,
-        mapping_service_client::MappingServiceClient, memory_service_client::MemoryServiceClient,
-        planner_service_client::PlannerServiceClient,
-    },
-};
-use grapheqa_runtime::security::{ClientSecurity, authorize};
-use tonic::{Request, metadata::AsciiMetadataValue, transport::Channel};
+use std::sync::Arc;
 
-use crate::ServiceUrls;
+use grapheqa_runtime::{
+    client::{
+        CallCredentials, CallDeadlines, Connection, EnvironmentClient, MappingClient, MemoryClient,
+        PlannerClient,
+    },
+    security::ClientSecurity,
+};
+use tonic::transport::Channel;
+
+use crate::{Deadlines, ServiceUrls, episode::Services};
 
 /// A service URL that cannot be used.
 #[derive(Debug, thiserror::Error)]
@@ -25,25 +25,23 @@ pub struct UrlError {
     pub reason: String,
 }
 
-/// Clients of mapping, memory and planner, and of the default environment. Cloning is cheap
-/// (channels are shared), so each episode takes its own copy.
+/// The gRPC clients of mapping, memory and planner, and of the default environment, with
+/// their deadlines; the token and trace context go on every call (see
+/// [`grapheqa_runtime::client`]). Cloning is cheap (channels are shared).
 #[derive(Clone)]
-pub struct Upstream {
-    pub mapping: MappingServiceClient<Channel>,
-    pub memory: MemoryServiceClient<Channel>,
-    pub planner: PlannerServiceClient<Channel>,
-    environment: EnvironmentServiceClient<Channel>,
-    max_message_bytes: usize,
+pub(crate) struct Upstream {
+    services: Services,
     security: ClientSecurity,
-    bearer: Option<AsciiMetadataValue>,
+    credentials: CallCredentials,
+    deadlines: CallDeadlines,
+    max_message_bytes: usize,
 }
 
 impl std::fmt::Debug for Upstream {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        // The bearer token stays out of logs.
         f.debug_struct("Upstream")
             .field("tls", &self.security.ca_path.is_some())
-            .field("token", &self.bearer.is_some())
+            .field("credentials", &self.credentials)
             .finish_non_exhaustive()
     }
 }
@@ -70,71 +68,71 @@ fn lazy_channel(field: &str, url: &str, security: &ClientSecurity) -> Result<Cha
 }
 
 impl Upstream {
-    /// Clients for `urls` with `security` (TLS roots, client certificate, token); nothing is
-    /// dialled until the first call.
-    pub fn connect_lazy(
+    /// Clients for `urls` with `security` (TLS roots, client certificate, token) and
+    /// `deadlines`; nothing is dialled until the first call.
+    pub(crate) fn connect_lazy(
         urls: &ServiceUrls,
         security: &ClientSecurity,
+        deadlines: &Deadlines,
         max_message_bytes: usize,
     ) -> Result<Self, UrlError> {
-        let limits = max_message_bytes;
         let bearer = security.bearer().map_err(|error| UrlError {
             field: "orchestrator.client".into(),
             url: String::new(),
             reason: error.to_string(),
         })?;
-        let lazy_channel = |field: &str, url: &str| lazy_channel(field, url, security);
+        let credentials = CallCredentials::new(bearer);
+        let connect = |field: &str, url: &str| {
+            let channel = lazy_channel(field, url, security)?;
+            Ok::<_, UrlError>(Connection::new(
+                channel,
+                credentials.clone(),
+                max_message_bytes,
+            ))
+        };
+        let seconds = Duration::from_secs_f64;
+        let deadlines_of = CallDeadlines {
+            unary: seconds(deadlines.rpc_s),
+            stream: seconds(deadlines.frames_s),
+        };
+        let services = Services {
+            mapping: Arc::new(MappingClient::new(
+                &connect("orchestrator.services.mapping", &urls.mapping)?,
+                deadlines_of,
+            )),
+            memory: Arc::new(MemoryClient::new(
+                &connect("orchestrator.services.memory", &urls.memory)?,
+                deadlines_of,
+            )),
+            planner: Arc::new(PlannerClient::new(
+                &connect("orchestrator.services.planner", &urls.planner)?,
+                seconds(deadlines.planner_s),
+            )),
+            environment: Arc::new(EnvironmentClient::new(
+                &connect("orchestrator.services.environment", &urls.environment)?,
+                deadlines_of,
+            )),
+        };
         Ok(Self {
-            mapping: MappingServiceClient::new(lazy_channel(
-                "orchestrator.services.mapping",
-                &urls.mapping,
-            )?)
-            .with_message_limits(limits),
-            memory: MemoryServiceClient::new(lazy_channel(
-                "orchestrator.services.memory",
-                &urls.memory,
-            )?)
-            .with_message_limits(limits),
-            planner: PlannerServiceClient::new(lazy_channel(
-                "orchestrator.services.planner",
-                &urls.planner,
-            )?)
-            .with_message_limits(limits),
-            environment: EnvironmentServiceClient::new(lazy_channel(
-                "orchestrator.services.environment",
-                &urls.environment,
-            )?)
-            .with_message_limits(limits),
-            max_message_bytes,
+            services,
             security: security.clone(),
-            bearer,
+            credentials,
+            deadlines: deadlines_of,
+            max_message_bytes,
         })
     }
 
-    /// The environment at `address` (a robot or a Habitat bridge), or the configured one when
-    /// `address` is empty.
-    pub fn environment(
-        &self,
-        address: &str,
-    ) -> Result<EnvironmentServiceClient<Channel>, UrlError> {
-        if address.is_empty() {
-            return Ok(self.environment.clone());
+    /// The services of one episode: the configured ones, with the environment at `address`
+    /// (a robot or a Habitat bridge) when it is not empty.
+    pub(crate) fn services(&self, address: &str) -> Result<Services, UrlError> {
+        let mut services = self.services.clone();
+        if !address.is_empty() {
+            let channel = lazy_channel("environment.address", address, &self.security)?;
+            let connection =
+                Connection::new(channel, self.credentials.clone(), self.max_message_bytes);
+            services.environment = Arc::new(EnvironmentClient::new(&connection, self.deadlines));
         }
-        let channel = lazy_channel("environment.address", address, &self.security)?;
-        Ok(EnvironmentServiceClient::new(channel).with_message_limits(self.max_message_bytes))
-    }
-}
-
-impl Upstream {
-    /// `message` as a request that the server abandons after `deadline` (sent as
-    /// `grpc-timeout`), with the bearer token and the current trace context, so the callee's
-    /// spans join the episode's trace. Every outgoing call is built here.
-    pub fn request<T>(&self, message: T, deadline: Duration) -> Request<T> {
-        let mut request = Request::new(message);
-        request.set_timeout(deadline);
-        authorize(&mut request, self.bearer.as_ref());
-        grapheqa_runtime::inject_trace_metadata(&mut request);
-        request
+        Ok(services)
     }
 }
 
@@ -146,17 +144,20 @@ mod tests {
     async fn bad_urls_name_their_field() {
         let mut urls = crate::OrchestratorConfig::default().services;
         urls.planner = "not a url".into();
-        let error = Upstream::connect_lazy(&urls, &ClientSecurity::default(), 1 << 24).unwrap_err();
+        let deadlines = crate::OrchestratorConfig::default().deadlines;
+        let error = Upstream::connect_lazy(&urls, &ClientSecurity::default(), &deadlines, 1 << 24)
+            .unwrap_err();
         assert_eq!(error.field, "orchestrator.services.planner");
 
         let upstream = Upstream::connect_lazy(
             &crate::OrchestratorConfig::default().services,
             &ClientSecurity::default(),
+            &deadlines,
             1 << 24,
         )
         .unwrap();
-        let error = upstream.environment("::::").unwrap_err();
+        let error = upstream.services("::::").unwrap_err();
         assert_eq!(error.field, "environment.address");
-        assert!(upstream.environment("http://10.0.0.7:50054").is_ok());
+        assert!(upstream.services("http://10.0.0.7:50054").is_ok());
     }
 }

@@ -6,7 +6,7 @@ use grapheqa_proto::v1::{RunEpisodeRequest, Variant};
 
 /// Who chooses the agent's next target.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Exploration {
+pub(crate) enum Exploration {
     /// The planner's first reachable step (GraphEQA).
     Planner,
     /// A random reachable frontier, whatever the planner says (GraphEQA-Vis: the planner sees
@@ -16,7 +16,7 @@ pub enum Exploration {
 
 /// What a variant changes in the loop; the full method has every input.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct LoopInputs {
+pub(crate) struct LoopInputs {
     /// The scene graph and its prompt form go to the planner (and rooms are labelled for it).
     pub scene_graph: bool,
     /// The top-K task-relevant frames go to the planner.
@@ -31,7 +31,7 @@ pub struct LoopInputs {
 }
 
 impl LoopInputs {
-    pub fn of(variant: Variant) -> Self {
+    pub(crate) fn of(variant: Variant) -> Self {
         let full = Self {
             scene_graph: true,
             top_k_frames: true,
@@ -68,14 +68,14 @@ impl LoopInputs {
     }
 
     /// Whether the planner gets any image.
-    pub fn images(&self) -> bool {
+    pub(crate) fn images(&self) -> bool {
         self.top_k_frames || self.current_view
     }
 }
 
 /// The request's variant; unset (or `VARIANT_UNSPECIFIED`) is the full method. On error returns
 /// the message for `InvalidArgument`, naming the field.
-pub fn requested_variant(request: &RunEpisodeRequest) -> Result<Variant, String> {
+pub(crate) fn requested_variant(request: &RunEpisodeRequest) -> Result<Variant, String> {
     let Some(value) = request.overrides.as_ref().and_then(|o| o.variant) else {
         return Ok(Variant::Full);
     };
@@ -98,7 +98,7 @@ fn known_names() -> Vec<&'static str> {
 
 /// A 64-bit FNV-1a hash: stable across platforms and Rust versions, unlike `DefaultHasher`, so
 /// a seed derived from it reproduces a random walk on any machine.
-pub fn stable_hash(parts: &[&[u8]]) -> u64 {
+pub(crate) fn stable_hash(parts: &[&[u8]]) -> u64 {
     let mut hash = 0xcbf2_9ce4_8422_2325_u64;
     for part in parts {
         for byte in part.iter().chain(&[0xff]) {

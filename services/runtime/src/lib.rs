@@ -2,6 +2,8 @@
 //!
 //! * [`serve`] runs a [`ServiceSet`] on a listener with `grpc.health.v1`, server reflection (v1
 //!   and v1alpha), the 16 MiB message limit, a tracing span per request and graceful shutdown.
+//! * [`client`]: the gRPC clients behind the service traits, with the token, the trace context
+//!   and a deadline on every call, unary or streaming.
 //! * [`security`]: TLS, mutual TLS and bearer tokens for servers ([`ServerConfig`]) and
 //!   clients ([`security::ClientSecurity`]).
 //! * [`config`] loads a service's typed configuration from its table of a TOML file with
@@ -10,6 +12,7 @@
 //!   export; [`continue_trace`], [`inject_trace_metadata`] and [`inject_trace_headers`] carry
 //!   W3C trace context across calls; [`shutdown_signal`] resolves on Ctrl-C or SIGTERM.
 
+pub mod client;
 pub mod config;
 pub mod security;
 mod serve;

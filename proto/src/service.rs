@@ -1,0 +1,106 @@
+//! One trait per service the orchestrator calls, with domain-typed methods: the `grapheqa.v1`
+//! messages are the data model, errors are [`ServiceError`], and nothing of tonic shows. Each
+//! is implemented by the service's library (in-process), by a thin gRPC client
+//! (`grapheqa_runtime::client`) and by test fakes, so the episode loop runs the same against
+//! any of them. The traits are dyn-compatible: callers hold `Arc<dyn Mapping>` and so on.
+
+use std::pin::Pin;
+
+/// The attribute implementations of these traits put on their `impl` blocks.
+pub use async_trait::async_trait;
+use tokio_stream::Stream;
+
+use crate::ServiceError;
+use crate::v1::{
+    AddFramesRequest, AddFramesResponse, CloseEnvironmentSessionRequest, DeleteMapSessionRequest,
+    DeleteMemorySessionRequest, ExecuteRequest, ExecuteResponse, GetSceneGraphRequest,
+    GetSceneGraphResponse, IntegrateRequest, IntegrateResponse, LabelRoomsRequest,
+    LabelRoomsResponse, PlanPathRequest, PlanPathResponse, PlanRequest, PlanResponse,
+    RenderTopDownRequest, RenderTopDownResponse, ResetRequest, ResetResponse, SetRoomLabelsRequest,
+    TopKRequest, TopKResponse,
+};
+
+/// Messages a caller streams to a service.
+pub type MessageStream<T> = Pin<Box<dyn Stream<Item = T> + Send + 'static>>;
+
+/// Messages a service streams back; an item error ends the stream.
+pub type ServiceStream<T> = Pin<Box<dyn Stream<Item = Result<T, ServiceError>> + Send + 'static>>;
+
+/// The mapping service: fuses frames into a per-session map and answers queries on it.
+#[async_trait]
+pub trait Mapping: Send + Sync {
+    /// Fuses a stream of frames into their session; one acknowledgement per fused frame.
+    async fn integrate(
+        &self,
+        frames: MessageStream<IntegrateRequest>,
+    ) -> Result<ServiceStream<IntegrateResponse>, ServiceError>;
+
+    async fn get_scene_graph(
+        &self,
+        request: GetSceneGraphRequest,
+    ) -> Result<GetSceneGraphResponse, ServiceError>;
+
+    async fn set_room_labels(&self, request: SetRoomLabelsRequest) -> Result<(), ServiceError>;
+
+    async fn plan_path(&self, request: PlanPathRequest) -> Result<PlanPathResponse, ServiceError>;
+
+    async fn render_top_down(
+        &self,
+        request: RenderTopDownRequest,
+    ) -> Result<RenderTopDownResponse, ServiceError>;
+
+    async fn delete_map_session(
+        &self,
+        request: DeleteMapSessionRequest,
+    ) -> Result<(), ServiceError>;
+}
+
+/// The memory service: keeps each session's task-relevant frames.
+#[async_trait]
+pub trait Memory: Send + Sync {
+    /// Offers a stream of frames (one session per stream) and says what was kept.
+    async fn add_frames(
+        &self,
+        frames: MessageStream<AddFramesRequest>,
+    ) -> Result<AddFramesResponse, ServiceError>;
+
+    async fn top_k(&self, request: TopKRequest) -> Result<TopKResponse, ServiceError>;
+
+    async fn delete_memory_session(
+        &self,
+        request: DeleteMemorySessionRequest,
+    ) -> Result<(), ServiceError>;
+}
+
+/// The planner service: one decision per planning step, and room labels.
+#[async_trait]
+pub trait Planner: Send + Sync {
+    async fn plan(&self, request: PlanRequest) -> Result<PlanResponse, ServiceError>;
+
+    async fn label_rooms(
+        &self,
+        request: LabelRoomsRequest,
+    ) -> Result<LabelRoomsResponse, ServiceError>;
+}
+
+/// An environment the agent explores: the simulator, a Habitat bridge, a robot.
+#[async_trait]
+pub trait Environment: Send + Sync {
+    /// Opens a session and streams its look-around frames.
+    async fn reset(
+        &self,
+        request: ResetRequest,
+    ) -> Result<ServiceStream<ResetResponse>, ServiceError>;
+
+    /// Walks the poses and streams the frames along them. A refused pose is an error with
+    /// [`crate::ErrorDetail::PoseRefused`] before anything moves.
+    async fn execute(
+        &self,
+        request: ExecuteRequest,
+    ) -> Result<ServiceStream<ExecuteResponse>, ServiceError>;
+
+    async fn close_environment_session(
+        &self,
+        request: CloseEnvironmentSessionRequest,
+    ) -> Result<(), ServiceError>;
+}

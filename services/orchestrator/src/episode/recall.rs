@@ -1,0 +1,45 @@
+//! Recall: the task-relevant frames memory keeps for the question, and the current view.
+
+use grapheqa_proto::v1::{EncodedImage, ImageLayout, Task, TopKRequest};
+
+use super::{Episode, EpisodeError, Stage};
+
+impl Episode {
+    /// The top-K frames for the question, best first, then the current view; only what the
+    /// variant shows the planner.
+    pub(super) async fn task_images(&mut self) -> Result<Vec<EncodedImage>, EpisodeError> {
+        if !self.inputs.images() {
+            return Ok(Vec::new());
+        }
+        let request = TopKRequest {
+            session_id: self.id.clone(),
+            task: Some(Task {
+                question: self.request.question.clone(),
+                choices: self.request.choices.clone(),
+                keywords: Vec::new(),
+            }),
+            // Without top-K frames only the current view is kept; K = 0 would mean memory's
+            // configured K, so the cheapest query is K = 1.
+            k: match self.inputs.top_k_frames {
+                true => self.params.top_k,
+                false => 1,
+            },
+            layout: ImageLayout::Separate.into(),
+        };
+        let memory = &self.services.memory;
+        let response = self
+            .state
+            .call("memory.top_k", Stage::Memory, memory.top_k(request))
+            .await?;
+        let top_k = match self.inputs.top_k_frames {
+            true => response.frames,
+            false => Vec::new(),
+        };
+        let current_view = response.current_view.filter(|_| self.inputs.current_view);
+        Ok(top_k
+            .into_iter()
+            .chain(current_view)
+            .filter_map(|frame| frame.image)
+            .collect())
+    }
+}

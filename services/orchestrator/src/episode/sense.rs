@@ -1,0 +1,172 @@
+//! Sense: the environment's frames go into mapping and memory concurrently, one stream each,
+//! with bounded channels so a slow consumer slows the environment instead of queueing frames.
+//! Frame payloads are `Bytes`, so the second copy of a frame is a reference count.
+
+use std::{pin::pin, time::Instant};
+
+use grapheqa_proto::{
+    ServiceError,
+    service::{Mapping, Memory},
+    v1::{
+        AddFramesRequest, AddFramesResponse, IntegrateRequest, MapCounts, ResetRequest, SensorFrame,
+    },
+};
+use tokio::sync::mpsc;
+use tokio_stream::{Stream, StreamExt as _, wrappers::ReceiverStream};
+
+use super::{Episode, EpisodeError, Stage};
+
+/// Frames in flight per consumer before the environment is made to wait.
+const IN_FLIGHT_FRAMES: usize = 4;
+
+/// What one frame stream did.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub(super) struct FanoutSummary {
+    pub(super) frames: u32,
+    /// Ground-truth distance the environment reports for the stream, metres.
+    pub(super) distance_m: f64,
+    /// Map sizes after the last frame.
+    pub(super) counts: Option<MapCounts>,
+    /// Time mapping spent integrating and updating, summed over the frames, milliseconds.
+    pub(super) integrate_ms: f64,
+    pub(super) update_ms: f64,
+    pub(super) memory: AddFramesResponse,
+}
+
+/// One environment item: a frame and the distance travelled so far in this stream.
+pub(super) type EnvironmentItem = Result<(SensorFrame, f64), ServiceError>;
+
+/// Streams every frame of `frames` into the `session_id` sessions of mapping and memory and
+/// waits until both have taken all of them.
+async fn fan_out(
+    frames: impl Stream<Item = EnvironmentItem>,
+    mapping: &dyn Mapping,
+    memory: &dyn Memory,
+    session_id: &str,
+) -> Result<FanoutSummary, EpisodeError> {
+    let (to_mapping, mapping_frames) = mpsc::channel::<IntegrateRequest>(IN_FLIGHT_FRAMES);
+    let (to_memory, memory_frames) = mpsc::channel::<AddFramesRequest>(IN_FLIGHT_FRAMES);
+
+    let feed = async move {
+        let mut frames = pin!(frames);
+        let mut summary = FanoutSummary::default();
+        while let Some(item) = frames.next().await {
+            let (frame, distance_m) = item.map_err(|e| EpisodeError::new(Stage::Environment, e))?;
+            summary.frames += 1;
+            summary.distance_m = distance_m;
+            let to_mapping_ok = to_mapping
+                .send(IntegrateRequest {
+                    session_id: session_id.to_owned(),
+                    frame: Some(frame.clone()),
+                })
+                .await
+                .is_ok();
+            let to_memory_ok = to_memory
+                .send(AddFramesRequest {
+                    session_id: session_id.to_owned(),
+                    frame: Some(frame),
+                    starts_trajectory: summary.frames == 1,
+                })
+                .await
+                .is_ok();
+            // A consumer that hung up has failed; its own call reports why.
+            if !(to_mapping_ok && to_memory_ok) {
+                break;
+            }
+        }
+        Ok::<_, EpisodeError>(summary)
+    };
+
+    let integrate = async {
+        let mapping_error = |e| EpisodeError::new(Stage::Mapping, e);
+        let mut acks = mapping
+            .integrate(Box::pin(ReceiverStream::new(mapping_frames)))
+            .await
+            .map_err(mapping_error)?;
+        let mut totals = (None, 0.0, 0.0);
+        while let Some(ack) = acks.next().await {
+            let ack = ack.map_err(mapping_error)?;
+            totals.0 = ack.counts;
+            totals.1 += ack.integrate_ms;
+            totals.2 += ack.update_ms;
+        }
+        Ok::<_, EpisodeError>(totals)
+    };
+
+    let remember = async {
+        memory
+            .add_frames(Box::pin(ReceiverStream::new(memory_frames)))
+            .await
+            .map_err(|e| EpisodeError::new(Stage::Memory, e))
+    };
+
+    let (mut summary, (counts, integrate_ms, update_ms), memory) =
+        tokio::try_join!(feed, integrate, remember)?;
+    summary.counts = counts;
+    summary.integrate_ms = integrate_ms;
+    summary.update_ms = update_ms;
+    summary.memory = memory;
+    Ok(summary)
+}
+
+impl Episode {
+    /// Opens the environment session and takes its look-around frames.
+    pub(super) async fn reset(&mut self) -> Result<(), EpisodeError> {
+        let started = Instant::now();
+        let target = self.request.environment.clone().unwrap_or_default();
+        let reset = ResetRequest {
+            scene: target.scene,
+            start_pose: target.start_pose,
+            look_around_frames: self.params.look_around_frames,
+            session_id: self.id.clone(),
+        };
+        let frames = self
+            .services
+            .environment
+            .reset(reset)
+            .await
+            .map_err(|e| EpisodeError::new(Stage::Environment, e))?;
+        // The session exists from here on, whatever fails next.
+        self.state.environment_session = Some(self.id.clone());
+        let mut reported_session = None;
+        let frames = frames.map(|item| {
+            item.map(|response| {
+                if !response.session_id.is_empty() {
+                    reported_session = Some(response.session_id);
+                }
+                (response.frame.unwrap_or_default(), 0.0)
+            })
+        });
+        let taken = self.take_frames(frames, "reset", started).await;
+        if reported_session.is_some() {
+            self.state.environment_session = reported_session;
+        }
+        taken.map(|_| ())
+    }
+
+    /// Streams an environment's frames into mapping and memory and books what they did:
+    /// map sizes, distance walked, integration time, and the stage's latency since `started`.
+    pub(super) async fn take_frames(
+        &mut self,
+        frames: impl Stream<Item = EnvironmentItem>,
+        latency: &'static str,
+        started: Instant,
+    ) -> Result<FanoutSummary, EpisodeError> {
+        let summary = fan_out(
+            frames,
+            self.services.mapping.as_ref(),
+            self.services.memory.as_ref(),
+            &self.id,
+        )
+        .await?;
+        if summary.counts.is_some() {
+            self.state.last_counts = summary.counts;
+        }
+        self.state.trajectory_length_m += summary.distance_m;
+        let integrate = self.state.latencies.entry("mapping.integrate").or_default();
+        integrate.0 += summary.integrate_ms + summary.update_ms;
+        integrate.1 += summary.frames;
+        self.state.time(latency, started);
+        Ok(summary)
+    }
+}

@@ -1,0 +1,355 @@
+//! The thin gRPC clients behind the service traits of [`grapheqa_proto::service`]. Every call
+//! leaves through here: a [`CallCredentials`] interceptor on the channel adds the bearer token
+//! and the current trace context to every request, unary or streaming, and each client sets
+//! its deadline (`grpc-timeout`) per call, so no call can go out without them.
+
+use std::{
+    pin::Pin,
+    task::{Context, Poll},
+    time::Duration,
+};
+
+use grapheqa_proto::{
+    ServiceError,
+    service::{Environment, Mapping, Memory, MessageStream, Planner, ServiceStream},
+    v1::{
+        AddFramesRequest, AddFramesResponse, CloseEnvironmentSessionRequest,
+        DeleteMapSessionRequest, DeleteMemorySessionRequest, ExecuteRequest, ExecuteResponse,
+        GetSceneGraphRequest, GetSceneGraphResponse, IntegrateRequest, IntegrateResponse,
+        LabelRoomsRequest, LabelRoomsResponse, PlanPathRequest, PlanPathResponse, PlanRequest,
+        PlanResponse, RenderTopDownRequest, RenderTopDownResponse, ResetRequest, ResetResponse,
+        SetRoomLabelsRequest, TopKRequest, TopKResponse,
+        environment_service_client::EnvironmentServiceClient,
+        mapping_service_client::MappingServiceClient, memory_service_client::MemoryServiceClient,
+        planner_service_client::PlannerServiceClient,
+    },
+};
+use tokio_stream::{Stream, StreamExt as _};
+use tonic::{
+    Request, Status,
+    metadata::AsciiMetadataValue,
+    service::{Interceptor, interceptor::InterceptedService},
+    transport::Channel,
+};
+
+use crate::{inject_trace_metadata, security::authorize};
+
+/// Adds the bearer token (when one is configured) and the caller's trace context to every
+/// request on a channel.
+#[derive(Clone, Default)]
+pub struct CallCredentials {
+    bearer: Option<AsciiMetadataValue>,
+}
+
+impl std::fmt::Debug for CallCredentials {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // The token stays out of logs.
+        f.debug_struct("CallCredentials")
+            .field("token", &self.bearer.is_some())
+            .finish()
+    }
+}
+
+impl CallCredentials {
+    pub fn new(bearer: Option<AsciiMetadataValue>) -> Self {
+        Self { bearer }
+    }
+}
+
+impl Interceptor for CallCredentials {
+    fn call(&mut self, mut request: Request<()>) -> Result<Request<()>, Status> {
+        authorize(&mut request, self.bearer.as_ref());
+        inject_trace_metadata(&mut request);
+        Ok(request)
+    }
+}
+
+/// A channel with its credentials and the message size limit, from which the service clients
+/// are made. Cloning is cheap (the channel is shared).
+#[derive(Debug, Clone)]
+pub struct Connection {
+    channel: Channel,
+    credentials: CallCredentials,
+    max_message_bytes: usize,
+}
+
+/// How long a call may take: unary calls, and whole streams (every frame rendered, sent and
+/// taken).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CallDeadlines {
+    pub unary: Duration,
+    pub stream: Duration,
+}
+
+type Authed = InterceptedService<Channel, CallCredentials>;
+
+macro_rules! client {
+    ($connection:expr, $client:ident) => {
+        $client::with_interceptor($connection.channel.clone(), $connection.credentials.clone())
+            .max_decoding_message_size($connection.max_message_bytes)
+            .max_encoding_message_size($connection.max_message_bytes)
+    };
+}
+
+impl Connection {
+    pub fn new(channel: Channel, credentials: CallCredentials, max_message_bytes: usize) -> Self {
+        Self {
+            channel,
+            credentials,
+            max_message_bytes,
+        }
+    }
+}
+
+/// `message` as a request the server abandons after `deadline`.
+fn within<T>(message: T, deadline: Duration) -> Request<T> {
+    let mut request = Request::new(message);
+    request.set_timeout(deadline);
+    request
+}
+
+/// A caller's message stream as tonic sends it. A named type rather than the boxed `dyn
+/// Stream`, which rustc cannot prove `Send` for inside an `async_trait` future (a
+/// "higher-ranked lifetime error").
+struct Outgoing<T>(MessageStream<T>);
+
+impl<T> Stream for Outgoing<T> {
+    type Item = T;
+
+    fn poll_next(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<Option<T>> {
+        self.0.as_mut().poll_next(cx)
+    }
+}
+
+/// A server stream with its errors in the service error model.
+fn service_stream<T: Send + 'static>(stream: tonic::Streaming<T>) -> ServiceStream<T> {
+    Box::pin(stream.map(|item| item.map_err(ServiceError::from)))
+}
+
+/// [`Mapping`] over gRPC.
+#[derive(Debug, Clone)]
+pub struct MappingClient {
+    client: MappingServiceClient<Authed>,
+    deadlines: CallDeadlines,
+}
+
+impl MappingClient {
+    pub fn new(connection: &Connection, deadlines: CallDeadlines) -> Self {
+        Self {
+            client: client!(connection, MappingServiceClient),
+            deadlines,
+        }
+    }
+}
+
+#[grapheqa_proto::service::async_trait]
+impl Mapping for MappingClient {
+    async fn integrate(
+        &self,
+        frames: MessageStream<IntegrateRequest>,
+    ) -> Result<ServiceStream<IntegrateResponse>, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .integrate(within(Outgoing(frames), self.deadlines.stream))
+            .await?;
+        Ok(service_stream(response.into_inner()))
+    }
+
+    async fn get_scene_graph(
+        &self,
+        request: GetSceneGraphRequest,
+    ) -> Result<GetSceneGraphResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .get_scene_graph(within(request, self.deadlines.unary))
+            .await?;
+        Ok(response.into_inner())
+    }
+
+    async fn set_room_labels(&self, request: SetRoomLabelsRequest) -> Result<(), ServiceError> {
+        self.client
+            .clone()
+            .set_room_labels(within(request, self.deadlines.unary))
+            .await?;
+        Ok(())
+    }
+
+    async fn plan_path(&self, request: PlanPathRequest) -> Result<PlanPathResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .plan_path(within(request, self.deadlines.unary))
+            .await?;
+        Ok(response.into_inner())
+    }
+
+    async fn render_top_down(
+        &self,
+        request: RenderTopDownRequest,
+    ) -> Result<RenderTopDownResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .render_top_down(within(request, self.deadlines.unary))
+            .await?;
+        Ok(response.into_inner())
+    }
+
+    async fn delete_map_session(
+        &self,
+        request: DeleteMapSessionRequest,
+    ) -> Result<(), ServiceError> {
+        self.client
+            .clone()
+            .delete_map_session(within(request, self.deadlines.unary))
+            .await?;
+        Ok(())
+    }
+}
+
+/// [`Memory`] over gRPC.
+#[derive(Debug, Clone)]
+pub struct MemoryClient {
+    client: MemoryServiceClient<Authed>,
+    deadlines: CallDeadlines,
+}
+
+impl MemoryClient {
+    pub fn new(connection: &Connection, deadlines: CallDeadlines) -> Self {
+        Self {
+            client: client!(connection, MemoryServiceClient),
+            deadlines,
+        }
+    }
+}
+
+#[grapheqa_proto::service::async_trait]
+impl Memory for MemoryClient {
+    async fn add_frames(
+        &self,
+        frames: MessageStream<AddFramesRequest>,
+    ) -> Result<AddFramesResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .add_frames(within(Outgoing(frames), self.deadlines.stream))
+            .await?;
+        Ok(response.into_inner())
+    }
+
+    async fn top_k(&self, request: TopKRequest) -> Result<TopKResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .top_k(within(request, self.deadlines.unary))
+            .await?;
+        Ok(response.into_inner())
+    }
+
+    async fn delete_memory_session(
+        &self,
+        request: DeleteMemorySessionRequest,
+    ) -> Result<(), ServiceError> {
+        self.client
+            .clone()
+            .delete_memory_session(within(request, self.deadlines.unary))
+            .await?;
+        Ok(())
+    }
+}
+
+/// [`Planner`] over gRPC; `deadline` covers one call with the model's retries.
+#[derive(Debug, Clone)]
+pub struct PlannerClient {
+    client: PlannerServiceClient<Authed>,
+    deadline: Duration,
+}
+
+impl PlannerClient {
+    pub fn new(connection: &Connection, deadline: Duration) -> Self {
+        Self {
+            client: client!(connection, PlannerServiceClient),
+            deadline,
+        }
+    }
+}
+
+#[grapheqa_proto::service::async_trait]
+impl Planner for PlannerClient {
+    async fn plan(&self, request: PlanRequest) -> Result<PlanResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .plan(within(request, self.deadline))
+            .await?;
+        Ok(response.into_inner())
+    }
+
+    async fn label_rooms(
+        &self,
+        request: LabelRoomsRequest,
+    ) -> Result<LabelRoomsResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .label_rooms(within(request, self.deadline))
+            .await?;
+        Ok(response.into_inner())
+    }
+}
+
+/// [`Environment`] over gRPC: the simulator, a Habitat bridge or a robot adapter.
+#[derive(Debug, Clone)]
+pub struct EnvironmentClient {
+    client: EnvironmentServiceClient<Authed>,
+    deadlines: CallDeadlines,
+}
+
+impl EnvironmentClient {
+    pub fn new(connection: &Connection, deadlines: CallDeadlines) -> Self {
+        Self {
+            client: client!(connection, EnvironmentServiceClient),
+            deadlines,
+        }
+    }
+}
+
+#[grapheqa_proto::service::async_trait]
+impl Environment for EnvironmentClient {
+    async fn reset(
+        &self,
+        request: ResetRequest,
+    ) -> Result<ServiceStream<ResetResponse>, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .reset(within(request, self.deadlines.stream))
+            .await?;
+        Ok(service_stream(response.into_inner()))
+    }
+
+    async fn execute(
+        &self,
+        request: ExecuteRequest,
+    ) -> Result<ServiceStream<ExecuteResponse>, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .execute(within(request, self.deadlines.stream))
+            .await?;
+        Ok(service_stream(response.into_inner()))
+    }
+
+    async fn close_environment_session(
+        &self,
+        request: CloseEnvironmentSessionRequest,
+    ) -> Result<(), ServiceError> {
+        self.client
+            .clone()
+            .close_environment_session(within(request, self.deadlines.unary))
+            .await?;
+        Ok(())
+    }
+}
