@@ -98,11 +98,11 @@ impl Upstream {
         let services = Services {
             mapping: Arc::new(MappingClient::new(
                 &connect("orchestrator.services.mapping", &urls.mapping)?,
-                deadlines_of,
+                deadlines_of.unary,
             )),
             memory: Arc::new(MemoryClient::new(
                 &connect("orchestrator.services.memory", &urls.memory)?,
-                deadlines_of,
+                deadlines_of.unary,
             )),
             planner: Arc::new(PlannerClient::new(
                 &connect("orchestrator.services.planner", &urls.planner)?,

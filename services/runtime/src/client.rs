@@ -1,7 +1,8 @@
 //! The thin gRPC clients behind the service traits of [`grapheqa_proto::service`]. Every call
 //! leaves through here: a [`CallCredentials`] interceptor on the channel adds the bearer token
 //! and the current trace context to every request, unary or streaming, and each client sets
-//! its deadline (`grpc-timeout`) per call, so no call can go out without them.
+//! its deadline (`grpc-timeout`) per call. The frame streams into mapping and memory carry no
+//! deadline of their own: they end with the environment stream that feeds them, which has one.
 
 use std::{
     pin::Pin,
@@ -130,14 +131,15 @@ fn service_stream<T: Send + 'static>(stream: tonic::Streaming<T>) -> ServiceStre
 #[derive(Debug, Clone)]
 pub struct MappingClient {
     client: MappingServiceClient<Authed>,
-    deadlines: CallDeadlines,
+    deadline: Duration,
 }
 
 impl MappingClient {
-    pub fn new(connection: &Connection, deadlines: CallDeadlines) -> Self {
+    /// `deadline` bounds each unary call.
+    pub fn new(connection: &Connection, deadline: Duration) -> Self {
         Self {
             client: client!(connection, MappingServiceClient),
-            deadlines,
+            deadline,
         }
     }
 }
@@ -151,7 +153,7 @@ impl Mapping for MappingClient {
         let response = self
             .client
             .clone()
-            .integrate(within(Outgoing(frames), self.deadlines.stream))
+            .integrate(Request::new(Outgoing(frames)))
             .await?;
         Ok(service_stream(response.into_inner()))
     }
@@ -163,7 +165,7 @@ impl Mapping for MappingClient {
         let response = self
             .client
             .clone()
-            .get_scene_graph(within(request, self.deadlines.unary))
+            .get_scene_graph(within(request, self.deadline))
             .await?;
         Ok(response.into_inner())
     }
@@ -171,7 +173,7 @@ impl Mapping for MappingClient {
     async fn set_room_labels(&self, request: SetRoomLabelsRequest) -> Result<(), ServiceError> {
         self.client
             .clone()
-            .set_room_labels(within(request, self.deadlines.unary))
+            .set_room_labels(within(request, self.deadline))
             .await?;
         Ok(())
     }
@@ -180,7 +182,7 @@ impl Mapping for MappingClient {
         let response = self
             .client
             .clone()
-            .plan_path(within(request, self.deadlines.unary))
+            .plan_path(within(request, self.deadline))
             .await?;
         Ok(response.into_inner())
     }
@@ -192,7 +194,7 @@ impl Mapping for MappingClient {
         let response = self
             .client
             .clone()
-            .render_top_down(within(request, self.deadlines.unary))
+            .render_top_down(within(request, self.deadline))
             .await?;
         Ok(response.into_inner())
     }
@@ -203,7 +205,7 @@ impl Mapping for MappingClient {
     ) -> Result<(), ServiceError> {
         self.client
             .clone()
-            .delete_map_session(within(request, self.deadlines.unary))
+            .delete_map_session(within(request, self.deadline))
             .await?;
         Ok(())
     }
@@ -213,14 +215,15 @@ impl Mapping for MappingClient {
 #[derive(Debug, Clone)]
 pub struct MemoryClient {
     client: MemoryServiceClient<Authed>,
-    deadlines: CallDeadlines,
+    deadline: Duration,
 }
 
 impl MemoryClient {
-    pub fn new(connection: &Connection, deadlines: CallDeadlines) -> Self {
+    /// `deadline` bounds each unary call.
+    pub fn new(connection: &Connection, deadline: Duration) -> Self {
         Self {
             client: client!(connection, MemoryServiceClient),
-            deadlines,
+            deadline,
         }
     }
 }
@@ -234,7 +237,7 @@ impl Memory for MemoryClient {
         let response = self
             .client
             .clone()
-            .add_frames(within(Outgoing(frames), self.deadlines.stream))
+            .add_frames(Request::new(Outgoing(frames)))
             .await?;
         Ok(response.into_inner())
     }
@@ -243,7 +246,7 @@ impl Memory for MemoryClient {
         let response = self
             .client
             .clone()
-            .top_k(within(request, self.deadlines.unary))
+            .top_k(within(request, self.deadline))
             .await?;
         Ok(response.into_inner())
     }
@@ -254,7 +257,7 @@ impl Memory for MemoryClient {
     ) -> Result<(), ServiceError> {
         self.client
             .clone()
-            .delete_memory_session(within(request, self.deadlines.unary))
+            .delete_memory_session(within(request, self.deadline))
             .await?;
         Ok(())
     }
