@@ -5,11 +5,13 @@
 //! * [`Intrinsics`], [`world_from_mounted_camera`]: the camera and the optical convention.
 //! * [`FreeSpaceGrid`], [`Frontier`], [`BasePose`]: the floor types mapping hands the scene graph.
 //! * [`StableIds`]: ids that survive re-derivation (frontiers, regions, rooms).
+//! * [`SessionStore`]: per-episode state, bounded and expiring, one error per condition.
 
 mod camera;
 mod frame;
 mod grid;
 mod ids;
+mod session;
 pub mod vocabulary;
 
 pub use camera::{Intrinsics, base_pose_below, world_from_mounted_camera};
@@ -18,3 +20,4 @@ pub use frame::{
 };
 pub use grid::{BasePose, CellState, FreeSpaceGrid, Frontier, FrontierId, GridError};
 pub use ids::{Assignment, StableIds};
+pub use session::{SessionError, SessionLimits, SessionStore, lock};

@@ -1,5 +1,7 @@
 //! The one error type of the mapping library; `server` maps it to gRPC codes once.
 
+use grapheqa_core::SessionError;
+
 use crate::frame::FrameError;
 
 /// Why a mapping request was refused. Every variant leaves the session's map unchanged.
@@ -19,9 +21,9 @@ pub enum MapError {
         session_id: String,
         frame_index: u64,
     },
-    /// A query for a session that does not exist.
-    #[error("session_id: no map session {0:?}")]
-    SessionNotFound(String),
+    /// No such session, no room for another, or no session id.
+    #[error(transparent)]
+    Session(#[from] SessionError),
     /// A path target id that names nothing in the map.
     #[error("target.node_id: no node {0:?} in this map")]
     NodeNotFound(String),
@@ -34,9 +36,6 @@ pub enum MapError {
         needed_mib: f64,
         bound_mib: usize,
     },
-    /// No room for another session.
-    #[error("already {0} map sessions (sessions.max_sessions); delete one first")]
-    TooManySessions(usize),
     /// The scene graph refused an input (an unknown room id, a malformed grid).
     #[error(transparent)]
     SceneGraph(#[from] grapheqa_scene_graph::SceneGraphError),

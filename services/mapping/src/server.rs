@@ -88,14 +88,11 @@ impl From<MapError> for ServiceError {
             MapError::UnknownSessionForFrame { .. } => {
                 ServiceError::invalid_field("session_id", message)
             }
-            MapError::SessionNotFound(session_id) => {
-                ServiceError::session_not_found(session_id, message)
-            }
+            MapError::Session(error) => error.into(),
             MapError::NodeNotFound(node_id) => ServiceError::node_not_found(node_id, message),
             MapError::MemoryBound { .. } => {
                 ServiceError::new(ErrorCode::ResourceExhausted, message)
             }
-            MapError::TooManySessions(max) => ServiceError::too_many_sessions(max, message),
             MapError::SceneGraph(SceneGraphError::UnknownRoom { room_id }) => {
                 ServiceError::node_not_found(room_id, message)
             }

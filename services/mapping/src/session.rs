@@ -1,12 +1,12 @@
 //! Stage 0: sessions. One [`MapSession`] per episode runs the pipeline per frame;
 //! [`SessionStore`] holds many, with deletion, idle expiry and a memory bound each.
 
-use std::collections::HashMap;
-use std::sync::{Arc, Mutex, MutexGuard};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use glam::{Vec2, Vec3};
-use grapheqa_core::{FreeSpaceGrid, FrontierId};
+pub use grapheqa_core::lock;
+use grapheqa_core::{FreeSpaceGrid, FrontierId, SessionError, SessionLimits};
 use grapheqa_proto::v1;
 use grapheqa_scene_graph::{FrameView, SceneGraphBuilder, SceneGraphError, ids};
 
@@ -316,32 +316,23 @@ impl MapSession {
     }
 }
 
-/// Every live session, behind one lock for the table and one per session.
+/// Every live map, in the shared [`grapheqa_core::SessionStore`] (bounded by
+/// `sessions.max_sessions`, idle maps dropped after `sessions.idle_expiry_s`).
 #[derive(Debug)]
 pub struct SessionStore {
     config: Arc<MappingConfig>,
-    sessions: Mutex<HashMap<String, Entry>>,
-}
-
-#[derive(Debug)]
-struct Entry {
-    session: Arc<Mutex<MapSession>>,
-    last_used: Instant,
-}
-
-/// Locks a mutex, recovering the data if a panicking holder poisoned it (a map is still
-/// consistent: every mutation is validated before it starts).
-pub fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
-    mutex
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner)
+    sessions: grapheqa_core::SessionStore<MapSession>,
 }
 
 impl SessionStore {
     pub fn new(config: Arc<MappingConfig>) -> Self {
+        let limits = SessionLimits {
+            max_sessions: config.sessions.max_sessions,
+            idle_expiry: Duration::from_secs(config.sessions.idle_expiry_s),
+        };
         Self {
             config,
-            sessions: Mutex::new(HashMap::new()),
+            sessions: grapheqa_core::SessionStore::new("map", limits),
         }
     }
 
@@ -357,86 +348,33 @@ impl SessionStore {
         session_id: &str,
         frame_index: u64,
     ) -> Result<Arc<Mutex<MapSession>>, MapError> {
-        check_id(session_id)?;
-        let now = Instant::now();
-        let mut sessions = lock(&self.sessions);
-        self.expire(&mut sessions, now);
-        if let Some(entry) = sessions.get_mut(session_id) {
-            entry.last_used = now;
-            return Ok(entry.session.clone());
+        if frame_index == 0 {
+            return self
+                .sessions
+                .get_or_create(session_id, || MapSession::new(session_id, &self.config));
         }
-        if frame_index != 0 {
-            return Err(MapError::UnknownSessionForFrame {
+        self.sessions.get(session_id).map_err(|error| match error {
+            SessionError::Unknown { .. } => MapError::UnknownSessionForFrame {
                 session_id: session_id.to_owned(),
                 frame_index,
-            });
-        }
-        if sessions.len() >= self.config.sessions.max_sessions {
-            return Err(MapError::TooManySessions(sessions.len()));
-        }
-        let session = Arc::new(Mutex::new(MapSession::new(session_id, &self.config)?));
-        sessions.insert(
-            session_id.to_owned(),
-            Entry {
-                session: session.clone(),
-                last_used: now,
             },
-        );
-        Ok(session)
+            other => other.into(),
+        })
     }
 
     /// An existing session.
     pub fn get(&self, session_id: &str) -> Result<Arc<Mutex<MapSession>>, MapError> {
-        check_id(session_id)?;
-        let now = Instant::now();
-        let mut sessions = lock(&self.sessions);
-        self.expire(&mut sessions, now);
-        let entry = sessions
-            .get_mut(session_id)
-            .ok_or_else(|| MapError::SessionNotFound(session_id.to_owned()))?;
-        entry.last_used = now;
-        Ok(entry.session.clone())
+        Ok(self.sessions.get(session_id)?)
     }
 
     pub fn delete(&self, session_id: &str) -> Result<(), MapError> {
-        check_id(session_id)?;
-        lock(&self.sessions)
-            .remove(session_id)
-            .map(|_| ())
-            .ok_or_else(|| MapError::SessionNotFound(session_id.to_owned()))
+        Ok(self.sessions.remove(session_id)?)
     }
 
     /// Live session ids, sorted.
     pub fn list(&self) -> Vec<String> {
-        let mut sessions = lock(&self.sessions);
-        self.expire(&mut sessions, Instant::now());
-        let mut ids: Vec<String> = sessions.keys().cloned().collect();
-        ids.sort();
-        ids
+        self.sessions.ids()
     }
-
-    /// Drops sessions idle longer than `sessions.idle_expiry_s` (run on every store access,
-    /// so no timer thread is needed).
-    fn expire(&self, sessions: &mut HashMap<String, Entry>, now: Instant) {
-        let idle = Duration::from_secs(self.config.sessions.idle_expiry_s);
-        sessions.retain(|id, entry| {
-            let keep = now.duration_since(entry.last_used) < idle;
-            if !keep {
-                tracing::info!(session_id = %id, "map session expired");
-            }
-            keep
-        });
-    }
-}
-
-fn check_id(session_id: &str) -> Result<(), MapError> {
-    if session_id.is_empty() {
-        return Err(MapError::InvalidRequest {
-            field: "session_id".into(),
-            reason: "is empty".into(),
-        });
-    }
-    Ok(())
 }
 
 #[cfg(test)]
@@ -482,31 +420,34 @@ mod tests {
         store.session_for_frame("b", 0).unwrap();
         assert_eq!(
             store.session_for_frame("c", 0).unwrap_err(),
-            MapError::TooManySessions(2)
+            MapError::Session(SessionError::TooMany {
+                kind: "map",
+                max: 2
+            })
         );
         assert_eq!(store.list(), ["a", "b"]);
         // The same id continues the same map.
         let again = store.session_for_frame("a", 1).unwrap();
         assert_eq!(lock(&again).frames_integrated(), 1);
         store.delete("b").unwrap();
-        assert_eq!(
-            store.delete("b").unwrap_err(),
-            MapError::SessionNotFound("b".into())
-        );
+        let unknown = |id: &str| {
+            MapError::Session(SessionError::Unknown {
+                kind: "map",
+                session_id: id.into(),
+            })
+        };
+        assert_eq!(store.delete("b").unwrap_err(), unknown("b"));
         assert_eq!(store.list(), ["a"]);
-        assert!(matches!(
-            store.get(""),
-            Err(MapError::InvalidRequest { .. })
-        ));
+        assert_eq!(
+            store.get("").unwrap_err(),
+            MapError::Session(SessionError::EmptyId)
+        );
 
         config.sessions.idle_expiry_s = 0;
         let expiring = SessionStore::new(Arc::new(config));
         expiring.session_for_frame("a", 0).unwrap();
         assert!(expiring.list().is_empty());
-        assert_eq!(
-            expiring.get("a").unwrap_err(),
-            MapError::SessionNotFound("a".into())
-        );
+        assert_eq!(expiring.get("a").unwrap_err(), unknown("a"));
     }
 
     #[test]

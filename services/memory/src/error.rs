@@ -7,16 +7,14 @@ pub enum MemoryError {
     /// A request field is malformed (maps to `InvalidArgument`).
     #[error("{field}: {message}")]
     InvalidField { field: String, message: String },
-    /// No session has this id (maps to `NotFound`).
-    #[error("memory session {0:?} does not exist")]
-    UnknownSession(String),
+    /// No such session, no room for another, or no session id (the shared store's errors,
+    /// one code each across services).
+    #[error(transparent)]
+    Session(#[from] grapheqa_core::SessionError),
     /// The request is well-formed but the service cannot serve it in its current state
     /// (maps to `FailedPrecondition`): a session without frames.
     #[error("{0}")]
     NotReady(String),
-    /// No room for another session (maps to `ResourceExhausted`).
-    #[error("memory already holds max_sessions = {0} sessions; delete one first")]
-    TooManySessions(usize),
     /// The configured model cannot be loaded or is not a SigLIP pair (maps to
     /// `FailedPrecondition`).
     #[error("SigLIP model: {0}")]

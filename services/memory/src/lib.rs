@@ -47,6 +47,9 @@ pub struct MemoryConfig {
     pub jpeg_quality: u8,
     /// Sessions kept at once; the next new session is refused until one is deleted.
     pub max_sessions: usize,
+    /// A session untouched this long is deleted, seconds. Default 1800 (as mapping's: an
+    /// episode's orchestrator that died without deleting its sessions frees them in 30 min).
+    pub idle_expiry_s: u64,
 }
 
 impl Default for MemoryConfig {
@@ -60,6 +63,7 @@ impl Default for MemoryConfig {
             image_format: ImageFormat::Jpeg,
             jpeg_quality: 90,
             max_sessions: 256,
+            idle_expiry_s: 1800,
         }
     }
 }

@@ -50,10 +50,7 @@ impl From<MemoryError> for ServiceError {
         let message = error.to_string();
         match error {
             MemoryError::InvalidField { field, .. } => ServiceError::invalid_field(field, message),
-            MemoryError::UnknownSession(session_id) => {
-                ServiceError::session_not_found(session_id, message)
-            }
-            MemoryError::TooManySessions(max) => ServiceError::too_many_sessions(max, message),
+            MemoryError::Session(error) => error.into(),
             MemoryError::NotReady(_) | MemoryError::Model(_) => {
                 ServiceError::new(ErrorCode::FailedPrecondition, message)
             }

@@ -2,10 +2,10 @@
 //! failing request on one session never blocks or touches another. Wire messages in, wire
 //! messages out; [`crate::server`] only moves them.
 
-use std::{
-    collections::HashMap,
-    sync::{Arc, Mutex, PoisonError},
-};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use grapheqa_core::{SessionLimits, SessionStore, lock};
 
 use grapheqa_proto::v1::{
     AddFramesResponse, ImageLayout, ScoredFrame, SensorFrame, TopKRequest, TopKResponse,
@@ -27,7 +27,7 @@ type Session = Arc<Mutex<SessionBuffer>>;
 pub struct MemoryStore {
     config: MemoryConfig,
     scorer: Arc<dyn Scorer>,
-    sessions: Mutex<HashMap<String, Session>>,
+    sessions: SessionStore<SessionBuffer>,
 }
 
 /// Counts of one `AddFrames` stream.
@@ -37,10 +37,14 @@ impl MemoryStore {
     /// A store with the scorer `config` asks for (loading a SigLIP model can fail here).
     pub fn new(config: MemoryConfig) -> Result<Self, MemoryError> {
         let scorer = build_scorer(&config)?;
+        let limits = SessionLimits {
+            max_sessions: config.max_sessions,
+            idle_expiry: Duration::from_secs(config.idle_expiry_s),
+        };
         Ok(Self {
             config,
             scorer,
-            sessions: Mutex::new(HashMap::new()),
+            sessions: SessionStore::new("memory", limits),
         })
     }
 
@@ -50,25 +54,7 @@ impl MemoryStore {
     }
 
     fn session(&self, session_id: &str) -> Result<Session, MemoryError> {
-        self.sessions
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .get(session_id)
-            .cloned()
-            .ok_or_else(|| MemoryError::UnknownSession(session_id.to_owned()))
-    }
-
-    fn session_or_create(&self, session_id: &str) -> Result<Session, MemoryError> {
-        let mut sessions = self.sessions.lock().unwrap_or_else(PoisonError::into_inner);
-        if let Some(session) = sessions.get(session_id) {
-            return Ok(session.clone());
-        }
-        if sessions.len() >= self.config.max_sessions {
-            return Err(MemoryError::TooManySessions(self.config.max_sessions));
-        }
-        let session = Arc::new(Mutex::new(SessionBuffer::new(self.config.buffer.clone())));
-        sessions.insert(session_id.to_owned(), session.clone());
-        Ok(session)
+        Ok(self.sessions.get(session_id)?)
     }
 
     /// Offers one streamed frame to its session (created by its first valid frame) and counts
@@ -80,12 +66,13 @@ impl MemoryStore {
         starts_trajectory: bool,
         summary: &mut AddFramesSummary,
     ) -> Result<(), MemoryError> {
-        check_session_id(session_id)?;
         let frame =
             Frame::from_proto(frame.ok_or_else(|| MemoryError::invalid("frame", "is missing"))?)?;
         self.scorer.check_frame(&frame)?;
-        let session = self.session_or_create(session_id)?;
-        let mut buffer = session.lock().unwrap_or_else(PoisonError::into_inner);
+        let session = self.sessions.get_or_create(session_id, || {
+            Ok::<_, MemoryError>(SessionBuffer::new(self.config.buffer.clone()))
+        })?;
+        let mut buffer = lock(&session);
         summary.received += 1;
         match buffer.offer(frame, starts_trajectory, &*self.scorer)? {
             Intake::Kept => summary.kept += 1,
@@ -100,14 +87,13 @@ impl MemoryStore {
     /// ahead what the next `TopK` will send.
     pub fn finish_stream(&self, session_id: &str) -> Result<(), MemoryError> {
         let session = self.session(session_id)?;
-        let mut buffer = session.lock().unwrap_or_else(PoisonError::into_inner);
+        let mut buffer = lock(&session);
         buffer.flush(&*self.scorer)?;
         buffer.encode_ahead(self.config.image_format, self.config.jpeg_quality)
     }
 
     /// The K most relevant frames and the current view, encoded as the request asks.
     pub fn top_k(&self, request: &TopKRequest) -> Result<TopKResponse, MemoryError> {
-        check_session_id(&request.session_id)?;
         let task = request
             .task
             .as_ref()
@@ -132,7 +118,7 @@ impl MemoryStore {
         let separate = layout != ImageLayout::Composite;
         let session = self.session(&request.session_id)?;
         let top = {
-            let mut buffer = session.lock().unwrap_or_else(PoisonError::into_inner);
+            let mut buffer = lock(&session);
             buffer.set_separate_images(separate);
             buffer.top_k(&query, k, &*self.scorer)?
         };
@@ -175,38 +161,18 @@ impl MemoryStore {
 
     /// Live session ids, sorted.
     pub fn list(&self) -> Vec<String> {
-        let mut ids: Vec<String> = self
-            .sessions
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .keys()
-            .cloned()
-            .collect();
-        ids.sort();
-        ids
+        self.sessions.ids()
     }
 
     /// Forgets a session.
     pub fn delete(&self, session_id: &str) -> Result<(), MemoryError> {
-        check_session_id(session_id)?;
-        self.sessions
-            .lock()
-            .unwrap_or_else(PoisonError::into_inner)
-            .remove(session_id)
-            .map(|_| ())
-            .ok_or_else(|| MemoryError::UnknownSession(session_id.to_owned()))
+        Ok(self.sessions.remove(session_id)?)
     }
-}
-
-fn check_session_id(session_id: &str) -> Result<(), MemoryError> {
-    if session_id.trim().is_empty() {
-        return Err(MemoryError::invalid("session_id", "is empty"));
-    }
-    Ok(())
 }
 
 #[cfg(test)]
 mod tests {
+    use grapheqa_core::SessionError;
     use grapheqa_proto::v1::Task;
 
     use super::*;
@@ -280,13 +246,13 @@ mod tests {
         // A third session exceeds max_sessions = 2.
         assert!(matches!(
             add(&store, "c", 0, "bed"),
-            Err(MemoryError::TooManySessions(2))
+            Err(MemoryError::Session(SessionError::TooMany { max: 2, .. }))
         ));
         store.delete("b").unwrap();
         assert_eq!(store.list(), ["a"]);
         assert!(matches!(
             store.delete("b"),
-            Err(MemoryError::UnknownSession(_))
+            Err(MemoryError::Session(SessionError::Unknown { .. }))
         ));
     }
 
@@ -386,13 +352,12 @@ mod tests {
         );
         assert!(matches!(
             store.top_k(&request("zz", "sofa", ImageLayout::Separate)),
-            Err(MemoryError::UnknownSession(_))
+            Err(MemoryError::Session(SessionError::Unknown { .. }))
         ));
-        assert!(
-            store
-                .top_k(&request("", "sofa", ImageLayout::Separate))
-                .is_err()
-        );
+        assert!(matches!(
+            store.top_k(&request(" ", "sofa", ImageLayout::Separate)),
+            Err(MemoryError::Session(SessionError::EmptyId))
+        ));
         // A frame without segmentation under label overlap: refused, and it creates no session.
         let rgb_only = frame_message(0, 8, 6, [100, 100, 100], 0.0, 0.0, None);
         let err = store

@@ -2,10 +2,11 @@
 //! truth before moving, and hand back what to render. The gRPC edge ([`crate::server`]) only
 //! converts messages and streams the frames.
 
-use std::collections::HashMap;
 use std::sync::{Arc, Mutex};
+use std::time::Duration;
 
 use glam::Vec2;
+use grapheqa_core::{SessionError, SessionLimits, SessionStore, lock};
 
 use crate::camera::BasePose;
 use crate::freespace::look_around;
@@ -39,10 +40,8 @@ pub enum EnvironmentError {
         index: usize,
         reason: Box<EnvironmentError>,
     },
-    #[error("session {0:?} is not open")]
-    UnknownSession(String),
-    #[error("{0} sessions are open, the configured maximum; close one first")]
-    TooManySessions(usize),
+    #[error(transparent)]
+    Session(#[from] SessionError),
     #[error("poses has {given} entries, more than the {max} allowed per call")]
     TooManyPoses { given: usize, max: usize },
     /// A request field is missing or asks for what the simulator does not have.
@@ -92,7 +91,7 @@ pub struct RenderJob {
 #[derive(Debug)]
 pub struct Environments {
     config: SimConfig,
-    sessions: Mutex<HashMap<String, Session>>,
+    sessions: SessionStore<Session>,
     next_id: Mutex<u64>,
 }
 
@@ -101,23 +100,19 @@ const SEGMENT_CHECK_M: f32 = 0.05;
 
 impl Environments {
     pub fn new(config: SimConfig) -> Self {
+        let limits = SessionLimits {
+            max_sessions: config.max_sessions,
+            idle_expiry: Duration::from_secs(config.idle_expiry_s),
+        };
         Self {
             config,
-            sessions: Mutex::new(HashMap::new()),
+            sessions: SessionStore::new("environment", limits),
             next_id: Mutex::new(0),
         }
     }
 
     pub fn config(&self) -> &SimConfig {
         &self.config
-    }
-
-    fn sessions(&self) -> std::sync::MutexGuard<'_, HashMap<String, Session>> {
-        // A panic while holding the lock cannot leave the map half-updated (every update is a
-        // single insert or remove), so a poisoned lock is still consistent.
-        self.sessions
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
     }
 
     /// Opens (or reopens) a session in `scene` at `start` (or the house's first coverage
@@ -151,21 +146,14 @@ impl Environments {
         } else {
             look_around_frames.min(360)
         };
-        let mut sessions = self.sessions();
         let id = match session_id {
             Some(id) => id,
             None => {
-                let mut next = self
-                    .next_id
-                    .lock()
-                    .unwrap_or_else(std::sync::PoisonError::into_inner);
+                let mut next = lock(&self.next_id);
                 *next += 1;
                 format!("sim-{}", *next)
             }
         };
-        if !sessions.contains_key(&id) && sessions.len() >= self.config.max_sessions {
-            return Err(EnvironmentError::TooManySessions(sessions.len()));
-        }
         let mut poses = vec![start];
         // The turn ends where it began, facing the start yaw.
         poses.extend(
@@ -174,14 +162,14 @@ impl Environments {
                 .take((turns as usize).saturating_sub(1)),
         );
         let frames = poses.len() as u64;
-        sessions.insert(
-            id.clone(),
+        self.sessions.insert(
+            &id,
             Session {
                 world: world.clone(),
                 pose: start,
                 next_frame: frames,
             },
-        );
+        )?;
         Ok(RenderJob {
             session_id: id,
             world,
@@ -204,11 +192,9 @@ impl Environments {
                 max: self.config.max_poses_per_execute,
             });
         }
+        let session = self.sessions.get(session_id)?;
         let (world, mut at, first_frame) = {
-            let sessions = self.sessions();
-            let s = sessions
-                .get(session_id)
-                .ok_or_else(|| EnvironmentError::UnknownSession(session_id.into()))?;
+            let s = lock(&session);
             (s.world.clone(), s.pose, s.next_frame)
         };
         let mut checked = Vec::with_capacity(poses.len());
@@ -229,14 +215,15 @@ impl Environments {
             checked.push(pose);
             at = pose;
         }
-        let mut sessions = self.sessions();
-        let s = sessions
-            .get_mut(session_id)
-            .ok_or_else(|| EnvironmentError::UnknownSession(session_id.into()))?;
-        // A concurrent Reset of the same id replaced the world: refuse rather than mix houses.
-        if !Arc::ptr_eq(&s.world, &world) {
-            return Err(EnvironmentError::UnknownSession(session_id.into()));
+        // A concurrent Reset of the same id replaced the session: refuse rather than mix houses.
+        if !self.sessions.is_current(session_id, &session) {
+            return Err(SessionError::Unknown {
+                kind: "environment",
+                session_id: session_id.into(),
+            }
+            .into());
         }
+        let mut s = lock(&session);
         s.pose = at;
         s.next_frame = first_frame + checked.len() as u64;
         Ok(RenderJob {
@@ -249,15 +236,13 @@ impl Environments {
     }
 
     pub fn close(&self, session_id: &str) -> Result<(), EnvironmentError> {
-        self.sessions()
-            .remove(session_id)
-            .map(|_| ())
-            .ok_or_else(|| EnvironmentError::UnknownSession(session_id.into()))
+        Ok(self.sessions.remove(session_id)?)
     }
 
     /// The current base pose of a session.
     pub fn pose(&self, session_id: &str) -> Option<BasePose> {
-        self.sessions().get(session_id).map(|s| s.pose)
+        let session = self.sessions.get(session_id).ok()?;
+        Some(lock(&session).pose)
     }
 
     fn check_pose(

@@ -96,6 +96,9 @@ pub struct SimConfig {
     pub agent_radius_m: f32,
     /// Most sessions open at once.
     pub max_sessions: usize,
+    /// A session untouched this long is closed, seconds. Default 1800 (as mapping's and
+    /// memory's: an agent that died without closing its session frees it in 30 min).
+    pub idle_expiry_s: u64,
     /// Most poses one `Execute` may ask for.
     pub max_poses_per_execute: usize,
     /// Simulated time between frames, milliseconds (frame timestamps are index x period, so
@@ -113,6 +116,7 @@ impl Default for SimConfig {
             look_around_frames: 8,
             agent_radius_m: AGENT_RADIUS_M,
             max_sessions: 64,
+            idle_expiry_s: 1800,
             max_poses_per_execute: 2000,
             frame_period_ms: 100,
         }

@@ -39,10 +39,7 @@ impl From<EnvironmentError> for ServiceError {
     fn from(error: EnvironmentError) -> Self {
         let message = error.to_string();
         match error {
-            EnvironmentError::UnknownSession(session_id) => {
-                ServiceError::session_not_found(session_id, message)
-            }
-            EnvironmentError::TooManySessions(max) => ServiceError::too_many_sessions(max, message),
+            EnvironmentError::Session(error) => error.into(),
             EnvironmentError::PoseRefused { index, .. } => {
                 ServiceError::pose_refused(index, message)
             }
