@@ -1,4 +1,7 @@
-//! The planner's typed errors. `server` maps each to one gRPC code.
+//! The planner's typed errors, and the one mapping from them to the service error model (and
+//! so to gRPC codes).
+
+use grapheqa_proto::{ErrorCode, ServiceError};
 
 /// Why a model call failed after the HTTP layer's retries.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -61,4 +64,75 @@ pub enum SetupError {
     MissingApiKey(String),
     #[error("HTTP client: {0}")]
     Http(String),
+}
+
+impl From<PlanError> for ServiceError {
+    fn from(error: PlanError) -> Self {
+        let message = error.to_string();
+        let code = match error {
+            PlanError::InvalidArgument { field, .. } => {
+                return ServiceError::invalid_field(field, message);
+            }
+            PlanError::Backend(BackendError::Timeout { .. }) => ErrorCode::DeadlineExceeded,
+            PlanError::Backend(BackendError::RateLimited { .. }) => ErrorCode::ResourceExhausted,
+            // A key, model or schema the API refuses: fix the configuration.
+            PlanError::Backend(BackendError::Rejected { .. }) => ErrorCode::FailedPrecondition,
+            PlanError::Backend(BackendError::Unavailable { .. } | BackendError::Decode(_))
+            | PlanError::NoValidReply { .. } => ErrorCode::Unavailable,
+        };
+        ServiceError::new(code, message)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use tonic::{Code, Status};
+
+    use super::*;
+
+    #[test]
+    fn each_error_has_one_code() {
+        let cases = [
+            (
+                PlanError::invalid("question", "empty"),
+                Code::InvalidArgument,
+            ),
+            (
+                BackendError::Timeout { attempts: 3 }.into(),
+                Code::DeadlineExceeded,
+            ),
+            (
+                BackendError::RateLimited { attempts: 3 }.into(),
+                Code::ResourceExhausted,
+            ),
+            (
+                BackendError::Rejected {
+                    status: 401,
+                    message: "bad key".into(),
+                }
+                .into(),
+                Code::FailedPrecondition,
+            ),
+            (
+                BackendError::Unavailable {
+                    attempts: 5,
+                    message: "HTTP 503".into(),
+                }
+                .into(),
+                Code::Unavailable,
+            ),
+            (
+                PlanError::NoValidReply {
+                    attempts: 3,
+                    last: ReplyError::Truncated,
+                },
+                Code::Unavailable,
+            ),
+        ];
+        for (error, code) in cases {
+            let status = Status::from(ServiceError::from(error.clone()));
+            assert_eq!(status.code(), code, "{error}");
+            assert_eq!(status.message(), error.to_string());
+        }
+    }
 }

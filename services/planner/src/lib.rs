@@ -7,8 +7,8 @@
 //! `heuristic` baseline offline, or a model over HTTP (`openai`, `anthropic`, both on
 //! `http`'s timeouts and retries); `validate` checks the reply and [`Planner`] retries
 //! with the error fed back. [`judge`] grades open-vocabulary answers (OpenEQA's LLM-Match).
-//! Entry types: [`PlannerConfig`] (the `[planner]` table), [`Planner`] (the logic) and
-//! [`PlannerGrpc`] (the gRPC edge); [`prompt`], [`schema`] and [`judge`] are public for tools
+//! Entry types: [`PlannerConfig`] (the `[planner]` table), [`Planner`] (the logic, also the
+//! in-process [`grapheqa_proto::service::Planner`]) and [`PlannerGrpc`] (the gRPC edge); [`prompt`], [`schema`] and [`judge`] are public for tools
 //! that measure or reuse one stage. Test fixtures ([`fixture`]) need the `testsuite` feature.
 
 mod anthropic;

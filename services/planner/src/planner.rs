@@ -9,9 +9,12 @@ use std::{
     time::Instant,
 };
 
-use grapheqa_proto::v1::{
-    JudgeAnswerRequest, JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse, PlanRequest,
-    PlanResponse, RoomLabel, SceneGraph, Usage,
+use grapheqa_proto::{
+    ServiceError, service,
+    v1::{
+        JudgeAnswerRequest, JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse,
+        PlanRequest, PlanResponse, RoomLabel, SceneGraph, Usage,
+    },
 };
 
 use crate::{
@@ -439,9 +442,25 @@ impl Planner {
     }
 }
 
+/// The planner in-process, as the orchestrator calls it: the same logic as the gRPC edge,
+/// errors in the service model.
+#[service::async_trait]
+impl service::Planner for Planner {
+    async fn plan(&self, request: PlanRequest) -> Result<PlanResponse, ServiceError> {
+        Ok(Planner::plan(self, &request).await?)
+    }
+
+    async fn label_rooms(
+        &self,
+        request: LabelRoomsRequest,
+    ) -> Result<LabelRoomsResponse, ServiceError> {
+        Ok(Planner::label_rooms(self, &request).await?)
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use grapheqa_proto::v1::RoomObjects;
+    use grapheqa_proto::{ErrorCode, ErrorDetail, v1::RoomObjects};
 
     use super::*;
     use crate::fixture;
@@ -578,6 +597,42 @@ mod tests {
             ),
             ("room_0", "garage")
         );
+    }
+
+    #[tokio::test]
+    async fn the_service_trait_runs_the_same_planner_with_typed_errors() {
+        let planner = Planner::new(&PlannerConfig::default()).unwrap();
+        let service: &dyn service::Planner = &planner;
+        // The kettle is in the small house's kitchen, choice A; the baseline sees it.
+        let response = service.plan(request()).await.unwrap();
+        let decision = response.decision.unwrap();
+        assert_eq!(decision.answer, "A", "{decision:?}");
+        assert_eq!(response.usage.unwrap().model, HEURISTIC_MODEL);
+        let labels = service
+            .label_rooms(LabelRoomsRequest {
+                rooms: vec![RoomObjects {
+                    room_id: "room_0".into(),
+                    object_labels: vec!["car".into(), "bicycle".into()],
+                }],
+                vocabulary: vec!["kitchen".into(), "garage".into()],
+            })
+            .await
+            .unwrap();
+        assert_eq!(labels.labels[0].label, "garage");
+
+        let blank_choice = PlanRequest {
+            choices: vec!["kitchen".into(), " ".into()],
+            ..request()
+        };
+        let error = service.plan(blank_choice).await.unwrap_err();
+        assert_eq!(error.code(), ErrorCode::InvalidArgument);
+        assert_eq!(
+            error.detail(),
+            Some(&ErrorDetail::Field {
+                field: "choices[1]".into()
+            })
+        );
+        assert_eq!(error.message(), "choices[1]: empty");
     }
 
     #[test]

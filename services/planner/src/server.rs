@@ -1,4 +1,6 @@
-//! The gRPC edge of the planner service: decode, call [`Planner`], map errors once.
+//! The gRPC edge of the planner service: calls [`Planner`] through its service trait
+//! ([`grapheqa_proto::service::Planner`]; `JudgeAnswer`, which the orchestrator does not call,
+//! directly), records the metrics and turns the [`ServiceError`] into a `Status`.
 
 use std::sync::Arc;
 
@@ -7,10 +9,10 @@ use grapheqa_proto::v1::{
     PlanResponse,
     planner_service_server::{PlannerService, PlannerServiceServer},
 };
-use grapheqa_proto::{ErrorCode, ServiceError};
+use grapheqa_proto::{ServiceError, service};
 use tonic::{Request, Response, Status};
 
-use crate::{BackendError, PlanError, Planner, PlannerConfig, SetupError};
+use crate::{Planner, PlannerConfig, SetupError};
 
 /// Implements `grapheqa.v1.PlannerService`.
 #[derive(Debug, Clone)]
@@ -28,45 +30,26 @@ impl PlannerGrpc {
     }
 }
 
-/// The one mapping from planner errors to the service error model (and so to gRPC codes).
-impl From<PlanError> for ServiceError {
-    fn from(error: PlanError) -> Self {
-        let message = error.to_string();
-        let code = match error {
-            PlanError::InvalidArgument { field, .. } => {
-                return ServiceError::invalid_field(field, message);
-            }
-            PlanError::Backend(BackendError::Timeout { .. }) => ErrorCode::DeadlineExceeded,
-            PlanError::Backend(BackendError::RateLimited { .. }) => ErrorCode::ResourceExhausted,
-            // A key, model or schema the API refuses: fix the configuration.
-            PlanError::Backend(BackendError::Rejected { .. }) => ErrorCode::FailedPrecondition,
-            PlanError::Backend(BackendError::Unavailable { .. } | BackendError::Decode(_))
-            | PlanError::NoValidReply { .. } => ErrorCode::Unavailable,
-        };
-        ServiceError::new(code, message)
-    }
-}
-
 #[tonic::async_trait]
 impl PlannerService for PlannerGrpc {
     async fn plan(&self, request: Request<PlanRequest>) -> Result<Response<PlanResponse>, Status> {
-        let result = self.planner.plan(request.get_ref()).await;
+        let result = service::Planner::plan(&*self.planner, request.into_inner()).await;
         metrics::record(
             "plan",
             result.as_ref().ok().and_then(|r| r.usage.as_ref()),
             result.is_ok(),
         );
-        Ok(Response::new(result.map_err(ServiceError::from)?))
+        Ok(Response::new(result?))
     }
 
     async fn label_rooms(
         &self,
         request: Request<LabelRoomsRequest>,
     ) -> Result<Response<LabelRoomsResponse>, Status> {
-        let result = self.planner.label_rooms(request.get_ref()).await;
+        let result = service::Planner::label_rooms(&*self.planner, request.into_inner()).await;
         let usage = result.as_ref().ok().and_then(|r| r.usage.as_ref());
         metrics::record("label_rooms", usage, result.is_ok());
-        Ok(Response::new(result.map_err(ServiceError::from)?))
+        Ok(Response::new(result?))
     }
 
     async fn judge_answer(
@@ -132,60 +115,6 @@ mod metrics {
                 u64::from(usage.attempts.saturating_sub(1)),
                 &[KeyValue::new("rpc", rpc)],
             );
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use tonic::Code;
-
-    use super::*;
-    use crate::ReplyError;
-
-    #[test]
-    fn each_error_has_one_code() {
-        let cases = [
-            (
-                PlanError::invalid("question", "empty"),
-                Code::InvalidArgument,
-            ),
-            (
-                BackendError::Timeout { attempts: 3 }.into(),
-                Code::DeadlineExceeded,
-            ),
-            (
-                BackendError::RateLimited { attempts: 3 }.into(),
-                Code::ResourceExhausted,
-            ),
-            (
-                BackendError::Rejected {
-                    status: 401,
-                    message: "bad key".into(),
-                }
-                .into(),
-                Code::FailedPrecondition,
-            ),
-            (
-                BackendError::Unavailable {
-                    attempts: 5,
-                    message: "HTTP 503".into(),
-                }
-                .into(),
-                Code::Unavailable,
-            ),
-            (
-                PlanError::NoValidReply {
-                    attempts: 3,
-                    last: ReplyError::Truncated,
-                },
-                Code::Unavailable,
-            ),
-        ];
-        for (error, code) in cases {
-            let status = Status::from(ServiceError::from(error.clone()));
-            assert_eq!(status.code(), code, "{error}");
-            assert_eq!(status.message(), error.to_string());
         }
     }
 }
