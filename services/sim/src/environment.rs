@@ -1,6 +1,6 @@
 //! Environment sessions: open a house, validate the poses an agent asks for against the ground
-//! truth before moving, and hand back what to render. The gRPC edge ([`crate::server`]) only
-//! converts messages and streams the frames.
+//! truth before moving, and hand back what to render. [`crate::service`] decodes the requests
+//! and streams the frames.
 
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
@@ -16,14 +16,14 @@ use crate::{SimConfig, SimError};
 
 /// Which house a session explores.
 #[derive(Debug, Clone, PartialEq)]
-pub enum Scene {
+pub(crate) enum Scene {
     Seed(u64),
     Json(String),
 }
 
 /// Everything the environment service answers with an error, naming the field or id at fault.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum EnvironmentError {
+pub(crate) enum EnvironmentError {
     #[error("{0}")]
     Invalid(#[from] SimError),
     #[error("{field}: pose ({x:.2}, {y:.2}) {reason}")]
@@ -54,7 +54,7 @@ pub enum EnvironmentError {
 
 impl EnvironmentError {
     /// A bad request field.
-    pub fn request(field: &str, reason: impl Into<String>) -> Self {
+    pub(crate) fn request(field: &str, reason: impl Into<String>) -> Self {
         Self::Request {
             field: field.into(),
             reason: reason.into(),
@@ -64,9 +64,9 @@ impl EnvironmentError {
 
 /// A house with its renderer, shared by the sessions in it.
 #[derive(Debug)]
-pub struct World {
-    pub house: House,
-    pub renderer: Renderer,
+pub(crate) struct World {
+    pub(crate) house: House,
+    pub(crate) renderer: Renderer,
 }
 
 #[derive(Debug)]
@@ -79,17 +79,17 @@ struct Session {
 /// Frames to render for one call: the poses in order, the first frame's session index, and the
 /// ground-truth distance travelled up to and including each pose.
 #[derive(Debug)]
-pub struct RenderJob {
-    pub session_id: String,
-    pub world: Arc<World>,
-    pub first_frame: u64,
-    pub poses: Vec<BasePose>,
-    pub distance_m: Vec<f64>,
+pub(crate) struct RenderJob {
+    pub(crate) session_id: String,
+    pub(crate) world: Arc<World>,
+    pub(crate) first_frame: u64,
+    pub(crate) poses: Vec<BasePose>,
+    pub(crate) distance_m: Vec<f64>,
 }
 
 /// Every open session of one server.
 #[derive(Debug)]
-pub struct Environments {
+pub(crate) struct Sessions {
     config: SimConfig,
     sessions: SessionStore<Session>,
     next_id: Mutex<u64>,
@@ -98,8 +98,8 @@ pub struct Environments {
 /// Spacing of collision checks along a step between poses, metres.
 const SEGMENT_CHECK_M: f32 = 0.05;
 
-impl Environments {
-    pub fn new(config: SimConfig) -> Self {
+impl Sessions {
+    pub(crate) fn new(config: SimConfig) -> Self {
         let limits = SessionLimits {
             max_sessions: config.max_sessions,
             idle_expiry: Duration::from_secs(config.idle_expiry_s),
@@ -111,13 +111,13 @@ impl Environments {
         }
     }
 
-    pub fn config(&self) -> &SimConfig {
+    pub(crate) fn config(&self) -> &SimConfig {
         &self.config
     }
 
     /// Opens (or reopens) a session in `scene` at `start` (or the house's first coverage
     /// viewpoint) and plans the look-around turn.
-    pub fn reset(
+    pub(crate) fn reset(
         &self,
         scene: Scene,
         start: Option<BasePose>,
@@ -181,7 +181,7 @@ impl Environments {
 
     /// Validates every pose (inside the house, clear of walls and furniture, and reachable by
     /// a straight step from the one before) and only then moves the session to the last.
-    pub fn execute(
+    pub(crate) fn execute(
         &self,
         session_id: &str,
         poses: &[Result<BasePose, SimError>],
@@ -235,14 +235,8 @@ impl Environments {
         })
     }
 
-    pub fn close(&self, session_id: &str) -> Result<(), EnvironmentError> {
+    pub(crate) fn close(&self, session_id: &str) -> Result<(), EnvironmentError> {
         Ok(self.sessions.remove(session_id)?)
-    }
-
-    /// The current base pose of a session.
-    pub fn pose(&self, session_id: &str) -> Option<BasePose> {
-        let session = self.sessions.get(session_id).ok()?;
-        Some(lock(&session).pose)
     }
 
     fn check_pose(

@@ -24,8 +24,8 @@
 //!   [`bench_renderer`] (frames per second).
 //!
 //! Entry types for the service: [`SimConfig`] (the `[sim]` table), [`Environments`] (every
-//! session without gRPC: [`Environments::reset`] and [`Environments::execute`] validate and
-//! return the [`RenderJob`] to stream) and [`SimGrpc`], the gRPC edge.
+//! session in-process, the [`grapheqa_proto::service::Environment`] that validates poses
+//! before moving and streams the frames) and [`SimGrpc`], the gRPC edge over it.
 
 mod bench;
 mod camera;
@@ -41,6 +41,7 @@ mod noise;
 mod questions;
 mod render;
 mod server;
+mod service;
 
 pub use bench::{BenchRow, bench_renderer};
 pub use camera::{BasePose, CameraConfig, Intrinsics};
@@ -49,7 +50,6 @@ pub use dataset::{
     DatasetError, EqaQuestion, StartPose, read_questions, read_start_poses, write_questions,
     write_start_poses,
 };
-pub use environment::{EnvironmentError, Environments, RenderJob, Scene, World};
 pub use freespace::FreeSpace;
 pub use generate::HouseConfig;
 pub use house::{
@@ -61,6 +61,7 @@ pub use noise::SensorNoiseConfig;
 pub use questions::{HouseQuestions, QuestionConfig, generate_questions};
 pub use render::{CEILING_ID, FLOOR_ID, Frame, Renderer, WALL_ID};
 pub use server::SimGrpc;
+pub use service::Environments;
 
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};

@@ -1,0 +1,327 @@
+//! The simulator as an in-process [`Environment`]: decodes the requests, runs the session
+//! steps of [`crate::environment`] off the async runtime (house generation and pose checks are
+//! CPU-bound) and streams the frames rendered along the poses. The gRPC edge
+//! ([`crate::server`]) only turns the [`ServiceError`]s into statuses.
+
+use std::sync::Arc;
+
+use grapheqa_proto::v1::{
+    CloseEnvironmentSessionRequest, ExecuteRequest, ExecuteResponse, ResetRequest, ResetResponse,
+    SceneSpec, SensorFrame, scene_spec,
+};
+use grapheqa_proto::{
+    ErrorCode, ServiceError,
+    service::{self, Environment, ServiceStream},
+};
+use tokio::sync::mpsc;
+use tokio_stream::{StreamExt as _, wrappers::ReceiverStream};
+
+use crate::camera::BasePose;
+use crate::environment::{EnvironmentError, RenderJob, Scene, Sessions};
+use crate::{SimConfig, SimError};
+
+/// Every environment session of one simulator, in-process. Cloning shares them.
+#[derive(Debug, Clone)]
+pub struct Environments {
+    sessions: Arc<Sessions>,
+}
+
+impl Environments {
+    pub fn new(config: SimConfig) -> Self {
+        Self {
+            sessions: Arc::new(Sessions::new(config)),
+        }
+    }
+}
+
+/// The one mapping from environment errors to the service error model (and so to gRPC codes).
+impl From<EnvironmentError> for ServiceError {
+    fn from(error: EnvironmentError) -> Self {
+        let message = error.to_string();
+        match error {
+            EnvironmentError::Session(error) => error.into(),
+            EnvironmentError::PoseRefused { index, .. } => {
+                ServiceError::pose_refused(index, message)
+            }
+            EnvironmentError::Blocked { field, .. } => ServiceError::invalid_field(field, message),
+            EnvironmentError::TooManyPoses { .. } => ServiceError::invalid_field("poses", message),
+            EnvironmentError::Invalid(SimError::InvalidPose { field, .. }) => {
+                ServiceError::invalid_field(field, message)
+            }
+            EnvironmentError::Invalid(_) => ServiceError::new(ErrorCode::InvalidArgument, message),
+            EnvironmentError::Request { field, .. } => ServiceError::invalid_field(field, message),
+            EnvironmentError::Internal(_) => ServiceError::internal(message),
+        }
+    }
+}
+
+/// The house a `Reset` asks for.
+fn scene(spec: Option<SceneSpec>) -> Result<Scene, EnvironmentError> {
+    let spec = spec.ok_or_else(|| EnvironmentError::request("scene", "is missing"))?;
+    if spec.floor != 0 {
+        return Err(EnvironmentError::request(
+            "scene.floor",
+            format!("is {}: simulator houses have one floor (0)", spec.floor),
+        ));
+    }
+    match spec.scene {
+        Some(scene_spec::Scene::HouseSeed(seed)) => Ok(Scene::Seed(seed)),
+        Some(scene_spec::Scene::HouseJson(json)) => Ok(Scene::Json(json)),
+        Some(scene_spec::Scene::SceneId(id)) => Err(EnvironmentError::request(
+            "scene.scene_id",
+            format!("{id:?}: the simulator has no named scenes; use house_seed or house_json"),
+        )),
+        None => Err(EnvironmentError::request("scene.scene", "is missing")),
+    }
+}
+
+/// Runs `work` on a blocking thread.
+async fn blocking<T: Send + 'static>(
+    what: &str,
+    work: impl FnOnce() -> Result<T, EnvironmentError> + Send + 'static,
+) -> Result<T, EnvironmentError> {
+    tokio::task::spawn_blocking(work)
+        .await
+        .map_err(|e| EnvironmentError::Internal(format!("{what} task failed: {e}")))?
+}
+
+/// Frames buffered ahead of a slow client.
+const FRAMES_IN_FLIGHT: usize = 2;
+
+/// Renders `job`'s poses on a blocking thread and streams them as `make(frame, distance)`.
+fn stream<T: Send + 'static>(
+    job: RenderJob,
+    config: &SimConfig,
+    make: impl Fn(&str, SensorFrame, f64) -> T + Send + 'static,
+) -> ServiceStream<T> {
+    let (sender, receiver) = mpsc::channel::<T>(FRAMES_IN_FLIGHT);
+    let noise = config.noise.clone();
+    let period_ns = i64::try_from(config.frame_period_ms)
+        .unwrap_or(i64::MAX / 1_000_000)
+        .saturating_mul(1_000_000);
+    tokio::task::spawn_blocking(move || {
+        for (k, (pose, distance)) in job.poses.iter().zip(&job.distance_m).enumerate() {
+            let index = job.first_frame + k as u64;
+            let mut frame = job.world.renderer.render(*pose);
+            noise.apply(&mut frame, index);
+            let timestamp = i64::try_from(index)
+                .unwrap_or(i64::MAX)
+                .saturating_mul(period_ns);
+            let message = make(&job.session_id, frame.to_proto(index, timestamp), *distance);
+            // The caller went away: stop rendering.
+            if sender.blocking_send(message).is_err() {
+                break;
+            }
+        }
+    });
+    Box::pin(ReceiverStream::new(receiver).map(Ok))
+}
+
+/// The requests as the session calls, every failure an [`EnvironmentError`].
+impl Environments {
+    /// Opens the session and plans the look-around turn.
+    async fn reset_job(&self, request: ResetRequest) -> Result<RenderJob, EnvironmentError> {
+        let scene = scene(request.scene)?;
+        let start = request
+            .start_pose
+            .as_ref()
+            .map(|p| BasePose::from_proto(Some(p), "start_pose"))
+            .transpose()?;
+        let session_id = (!request.session_id.is_empty()).then_some(request.session_id);
+        let sessions = self.sessions.clone();
+        let look = request.look_around_frames;
+        blocking("reset", move || {
+            sessions.reset(scene, start, look, session_id)
+        })
+        .await
+    }
+
+    /// Checks the poses and moves the session.
+    async fn execute_job(&self, request: ExecuteRequest) -> Result<RenderJob, EnvironmentError> {
+        if request.session_id.is_empty() {
+            return Err(EnvironmentError::request("session_id", "is empty"));
+        }
+        let poses: Vec<_> = request
+            .poses
+            .iter()
+            .enumerate()
+            .map(|(i, p)| BasePose::from_proto(Some(p), &format!("poses[{i}]")))
+            .collect();
+        let sessions = self.sessions.clone();
+        blocking("execute", move || {
+            sessions.execute(&request.session_id, &poses)
+        })
+        .await
+    }
+}
+
+#[service::async_trait]
+impl Environment for Environments {
+    async fn reset(
+        &self,
+        request: ResetRequest,
+    ) -> Result<ServiceStream<ResetResponse>, ServiceError> {
+        let job = self.reset_job(request).await?;
+        Ok(stream(job, self.sessions.config(), |id, frame, _| {
+            ResetResponse {
+                session_id: id.to_owned(),
+                frame: Some(frame),
+            }
+        }))
+    }
+
+    async fn execute(
+        &self,
+        request: ExecuteRequest,
+    ) -> Result<ServiceStream<ExecuteResponse>, ServiceError> {
+        let job = self.execute_job(request).await?;
+        Ok(stream(
+            job,
+            self.sessions.config(),
+            |_, frame, distance_m| ExecuteResponse {
+                frame: Some(frame),
+                distance_m,
+            },
+        ))
+    }
+
+    async fn close_environment_session(
+        &self,
+        request: CloseEnvironmentSessionRequest,
+    ) -> Result<(), ServiceError> {
+        Ok(self.sessions.close(&request.session_id)?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, reason = "a failed step fails the test")]
+
+    use grapheqa_proto::ErrorDetail;
+    use grapheqa_proto::v1::Pose2D;
+
+    use super::*;
+    use crate::{CameraConfig, House, StructureKind};
+
+    fn config() -> SimConfig {
+        SimConfig {
+            // Small frames keep the debug build quick; the checks do not depend on the size.
+            camera: CameraConfig {
+                width: 48,
+                height: 36,
+                ..CameraConfig::default()
+            },
+            ..SimConfig::default()
+        }
+    }
+
+    fn pose(p: BasePose) -> Pose2D {
+        p.into()
+    }
+
+    async fn collect<T>(mut frames: ServiceStream<T>) -> Vec<T> {
+        let mut out = Vec::new();
+        while let Some(item) = frames.next().await {
+            out.push(item.unwrap());
+        }
+        out
+    }
+
+    async fn execute(
+        environment: &dyn Environment,
+        session_id: &str,
+        poses: Vec<Pose2D>,
+    ) -> Result<Vec<ExecuteResponse>, ServiceError> {
+        let request = ExecuteRequest {
+            session_id: session_id.into(),
+            poses,
+        };
+        Ok(collect(environment.execute(request).await?).await)
+    }
+
+    #[tokio::test]
+    async fn the_service_trait_streams_frames_refuses_poses_typed_and_knows_its_sessions() {
+        let environments = Environments::new(config());
+        let environment: &dyn Environment = &environments;
+        let house = House::generate_with(3, &config().house);
+        let route = house.coverage_route();
+
+        let reset = ResetRequest {
+            scene: Some(SceneSpec {
+                scene: Some(scene_spec::Scene::HouseSeed(3)),
+                floor: 0,
+            }),
+            look_around_frames: 4,
+            ..ResetRequest::default()
+        };
+        let frames = collect(environment.reset(reset).await.unwrap()).await;
+        assert_eq!(frames.len(), 4);
+        let id = frames[0].session_id.clone();
+        let poses: Vec<Pose2D> = frames
+            .iter()
+            .map(|m| m.frame.as_ref().unwrap().agent_pose.unwrap())
+            .collect();
+        for (k, (message, at)) in frames.iter().zip(&poses).enumerate() {
+            assert_eq!(message.session_id, id);
+            assert_eq!(message.frame.as_ref().unwrap().index, k as u64);
+            // A turn in place at the first viewpoint.
+            assert!((at.x - f64::from(route[0].x)).abs() < 1e-5, "{at:?}");
+            assert!((at.y - f64::from(route[0].y)).abs() < 1e-5, "{at:?}");
+        }
+        assert!((poses[1].yaw_rad - poses[0].yaw_rad).abs() > 1.0);
+
+        // Two reachable poses, then one in an inside wall: refused as poses[2], typed.
+        let (lo, hi) = house.bounds_xy();
+        let wall = house
+            .structure
+            .iter()
+            .filter(|s| s.kind == StructureKind::Wall)
+            .map(|s| s.part.bounds.centre())
+            .find(|c| c.x > lo.x + 0.5 && c.x < hi.x - 0.5 && c.y > lo.y + 0.5 && c.y < hi.y - 0.5)
+            .unwrap();
+        let into_wall = vec![
+            pose(route[1]),
+            pose(route[2]),
+            pose(BasePose::new(wall.x, wall.y, 0.0)),
+        ];
+        let error = execute(environment, &id, into_wall).await.unwrap_err();
+        assert_eq!(error.code(), ErrorCode::InvalidArgument);
+        assert_eq!(error.detail(), Some(&ErrorDetail::PoseRefused { index: 2 }));
+        assert!(error.message().contains("collides"), "{error}");
+        let outside = vec![pose(BasePose::new(lo.x - 2.0, lo.y - 2.0, 0.0))];
+        let error = execute(environment, &id, outside).await.unwrap_err();
+        assert_eq!(error.refused_pose(), Some(0));
+        assert!(error.message().contains("outside the house"), "{error}");
+
+        // Nothing moved: from the start, staying put costs nothing, and the frame count goes
+        // on from the look-around.
+        let stay = execute(environment, &id, vec![pose(route[0])])
+            .await
+            .unwrap();
+        assert_eq!(stay[0].distance_m, 0.0);
+        assert_eq!(stay[0].frame.as_ref().unwrap().index, 4);
+
+        let unknown = execute(environment, "never-opened", vec![pose(route[0])])
+            .await
+            .unwrap_err();
+        assert_eq!(unknown.code(), ErrorCode::NotFound);
+        assert_eq!(
+            unknown.detail(),
+            Some(&ErrorDetail::SessionNotFound {
+                session_id: "never-opened".into()
+            })
+        );
+        let close = |session_id: &str| CloseEnvironmentSessionRequest {
+            session_id: session_id.into(),
+        };
+        environment
+            .close_environment_session(close(&id))
+            .await
+            .unwrap();
+        let closed = environment
+            .close_environment_session(close(&id))
+            .await
+            .unwrap_err();
+        assert_eq!(closed.code(), ErrorCode::NotFound);
+    }
+}
