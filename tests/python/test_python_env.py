@@ -11,6 +11,8 @@ import subprocess
 import grpc
 import numpy as np
 import pytest
+from google.rpc import error_details_pb2
+from grpc_status import rpc_status
 
 from grapheqa._proto.grapheqa.v1 import environment_pb2, environment_pb2_grpc, geometry_pb2
 from grapheqa.env import (
@@ -349,3 +351,60 @@ def test_served_requests_are_validated(walker):
     with pytest.raises(grpc.RpcError) as dup:
         list(walker.Reset(environment_pb2.ResetRequest(session_id="dup"), timeout=10))
     assert dup.value.code() == grpc.StatusCode.FAILED_PRECONDITION
+
+
+class HabitatCorridor:
+    """A test environment that refuses poses with the Habitat bridge's own check: navigable
+    where Habitat's x (ours too) is within [0, 10]."""
+
+    def reset(self, spec):
+        yield small_frame()
+
+    def execute(self, poses):
+        habitat.check_navigable(poses, 0.0, lambda position: 0.0 <= position[0] <= 10.0)
+        for p in poses:
+            yield small_frame(p)
+
+
+def refusal(error: grpc.RpcError) -> error_details_pb2.ErrorInfo:
+    """The one ErrorInfo of a failed call's status details, read by grpc's standard reader."""
+    status = rpc_status.from_call(error)
+    assert status is not None, "no grpc-status-details-bin"
+    assert status.code == error.code().value[0] and status.message == error.details()
+    assert len(status.details) == 1
+    info = error_details_pb2.ErrorInfo()
+    assert status.details[0].Unpack(info)
+    return info
+
+
+@pytest.mark.parametrize(
+    "poses, index, words",
+    [
+        ([geometry_pb2.Pose2D(x=1.0), geometry_pb2.Pose2D(x=4.0), geometry_pb2.Pose2D(x=12.0)], 2, "not navigable"),
+        ([geometry_pb2.Pose2D(x=1.0), geometry_pb2.Pose2D(x=math.inf)], 1, "not finite"),
+    ],
+)
+def test_a_refused_pose_carries_its_index_as_a_typed_detail(poses, index, words):
+    with serve(HabitatCorridor, "127.0.0.1:0") as server, grpc.insecure_channel(
+        f"127.0.0.1:{server.port}", options=OPTIONS
+    ) as channel:
+        stub = environment_pb2_grpc.EnvironmentServiceStub(channel)
+        list(stub.Reset(environment_pb2.ResetRequest(session_id="s"), timeout=10))
+        with pytest.raises(grpc.RpcError) as refused:
+            list(stub.Execute(environment_pb2.ExecuteRequest(session_id="s", poses=poses), timeout=10))
+        assert refused.value.code() == grpc.StatusCode.INVALID_ARGUMENT
+        assert refused.value.details().startswith(f"poses[{index}]: ") and words in refused.value.details()
+        # What proto/src/error.rs reads as ErrorDetail::PoseRefused { index }.
+        info = refusal(refused.value)
+        assert (info.domain, info.reason, dict(info.metadata)) == ("grapheqa.v1", "POSE_REFUSED", {"index": str(index)})
+        # Refused before moving: the next walk starts from the reset pose, frames go on from 1.
+        ok = list(stub.Execute(environment_pb2.ExecuteRequest(session_id="s", poses=[geometry_pb2.Pose2D(x=3.0)]), timeout=10))
+        assert [(e.frame.index, e.distance_m) for e in ok] == [(1, pytest.approx(3.0))]
+
+
+def test_other_bad_requests_carry_no_pose_detail(walker):
+    list(walker.Reset(environment_pb2.ResetRequest(session_id="s"), timeout=10))
+    with pytest.raises(grpc.RpcError) as blocked:
+        list(walker.Execute(environment_pb2.ExecuteRequest(session_id="s", poses=[geometry_pb2.Pose2D(x=11.0)]), timeout=10))
+    assert blocked.value.code() == grpc.StatusCode.INVALID_ARGUMENT
+    assert rpc_status.from_call(blocked.value) is None

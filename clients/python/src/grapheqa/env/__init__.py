@@ -12,6 +12,7 @@ from grapheqa.env.server import (
     FailedPrecondition,
     InvalidArgument,
     NotFound,
+    PoseRefused,
     ResetSpec,
     serve,
 )
@@ -28,6 +29,7 @@ __all__ = [
     "InvalidArgument",
     "NotFound",
     "Pose2D",
+    "PoseRefused",
     "ReplayEnvironment",
     "ResetSpec",
     "id_colour",

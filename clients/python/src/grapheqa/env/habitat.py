@@ -15,12 +15,12 @@ from __future__ import annotations
 import csv
 import math
 import pathlib
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Callable, Iterable, Iterator, Mapping
 
 import numpy as np
 
 from grapheqa.env.frame import Frame, Intrinsics, Pose2D, pose_matrix, quaternion_to_rotation
-from grapheqa.env.server import FailedPrecondition, InvalidArgument, NotFound, ResetSpec
+from grapheqa.env.server import FailedPrecondition, InvalidArgument, NotFound, PoseRefused, ResetSpec
 
 #: The paper's sensor setup (appendix): 640x480, HFOV 120 degrees, 1.5 m up, tilted 30 down.
 WIDTH_PX = 640
@@ -99,6 +99,17 @@ def instance_image(semantic: np.ndarray, labels: Mapping[int, str]) -> np.ndarra
     return np.where(np.isin(ids, known), ids, np.uint32(0))
 
 
+def check_navigable(
+    poses: Iterable[Pose2D], floor_height_m: float, is_navigable: Callable[[np.ndarray], bool]
+) -> None:
+    """Refuses the first pose whose Habitat position on the floor is not navigable (habitat-sim's
+    `pathfinder.is_navigable`), before anything moves."""
+    for i, pose in enumerate(poses):
+        position, _ = habitat_from_base_pose(pose, floor_height_m)
+        if not is_navigable(position):
+            raise PoseRefused(i, f"({pose.x:.2f}, {pose.y:.2f}) is not navigable")
+
+
 def read_start_poses(path: pathlib.Path | str) -> dict[str, Pose2D]:
     """`scene_init_poses.csv` (scene_floor,init_x,init_y,init_z,init_angle; Habitat frame) as
     base poses keyed by scene_floor."""
@@ -168,10 +179,7 @@ class HabitatEnvironment:
     def execute(self, poses: list[Pose2D]) -> Iterator[Frame]:
         if self._sim is None:
             raise FailedPrecondition("no scene loaded: reset first")
-        for i, pose in enumerate(poses):
-            position, _ = habitat_from_base_pose(pose, self._floor_height_m)
-            if not self._sim.pathfinder.is_navigable(position):
-                raise InvalidArgument(f"poses[{i}]: ({pose.x:.2f}, {pose.y:.2f}) is not navigable")
+        check_navigable(poses, self._floor_height_m, self._sim.pathfinder.is_navigable)
         for pose in poses:
             yield self._observe(pose)
 

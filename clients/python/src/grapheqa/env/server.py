@@ -4,7 +4,9 @@ The package owns what every environment needs the same way: session ids, frame i
 distances travelled, streaming, encoding and validating frames, and the status codes. Bad
 requests are INVALID_ARGUMENT naming the field; unknown sessions NOT_FOUND; a frame the
 environment built wrongly is INTERNAL naming the field (the environment's bug, not the
-caller's).
+caller's). A refused pose also carries the typed detail the Rust services read: a
+`google.rpc.ErrorInfo` (domain `grapheqa.v1`, reason `POSE_REFUSED`, metadata `index`) in the
+status details (`grpc-status-details-bin`), so the orchestrator walks the poses before it.
 """
 
 from __future__ import annotations
@@ -20,6 +22,8 @@ from concurrent import futures
 from typing import Protocol, Union
 
 import grpc
+from google.protobuf import any_pb2
+from google.rpc import error_details_pb2, status_pb2
 
 from grapheqa._proto.grapheqa.v1 import environment_pb2, environment_pb2_grpc
 from grapheqa.env.frame import Frame, FrameError, Pose2D
@@ -31,6 +35,15 @@ log = logging.getLogger(__name__)
 class InvalidArgument(ValueError):
     """Raise from `reset`/`execute` for a request the environment refuses (e.g. a pose in a
     wall, an unknown scene)."""
+
+
+class PoseRefused(InvalidArgument):
+    """Raise from `execute`, before moving, for `poses[index]` the environment cannot walk to
+    (and so the poses after it); `reason` says why."""
+
+    def __init__(self, index: int, reason: str) -> None:
+        super().__init__(f"poses[{index}]: {reason}")
+        self.index = index
 
 
 class NotFound(LookupError):
@@ -127,7 +140,7 @@ class EnvironmentService(environment_pb2_grpc.EnvironmentServiceServicer):
             poses = []
             for i, p in enumerate(request.poses):
                 if not all(math.isfinite(v) for v in (p.x, p.y, p.yaw_rad)):
-                    raise InvalidArgument(f"poses[{i}]: not finite ({p.x}, {p.y}, {p.yaw_rad})")
+                    raise PoseRefused(i, f"not finite ({p.x}, {p.y}, {p.yaw_rad})")
                 poses.append(Pose2D.from_proto(p))
             with session.lock:
                 frames = session.env.execute(poses)
@@ -175,6 +188,11 @@ class _status:
             return False
         if isinstance(error, FrameError):
             code, message = grpc.StatusCode.INTERNAL, f"the environment's frame: {error}"
+        elif isinstance(error, PoseRefused):
+            code, message = grpc.StatusCode.INVALID_ARGUMENT, str(error)
+            self.context.set_trailing_metadata(
+                pose_refused_trailer(code, message, error.index)
+            )
         elif isinstance(error, InvalidArgument):
             code, message = grpc.StatusCode.INVALID_ARGUMENT, str(error)
         elif isinstance(error, NotFound):
@@ -188,6 +206,27 @@ class _status:
             return False
         self.context.abort(code, message)
         return False
+
+
+#: The `google.rpc.ErrorInfo.domain` of the typed details (`grapheqa_proto::ERROR_DOMAIN`).
+ERROR_DOMAIN = "grapheqa.v1"
+#: The trailing metadata key of the status details (the gRPC convention).
+STATUS_DETAILS_KEY = "grpc-status-details-bin"
+
+
+def pose_refused_trailer(
+    code: grpc.StatusCode, message: str, index: int
+) -> tuple[tuple[str, bytes], ...]:
+    """The trailing metadata that says `poses[index]` is refused, as the Rust side encodes it
+    (`ErrorDetail::PoseRefused` in proto/src/error.rs): a `google.rpc.Status` with the call's
+    code and message and one `ErrorInfo` detail."""
+    info = error_details_pb2.ErrorInfo(
+        reason="POSE_REFUSED", domain=ERROR_DOMAIN, metadata={"index": str(index)}
+    )
+    detail = any_pb2.Any()
+    detail.Pack(info)
+    status = status_pb2.Status(code=code.value[0], message=message, details=[detail])
+    return ((STATUS_DETAILS_KEY, status.SerializeToString()),)
 
 
 def _reset_spec(request: environment_pb2.ResetRequest) -> ResetSpec:
