@@ -67,9 +67,10 @@ class EnvironmentServiceServicer:
 
     def Execute(self, request, context):
         """Moves the agent through `poses` and streams the frames rendered along them. Poses that
-        collide with geometry or leave the scene are refused with INVALID_ARGUMENT before moving;
-        the message starts with `poses[i]`, the first refused pose, so a caller can walk the
-        poses before it.
+        collide with geometry or leave the scene are refused with INVALID_ARGUMENT before moving.
+        The first refused pose `i` is a typed detail: the status details
+        (`grpc-status-details-bin`) hold a `google.rpc.ErrorInfo` with domain `grapheqa.v1`, reason
+        `POSE_REFUSED` and metadata `index` = i, so a caller can walk the poses before it.
         """
         context.set_code(grpc.StatusCode.UNIMPLEMENTED)
         context.set_details('Method not implemented!')
