@@ -23,7 +23,7 @@ from grapheqa import (
     StepStarted,
     TrajectoryExecuted,
 )
-from grapheqa.env import InvalidArgument, ReplayEnvironment, serve
+from grapheqa.env import InvalidArgument, PoseRefused, ReplayEnvironment, serve
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("GRAPHEQA_BIN", str(ROOT / "target" / "debug" / "grapheqa"))
@@ -185,6 +185,31 @@ def test_an_episode_runs_on_frames_replayed_from_python(stack, recording):
     maps = [e for e in result.events if isinstance(e, MapUpdated)]
     assert maps[0].objects > 0
     assert math.isfinite(result.trajectory_length_m)
+
+
+class StopsShort(CountingReplay):
+    """Refuses every pose after the second of a walk, as an obstacle the map does not show."""
+
+    refusals = 0
+
+    def execute(self, poses):
+        if len(poses) > 2:
+            self.refusals += 1
+            raise PoseRefused(2, "an obstacle the map does not show")
+        yield from super().execute(poses)
+
+
+def test_the_orchestrator_walks_up_to_a_pose_python_refuses(stack, recording):
+    # The refusal reaches Rust as a typed detail (not text), so the episode walks the poses
+    # before it instead of failing at the environment stage.
+    replay = StopsShort(recording)
+    with serve(replay, "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
+        result = client.ask(QUESTION, choices=CHOICES, scene_id="recording", environment=server.address, max_steps=3)
+    assert_episode_grammar(list(result.events))
+    walks = [e for e in result.events if isinstance(e, TrajectoryExecuted)]
+    assert replay.refusals > 0 and walks
+    assert all(w.frames <= 2 for w in walks)
+    assert sum(w.frames for w in walks) == replay.served_execute
 
 
 def make_certificates(out: pathlib.Path) -> dict[str, pathlib.Path]:
