@@ -18,7 +18,7 @@ use tracing::Instrument as _;
 
 use crate::{
     LoopConfig, OrchestratorConfig,
-    episode::{Episode, EventSink},
+    episode::{Episode, EventSink, Services},
     record::RecordWriter,
     registry::{Registry, check_episode_id},
     upstream::{Upstream, UrlError},
@@ -117,13 +117,23 @@ impl Orchestrator {
             &config.deadlines,
             config.server.max_message_bytes,
         )?;
-        Ok(Self {
+        Ok(Self::on(config, upstream))
+    }
+
+    /// An orchestrator whose episodes call `services` (in-process libraries, fakes) instead of
+    /// the configured URLs; a request naming an environment address is refused.
+    pub fn with_services(config: OrchestratorConfig, services: Services) -> Self {
+        Self::on(config, Upstream::fixed(services))
+    }
+
+    fn on(config: OrchestratorConfig, upstream: Upstream) -> Self {
+        Self {
             registry: Arc::new(Registry::new(config.max_kept_episodes)),
             running: Arc::new(Semaphore::new(config.max_running_episodes)),
             next_id: AtomicU64::new(0),
             upstream,
             config,
-        })
+        }
     }
 
     pub fn registry(&self) -> &Registry {
@@ -328,6 +338,74 @@ mod tests {
         // Nothing was started or recorded.
         assert!(orchestrator.registry().list().is_empty());
         assert_eq!(std::fs::read_dir(records.path()).unwrap().count(), 0);
+    }
+
+    /// An orchestrator on the episode fakes, whose planner never answers: every episode
+    /// waits in its first `Plan` call.
+    fn on_fakes(records: &std::path::Path) -> (Orchestrator, crate::episode::tests::fakes::Shared) {
+        let (services, log) =
+            crate::episode::tests::fakes::services(Default::default(), Vec::new(), None);
+        let config = OrchestratorConfig {
+            record_dir: records.to_owned(),
+            ..OrchestratorConfig::default()
+        };
+        (Orchestrator::with_services(config, services), log)
+    }
+
+    /// Polls `done` until it holds; a bounded wait so a regression fails instead of hanging.
+    async fn eventually(what: &str, done: impl Fn() -> bool) {
+        let waited = tokio::time::timeout(std::time::Duration::from_secs(20), async {
+            while !done() {
+                tokio::time::sleep(std::time::Duration::from_millis(10)).await;
+            }
+        })
+        .await;
+        assert!(waited.is_ok(), "timed out waiting for {what}");
+    }
+
+    #[tokio::test]
+    async fn a_client_that_drops_its_stream_cancels_the_episode_and_frees_its_sessions() {
+        let records = tempfile::tempdir().unwrap();
+        let (orchestrator, log) = on_fakes(records.path());
+        let (id, events) = orchestrator.run_episode(valid()).await.unwrap();
+        eventually("the first Plan call", || {
+            !log.lock().unwrap().plans.is_empty()
+        })
+        .await;
+        drop(events);
+
+        let state = || orchestrator.registry().get(&id).map(|r| r.state());
+        eventually("the cancelled state", || {
+            state() == Some(EpisodeState::Cancelled)
+        })
+        .await;
+        assert_eq!(
+            log.lock().unwrap().freed,
+            ["mapping", "memory", "environment"]
+        );
+        let summary: serde_json::Value = serde_json::from_slice(
+            &std::fs::read(records.path().join(&id).join("result.json")).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(summary["state"], "EPISODE_STATE_CANCELLED");
+        assert!(summary["failure"].is_null());
+    }
+
+    #[tokio::test]
+    async fn given_services_refuse_an_environment_address() {
+        let records = tempfile::tempdir().unwrap();
+        let (orchestrator, _) = on_fakes(records.path());
+        let mut request = valid();
+        request.environment = Some(EnvironmentTarget {
+            address: "http://robot:50054".into(),
+            ..Default::default()
+        });
+        let error = orchestrator.run_episode(request).await.unwrap_err();
+        assert!(
+            matches!(&error, RunError::InvalidArgument(m) if m.starts_with("environment.address")),
+            "{error}"
+        );
+        assert!(orchestrator.registry().list().is_empty());
     }
 
     #[test]

@@ -1,5 +1,5 @@
-//! The gRPC clients of the services the orchestrator calls, with the project's message limits,
-//! the configured deadlines and the client credentials.
+//! The services the orchestrator calls: gRPC clients with the project's message limits, the
+//! configured deadlines and the client credentials, or services handed in whole.
 
 use std::time::Duration;
 
@@ -25,12 +25,20 @@ pub struct UrlError {
     pub reason: String,
 }
 
-/// The gRPC clients of mapping, memory and planner, and of the default environment, with
-/// their deadlines; the token and trace context go on every call (see
-/// [`grapheqa_runtime::client`]). Cloning is cheap (channels are shared).
+/// The services episodes call: gRPC clients of mapping, memory and planner and of the default
+/// environment (with their deadlines; the token and trace context go on every call, see
+/// [`grapheqa_runtime::client`]), or services handed in whole (in-process libraries, fakes).
+/// Cloning is cheap (channels are shared).
 #[derive(Clone)]
 pub(crate) struct Upstream {
     services: Services,
+    /// How to reach an environment a request names by address; none for handed-in services.
+    dialer: Option<Dialer>,
+}
+
+/// What dialling a request's environment address needs.
+#[derive(Clone)]
+struct Dialer {
     security: ClientSecurity,
     credentials: CallCredentials,
     deadlines: CallDeadlines,
@@ -39,10 +47,13 @@ pub(crate) struct Upstream {
 
 impl std::fmt::Debug for Upstream {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Upstream")
-            .field("tls", &self.security.ca_path.is_some())
-            .field("credentials", &self.credentials)
-            .finish_non_exhaustive()
+        let mut debug = f.debug_struct("Upstream");
+        if let Some(dialer) = &self.dialer {
+            debug
+                .field("tls", &dialer.security.ca_path.is_some())
+                .field("credentials", &dialer.credentials);
+        }
+        debug.finish_non_exhaustive()
     }
 }
 
@@ -115,23 +126,44 @@ impl Upstream {
         };
         Ok(Self {
             services,
-            security: security.clone(),
-            credentials,
-            deadlines: deadlines_of,
-            max_message_bytes,
+            dialer: Some(Dialer {
+                security: security.clone(),
+                credentials,
+                deadlines: deadlines_of,
+                max_message_bytes,
+            }),
         })
+    }
+
+    /// `services` for every episode; a request naming an environment address is refused.
+    pub(crate) fn fixed(services: Services) -> Self {
+        Self {
+            services,
+            dialer: None,
+        }
     }
 
     /// The services of one episode: the configured ones, with the environment at `address`
     /// (a robot or a Habitat bridge) when it is not empty.
     pub(crate) fn services(&self, address: &str) -> Result<Services, UrlError> {
         let mut services = self.services.clone();
-        if !address.is_empty() {
-            let channel = lazy_channel("environment.address", address, &self.security)?;
-            let connection =
-                Connection::new(channel, self.credentials.clone(), self.max_message_bytes);
-            services.environment = Arc::new(EnvironmentClient::new(&connection, self.deadlines));
+        if address.is_empty() {
+            return Ok(services);
         }
+        let Some(dialer) = &self.dialer else {
+            return Err(UrlError {
+                field: "environment.address".into(),
+                url: address.into(),
+                reason: "this orchestrator runs on the services it was given and dials none".into(),
+            });
+        };
+        let channel = lazy_channel("environment.address", address, &dialer.security)?;
+        let connection = Connection::new(
+            channel,
+            dialer.credentials.clone(),
+            dialer.max_message_bytes,
+        );
+        services.environment = Arc::new(EnvironmentClient::new(&connection, dialer.deadlines));
         Ok(services)
     }
 }

@@ -18,7 +18,7 @@ mod recall;
 mod sense;
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;
 
 use std::{
     collections::BTreeMap,

@@ -146,7 +146,7 @@ fn step_targets_are_the_chosen_node() {
 }
 
 /// In-memory fakes of the four services, recording what the loop sends them.
-mod fakes {
+pub(crate) mod fakes {
     use std::{
         collections::VecDeque,
         sync::{Arc, Mutex},
@@ -172,28 +172,28 @@ mod fakes {
 
     /// Everything the services were sent, in order.
     #[derive(Debug, Default)]
-    pub(super) struct Log {
-        pub(super) frames_integrated: usize,
-        pub(super) frames_remembered: usize,
-        pub(super) graph_requests: Vec<GetSceneGraphRequest>,
-        pub(super) labelled: Vec<Vec<String>>,
-        pub(super) top_k_requests: Vec<TopKRequest>,
-        pub(super) plans: Vec<PlanRequest>,
-        pub(super) executed: Vec<usize>,
-        pub(super) freed: Vec<&'static str>,
+    pub(crate) struct Log {
+        pub(crate) frames_integrated: usize,
+        pub(crate) frames_remembered: usize,
+        pub(crate) graph_requests: Vec<GetSceneGraphRequest>,
+        pub(crate) labelled: Vec<Vec<String>>,
+        pub(crate) top_k_requests: Vec<TopKRequest>,
+        pub(crate) plans: Vec<PlanRequest>,
+        pub(crate) executed: Vec<usize>,
+        pub(crate) freed: Vec<&'static str>,
     }
 
-    pub(super) type Shared = Arc<Mutex<Log>>;
+    pub(crate) type Shared = Arc<Mutex<Log>>;
 
     fn log(shared: &Shared) -> std::sync::MutexGuard<'_, Log> {
         shared.lock().unwrap()
     }
 
     /// A map of one graph; paths to every frontier and object, of `poses_per_path` poses.
-    pub(super) struct FakeMapping {
-        pub(super) log: Shared,
-        pub(super) graph: SceneGraph,
-        pub(super) poses_per_path: usize,
+    pub(crate) struct FakeMapping {
+        pub(crate) log: Shared,
+        pub(crate) graph: SceneGraph,
+        pub(crate) poses_per_path: usize,
     }
 
     #[grapheqa_proto::service::async_trait]
@@ -275,8 +275,8 @@ mod fakes {
         }
     }
 
-    pub(super) struct FakeMemory {
-        pub(super) log: Shared,
+    pub(crate) struct FakeMemory {
+        pub(crate) log: Shared,
     }
 
     fn ranked(name: &str) -> ScoredFrame {
@@ -323,9 +323,9 @@ mod fakes {
 
     /// Answers with its script, one decision per `Plan`; past the script it never answers, as
     /// a model that hangs.
-    pub(super) struct FakePlanner {
-        pub(super) log: Shared,
-        pub(super) script: Mutex<VecDeque<Result<PlannerDecision, ServiceError>>>,
+    pub(crate) struct FakePlanner {
+        pub(crate) log: Shared,
+        pub(crate) script: Mutex<VecDeque<Result<PlannerDecision, ServiceError>>>,
     }
 
     #[grapheqa_proto::service::async_trait]
@@ -363,9 +363,9 @@ mod fakes {
     }
 
     /// Frames at every pose, 0.2 m apart; refuses `poses[refuse_at]` when a walk reaches it.
-    pub(super) struct FakeEnvironment {
-        pub(super) log: Shared,
-        pub(super) refuse_at: Option<usize>,
+    pub(crate) struct FakeEnvironment {
+        pub(crate) log: Shared,
+        pub(crate) refuse_at: Option<usize>,
     }
 
     fn frame(index: u64) -> SensorFrame {
@@ -424,7 +424,7 @@ mod fakes {
     }
 
     /// The four fakes over `graph`, sharing one log.
-    pub(super) fn services(
+    pub(crate) fn services(
         graph: SceneGraph,
         script: Vec<Result<PlannerDecision, ServiceError>>,
         refuse_at: Option<usize>,
