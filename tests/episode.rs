@@ -1,7 +1,8 @@
 //! The GraphEQA loop end to end: every service as its own server on a loopback port, a
 //! simulator house, the heuristic planner (a rule-based baseline), and the failure paths —
-//! planner down mid-episode, an environment refusing a path, a client cancelling — each ending
-//! the episode cleanly with its sessions freed.
+//! planner down mid-episode and an environment refusing a path — each ending the episode
+//! cleanly with its sessions freed. The loop's own cases (termination, cancellation, typed pose
+//! refusals, variants) are unit tests on fakes in the orchestrator crate.
 
 #![allow(
     clippy::unwrap_used,
@@ -264,42 +265,6 @@ async fn planner_down_mid_episode_fails_the_episode_and_frees_its_sessions() {
     assert_eq!(failed.stage, "planner", "{failed:?}");
     assert!(failed.partial.unwrap().planning_steps >= 1);
     stack.assert_sessions_freed().await;
-}
-
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn a_cancelled_episode_frees_its_sessions() {
-    let records = tempfile::tempdir().unwrap();
-    let stack = start_stack(records.path(), None).await;
-    let mut client = stack.client().await;
-    let mut stream = client
-        .run_episode(episode(
-            "Is there a piano?",
-            &["Yes".into(), "No".into()],
-            2,
-            "B",
-        ))
-        .await
-        .unwrap()
-        .into_inner();
-    // Wait until the episode has sessions, then hang up.
-    while let Some(event) = stream.message().await.unwrap() {
-        if matches!(event.event, Some(Event::MapUpdated(_))) {
-            break;
-        }
-    }
-    assert_ne!(stack.session_counts().await, (0, 0));
-    drop(stream);
-    stack.assert_sessions_freed().await;
-    let listed = client
-        .list_episodes(grapheqa_proto::v1::ListEpisodesRequest {})
-        .await
-        .unwrap()
-        .into_inner();
-    assert_eq!(listed.records.len(), 1);
-    assert_eq!(
-        listed.records[0].state(),
-        grapheqa_proto::v1::EpisodeState::Cancelled
-    );
 }
 
 /// The simulator, except that it refuses every trajectory, as a robot might.
