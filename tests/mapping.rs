@@ -12,26 +12,8 @@ use grapheqa_proto::v1::{
     plan_path_request::Target,
 };
 use grapheqa_runtime::ServiceSet;
-use grapheqa_sim::{CameraConfig, House, Renderer};
-use grapheqa_tests::TestServer;
+use grapheqa_tests::{TestServer, frames};
 use tonic::{Code, transport::Channel};
-
-/// The first `count` frames of the simulator's coverage route through house `seed`.
-fn sim_frames(seed: u64, count: usize) -> Vec<SensorFrame> {
-    let house = House::generate(seed);
-    let renderer = Renderer::new(&house, CameraConfig::default()).expect("renderer");
-    house
-        .coverage_route()
-        .into_iter()
-        .take(count)
-        .enumerate()
-        .map(|(index, pose)| {
-            renderer
-                .render(pose)
-                .to_proto(index as u64, index as i64 * 100_000_000)
-        })
-        .collect()
-}
 
 async fn start() -> (TestServer, MappingServiceClient<Channel>) {
     let server = TestServer::start(
@@ -89,7 +71,7 @@ async fn occupancy(
 #[tokio::test]
 async fn frames_stream_in_with_one_ack_each_and_the_map_comes_back() {
     let (server, mut client) = start().await;
-    let frames = sim_frames(7, 10);
+    let frames = frames::simulated(7, 10);
     let (acks, status) = integrate(&mut client, requests("episode-1", &frames)).await;
     assert!(status.is_none(), "{status:?}");
     assert_eq!(acks.len(), frames.len());
@@ -205,7 +187,7 @@ async fn frames_stream_in_with_one_ack_each_and_the_map_comes_back() {
 #[tokio::test]
 async fn bad_frames_are_refused_naming_the_field_and_no_map_changes() {
     let (server, mut client) = start().await;
-    let frames = sim_frames(11, 4);
+    let frames = frames::simulated(11, 4);
     let (acks, status) = integrate(&mut client, requests("a", &frames[..2])).await;
     assert!(status.is_none() && acks.len() == 2, "{status:?}");
     let (_, status) = integrate(&mut client, requests("b", &frames[..1])).await;

@@ -9,53 +9,12 @@
 
 use grapheqa_memory::{BufferConfig, MemoryConfig, server::MemoryGrpc};
 use grapheqa_proto::v1::{
-    AddFramesRequest, DeleteMemorySessionRequest, ImageLayout, InstanceLabel,
-    ListMemorySessionsRequest, Pose, Quaternion, RgbImage, SegmentationImage, SensorFrame, Task,
-    TopKRequest, Vec3, memory_service_client::MemoryServiceClient,
+    AddFramesRequest, DeleteMemorySessionRequest, ImageLayout, ListMemorySessionsRequest,
+    SensorFrame, Task, TopKRequest, memory_service_client::MemoryServiceClient,
 };
 use grapheqa_runtime::ServiceSet;
-use grapheqa_tests::TestServer;
+use grapheqa_tests::{TestServer, frames};
 use tonic::{Code, transport::Channel};
-
-const WIDTH: u32 = 64;
-const HEIGHT: u32 = 48;
-
-/// A frame `x_m` metres along the corridor, showing one object with a flat colour; frames
-/// listed as black are all black.
-fn frame(index: u64, x_m: f64, label: &str, colour: [u8; 3]) -> SensorFrame {
-    let pixels = (WIDTH * HEIGHT) as usize;
-    SensorFrame {
-        index,
-        world_from_camera: Some(Pose {
-            translation: Some(Vec3 {
-                x: x_m,
-                y: 0.0,
-                z: 1.5,
-            }),
-            rotation: Some(Quaternion {
-                w: 1.0,
-                x: 0.0,
-                y: 0.0,
-                z: 0.0,
-            }),
-        }),
-        rgb: Some(RgbImage {
-            width: WIDTH,
-            height: HEIGHT,
-            data: colour.repeat(pixels).into(),
-        }),
-        segmentation: Some(SegmentationImage {
-            width: WIDTH,
-            height: HEIGHT,
-            data: 5u32.to_le_bytes().repeat(pixels).into(),
-            labels: vec![InstanceLabel {
-                instance_id: 5,
-                label: label.into(),
-            }],
-        }),
-        ..Default::default()
-    }
-}
 
 fn message(session: &str, frame: SensorFrame) -> AddFramesRequest {
     AddFramesRequest {
@@ -99,13 +58,13 @@ async fn streams_frames_and_returns_the_most_relevant_with_the_current_view() {
     let server = start().await;
     let mut memory = client(&server).await;
     let frames = vec![
-        message("ep-1", frame(0, 0.0, "bed", [200, 10, 10])),
-        message("ep-1", frame(1, 0.02, "bed", [200, 10, 10])), // near-duplicate of 0
-        message("ep-1", frame(2, 1.0, "sofa", [10, 200, 10])),
-        message("ep-1", frame(3, 2.0, "black", [0, 0, 0])), // black
-        message("ep-1", frame(4, 3.0, "kitchen sink", [10, 10, 200])),
-        message("ep-1", frame(5, 4.0, "couch", [10, 200, 200])),
-        message("ep-1", frame(6, 5.0, "table", [90, 90, 90])),
+        message("ep-1", frames::flat(0, 0.0, "bed", [200, 10, 10])),
+        message("ep-1", frames::flat(1, 0.02, "bed", [200, 10, 10])), // near-duplicate of 0
+        message("ep-1", frames::flat(2, 1.0, "sofa", [10, 200, 10])),
+        message("ep-1", frames::flat(3, 2.0, "black", [0, 0, 0])), // black
+        message("ep-1", frames::flat(4, 3.0, "kitchen sink", [10, 10, 200])),
+        message("ep-1", frames::flat(5, 4.0, "couch", [10, 200, 200])),
+        message("ep-1", frames::flat(6, 5.0, "table", [90, 90, 90])),
     ];
     let summary = memory
         .add_frames(tokio_stream::iter(frames))
@@ -151,7 +110,10 @@ async fn streams_frames_and_returns_the_most_relevant_with_the_current_view() {
         let image = f.image.as_ref().unwrap();
         assert_eq!(image.mime_type, "image/jpeg");
         let decoded = image::load_from_memory(&image.data).unwrap().to_rgb8();
-        assert_eq!(decoded.dimensions(), (WIDTH, HEIGHT));
+        assert_eq!(
+            decoded.dimensions(),
+            (frames::FLAT_WIDTH, frames::FLAT_HEIGHT)
+        );
     }
     let sofa = answer.frames[1].image.as_ref().unwrap();
     let pixel = image::load_from_memory(&sofa.data)
@@ -181,9 +143,12 @@ async fn streams_frames_and_returns_the_most_relevant_with_the_current_view() {
     let strip = image::load_from_memory(&composite.data).unwrap().to_rgb8();
     assert_eq!(
         strip.width(),
-        3 * WIDTH + 2 * grapheqa_memory::composite::TILE_GAP_PX
+        3 * frames::FLAT_WIDTH + 2 * grapheqa_memory::composite::TILE_GAP_PX
     );
-    assert!(strip.height() > HEIGHT, "a label band sits over the tiles");
+    assert!(
+        strip.height() > frames::FLAT_HEIGHT,
+        "a label band sits over the tiles"
+    );
     server.stop().await.unwrap();
 }
 
@@ -193,15 +158,15 @@ async fn bad_input_is_named_and_other_sessions_are_untouched() {
     let mut memory = client(&server).await;
     memory
         .add_frames(tokio_stream::iter(vec![
-            message("a", frame(0, 0.0, "sofa", [10, 200, 10])),
-            message("a", frame(1, 1.0, "bed", [200, 10, 10])),
+            message("a", frames::flat(0, 0.0, "sofa", [10, 200, 10])),
+            message("a", frames::flat(1, 1.0, "bed", [200, 10, 10])),
         ]))
         .await
         .unwrap();
 
     // Wrong image size in session b's stream: InvalidArgument naming the field and message.
-    let mut bad = frame(0, 0.0, "sofa", [1, 2, 3]);
-    bad.rgb.as_mut().unwrap().width = WIDTH + 1;
+    let mut bad = frames::flat(0, 0.0, "sofa", [1, 2, 3]);
+    bad.rgb.as_mut().unwrap().width = frames::FLAT_WIDTH + 1;
     let status = memory
         .add_frames(tokio_stream::iter(vec![message("b", bad)]))
         .await
@@ -215,8 +180,8 @@ async fn bad_input_is_named_and_other_sessions_are_untouched() {
     // One stream, two sessions: refused.
     let status = memory
         .add_frames(tokio_stream::iter(vec![
-            message("a", frame(2, 2.0, "sink", [9, 9, 9])),
-            message("c", frame(0, 0.0, "sink", [9, 9, 9])),
+            message("a", frames::flat(2, 2.0, "sink", [9, 9, 9])),
+            message("c", frames::flat(0, 0.0, "sink", [9, 9, 9])),
         ]))
         .await
         .unwrap_err();

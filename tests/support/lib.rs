@@ -1,7 +1,9 @@
 //! Test support for every test that needs real servers: [`TestServer`] (one service set on a
 //! loopback port), [`Stack`] (every service on its own port, built as `grapheqa serve` builds
-//! them) and [`MockVlm`] (a real HTTP server speaking a model API, canned or scripted).
+//! them) and [`MockVlm`] (a real HTTP server speaking a model API, canned or scripted), and
+//! the sensor [`frames`] they are fed.
 
+pub mod frames;
 mod server;
 mod stack;
 pub mod vlm;
