@@ -121,33 +121,6 @@ fn node(id: u64, layer: u32, partition: u32, attributes: Value) -> Value {
 
 /// The Spark-DSG JSON of `graph`.
 pub fn to_json(graph: &SceneGraph) -> String {
-    let symbol = |id: &str| -> Option<u64> {
-        if id == ids::AGENT {
-            return Some(node_symbol('a', 0));
-        }
-        let (prefix, category) = [
-            ("object_", 'O'),
-            ("region_", 'p'),
-            ("frontier_", 'f'),
-            ("room_", 'R'),
-            ("building_", 'B'),
-        ]
-        .into_iter()
-        .find(|(p, _)| id.starts_with(p))?;
-        Some(node_symbol(category, u64::from(ids::number(id, prefix)?)))
-    };
-    let mut nodes = Vec::new();
-    let mut edges = Vec::new();
-    let mut edge = |a: &str, b: &str| {
-        if let (Some(source), Some(target)) = (symbol(a), symbol(b)) {
-            edges.push(json!({
-                "info": {"metadata": {}, "type": "EdgeAttributes", "weight": 1.0, "weighted": false},
-                "source": source,
-                "target": target,
-            }));
-        }
-    };
-
     // Object labels as a small label space, indices in sorted order.
     let labels: BTreeMap<&str, u32> = {
         let mut l: Vec<&str> = graph.objects.iter().map(|o| o.label.as_str()).collect();
@@ -155,35 +128,98 @@ pub fn to_json(graph: &SceneGraph) -> String {
         l.dedup();
         l.into_iter().zip(0..).collect()
     };
+    let mut dsg = Dsg::default();
+    dsg.objects(graph, &labels);
+    dsg.agent(graph);
+    dsg.places(graph);
+    dsg.rooms(graph);
+    dsg.building(graph);
 
-    for o in &graph.objects {
-        let Some(id) = symbol(&o.id) else { continue };
-        let b = o.bounding_box.unwrap_or_default();
-        let (min, max) = (b.min.unwrap_or_default(), b.max.unwrap_or_default());
-        let mut attrs = semantic(
-            "ObjectNodeAttributes",
-            vec3(o.centroid.as_ref()),
-            &o.label,
-            labels.get(o.label.as_str()).copied().unwrap_or(u32::MAX),
-            aabb([min.x, min.y, min.z], [max.x, max.y, max.z]),
-            json!({"id": o.id, "color_name": o.color_name, "observation_count": o.observation_count,
-                   "closest_view_m": o.closest_view_m}),
-        );
-        attrs.insert("color".into(), color(o.color_r, o.color_g, o.color_b));
-        attrs.insert("mesh_connections".into(), json!([]));
-        attrs.insert("registered".into(), json!(false));
-        attrs.insert("world_R_object".into(), identity());
-        nodes.push(node(id, 2, 0, Value::Object(attrs)));
-        let parent = if o.region_id.is_empty() {
-            &o.room_id
-        } else {
-            &o.region_id
-        };
-        edge(&o.id, parent);
+    let key = |layer: u32, partition: u32| json!({"layer": layer, "partition": partition});
+    let (major, minor, patch) = VERSION;
+    json!({
+        "SPARK_DSG_header": {"project_name": "grapheqa",
+                             "version": {"major": major, "minor": minor, "patch": patch}},
+        "directed": false,
+        "edges": dsg.edges,
+        "layer_keys": [key(2, 0), key(2, 1), key(3, 0), key(4, 0), key(5, 0)],
+        "layer_names": {"AGENTS": key(2, 0), "BUILDINGS": key(5, 0), "OBJECTS": key(2, 0),
+                        "PLACES": key(3, 0), "ROOMS": key(4, 0)},
+        "metadata": {"grapheqa": {"version": graph.version, "semantic_labels": labels}},
+        "multigraph": false,
+        "nodes": dsg.nodes,
+    })
+    .to_string()
+}
+
+/// The spark_dsg symbol of one of our node ids; `None` for ids of no known layer.
+fn symbol(id: &str) -> Option<u64> {
+    if id == ids::AGENT {
+        return Some(node_symbol('a', 0));
     }
-    if let Some(a) = &graph.agent {
+    let (prefix, category) = [
+        ("object_", 'O'),
+        ("region_", 'p'),
+        ("frontier_", 'f'),
+        ("room_", 'R'),
+        ("building_", 'B'),
+    ]
+    .into_iter()
+    .find(|(p, _)| id.starts_with(p))?;
+    Some(node_symbol(category, u64::from(ids::number(id, prefix)?)))
+}
+
+/// The nodes and edges written so far, one layer at a time in spark_dsg's order.
+#[derive(Default)]
+struct Dsg {
+    nodes: Vec<Value>,
+    edges: Vec<Value>,
+}
+
+impl Dsg {
+    /// An undirected edge; dropped when either end has no symbol.
+    fn edge(&mut self, a: &str, b: &str) {
+        if let (Some(source), Some(target)) = (symbol(a), symbol(b)) {
+            self.edges.push(json!({
+                "info": {"metadata": {}, "type": "EdgeAttributes", "weight": 1.0, "weighted": false},
+                "source": source,
+                "target": target,
+            }));
+        }
+    }
+
+    fn objects(&mut self, graph: &SceneGraph, labels: &BTreeMap<&str, u32>) {
+        for o in &graph.objects {
+            let Some(id) = symbol(&o.id) else { continue };
+            let b = o.bounding_box.unwrap_or_default();
+            let (min, max) = (b.min.unwrap_or_default(), b.max.unwrap_or_default());
+            let mut attrs = semantic(
+                "ObjectNodeAttributes",
+                vec3(o.centroid.as_ref()),
+                &o.label,
+                labels.get(o.label.as_str()).copied().unwrap_or(u32::MAX),
+                aabb([min.x, min.y, min.z], [max.x, max.y, max.z]),
+                json!({"id": o.id, "color_name": o.color_name, "observation_count": o.observation_count,
+                       "closest_view_m": o.closest_view_m}),
+            );
+            attrs.insert("color".into(), color(o.color_r, o.color_g, o.color_b));
+            attrs.insert("mesh_connections".into(), json!([]));
+            attrs.insert("registered".into(), json!(false));
+            attrs.insert("world_R_object".into(), identity());
+            self.nodes.push(node(id, 2, 0, Value::Object(attrs)));
+            let parent = if o.region_id.is_empty() {
+                &o.room_id
+            } else {
+                &o.region_id
+            };
+            self.edge(&o.id, parent);
+        }
+    }
+
+    fn agent(&mut self, graph: &SceneGraph) {
+        let Some(a) = &graph.agent else { return };
         let half = a.yaw_rad / 2.0;
-        nodes.push(node(
+        self.nodes.push(node(
             node_symbol('a', 0),
             2,
             1,
@@ -196,7 +232,7 @@ pub fn to_json(graph: &SceneGraph) -> String {
                 "world_R_body": {"w": half.cos(), "x": 0.0, "y": 0.0, "z": half.sin()},
             }),
         ));
-        edge(
+        self.edge(
             ids::AGENT,
             if a.region_id.is_empty() {
                 &a.room_id
@@ -205,89 +241,75 @@ pub fn to_json(graph: &SceneGraph) -> String {
             },
         );
     }
-    for r in &graph.regions {
-        let Some(id) = symbol(&r.id) else { continue };
-        nodes.push(node(
-            id,
-            3,
-            0,
-            place(
-                vec3(r.position.as_ref()),
-                &r.id,
-                r.clearance_m,
-                false,
-                json!({"id": r.id}),
-            ),
-        ));
-        edge(&r.id, &r.room_id);
-        for n in r.neighbour_ids.iter().filter(|n| **n > r.id) {
-            edge(&r.id, n);
+
+    /// Regions, then frontiers: both are places (layer 3), frontiers flagged active.
+    fn places(&mut self, graph: &SceneGraph) {
+        for r in &graph.regions {
+            let Some(id) = symbol(&r.id) else { continue };
+            self.nodes.push(node(
+                id,
+                3,
+                0,
+                place(
+                    vec3(r.position.as_ref()),
+                    &r.id,
+                    r.clearance_m,
+                    false,
+                    json!({"id": r.id}),
+                ),
+            ));
+            self.edge(&r.id, &r.room_id);
+            for n in r.neighbour_ids.iter().filter(|n| **n > r.id) {
+                self.edge(&r.id, n);
+            }
         }
-    }
-    for f in &graph.frontiers {
-        let Some(id) = symbol(&f.id) else { continue };
-        nodes.push(node(
-            id,
-            3,
-            0,
-            place(
-                vec3(f.position.as_ref()),
-                &f.id,
-                0.0,
-                true,
-                json!({"id": f.id, "unexplored_area_m2": f.unexplored_area_m2}),
-            ),
-        ));
-        edge(&f.id, &f.room_id);
-        for o in &f.object_ids {
-            edge(&f.id, o);
-        }
-    }
-    for r in &graph.rooms {
-        let Some(id) = symbol(&r.id) else { continue };
-        let polygon: Vec<Value> = r.polygon.iter().map(|p| json!([p.x, p.y])).collect();
-        let bbox = if r.polygon.is_empty() {
-            no_box()
-        } else {
-            let fold = |f: fn(f64, f64) -> f64, init: f64, x: bool| {
-                r.polygon
-                    .iter()
-                    .map(|p| if x { p.x } else { p.y })
-                    .fold(init, f)
-            };
-            aabb(
-                [
-                    fold(f64::min, f64::INFINITY, true),
-                    fold(f64::min, f64::INFINITY, false),
+        for f in &graph.frontiers {
+            let Some(id) = symbol(&f.id) else { continue };
+            self.nodes.push(node(
+                id,
+                3,
+                0,
+                place(
+                    vec3(f.position.as_ref()),
+                    &f.id,
                     0.0,
-                ],
-                [
-                    fold(f64::max, f64::NEG_INFINITY, true),
-                    fold(f64::max, f64::NEG_INFINITY, false),
-                    0.0,
-                ],
-            )
-        };
-        let mut attrs = semantic(
-            "RoomNodeAttributes",
-            vec3(r.centroid.as_ref()),
-            &r.label,
-            u32::MAX,
-            bbox,
-            json!({"id": r.id, "polygon": polygon}),
-        );
-        attrs.insert("semantic_class_probabilities".into(), json!({}));
-        nodes.push(node(id, 4, 0, Value::Object(attrs)));
-        if let Some(b) = &graph.building {
-            edge(&r.id, &b.id);
-        }
-        for n in r.neighbour_ids.iter().filter(|n| **n > r.id) {
-            edge(&r.id, n);
+                    true,
+                    json!({"id": f.id, "unexplored_area_m2": f.unexplored_area_m2}),
+                ),
+            ));
+            self.edge(&f.id, &f.room_id);
+            for o in &f.object_ids {
+                self.edge(&f.id, o);
+            }
         }
     }
-    if let Some(b) = &graph.building
-        && let Some(id) = symbol(&b.id)
-    {
+
+    fn rooms(&mut self, graph: &SceneGraph) {
+        for r in &graph.rooms {
+            let Some(id) = symbol(&r.id) else { continue };
+            let polygon: Vec<Value> = r.polygon.iter().map(|p| json!([p.x, p.y])).collect();
+            let mut attrs = semantic(
+                "RoomNodeAttributes",
+                vec3(r.centroid.as_ref()),
+                &r.label,
+                u32::MAX,
+                polygon_box(&r.polygon),
+                json!({"id": r.id, "polygon": polygon}),
+            );
+            attrs.insert("semantic_class_probabilities".into(), json!({}));
+            self.nodes.push(node(id, 4, 0, Value::Object(attrs)));
+            if let Some(b) = &graph.building {
+                self.edge(&r.id, &b.id);
+            }
+            for n in r.neighbour_ids.iter().filter(|n| **n > r.id) {
+                self.edge(&r.id, n);
+            }
+        }
+    }
+
+    fn building(&mut self, graph: &SceneGraph) {
+        let Some(b) = &graph.building else { return };
+        let Some(id) = symbol(&b.id) else { return };
         let attrs = semantic(
             "SemanticNodeAttributes",
             vec3(b.position.as_ref()),
@@ -296,24 +318,33 @@ pub fn to_json(graph: &SceneGraph) -> String {
             no_box(),
             json!({"id": b.id}),
         );
-        nodes.push(node(id, 5, 0, Value::Object(attrs)));
+        self.nodes.push(node(id, 5, 0, Value::Object(attrs)));
     }
+}
 
-    let key = |layer: u32, partition: u32| json!({"layer": layer, "partition": partition});
-    let (major, minor, patch) = VERSION;
-    json!({
-        "SPARK_DSG_header": {"project_name": "grapheqa",
-                             "version": {"major": major, "minor": minor, "patch": patch}},
-        "directed": false,
-        "edges": edges,
-        "layer_keys": [key(2, 0), key(2, 1), key(3, 0), key(4, 0), key(5, 0)],
-        "layer_names": {"AGENTS": key(2, 0), "BUILDINGS": key(5, 0), "OBJECTS": key(2, 0),
-                        "PLACES": key(3, 0), "ROOMS": key(4, 0)},
-        "metadata": {"grapheqa": {"version": graph.version, "semantic_labels": labels}},
-        "multigraph": false,
-        "nodes": nodes,
-    })
-    .to_string()
+/// The floor-level box around a room polygon; spark_dsg's "no box" for an empty polygon.
+fn polygon_box(polygon: &[v1::Vec2]) -> Value {
+    if polygon.is_empty() {
+        return no_box();
+    }
+    let fold = |f: fn(f64, f64) -> f64, init: f64, x: bool| {
+        polygon
+            .iter()
+            .map(|p| if x { p.x } else { p.y })
+            .fold(init, f)
+    };
+    aabb(
+        [
+            fold(f64::min, f64::INFINITY, true),
+            fold(f64::min, f64::INFINITY, false),
+            0.0,
+        ],
+        [
+            fold(f64::max, f64::NEG_INFINITY, true),
+            fold(f64::max, f64::NEG_INFINITY, false),
+            0.0,
+        ],
+    )
 }
 
 #[cfg(test)]
