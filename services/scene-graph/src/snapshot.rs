@@ -237,137 +237,15 @@ impl SceneGraphBuilder {
         graph
     }
 
+    /// Every layer from the current state, memberships and enrichment computed together.
     fn assemble(&self) -> v1::SceneGraph {
         let layout = self.layout.as_ref();
-        let lookup = |cells: fn(&Layout) -> &[u32], p: Vec2, prefix: fn(u32) -> String| {
-            layout
-                .and_then(|l| {
-                    let cell = l.grid.cell_at(p)?;
-                    let id = cells(l)[cell];
-                    (id != NONE).then(|| prefix(id))
-                })
-                .unwrap_or_default()
-        };
-        let room_of = |p: Vec2| lookup(|l| &l.rooms.room_of_cell, p, ids::room);
-        let region_of = |p: Vec2| lookup(|l| &l.places.region_of_cell, p, ids::region);
-
-        let objects: Vec<v1::ObjectNode> = self
-            .objects
-            .visible(&self.config)
-            .map(|o| {
-                let centroid = o.centroid();
-                let bounds = o.bounds();
-                let [r, g, b] = o.mean_color();
-                v1::ObjectNode {
-                    id: ids::object(o.id),
-                    label: o.label().to_string(),
-                    centroid: Some(centroid.into()),
-                    bounding_box: Some(v1::Box3 {
-                        min: Some(bounds.min.into()),
-                        max: Some(bounds.max.into()),
-                    }),
-                    color_r: u32::from(r),
-                    color_g: u32::from(g),
-                    color_b: u32::from(b),
-                    color_name: nearest_colour_name([r, g, b]).to_string(),
-                    observation_count: o.observation_count,
-                    closest_view_m: f64::from(o.closest_view_m),
-                    region_id: region_of(centroid.truncate()),
-                    room_id: room_of(centroid.truncate()),
-                }
-            })
-            .collect();
-
-        let regions: Vec<v1::RegionNode> = layout
-            .map(|l| {
-                let mut neighbours: BTreeMap<u32, Vec<String>> = BTreeMap::new();
-                for &(a, b) in &l.places.edges {
-                    neighbours.entry(a).or_default().push(ids::region(b));
-                    neighbours.entry(b).or_default().push(ids::region(a));
-                }
-                let mut regions: Vec<v1::RegionNode> = l
-                    .places
-                    .regions
-                    .iter()
-                    .map(|r| v1::RegionNode {
-                        id: ids::region(r.id),
-                        position: Some(r.position_m.extend(0.0).into()),
-                        clearance_m: f64::from(r.clearance_m.min(1e3)),
-                        room_id: room_of(r.position_m),
-                        neighbour_ids: neighbours.remove(&r.id).unwrap_or_default(),
-                    })
-                    .collect();
-                regions.sort_by_key(|r| ids::number(&r.id, "region_"));
-                regions
-            })
+        let objects = self.object_nodes(layout);
+        let regions = layout.map(region_nodes).unwrap_or_default();
+        let frontiers = self.frontier_nodes(layout, &objects);
+        let rooms = layout
+            .map(|l| self.room_nodes(l, &objects))
             .unwrap_or_default();
-
-        let object_positions: Vec<(u32, Vec2)> = objects
-            .iter()
-            .filter_map(|o| {
-                let id = ids::number(&o.id, "object_")?;
-                let c = o.centroid.as_ref()?;
-                Some((id, Vec2::new(c.x as f32, c.y as f32)))
-            })
-            .collect();
-        let mut frontiers: Vec<v1::FrontierNode> = self
-            .frontiers
-            .iter()
-            .map(|f| v1::FrontierNode {
-                id: ids::frontier(f.id.0),
-                position: Some(f.position_m.extend(self.floor_z_m).into()),
-                unexplored_area_m2: f64::from(f.unexplored_area_m2),
-                room_id: room_of(f.position_m),
-                object_ids: enrichment::nearest_objects(
-                    f.position_m,
-                    &object_positions,
-                    self.config.frontier_object_count,
-                    self.config.frontier_object_distance_m,
-                )
-                .into_iter()
-                .map(ids::object)
-                .collect(),
-            })
-            .collect();
-        frontiers.sort_by_key(|f| ids::number(&f.id, "frontier_"));
-
-        let rooms: Vec<v1::RoomNode> = layout
-            .map(|l| {
-                l.rooms
-                    .rooms
-                    .iter()
-                    .map(|r| {
-                        let id = ids::room(r.id);
-                        let label = match self.room_labels.get(&r.id) {
-                            Some(label) => label.clone(),
-                            None => enrichment::room_label_from_objects(
-                                objects
-                                    .iter()
-                                    .filter(|o| o.room_id == id)
-                                    .map(|o| o.label.as_str()),
-                            )
-                            .unwrap_or_default()
-                            .to_string(),
-                        };
-                        v1::RoomNode {
-                            id,
-                            label,
-                            centroid: Some(r.centroid_m.extend(0.0).into()),
-                            polygon: r
-                                .polygon_m
-                                .iter()
-                                .map(|p| v1::Vec2 {
-                                    x: f64::from(p.x),
-                                    y: f64::from(p.y),
-                                })
-                                .collect(),
-                            neighbour_ids: r.neighbour_ids.iter().map(|&n| ids::room(n)).collect(),
-                        }
-                    })
-                    .collect()
-            })
-            .unwrap_or_default();
-
         let building_m = layout
             .filter(|l| !l.rooms.rooms.is_empty())
             .map(|l| {
@@ -389,11 +267,161 @@ impl SceneGraphBuilder {
             agent: self.agent.map(|a| v1::AgentNode {
                 position: Some(a.position_m.extend(self.floor_z_m).into()),
                 yaw_rad: f64::from(a.yaw_rad),
-                region_id: region_of(a.position_m),
-                room_id: room_of(a.position_m),
+                region_id: region_of(layout, a.position_m),
+                room_id: room_of(layout, a.position_m),
             }),
         }
     }
+
+    fn object_nodes(&self, layout: Option<&Layout>) -> Vec<v1::ObjectNode> {
+        self.objects
+            .visible(&self.config)
+            .map(|o| {
+                let centroid = o.centroid();
+                let bounds = o.bounds();
+                let [r, g, b] = o.mean_color();
+                v1::ObjectNode {
+                    id: ids::object(o.id),
+                    label: o.label().to_string(),
+                    centroid: Some(centroid.into()),
+                    bounding_box: Some(v1::Box3 {
+                        min: Some(bounds.min.into()),
+                        max: Some(bounds.max.into()),
+                    }),
+                    color_r: u32::from(r),
+                    color_g: u32::from(g),
+                    color_b: u32::from(b),
+                    color_name: nearest_colour_name([r, g, b]).to_string(),
+                    observation_count: o.observation_count,
+                    closest_view_m: f64::from(o.closest_view_m),
+                    region_id: region_of(layout, centroid.truncate()),
+                    room_id: room_of(layout, centroid.truncate()),
+                }
+            })
+            .collect()
+    }
+
+    /// Frontiers in id order, each with the objects near it (the paper's enrichment).
+    fn frontier_nodes(
+        &self,
+        layout: Option<&Layout>,
+        objects: &[v1::ObjectNode],
+    ) -> Vec<v1::FrontierNode> {
+        let object_positions: Vec<(u32, Vec2)> = objects
+            .iter()
+            .filter_map(|o| {
+                let id = ids::number(&o.id, "object_")?;
+                let c = o.centroid.as_ref()?;
+                Some((id, Vec2::new(c.x as f32, c.y as f32)))
+            })
+            .collect();
+        let mut frontiers: Vec<v1::FrontierNode> = self
+            .frontiers
+            .iter()
+            .map(|f| v1::FrontierNode {
+                id: ids::frontier(f.id.0),
+                position: Some(f.position_m.extend(self.floor_z_m).into()),
+                unexplored_area_m2: f64::from(f.unexplored_area_m2),
+                room_id: room_of(layout, f.position_m),
+                object_ids: enrichment::nearest_objects(
+                    f.position_m,
+                    &object_positions,
+                    self.config.frontier_object_count,
+                    self.config.frontier_object_distance_m,
+                )
+                .into_iter()
+                .map(ids::object)
+                .collect(),
+            })
+            .collect();
+        frontiers.sort_by_key(|f| ids::number(&f.id, "frontier_"));
+        frontiers
+    }
+
+    /// Rooms with their label: the planner's when it gave one, else the objects' prior.
+    fn room_nodes(&self, layout: &Layout, objects: &[v1::ObjectNode]) -> Vec<v1::RoomNode> {
+        layout
+            .rooms
+            .rooms
+            .iter()
+            .map(|r| {
+                let id = ids::room(r.id);
+                let label = match self.room_labels.get(&r.id) {
+                    Some(label) => label.clone(),
+                    None => enrichment::room_label_from_objects(
+                        objects
+                            .iter()
+                            .filter(|o| o.room_id == id)
+                            .map(|o| o.label.as_str()),
+                    )
+                    .unwrap_or_default()
+                    .to_string(),
+                };
+                v1::RoomNode {
+                    id,
+                    label,
+                    centroid: Some(r.centroid_m.extend(0.0).into()),
+                    polygon: r
+                        .polygon_m
+                        .iter()
+                        .map(|p| v1::Vec2 {
+                            x: f64::from(p.x),
+                            y: f64::from(p.y),
+                        })
+                        .collect(),
+                    neighbour_ids: r.neighbour_ids.iter().map(|&n| ids::room(n)).collect(),
+                }
+            })
+            .collect()
+    }
+}
+
+/// The id of the node of `cells` (a per-cell id layer of the layout) under `p`; empty off the
+/// grid, in no node, or before the first layout.
+fn node_at(
+    layout: Option<&Layout>,
+    cells: fn(&Layout) -> &[u32],
+    p: Vec2,
+    id: fn(u32) -> String,
+) -> String {
+    layout
+        .and_then(|l| {
+            let cell = l.grid.cell_at(p)?;
+            let node = cells(l)[cell];
+            (node != NONE).then(|| id(node))
+        })
+        .unwrap_or_default()
+}
+
+fn room_of(layout: Option<&Layout>, p: Vec2) -> String {
+    node_at(layout, |l| &l.rooms.room_of_cell, p, ids::room)
+}
+
+fn region_of(layout: Option<&Layout>, p: Vec2) -> String {
+    node_at(layout, |l| &l.places.region_of_cell, p, ids::region)
+}
+
+/// Regions in id order with their room and their neighbours along place edges.
+fn region_nodes(layout: &Layout) -> Vec<v1::RegionNode> {
+    let mut neighbours: BTreeMap<u32, Vec<String>> = BTreeMap::new();
+    for &(a, b) in &layout.places.edges {
+        neighbours.entry(a).or_default().push(ids::region(b));
+        neighbours.entry(b).or_default().push(ids::region(a));
+    }
+    let mut regions: Vec<v1::RegionNode> = layout
+        .places
+        .regions
+        .iter()
+        .map(|r| v1::RegionNode {
+            id: ids::region(r.id),
+            position: Some(r.position_m.extend(0.0).into()),
+            clearance_m: f64::from(r.clearance_m.min(1e3)),
+            room_id: room_of(Some(layout), r.position_m),
+            neighbour_ids: neighbours.remove(&r.id).unwrap_or_default(),
+        })
+        .collect();
+    regions.sort_by_key(|r| ids::number(&r.id, "region_"));
+    regions
 }
 
 #[cfg(test)]
