@@ -2,13 +2,13 @@
 //! regions and frontiers (layer 3), rooms (layer 4) and the building (layer 5), derived from
 //! segmented RGB-D frames and the mapping service's 2D free-space grid.
 //!
-//! Pipeline stages, one module each: [`frame`] (the per-frame input), [`objects`] (segments to
-//! tracked objects), [`places`] (sparse regions over free space), [`rooms`] (Hydra's room
-//! segmentation), [`enrichment`] (frontier–object links, default room labels), [`snapshot`]
+//! Pipeline stages, one private module each: `frame` (the per-frame input), `objects` (segments
+//! to tracked objects), `places` (sparse regions over free space), `rooms` (Hydra's room
+//! segmentation), [`enrichment`] (frontier–object links, default room labels), `snapshot`
 //! (assembly of a consistent [`grapheqa_proto::v1::SceneGraph`]), and the forms the graph is
-//! read in: [`prompt_form`], [`spark_dsg`], [`topdown`]. [`accuracy`] scores a graph against
-//! ground truth; [`synthetic`] renders analytic scenes
-//! for tests and benchmarks.
+//! read in: [`prompt_form`], [`spark_dsg`], `topdown` (through
+//! [`SceneGraphBuilder::render_topdown`]). [`accuracy`] scores a graph against ground truth;
+//! `synthetic` (feature `testsuite`) renders analytic scenes for tests and benchmarks.
 //!
 //! [`SceneGraphBuilder`] is the entry point: the mapping service feeds it frames (cheap, every
 //! frame), free-space grids, frontiers and the agent pose (the floor types of
@@ -17,19 +17,20 @@
 //! `layout_period_frames` frames).
 
 pub mod accuracy;
-pub mod config;
+mod config;
 pub mod enrichment;
-pub mod error;
-pub mod frame;
+mod error;
+mod frame;
 mod grid;
-pub mod objects;
-pub mod places;
+mod objects;
+mod places;
 pub mod prompt_form;
-pub mod rooms;
-pub mod snapshot;
+mod rooms;
+mod snapshot;
 pub mod spark_dsg;
+#[cfg(any(test, feature = "testsuite"))]
 pub mod synthetic;
-pub mod topdown;
+mod topdown;
 
 pub use config::SceneGraphConfig;
 pub use error::SceneGraphError;

@@ -13,7 +13,7 @@ use crate::{FrameView, SceneGraphConfig};
 
 /// An axis-aligned box, world frame, metres.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Aabb {
+pub(crate) struct Aabb {
     pub min: Vec3,
     pub max: Vec3,
 }
@@ -45,7 +45,7 @@ impl Aabb {
         self.intersection_volume(other) / smaller
     }
 
-    pub fn center(self) -> Vec3 {
+    pub(crate) fn center(self) -> Vec3 {
         (self.min + self.max) * 0.5
     }
 }
@@ -62,7 +62,7 @@ struct Segment {
 
 /// An object tracked across frames.
 #[derive(Debug, Clone)]
-pub struct TrackedObject {
+pub(crate) struct TrackedObject {
     /// The number in `object_<id>`; never reused.
     pub id: u32,
     label_votes: BTreeMap<String, u32>,
@@ -78,7 +78,7 @@ pub struct TrackedObject {
 
 impl TrackedObject {
     /// The label most of its observations gave (ties: alphabetical, so it is deterministic).
-    pub fn label(&self) -> &str {
+    pub(crate) fn label(&self) -> &str {
         self.label_votes
             .iter()
             .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
@@ -86,27 +86,23 @@ impl TrackedObject {
     }
 
     /// The box of its voxels, world frame.
-    pub fn bounds(&self) -> Aabb {
+    pub(crate) fn bounds(&self) -> Aabb {
         self.bounds
     }
 
     /// The centre of its box: a better estimate of the object's centre than the mean of the
     /// surfaces that happened to be seen.
-    pub fn centroid(&self) -> Vec3 {
+    pub(crate) fn centroid(&self) -> Vec3 {
         self.bounds.center()
     }
 
     /// Mean sRGB colour of its pixels.
-    pub fn mean_color(&self) -> [u8; 3] {
+    pub(crate) fn mean_color(&self) -> [u8; 3] {
         if self.color_samples == 0 {
             return [0, 0, 0];
         }
         self.color_sum
             .map(|s| (s / self.color_samples as f64).round().clamp(0.0, 255.0) as u8)
-    }
-
-    pub fn voxel_count(&self) -> usize {
-        self.voxels.len()
     }
 
     fn absorb(&mut self, other: TrackedObject, voxel_size_m: f32) {
@@ -136,7 +132,7 @@ pub struct ObjectsUpdate {
 
 /// Every tracked object of a session.
 #[derive(Debug, Clone, Default)]
-pub struct ObjectMap {
+pub(crate) struct ObjectMap {
     objects: BTreeMap<u32, TrackedObject>,
     next_id: u32,
     /// Voxels seen with a structure label (`object_ignored_labels`).
@@ -145,7 +141,11 @@ pub struct ObjectMap {
 
 impl ObjectMap {
     /// Associates the frame's segments to objects (creating new ones), then merges duplicates.
-    pub fn integrate(&mut self, frame: &FrameView<'_>, config: &SceneGraphConfig) -> ObjectsUpdate {
+    pub(crate) fn integrate(
+        &mut self,
+        frame: &FrameView<'_>,
+        config: &SceneGraphConfig,
+    ) -> ObjectsUpdate {
         let (segments, structure) = extract_segments(frame, config);
         self.structure.extend(structure);
         let mut update = ObjectsUpdate {
@@ -202,7 +202,7 @@ impl ObjectMap {
     }
 
     /// The objects big enough and seen often enough to be in the graph, by id.
-    pub fn visible<'a>(
+    pub(crate) fn visible<'a>(
         &'a self,
         config: &SceneGraphConfig,
     ) -> impl Iterator<Item = &'a TrackedObject> + use<'a> {

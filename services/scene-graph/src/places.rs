@@ -14,7 +14,7 @@ use crate::grid::{NONE, labelled, spread_labels};
 
 /// One region (place) in free space.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Region {
+pub(crate) struct Region {
     /// The number in `region_<id>`; kept while a region stays within half a spacing of where it was.
     pub id: u32,
     pub position_m: Vec2,
@@ -24,7 +24,7 @@ pub struct Region {
 
 /// The regions of one free-space grid.
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct Places {
+pub(crate) struct Places {
     pub regions: Vec<Region>,
     /// Traversability edges as (smaller id, larger id), sorted.
     pub edges: Vec<(u32, u32)>,
@@ -35,7 +35,7 @@ pub struct Places {
 
 /// Remembers region positions so ids survive re-extraction.
 #[derive(Debug, Clone)]
-pub struct PlaceTracker {
+pub(crate) struct PlaceTracker {
     previous: Vec<(u32, Vec2)>,
     ids: StableIds,
 }
@@ -51,7 +51,7 @@ impl Default for PlaceTracker {
 
 /// Distance from each cell to the nearest cell that is not free, metres (infinite if the grid
 /// has no such cell). Felzenszwalb–Huttenlocher exact squared EDT, two 1D passes.
-pub fn clearance_m(grid: &FreeSpaceGrid) -> Vec<f32> {
+pub(crate) fn clearance_m(grid: &FreeSpaceGrid) -> Vec<f32> {
     let (w, h) = (grid.width, grid.height);
     let far = ((w * w + h * h) as f32) * 4.0 + 1.0;
     let mut squared: Vec<f32> = (0..w * h)
@@ -132,7 +132,7 @@ fn edt_1d(f: &[f32], out: &mut Vec<f32>) {
 
 impl PlaceTracker {
     /// Extracts the regions of `grid` and gives them stable ids.
-    pub fn update(
+    pub(crate) fn update(
         &mut self,
         grid: &FreeSpaceGrid,
         clearance_m: &[f32],

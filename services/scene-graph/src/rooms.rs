@@ -46,7 +46,7 @@ pub struct Rooms {
 
 /// Remembers which world cells belonged to which room, for stable ids.
 #[derive(Debug, Clone)]
-pub struct RoomTracker {
+pub(crate) struct RoomTracker {
     previous: HashMap<(i32, i32), u32>,
     ids: StableIds,
 }
@@ -62,7 +62,7 @@ impl Default for RoomTracker {
 
 impl RoomTracker {
     /// Segments `grid` into rooms.
-    pub fn update(
+    pub(crate) fn update(
         &mut self,
         grid: &FreeSpaceGrid,
         clearance_m: &[f32],

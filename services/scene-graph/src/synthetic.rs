@@ -39,7 +39,7 @@ impl RenderedFrame {
 /// A box-shaped object.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BoxObject {
-    pub bounds: Aabb,
+    pub(crate) bounds: Aabb,
     pub label: String,
     pub rgb: [u8; 3],
 }

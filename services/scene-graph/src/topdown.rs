@@ -12,10 +12,10 @@ use crate::grid::NONE;
 use crate::{SceneGraphError, ids};
 
 /// Image pixels per grid cell.
-pub const PIXELS_PER_CELL: u32 = 4;
+pub(crate) const PIXELS_PER_CELL: u32 = 4;
 
 /// Renders the PNG. `room_of_cell` is the room id of every grid cell ([`NONE`] outside rooms).
-pub fn render(
+pub(crate) fn render(
     grid: &FreeSpaceGrid,
     room_of_cell: &[u32],
     graph: &SceneGraph,
