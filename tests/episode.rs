@@ -263,7 +263,10 @@ async fn planner_down_mid_episode_fails_the_episode_and_frees_its_sessions() {
         panic!("expected a failure, got {last:?}");
     };
     assert_eq!(failed.stage, "planner", "{failed:?}");
-    assert!(failed.partial.unwrap().planning_steps >= 1);
+    let partial = failed.partial.unwrap();
+    assert!(partial.planning_steps >= 1);
+    // A crashed episode is no success, whatever it last answered.
+    assert_eq!(partial.success, Some(false), "{partial:?}");
     stack.assert_sessions_freed().await;
 }
 

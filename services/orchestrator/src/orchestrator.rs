@@ -10,8 +10,8 @@ use std::{
 };
 
 use grapheqa_proto::v1::{
-    EpisodeFailed, EpisodeFinished, EpisodeState, RunEpisodeRequest, RunEpisodeResponse,
-    run_episode_response::Event,
+    EpisodeFailed, EpisodeFinished, EpisodeResult, EpisodeState, RunEpisodeRequest,
+    RunEpisodeResponse, run_episode_response::Event,
 };
 use tokio::sync::{Semaphore, mpsc};
 use tracing::Instrument as _;
@@ -107,6 +107,15 @@ fn check_request(request: &RunEpisodeRequest) -> Result<(), RunError> {
         check_episode_id(&request.episode_id).map_err(RunError::InvalidArgument)?;
     }
     Ok(())
+}
+
+/// `result` as scored at the end: only an episode that finished can be a success (paper: a
+/// crashed or abandoned run does not count, whatever its last answer was).
+fn scored(mut result: EpisodeResult, finished: bool) -> EpisodeResult {
+    if !finished {
+        result.success = result.success.map(|_| false);
+    }
+    result
 }
 
 impl Orchestrator {
@@ -210,7 +219,7 @@ impl Orchestrator {
                 outcome = episode.run() => Some(outcome),
                 () = sink.closed() => None,
             };
-            let result = episode.result();
+            let result = scored(episode.result(), matches!(outcome, Some(Ok(()))));
             let record = episode.finish().await;
             let (state, event, failure) = match outcome {
                 Some(Ok(())) => (
@@ -267,9 +276,14 @@ impl Orchestrator {
 
 #[cfg(test)]
 mod tests {
-    use grapheqa_proto::v1::{EnvironmentTarget, LoopOverrides, SceneSpec, scene_spec};
+    use grapheqa_proto::v1::{
+        EnvironmentTarget, GotoFrontierStep, LoopOverrides, PlannerDecision, PlannerStep,
+        SceneSpec, planner_step, scene_spec,
+    };
+    use grapheqa_proto::{ErrorCode, ServiceError};
 
     use super::*;
+    use crate::episode::tests::fakes;
 
     fn valid() -> RunEpisodeRequest {
         RunEpisodeRequest {
@@ -340,11 +354,12 @@ mod tests {
         assert_eq!(std::fs::read_dir(records.path()).unwrap().count(), 0);
     }
 
-    /// An orchestrator on the episode fakes, whose planner never answers: every episode
-    /// waits in its first `Plan` call.
-    fn on_fakes(records: &std::path::Path) -> (Orchestrator, crate::episode::tests::fakes::Shared) {
-        let (services, log) =
-            crate::episode::tests::fakes::services(Default::default(), Vec::new(), None);
+    /// An orchestrator on the episode fakes; past its script the planner never answers.
+    fn on_fakes(
+        records: &std::path::Path,
+        script: Vec<Result<PlannerDecision, ServiceError>>,
+    ) -> (Orchestrator, fakes::Shared) {
+        let (services, log) = fakes::services(fakes::house(), script, None);
         let config = OrchestratorConfig {
             record_dir: records.to_owned(),
             ..OrchestratorConfig::default()
@@ -366,7 +381,7 @@ mod tests {
     #[tokio::test]
     async fn a_client_that_drops_its_stream_cancels_the_episode_and_frees_its_sessions() {
         let records = tempfile::tempdir().unwrap();
-        let (orchestrator, log) = on_fakes(records.path());
+        let (orchestrator, log) = on_fakes(records.path(), Vec::new());
         let (id, events) = orchestrator.run_episode(valid()).await.unwrap();
         eventually("the first Plan call", || {
             !log.lock().unwrap().plans.is_empty()
@@ -392,9 +407,39 @@ mod tests {
     }
 
     #[tokio::test]
+    async fn a_failed_episode_is_no_success_even_when_its_last_answer_was_right() {
+        // The planner answers right (A) unconfidently and walks, then goes down.
+        let right = PlannerDecision {
+            answer: "A".into(),
+            confidence_level: 0.5,
+            steps: vec![PlannerStep {
+                step: Some(planner_step::Step::GotoFrontier(GotoFrontierStep {
+                    frontier_id: "frontier_0".into(),
+                    explanation_frontier: String::new(),
+                })),
+            }],
+            ..Default::default()
+        };
+        let down = ServiceError::new(ErrorCode::Unavailable, "planner down");
+        let records = tempfile::tempdir().unwrap();
+        let (orchestrator, log) = on_fakes(records.path(), vec![Ok(right), Err(down)]);
+        let mut request = valid();
+        request.answer_key = "A".into();
+        let (id, mut events) = orchestrator.run_episode(request).await.unwrap();
+        while events.recv().await.is_some() {}
+
+        let record = orchestrator.registry().get(&id).unwrap();
+        assert_eq!(record.state(), EpisodeState::Failed);
+        let result = record.result.unwrap();
+        assert_eq!((result.answer.as_str(), result.planning_steps), ("A", 1));
+        assert_eq!(result.success, Some(false));
+        assert_eq!(log.lock().unwrap().executed, [5]);
+    }
+
+    #[tokio::test]
     async fn given_services_refuse_an_environment_address() {
         let records = tempfile::tempdir().unwrap();
-        let (orchestrator, _) = on_fakes(records.path());
+        let (orchestrator, _) = on_fakes(records.path(), Vec::new());
         let mut request = valid();
         request.environment = Some(EnvironmentTarget {
             address: "http://robot:50054".into(),

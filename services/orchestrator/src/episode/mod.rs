@@ -298,7 +298,9 @@ impl Episode {
                 confidence_level: decision.confidence_level,
                 action: decision.steps.first().cloned(),
             };
-            if self.state.confident {
+            // Confident, or out of planning steps: a walk now would never be planned on, so
+            // it would only lengthen the trajectory (paper: the episode ends at T_max).
+            if self.state.confident || step + 1 == self.params.max_steps {
                 self.state.history.push(entry);
                 return Ok(());
             }

@@ -158,12 +158,12 @@ pub(crate) mod fakes {
         v1::{
             AddFramesRequest, AddFramesResponse, CloseEnvironmentSessionRequest,
             DeleteMapSessionRequest, DeleteMemorySessionRequest, EncodedImage, ExecuteRequest,
-            ExecuteResponse, GetSceneGraphRequest, GetSceneGraphResponse, IntegrateRequest,
-            IntegrateResponse, LabelRoomsRequest, LabelRoomsResponse, PathStatus, PlanPathRequest,
-            PlanPathResponse, PlanRequest, PlanResponse, PlannerDecision, Pose2D,
+            ExecuteResponse, FrontierNode, GetSceneGraphRequest, GetSceneGraphResponse,
+            IntegrateRequest, IntegrateResponse, LabelRoomsRequest, LabelRoomsResponse, PathStatus,
+            PlanPathRequest, PlanPathResponse, PlanRequest, PlanResponse, PlannerDecision, Pose2D,
             RenderTopDownRequest, RenderTopDownResponse, ResetRequest, ResetResponse, RoomLabel,
             SceneGraph, ScoredFrame, SensorFrame, SetRoomLabelsRequest, TopKRequest, TopKResponse,
-            plan_path_request,
+            Vec3, plan_path_request,
         },
     };
     use tokio_stream::StreamExt as _;
@@ -423,6 +423,24 @@ pub(crate) mod fakes {
         }
     }
 
+    /// The helpers' graph with two frontiers 6 m apart.
+    pub(crate) fn house() -> SceneGraph {
+        let mut graph = super::graph();
+        graph.frontiers = [("frontier_0", 3.0), ("frontier_1", -3.0)]
+            .iter()
+            .map(|(id, x)| FrontierNode {
+                id: (*id).into(),
+                position: Some(Vec3 {
+                    x: *x,
+                    y: 0.0,
+                    z: 0.0,
+                }),
+                ..Default::default()
+            })
+            .collect();
+        graph
+    }
+
     /// The four fakes over `graph`, sharing one log.
     pub(crate) fn services(
         graph: SceneGraph,
@@ -459,8 +477,8 @@ mod episode_loop {
     use grapheqa_proto::{
         ErrorCode, ErrorDetail, ServiceError,
         v1::{
-            EpisodeResult, FrontierNode, GotoFrontierStep, PlannerDecision, PlannerStep,
-            RunEpisodeRequest, SceneGraph, Variant, Vec3, planner_step,
+            EpisodeResult, GotoFrontierStep, PlannerDecision, PlannerStep, RunEpisodeRequest,
+            Variant, planner_step,
         },
     };
     use tokio::sync::mpsc;
@@ -470,24 +488,6 @@ mod episode_loop {
         Episode, EpisodeError, EventSink, LoopConfig, OrchestratorConfig, RecordWriter, Registry,
         Stage,
     };
-
-    /// The helpers' graph with two frontiers 6 m apart.
-    fn house() -> SceneGraph {
-        let mut graph = super::graph();
-        graph.frontiers = [("frontier_0", 3.0), ("frontier_1", -3.0)]
-            .iter()
-            .map(|(id, x)| FrontierNode {
-                id: (*id).into(),
-                position: Some(Vec3 {
-                    x: *x,
-                    y: 0.0,
-                    z: 0.0,
-                }),
-                ..Default::default()
-            })
-            .collect();
-        graph
-    }
 
     fn decision(confident: bool, confidence: f64, target: Option<&str>) -> PlannerDecision {
         PlannerDecision {
@@ -530,7 +530,7 @@ mod episode_loop {
         variant: Variant,
         params: LoopConfig,
     ) -> Run {
-        let (services, log) = fakes::services(house(), script, refuse_at);
+        let (services, log) = fakes::services(fakes::house(), script, refuse_at);
         let records = tempfile::tempdir().unwrap();
         let record = RecordWriter::create(records.path(), "ep-fake")
             .await
@@ -606,13 +606,15 @@ mod episode_loop {
         assert_eq!(run.result.planning_steps, 3);
         assert!(!run.result.confident);
         let log = run.log.lock().unwrap();
-        assert_eq!(log.executed, [5, 5, 5]);
+        // No walk after the last plan: nothing would plan on it.
+        assert_eq!(log.executed, [5, 5]);
         // Each plan carries the history of the steps before it.
         let history: Vec<usize> = log.plans.iter().map(|p| p.history.len()).collect();
         assert_eq!(history, [0, 1, 2]);
-        // 2 reset frames and 3 walks of 5 poses, into mapping and memory alike.
-        assert_eq!((log.frames_integrated, log.frames_remembered), (17, 17));
-        assert!((run.result.trajectory_length_m - 3.0).abs() < 1e-9);
+        // 2 reset frames and 2 walks of 5 poses, into mapping and memory alike.
+        assert_eq!((log.frames_integrated, log.frames_remembered), (12, 12));
+        // The trajectory is the two planned walks of 1 m each, nothing after.
+        assert!((run.result.trajectory_length_m - 2.0).abs() < 1e-9);
     }
 
     #[tokio::test]
