@@ -6,12 +6,16 @@ use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
 use grapheqa_cli::benchmark::judge::{self, JudgeTarget, LocalJudge};
 use grapheqa_cli::{
-    benchmark::{charts, datasets, report, results, runner, shard::Shard},
+    benchmark::{
+        charts, datasets,
+        fingerprint::{self, RunFingerprint},
+        report, results, runner,
+        shard::Shard,
+    },
     client::ClientArgs,
-    services,
     stack::{LocalStack, StackConfig},
 };
-use grapheqa_planner::{BackendKind, PlannerConfig};
+use grapheqa_planner::BackendKind;
 use grapheqa_runtime::security::ClientSecurity;
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -67,9 +71,13 @@ struct RunArgs {
     /// Episodes in flight at once.
     #[arg(long, default_value_t = 1)]
     workers: usize,
-    /// Results directory; reruns skip finished episodes.
+    /// Results directory; a rerun of the same run (dataset, planner, variant, steps, config)
+    /// skips finished episodes, another run is refused.
     #[arg(long, default_value = "results")]
     out: PathBuf,
+    /// Delete the results already in --out (of any run) and start over.
+    #[arg(long)]
+    new_run: bool,
     /// Run only slice i of n (deterministic), writing episodes.shard-i-of-n.jsonl.
     #[arg(long)]
     shard: Option<Shard>,
@@ -134,24 +142,22 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
     let dataset = args
         .dataset
         .context("--dataset is required (e.g. synth:0..49)")?;
-    let mut specs = datasets::load(&dataset)?;
+    let backend = match args.planner {
+        Planner::Heuristic => BackendKind::Heuristic,
+        Planner::Openai => BackendKind::Openai,
+        Planner::Anthropic => BackendKind::Anthropic,
+    };
+    let mut config = StackConfig::load(args.config.as_deref())?;
+    config.planner.backend = backend;
+    // Synthetic questions come from the house configuration the in-process simulator serves
+    // (with --orchestrator: the local [sim.house], which must match the deployed one).
+    let mut specs = datasets::load(&dataset, &config.sim.house)?;
     if let Some(path) = &args.choices {
         specs = datasets::with_choices(specs, path)?;
     }
     if let Some(shard) = args.shard {
         specs = shard.select(specs);
     }
-    let file = args.out.join(
-        args.shard
-            .map_or_else(|| "episodes.jsonl".to_owned(), Shard::file_name),
-    );
-    let mut results_file =
-        results::ResultsFile::open(&file).with_context(|| format!("opening {}", file.display()))?;
-    let backend = match args.planner {
-        Planner::Heuristic => BackendKind::Heuristic,
-        Planner::Openai => BackendKind::Openai,
-        Planner::Anthropic => BackendKind::Anthropic,
-    };
     let label = args.label.unwrap_or_else(|| {
         let backend = format!("{backend:?}").to_lowercase();
         match args.variant {
@@ -159,13 +165,33 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
             variant => format!("{backend}-{}", variant.name()),
         }
     });
+    let run = RunFingerprint {
+        dataset: dataset.clone(),
+        choices: args.choices.as_ref().map(|p| p.display().to_string()),
+        planner: label.clone(),
+        variant: args.variant.name().to_owned(),
+        max_steps: args.max_steps,
+        orchestrator: args
+            .orchestrator
+            .clone()
+            .unwrap_or_else(|| "in-process".into()),
+        config: RunFingerprint::config_hash(&config)?,
+    };
+    let file = args.out.join(
+        args.shard
+            .map_or_else(|| "episodes.jsonl".to_owned(), Shard::file_name),
+    );
+    if fingerprint::claim(&file, &run, args.new_run)? {
+        eprintln!("--new-run: deleted the previous {}", file.display());
+    }
+    let mut results_file =
+        results::ResultsFile::open(&file).with_context(|| format!("opening {}", file.display()))?;
 
     let mut stack = None;
     let url = match &args.orchestrator {
         Some(url) => url.clone(),
         None => {
-            let mut config = StackConfig::load(args.config.as_deref())?;
-            config.planner.backend = backend;
+            let mut config = config.clone();
             config.orchestrator.record_dir = args.out.join("episodes");
             config.orchestrator.max_running_episodes = args.workers.max(1);
             let started = LocalStack::start(config).await?;
@@ -185,9 +211,7 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
             security: ClientSecurity::default(),
         }),
         (None, None) if specs.iter().any(judge::is_open_vocabulary) => {
-            let mut config: PlannerConfig = services::load(args.config.as_deref())?;
-            config.backend = backend;
-            let started = LocalJudge::start(&config).await?;
+            let started = LocalJudge::start(&config.planner).await?;
             let url = started.url.clone();
             local_judge = Some(started);
             Some(JudgeTarget {

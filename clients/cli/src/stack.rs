@@ -15,7 +15,7 @@ use tokio::{sync::watch, task::JoinHandle};
 use crate::services;
 
 /// The configuration of every service, each from its own table of one file.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize)]
 pub struct StackConfig {
     pub mapping: MappingConfig,
     pub memory: MemoryConfig,

@@ -1,5 +1,6 @@
 //! `grapheqa eval` as a process: killed in the middle of a run, then rerun, it finishes the
-//! benchmark with every episode written exactly once and the lines from before the kill intact.
+//! benchmark with every episode written exactly once and the lines from before the kill intact;
+//! a rerun with other settings is refused instead of mixing runs.
 
 #![allow(
     clippy::unwrap_used,
@@ -96,4 +97,43 @@ fn a_killed_run_resumes_without_losing_or_repeating_episodes() {
         "an episode was written twice: {ids:?}"
     );
     assert_eq!(unique, expected);
+}
+
+#[test]
+fn a_rerun_with_other_settings_is_refused_and_a_new_run_starts_over() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("grapheqa.toml"), CONFIG).unwrap();
+    assert!(eval_command(dir.path()).status().unwrap().success());
+    let first = lines(dir.path());
+    assert!(!first.is_empty());
+
+    let refused = eval_command(dir.path())
+        .args(["--variant", "vis"])
+        .stderr(Stdio::piped())
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    let message = String::from_utf8_lossy(&refused.stderr);
+    assert!(message.contains("another run"), "{message}");
+    assert!(message.contains("variant"), "{message}");
+    assert_eq!(
+        lines(dir.path()),
+        first,
+        "a refused run leaves the results alone"
+    );
+
+    // The same settings resume (nothing left to do); --new-run replaces the results.
+    assert!(eval_command(dir.path()).status().unwrap().success());
+    assert_eq!(lines(dir.path()), first);
+    let mut new_run = eval_command(dir.path());
+    new_run.args(["--variant", "vis", "--new-run"]);
+    assert!(new_run.status().unwrap().success());
+    let planners: HashSet<String> = lines(dir.path())
+        .iter()
+        .map(|line| {
+            let value: serde_json::Value = serde_json::from_str(line).unwrap();
+            value["planner"].as_str().unwrap().to_owned()
+        })
+        .collect();
+    assert_eq!(planners, HashSet::from(["heuristic-vis".to_owned()]));
 }

@@ -6,10 +6,12 @@
 //! * [`FreeSpaceGrid`], [`Frontier`], [`BasePose`]: the floor types mapping hands the scene graph.
 //! * [`StableIds`]: ids that survive re-derivation (frontiers, regions, rooms).
 //! * [`SessionStore`]: per-episode state, bounded and expiring, one error per condition.
+//! * [`stable_hash`]: seeds and fingerprints that are the same on every machine.
 
 mod camera;
 mod frame;
 mod grid;
+mod hash;
 mod ids;
 mod session;
 pub mod vocabulary;
@@ -19,5 +21,6 @@ pub use frame::{
     Frame, FrameError, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE_PX, Segmentation, normalize_label,
 };
 pub use grid::{BasePose, CellState, FreeSpaceGrid, Frontier, FrontierId, GridError};
+pub use hash::stable_hash;
 pub use ids::{Assignment, StableIds};
 pub use session::{SessionError, SessionLimits, SessionStore, lock};

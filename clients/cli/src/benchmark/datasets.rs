@@ -8,7 +8,7 @@
 use std::{collections::HashMap, ops::RangeInclusive, path::Path};
 
 use grapheqa_sim::{
-    EqaQuestion, House, QuestionConfig, StartPose, generate_questions, read_questions,
+    EqaQuestion, House, HouseConfig, QuestionConfig, StartPose, generate_questions, read_questions,
     read_start_poses,
 };
 use serde::Deserialize;
@@ -40,14 +40,16 @@ pub fn seed_range(text: &str) -> Option<RangeInclusive<u64>> {
     (!range.is_empty()).then_some(range)
 }
 
-pub fn load(spec: &str) -> Result<Vec<EpisodeSpec>, DatasetError> {
+/// The episodes of `spec`; synthetic houses are generated with `house`, the `[sim.house]` the
+/// simulator serves, so the answer keys describe the house the agent explores.
+pub fn load(spec: &str, house: &HouseConfig) -> Result<Vec<EpisodeSpec>, DatasetError> {
     let (kind, argument) = spec
         .split_once(':')
         .ok_or_else(|| DatasetError::Spec(spec.into()))?;
     match kind {
         "synth" | "synth-open" => {
             let seeds = seed_range(argument).ok_or_else(|| DatasetError::Spec(spec.into()))?;
-            let specs = synthetic(seeds);
+            let specs = synthetic(seeds, house);
             Ok(if kind == "synth" {
                 specs
             } else {
@@ -93,12 +95,12 @@ fn specs_from_rows(
         .collect()
 }
 
-/// The simulator's questions for each seed (the generator is deterministic per seed).
-pub fn synthetic(seeds: RangeInclusive<u64>) -> Vec<EpisodeSpec> {
+/// The simulator's questions for each seed's house (the generator is deterministic per seed).
+pub fn synthetic(seeds: RangeInclusive<u64>, house: &HouseConfig) -> Vec<EpisodeSpec> {
     let config = QuestionConfig::default();
     seeds
         .flat_map(|seed| {
-            let house = House::generate(seed);
+            let house = House::generate_with(seed, house);
             let generated = generate_questions(&house, &config);
             let poses = HashMap::from([(generated.start.scene_floor.clone(), generated.start)]);
             specs_from_rows(
@@ -335,15 +337,15 @@ mod tests {
 
     #[test]
     fn synthetic_specs_are_deterministic_and_answerable() {
-        let a = load("synth:4..4").unwrap();
-        assert_eq!(a, load("synth:4..4").unwrap());
+        let a = load("synth:4..4", &HouseConfig::default()).unwrap();
+        assert_eq!(a, load("synth:4..4", &HouseConfig::default()).unwrap());
         assert!(!a.is_empty());
         assert!(
             a.iter()
                 .all(|s| s.answer_key.is_some() && matches!(s.scene, Scene::HouseSeed(_)))
         );
-        assert!(load("synth:3..1").is_err());
-        let open = load("synth-open:4..4").unwrap();
+        assert!(load("synth:3..1", &HouseConfig::default()).is_err());
+        let open = load("synth-open:4..4", &HouseConfig::default()).unwrap();
         assert_eq!(
             open.len(),
             a.len(),
@@ -358,6 +360,26 @@ mod tests {
                 (&closed.question, &closed.scene)
             );
         }
-        assert!(load("nope:1").is_err());
+        assert!(load("nope:1", &HouseConfig::default()).is_err());
+    }
+
+    #[test]
+    fn synthetic_questions_describe_the_configured_house() {
+        let eight = HouseConfig::with_rooms(8);
+        let specs = load("synth:5..5", &eight).unwrap();
+        let expected =
+            generate_questions(&House::generate_with(5, &eight), &QuestionConfig::default());
+        let asked: Vec<&str> = specs.iter().map(|s| s.question.as_str()).collect();
+        let generated: Vec<&str> = expected
+            .questions
+            .iter()
+            .map(|q| q.question.as_str())
+            .collect();
+        assert_eq!(asked, generated);
+        assert_ne!(
+            specs,
+            load("synth:5..5", &HouseConfig::default()).unwrap(),
+            "another house configuration gives another house and other questions"
+        );
     }
 }

@@ -1,10 +1,12 @@
 //! Benchmarks: datasets as episode specs ([`datasets`]), deterministic shards ([`shard`]),
-//! append-only result files that resume ([`results`]), the concurrent runner ([`runner`]) with
+//! append-only result files that resume ([`results`]) only the run that started them
+//! ([`fingerprint`]), the concurrent runner ([`runner`]) with
 //! LLM-Match grading of open-vocabulary answers ([`judge`]), and
 //! the paper's tables ([`report`]) and charts ([`charts`]).
 
 pub mod charts;
 pub mod datasets;
+pub mod fingerprint;
 pub mod judge;
 pub mod report;
 pub mod results;

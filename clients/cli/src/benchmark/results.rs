@@ -10,6 +10,7 @@ use std::{
 
 use serde::{Deserialize, Serialize};
 
+use super::fingerprint::{self, RunFingerprint};
 use super::shard::Shard;
 
 /// The record of one episode.
@@ -148,6 +149,9 @@ pub enum MergeError {
         first: String,
         second: String,
     },
+    /// The shards were not all made by one run (or say nothing of how they were made).
+    #[error("shards of different runs cannot be merged: {0}")]
+    Runs(String),
 }
 
 fn shard_of_file(path: &Path) -> Option<Shard> {
@@ -180,6 +184,7 @@ pub fn merge(dir: &Path) -> Result<usize, MergeError> {
     if !missing.is_empty() {
         return Err(MergeError::Missing(missing, count));
     }
+    let run = one_run(&shards)?;
     let mut owner: BTreeMap<String, String> = BTreeMap::new();
     let mut merged = Vec::new();
     for (shard, path) in &shards {
@@ -206,12 +211,37 @@ pub fn merge(dir: &Path) -> Result<usize, MergeError> {
         file.sync_all()?;
     }
     std::fs::rename(&temporary, &target)?;
+    fingerprint::write(&target, &run).map_err(|e| MergeError::Runs(format!("{e:#}")))?;
     Ok(merged.len())
+}
+
+/// The run every shard was made by; refused when one has no fingerprint or another run's.
+fn one_run(shards: &[(Shard, PathBuf)]) -> Result<RunFingerprint, MergeError> {
+    let mut runs = Vec::new();
+    for (shard, path) in shards {
+        let run = fingerprint::read(path)
+            .map_err(|e| MergeError::Runs(format!("{e:#}")))?
+            .ok_or_else(|| {
+                MergeError::Runs(format!(
+                    "shard {shard} has no {}",
+                    fingerprint::path_of(path).display()
+                ))
+            })?;
+        runs.push((shard, run));
+    }
+    let (first_shard, first) = &runs[0];
+    if let Some((shard, _)) = runs.iter().find(|(_, run)| run != first) {
+        return Err(MergeError::Runs(format!(
+            "shard {shard} was made by another run than shard {first_shard}"
+        )));
+    }
+    Ok(first.clone())
 }
 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
+    use crate::benchmark::fingerprint::tests::run;
 
     pub(crate) fn line(
         id: &str,
@@ -271,7 +301,9 @@ pub(crate) mod tests {
         let dir = tempfile::tempdir().unwrap();
         let write = |shard: &str, ids: &[&str]| {
             let shard: Shard = shard.parse().unwrap();
-            let mut file = ResultsFile::open(&dir.path().join(shard.file_name())).unwrap();
+            let path = dir.path().join(shard.file_name());
+            fingerprint::write(&path, &run("full")).unwrap();
+            let mut file = ResultsFile::open(&path).unwrap();
             for id in ids {
                 file.append(&line(id, "count", true, 1, 1.0)).unwrap();
             }
@@ -283,8 +315,16 @@ pub(crate) mod tests {
         assert!(matches!(merge(dir.path()), Err(MergeError::Overlap { id, .. }) if id == "a"));
         std::fs::remove_file(dir.path().join("episodes.shard-1-of-3.jsonl")).unwrap();
         write("1/3", &["b"]);
+        // A shard of another run is refused.
+        let third = dir.path().join("episodes.shard-2-of-3.jsonl");
+        fingerprint::write(&third, &run("vis")).unwrap();
+        assert!(matches!(merge(dir.path()), Err(MergeError::Runs(m)) if m.contains("shard 2/3")));
+        fingerprint::write(&third, &run("full")).unwrap();
         assert_eq!(merge(dir.path()).unwrap(), 4);
-        let (lines, _) = read_lines(&dir.path().join("episodes.jsonl")).unwrap();
+        let merged = dir.path().join("episodes.jsonl");
+        let (lines, _) = read_lines(&merged).unwrap();
         assert_eq!(lines.len(), 4);
+        // The merged file carries the shards' run, so a rerun into it resumes.
+        assert_eq!(fingerprint::read(&merged).unwrap(), Some(run("full")));
     }
 }

@@ -43,7 +43,7 @@ use crate::{
     LoopConfig,
     record::RecordWriter,
     registry::Registry,
-    variant::{Exploration, LoopInputs, stable_hash},
+    variant::{Exploration, LoopInputs},
 };
 
 pub(crate) use decide::is_terminal;
@@ -239,7 +239,7 @@ impl Episode {
         // The client's episode id (empty when the server assigns one), the question and the
         // scene: the same request gives the same seed on any machine.
         let scene = serde_json::to_vec(&request.environment).unwrap_or_default();
-        let seed = stable_hash(&[
+        let seed = grapheqa_core::stable_hash(&[
             request.episode_id.as_bytes(),
             request.question.as_bytes(),
             &scene,
