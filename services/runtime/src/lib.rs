@@ -11,14 +11,18 @@
 //! * [`init_tracing`] sets up logs and, when `OTEL_EXPORTER_OTLP_ENDPOINT` is set, OTLP trace
 //!   export; [`continue_trace`], [`inject_trace_metadata`] and [`inject_trace_headers`] carry
 //!   W3C trace context across calls; [`shutdown_signal`] resolves on Ctrl-C or SIGTERM.
+//! * [`inbound_messages`] hands a gRPC client stream to a service trait, keeping its transport
+//!   error for the server edge.
 
 pub mod client;
 pub mod config;
+mod inbound;
 pub mod security;
 mod serve;
 mod telemetry;
 
 pub use config::{ConfigError, ServerConfig, ServiceConfig};
+pub use inbound::{InboundFault, inbound_messages};
 pub use serve::{LoopbackServer, ServeError, ServiceSet, bind, serve};
 pub use telemetry::{
     LogFormat, Telemetry, continue_trace, init_tracing, inject_trace_headers,
