@@ -277,3 +277,19 @@ async fn bad_frames_are_refused_naming_the_field_and_no_map_changes() {
     assert_eq!(sessions.session_ids, ["a", "b"]);
     server.stop().await.expect("server stops");
 }
+
+#[tokio::test]
+async fn a_frame_over_the_message_limit_ends_the_acks_after_the_frames_before_it() {
+    let (server, _) = start().await;
+    // A client that sends what the server will refuse to decode.
+    let mut client =
+        MappingServiceClient::new(server.channel().await).max_encoding_message_size(usize::MAX);
+    let mut frames = frames::simulated(3, 3);
+    frames[2].rgb.as_mut().expect("rgb").data = vec![0; 20 << 20].into();
+    let (acks, status) = integrate(&mut client, requests("big", &frames)).await;
+    let acked: Vec<u64> = acks.iter().map(|ack| ack.frame_index).collect();
+    assert_eq!(acked, [0, 1]);
+    let status = status.expect("the oversized frame ends the stream");
+    assert_eq!(status.code(), Code::OutOfRange, "{status:?}");
+    server.stop().await.expect("server stops");
+}

@@ -1,6 +1,9 @@
-//! The one error type of the mapping library; `server` maps it to gRPC codes once.
+//! The one error type of the mapping library, and its one mapping to the service error model
+//! (and so to gRPC codes).
 
-use grapheqa_core::SessionError;
+use grapheqa_core::{GridError, SessionError};
+use grapheqa_proto::{ErrorCode, ServiceError};
+use grapheqa_scene_graph::SceneGraphError;
 
 use crate::frame::FrameError;
 
@@ -38,5 +41,30 @@ pub enum MapError {
     },
     /// The scene graph refused an input (an unknown room id, a malformed grid).
     #[error(transparent)]
-    SceneGraph(#[from] grapheqa_scene_graph::SceneGraphError),
+    SceneGraph(#[from] SceneGraphError),
+}
+
+impl From<MapError> for ServiceError {
+    fn from(error: MapError) -> Self {
+        let message = error.to_string();
+        match error {
+            MapError::InvalidFrame(error) => ServiceError::invalid_field(error.field(), message),
+            MapError::SceneGraph(
+                SceneGraphError::Invalid { field, .. }
+                | SceneGraphError::Grid(GridError { field, .. }),
+            ) => ServiceError::invalid_field(field, message),
+            MapError::InvalidRequest { field, .. } => ServiceError::invalid_field(field, message),
+            MapError::UnknownSessionForFrame { .. } => {
+                ServiceError::invalid_field("session_id", message)
+            }
+            MapError::Session(error) => error.into(),
+            MapError::NodeNotFound(node_id) => ServiceError::node_not_found(node_id, message),
+            MapError::MemoryBound { .. } => {
+                ServiceError::new(ErrorCode::ResourceExhausted, message)
+            }
+            MapError::SceneGraph(SceneGraphError::UnknownRoom { room_id }) => {
+                ServiceError::node_not_found(room_id, message)
+            }
+        }
+    }
 }

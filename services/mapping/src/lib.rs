@@ -15,8 +15,9 @@
 //! 5. [`paths`]: A* on the navigable grid, resampled into poses facing the target.
 //! 6. [`render`]: the top-down PNG.
 //!
-//! [`session::SessionStore`] keeps many maps at once; [`server::MappingGrpc`] is the thin gRPC
-//! edge; [`MappingConfig`] holds every parameter.
+//! [`session::SessionStore`] keeps many maps at once; [`LocalMapping`] is the service in
+//! process (it implements [`grapheqa_proto::service::Mapping`]); [`server::MappingGrpc`] is the
+//! thin gRPC edge over it; [`MappingConfig`] holds every parameter.
 
 pub mod error;
 pub mod frame;
@@ -26,6 +27,7 @@ pub mod occupancy;
 pub mod paths;
 pub mod render;
 pub mod server;
+mod service;
 pub mod session;
 pub mod tsdf;
 
@@ -33,6 +35,7 @@ pub mod tsdf;
 mod test_scene;
 
 pub use error::MapError;
+pub use service::LocalMapping;
 
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
