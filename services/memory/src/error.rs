@@ -1,4 +1,7 @@
-//! The memory service's one error type; [`crate::server`] maps it to the service error model.
+//! The memory service's one error type, and its one mapping to the service error model (and
+//! so to gRPC codes).
+
+use grapheqa_proto::{ErrorCode, ServiceError};
 
 /// Why a memory request failed. Every variant says what was wrong; none touches another
 /// session's state.
@@ -44,6 +47,20 @@ impl From<grapheqa_core::FrameError> for MemoryError {
                 grapheqa_core::FrameError::Missing { .. } => "is missing".into(),
                 grapheqa_core::FrameError::Geometry(geometry) => geometry.to_string(),
             },
+        }
+    }
+}
+
+impl From<MemoryError> for ServiceError {
+    fn from(error: MemoryError) -> Self {
+        let message = error.to_string();
+        match error {
+            MemoryError::InvalidField { field, .. } => ServiceError::invalid_field(field, message),
+            MemoryError::Session(error) => error.into(),
+            MemoryError::NotReady(_) | MemoryError::Model(_) => {
+                ServiceError::new(ErrorCode::FailedPrecondition, message)
+            }
+            MemoryError::Encode(_) => ServiceError::internal(message),
         }
     }
 }

@@ -8,8 +8,9 @@
 //! (the labelled "Image 1 … Image K+1" strip) and [`store`] (the sessions).
 //!
 //! Entry types: [`MemoryConfig`] (the `[memory]` table of the config file),
-//! [`store::MemoryStore`] (the whole service without gRPC) and [`server::MemoryGrpc`], the
-//! gRPC edge.
+//! [`store::MemoryStore`] (the sessions, synchronous), [`LocalMemory`] (the service in
+//! process: it implements [`grapheqa_proto::service::Memory`]) and [`server::MemoryGrpc`], the
+//! thin gRPC edge over it.
 
 pub mod buffer;
 pub mod composite;
@@ -17,6 +18,7 @@ pub mod error;
 pub mod frame;
 pub mod scorer;
 pub mod server;
+mod service;
 pub mod store;
 pub mod task;
 
@@ -26,6 +28,7 @@ use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
 pub use error::MemoryError;
+pub use service::LocalMemory;
 
 /// Configuration of the memory service.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -1,61 +1,30 @@
-//! The gRPC edge of the memory service: moves messages between the wire and
-//! [`MemoryStore`], runs the CPU work off the async threads, and maps [`MemoryError`] to
-//! status codes in one place.
+//! The gRPC edge of the memory service: every RPC is [`LocalMemory`]'s, with its
+//! [`ServiceError`](grapheqa_proto::ServiceError)s as statuses.
 
-use std::sync::Arc;
-
+use grapheqa_proto::service::Memory as _;
 use grapheqa_proto::v1::{
     AddFramesRequest, AddFramesResponse, DeleteMemorySessionRequest, DeleteMemorySessionResponse,
     ListMemorySessionsRequest, ListMemorySessionsResponse, TopKRequest, TopKResponse,
     memory_service_server::{MemoryService, MemoryServiceServer},
 };
-use grapheqa_proto::{ErrorCode, ServiceError};
+use grapheqa_runtime::inbound_messages;
 use tonic::{Request, Response, Status, Streaming};
 
-use crate::{MemoryConfig, MemoryError, store::MemoryStore};
+use crate::{MemoryConfig, MemoryError, service::LocalMemory};
 
-/// Implements `grapheqa.v1.MemoryService`.
+/// Implements `grapheqa.v1.MemoryService` over a [`LocalMemory`].
 #[derive(Debug, Clone)]
 pub struct MemoryGrpc {
-    store: Arc<MemoryStore>,
+    service: LocalMemory,
 }
 
 impl MemoryGrpc {
     /// The service for `config`, ready to add to a [`grapheqa_runtime::ServiceSet`]. Fails when
     /// the configured SigLIP model or ONNX Runtime cannot be loaded.
     pub fn server(config: &MemoryConfig) -> Result<MemoryServiceServer<Self>, MemoryError> {
-        let store = MemoryStore::new(config.clone())?;
-        tracing::info!(scorer = store.scorer_name(), "memory service ready");
-        Ok(MemoryServiceServer::new(Self {
-            store: Arc::new(store),
-        }))
-    }
-
-    /// Runs `work` on the blocking pool: scoring and encoding are CPU-bound.
-    async fn blocking<T: Send + 'static>(
-        &self,
-        work: impl FnOnce(&MemoryStore) -> Result<T, MemoryError> + Send + 'static,
-    ) -> Result<T, ServiceError> {
-        let store = self.store.clone();
-        tokio::task::spawn_blocking(move || work(&store))
-            .await
-            .map_err(|e| ServiceError::internal(format!("memory worker failed: {e}")))?
-            .map_err(ServiceError::from)
-    }
-}
-
-/// The one mapping from memory errors to the service error model (and so to gRPC codes).
-impl From<MemoryError> for ServiceError {
-    fn from(error: MemoryError) -> Self {
-        let message = error.to_string();
-        match error {
-            MemoryError::InvalidField { field, .. } => ServiceError::invalid_field(field, message),
-            MemoryError::Session(error) => error.into(),
-            MemoryError::NotReady(_) | MemoryError::Model(_) => {
-                ServiceError::new(ErrorCode::FailedPrecondition, message)
-            }
-            MemoryError::Encode(_) => ServiceError::internal(message),
-        }
+        let service = LocalMemory::new(config)?;
+        tracing::info!(scorer = service.scorer_name(), "memory service ready");
+        Ok(MemoryServiceServer::new(Self { service }))
     }
 }
 
@@ -65,57 +34,18 @@ impl MemoryService for MemoryGrpc {
         &self,
         request: Request<Streaming<AddFramesRequest>>,
     ) -> Result<Response<AddFramesResponse>, Status> {
-        let mut stream = request.into_inner();
-        let mut summary = AddFramesResponse::default();
-        let mut session_id: Option<String> = None;
-        let mut position = 0u32;
-        while let Some(message) = stream.message().await? {
-            match &session_id {
-                Some(id) if *id != message.session_id => {
-                    return Err(Status::invalid_argument(format!(
-                        "session_id: message {position} of the stream names {:?}, but the \
-                         stream started with {id:?}; one stream feeds one session",
-                        message.session_id
-                    )));
-                }
-                Some(_) => {}
-                None => session_id = Some(message.session_id.clone()),
-            }
-            let before = summary;
-            summary = self
-                .blocking(move |store| {
-                    let mut summary = before;
-                    store
-                        .add_frame(
-                            &message.session_id,
-                            message.frame.as_ref(),
-                            message.starts_trajectory,
-                            &mut summary,
-                        )
-                        .map(|()| summary)
-                })
-                .await
-                .map_err(|e| {
-                    let message = format!("message {position}: {}", e.message());
-                    Status::from(e.with_message(message))
-                })?;
-            position += 1;
+        let (frames, fault) = inbound_messages(request.into_inner());
+        let summary = self.service.add_frames(frames).await;
+        // A broken client stream is the answer, whatever the frames before it did.
+        if let Some(status) = fault.take() {
+            return Err(status);
         }
-        let Some(session_id) = session_id else {
-            return Err(Status::invalid_argument(
-                "the AddFrames stream carried no messages",
-            ));
-        };
-        self.blocking(move |store| store.finish_stream(&session_id))
-            .await?;
-        Ok(Response::new(summary))
+        Ok(Response::new(summary?))
     }
 
     async fn top_k(&self, request: Request<TopKRequest>) -> Result<Response<TopKResponse>, Status> {
-        let request = request.into_inner();
-        Ok(Response::new(
-            self.blocking(move |store| store.top_k(&request)).await?,
-        ))
+        let response = self.service.top_k(request.into_inner()).await?;
+        Ok(Response::new(response))
     }
 
     async fn list_memory_sessions(
@@ -123,7 +53,7 @@ impl MemoryService for MemoryGrpc {
         _request: Request<ListMemorySessionsRequest>,
     ) -> Result<Response<ListMemorySessionsResponse>, Status> {
         Ok(Response::new(ListMemorySessionsResponse {
-            session_ids: self.store.list(),
+            session_ids: self.service.list_sessions(),
         }))
     }
 
@@ -131,9 +61,9 @@ impl MemoryService for MemoryGrpc {
         &self,
         request: Request<DeleteMemorySessionRequest>,
     ) -> Result<Response<DeleteMemorySessionResponse>, Status> {
-        self.store
-            .delete(&request.into_inner().session_id)
-            .map_err(ServiceError::from)?;
+        self.service
+            .delete_memory_session(request.into_inner())
+            .await?;
         Ok(Response::new(DeleteMemorySessionResponse::default()))
     }
 }

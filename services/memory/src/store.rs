@@ -1,6 +1,6 @@
 //! The sessions: one [`SessionBuffer`] per session id behind its own lock, so a slow or
 //! failing request on one session never blocks or touches another. Wire messages in, wire
-//! messages out; [`crate::server`] only moves them.
+//! messages out; [`crate::LocalMemory`] runs them off the async threads.
 
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
