@@ -3,12 +3,13 @@
 //! simulator renders with it, mapping and the scene graph unproject with it.
 
 use glam::{Affine3A, Mat3, Vec2, Vec3};
+use grapheqa_proto::v1;
 
 use crate::grid::BasePose;
 
 /// Pinhole intrinsics, pixels; pixel `(u, v)` spans `[u, u + 1) x [v, v + 1)` (its centre at
 /// `+0.5`), as the simulator renders.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Intrinsics {
     pub width: usize,
     pub height: usize,
@@ -31,6 +32,20 @@ impl Intrinsics {
             (v as f32 + 0.5 - self.cy) / self.fy * depth_m,
             depth_m,
         )
+    }
+}
+
+/// The wire form a camera sends with each frame.
+impl From<Intrinsics> for v1::CameraIntrinsics {
+    fn from(k: Intrinsics) -> Self {
+        Self {
+            width: u32::try_from(k.width).unwrap_or(u32::MAX),
+            height: u32::try_from(k.height).unwrap_or(u32::MAX),
+            fx: f64::from(k.fx),
+            fy: f64::from(k.fy),
+            cx: f64::from(k.cx),
+            cy: f64::from(k.cy),
+        }
     }
 }
 

@@ -12,7 +12,7 @@
 use std::collections::HashMap;
 
 use glam::Vec2;
-use grapheqa_core::{BasePose, CellState, FreeSpaceGrid, Intrinsics};
+use grapheqa_core::{BasePose, CellState, FreeSpaceGrid};
 use grapheqa_scene_graph::accuracy::{TruthObject, TruthRoom, score_objects, score_rooms};
 use grapheqa_scene_graph::{FrameView, SceneGraphBuilder, SceneGraphConfig};
 use grapheqa_sim::{CameraConfig, House, Renderer, SensorNoiseConfig};
@@ -76,17 +76,9 @@ fn run(seed: u64, width: u32, noise: &SensorNoiseConfig) -> Figures {
         let mut frame = renderer.render(pose);
         noise.apply(&mut frame, index as u64);
         let labels: HashMap<u32, String> = frame.labels.clone().into_iter().collect();
-        let k = frame.intrinsics;
         let view = FrameView {
             world_from_camera: frame.world_from_camera,
-            intrinsics: Intrinsics {
-                width: k.width as usize,
-                height: k.height as usize,
-                fx: k.fx,
-                fy: k.fy,
-                cx: k.cx,
-                cy: k.cy,
-            },
+            intrinsics: frame.intrinsics,
             depth_m: &frame.depth_m,
             instance_ids: &frame.instance_ids,
             instance_labels: &labels,

@@ -1,9 +1,9 @@
-//! The agent's base pose and the camera mounted on it: intrinsics from the field of view and
-//! `world_from_camera` of a base pose, by the one optical convention of
+//! The agent's base pose and the camera mounted on it: the shared [`Intrinsics`] from the field
+//! of view and `world_from_camera` of a base pose, by the one optical convention of
 //! [`grapheqa_core::world_from_mounted_camera`] (x right, y down, z forward; world z-up).
 
 use glam::Affine3A;
-use grapheqa_core::world_from_mounted_camera;
+use grapheqa_core::{Intrinsics, world_from_mounted_camera};
 use grapheqa_proto::v1;
 use serde::{Deserialize, Serialize};
 
@@ -48,30 +48,6 @@ impl From<BasePose> for v1::Pose2D {
             x: f64::from(p.x),
             y: f64::from(p.y),
             yaw_rad: f64::from(p.yaw_rad),
-        }
-    }
-}
-
-/// Pinhole intrinsics in pixels; pixel `(u, v)` has its centre at `(u + 0.5, v + 0.5)`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Intrinsics {
-    pub width: u32,
-    pub height: u32,
-    pub fx: f32,
-    pub fy: f32,
-    pub cx: f32,
-    pub cy: f32,
-}
-
-impl From<Intrinsics> for v1::CameraIntrinsics {
-    fn from(k: Intrinsics) -> Self {
-        Self {
-            width: k.width,
-            height: k.height,
-            fx: f64::from(k.fx),
-            fy: f64::from(k.fy),
-            cx: f64::from(k.cx),
-            cy: f64::from(k.cy),
         }
     }
 }
@@ -139,8 +115,8 @@ impl CameraConfig {
     pub fn intrinsics(&self) -> Intrinsics {
         let fx = self.width as f32 / 2.0 / (self.hfov_rad / 2.0).tan();
         Intrinsics {
-            width: self.width,
-            height: self.height,
+            width: self.width as usize,
+            height: self.height as usize,
             fx,
             fy: fx,
             cx: self.width as f32 / 2.0,

@@ -25,7 +25,11 @@ where
 }
 
 fn size(frame: &Frame) -> (u32, u32) {
-    (frame.intrinsics.width, frame.intrinsics.height)
+    let k = frame.intrinsics;
+    (
+        u32::try_from(k.width).unwrap_or(u32::MAX),
+        u32::try_from(k.height).unwrap_or(u32::MAX),
+    )
 }
 
 /// The colour image as PNG.

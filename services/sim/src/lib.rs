@@ -44,7 +44,7 @@ mod server;
 mod service;
 
 pub use bench::{BenchRow, bench_renderer};
-pub use camera::{BasePose, CameraConfig, Intrinsics};
+pub use camera::{BasePose, CameraConfig};
 pub use catalog::{Category, ColourName, RoomType};
 pub use dataset::{
     DatasetError, EqaQuestion, StartPose, read_questions, read_start_poses, write_questions,

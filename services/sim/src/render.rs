@@ -4,6 +4,7 @@
 use std::collections::BTreeMap;
 
 use glam::{Affine3A, Vec3};
+use grapheqa_core::Intrinsics;
 use grapheqa_proto::v1;
 use parry3d::bounding_volume::Aabb;
 use parry3d::partitioning::{Bvh, BvhBuildStrategy};
@@ -11,7 +12,7 @@ use parry3d::query::Ray;
 use rayon::prelude::*;
 
 use crate::SimError;
-use crate::camera::{BasePose, CameraConfig, Intrinsics};
+use crate::camera::{BasePose, CameraConfig};
 use crate::house::{House, Part, StructureKind};
 
 /// Segmentation id of every wall piece.
@@ -42,12 +43,13 @@ pub struct Frame {
 impl Frame {
     /// The wire form, with depth as f32 metres.
     pub fn to_proto(&self, index: u64, timestamp_ns: i64) -> v1::SensorFrame {
-        let (width, height) = (self.intrinsics.width, self.intrinsics.height);
+        let intrinsics = v1::CameraIntrinsics::from(self.intrinsics);
+        let (width, height) = (intrinsics.width, intrinsics.height);
         v1::SensorFrame {
             index,
             timestamp_ns,
             world_from_camera: Some(self.world_from_camera.into()),
-            intrinsics: Some(self.intrinsics.into()),
+            intrinsics: Some(intrinsics),
             rgb: Some(v1::RgbImage {
                 width,
                 height,
@@ -262,7 +264,7 @@ impl Renderer {
     pub fn render(&self, pose: BasePose) -> Frame {
         let k = self.camera.intrinsics();
         let world_from_camera = self.camera.world_from_camera(pose);
-        let (w, h) = (k.width as usize, k.height as usize);
+        let (w, h) = (k.width, k.height);
         let mut rgb = vec![0u8; w * h * 3];
         let mut depth_m = vec![0f32; w * h];
         let mut instance_ids = vec![0u32; w * h];
@@ -390,7 +392,7 @@ mod tests {
             let p = camera_from_world.transform_point3(front_face_centre);
             assert!(p.z > 0.0, "in front of the camera: {p}");
             let (u, v) = (k.fx * p.x / p.z + k.cx, k.fy * p.y / p.z + k.cy);
-            let pixel = v as usize * k.width as usize + u as usize;
+            let pixel = v as usize * k.width + u as usize;
             assert_eq!(frame.instance_ids[pixel], id, "object {id} at ({u}, {v})");
             assert!(
                 (frame.depth_m[pixel] - p.z).abs() < 0.02,
