@@ -19,7 +19,7 @@ use grapheqa_proto::v1::{
 use grapheqa_sim::CameraConfig;
 use grapheqa_tests::Stack;
 
-fn config(records: &std::path::Path) -> StackConfig {
+fn stack_config(records: &std::path::Path) -> StackConfig {
     let mut config = StackConfig::default();
     // Small frames keep the debug build quick; both runs use the same.
     config.sim.camera = CameraConfig {
@@ -61,7 +61,7 @@ fn finished(event: Option<Event>) -> EpisodeResult {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_loop_on_the_libraries_ends_as_it_does_over_grpc() {
     let records = tempfile::tempdir().unwrap();
-    let config = config(&records.path().join("in-process"));
+    let config = stack_config(&records.path().join("in-process"));
     let services = Services {
         mapping: Arc::new(grapheqa_mapping::LocalMapping::new(&config.mapping)),
         memory: Arc::new(grapheqa_memory::LocalMemory::new(&config.memory).unwrap()),
@@ -76,7 +76,7 @@ async fn the_loop_on_the_libraries_ends_as_it_does_over_grpc() {
     }
     let local = finished(last);
 
-    let stack = Stack::start(config(&records.path().join("grpc")), None).await;
+    let stack = Stack::start(stack_config(&records.path().join("grpc")), None).await;
     let mut client = stack.client().await;
     let mut stream = client.run_episode(request()).await.unwrap().into_inner();
     let mut last = None;
@@ -85,7 +85,8 @@ async fn the_loop_on_the_libraries_ends_as_it_does_over_grpc() {
     }
     let remote = finished(last);
 
-    assert!(local.planning_steps >= 1, "{local:?}");
+    // It walked: the frames of a trajectory went through mapping and memory both ways.
+    assert!(local.trajectory_length_m > 0.0, "{local:?}");
     assert_eq!(
         (&local.answer, local.confident, local.planning_steps),
         (&remote.answer, remote.confident, remote.planning_steps)
