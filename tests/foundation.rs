@@ -29,14 +29,13 @@ fn all_services() -> Vec<(&'static str, ServiceSet)> {
     vec![
         (
             "grapheqa.v1.MappingService",
-            ServiceSet::new().add_service(grapheqa_mapping::server::MappingGrpc::server(
-                &Default::default(),
-            )),
+            ServiceSet::new()
+                .add_service(grapheqa_mapping::MappingGrpc::server(&Default::default())),
         ),
         (
             "grapheqa.v1.MemoryService",
             ServiceSet::new().add_service(
-                grapheqa_memory::server::MemoryGrpc::server(&Default::default())
+                grapheqa_memory::MemoryGrpc::server(&Default::default())
                     .expect("the default memory config needs no model"),
             ),
         ),

@@ -4,7 +4,7 @@
 
 #![allow(clippy::expect_used, reason = "tests fail loudly on setup errors")]
 
-use grapheqa_mapping::{MappingConfig, server::MappingGrpc};
+use grapheqa_mapping::{MappingConfig, MappingGrpc};
 use grapheqa_proto::v1::{
     CellState, DeleteMapSessionRequest, GetOccupancyRequest, GetOccupancyResponse,
     IntegrateRequest, IntegrateResponse, ListMapSessionsRequest, PathStatus, PlanPathRequest,

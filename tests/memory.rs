@@ -7,7 +7,7 @@
     reason = "a failed step fails the test"
 )]
 
-use grapheqa_memory::{BufferConfig, MemoryConfig, server::MemoryGrpc};
+use grapheqa_memory::{BufferConfig, MemoryConfig, MemoryGrpc};
 use grapheqa_proto::v1::{
     AddFramesRequest, DeleteMemorySessionRequest, ImageLayout, ListMemorySessionsRequest,
     SensorFrame, Task, TopKRequest, memory_service_client::MemoryServiceClient,

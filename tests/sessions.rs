@@ -83,7 +83,7 @@ async fn a_full_server_and_an_unknown_session_have_one_code_each_on_every_servic
     let mut config = grapheqa_mapping::MappingConfig::default();
     config.sessions.max_sessions = 1;
     let server = TestServer::start(
-        ServiceSet::new().add_service(grapheqa_mapping::server::MappingGrpc::server(&config)),
+        ServiceSet::new().add_service(grapheqa_mapping::MappingGrpc::server(&config)),
     )
     .await;
     let mapping = MappingClient::new(&connection(&server).await, DEADLINE);
@@ -114,8 +114,7 @@ async fn a_full_server_and_an_unknown_session_have_one_code_each_on_every_servic
         ..Default::default()
     };
     let server = TestServer::start(
-        ServiceSet::new()
-            .add_service(grapheqa_memory::server::MemoryGrpc::server(&config).unwrap()),
+        ServiceSet::new().add_service(grapheqa_memory::MemoryGrpc::server(&config).unwrap()),
     )
     .await;
     let memory = MemoryClient::new(&connection(&server).await, DEADLINE);

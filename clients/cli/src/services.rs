@@ -5,8 +5,8 @@ use std::path::Path;
 
 use anyhow::Context as _;
 use clap::ValueEnum;
-use grapheqa_mapping::{MappingConfig, server::MappingGrpc};
-use grapheqa_memory::{MemoryConfig, server::MemoryGrpc};
+use grapheqa_mapping::{MappingConfig, MappingGrpc};
+use grapheqa_memory::{MemoryConfig, MemoryGrpc};
 use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
 use grapheqa_planner::{PlannerConfig, PlannerGrpc};
 use grapheqa_runtime::{ServerConfig, ServiceConfig, ServiceSet, config};

@@ -11,12 +11,9 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use grapheqa_mapping::MappingConfig;
-use grapheqa_mapping::frame::Frame;
-use grapheqa_mapping::frontiers::FrontierLayer;
-use grapheqa_mapping::occupancy::OccupancyGrid;
-use grapheqa_mapping::session::MapSession;
-use grapheqa_mapping::tsdf::{BlockBand, DepthView, TsdfLayer};
+use grapheqa_mapping::{
+    BlockBand, DepthView, Frame, FrontierLayer, MapSession, MappingConfig, OccupancyGrid, TsdfLayer,
+};
 use grapheqa_scene_graph::prompt_form;
 use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer};
 

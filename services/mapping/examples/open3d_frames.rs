@@ -11,9 +11,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use grapheqa_mapping::MappingConfig;
-use grapheqa_mapping::frame::Frame;
-use grapheqa_mapping::tsdf::{DepthView, TsdfLayer};
+use grapheqa_mapping::{DepthView, Frame, MappingConfig, TsdfLayer};
 use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer};
 
 /// Writes a C-order `.npy` array (format 1.0).

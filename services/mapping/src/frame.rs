@@ -5,7 +5,7 @@
 use glam::Affine3A;
 use grapheqa_proto::v1;
 
-pub use grapheqa_core::{BasePose, FrameError, Intrinsics, Segmentation};
+pub(crate) use grapheqa_core::{BasePose, FrameError, Intrinsics, Segmentation};
 
 /// A frame mapping can integrate: decoded, with a camera and depth.
 #[derive(Debug, Clone, PartialEq)]

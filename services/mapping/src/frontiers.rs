@@ -12,7 +12,7 @@ use std::collections::VecDeque;
 
 use glam::{IVec2, Vec2};
 use grapheqa_core::StableIds;
-pub use grapheqa_core::{Frontier, FrontierId};
+pub(crate) use grapheqa_core::{Frontier, FrontierId};
 
 use crate::FrontierConfig;
 use crate::occupancy::{CellState, NEIGHBOURS_8, OccupancyGrid, disc};

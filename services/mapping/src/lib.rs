@@ -2,40 +2,48 @@
 //! frontiers from it, and plans paths on that map (issue #4); the scene graph (issue #5) builds
 //! on the same layers.
 //!
-//! The pipeline, one module per stage, run per frame by [`session::MapSession::integrate_frame`]:
+//! The pipeline, one private module per stage, run per frame by
+//! [`MapSession::integrate_frame`]:
 //!
-//! 1. [`frame`]: validates a wire `SensorFrame` into a [`frame::Frame`] (the only place bad
-//!    input is caught).
-//! 2. [`tsdf`]: [`tsdf::TsdfLayer::integrate_frame`] fuses depth, colour and semantic label
-//!    votes into block-hashed voxels.
-//! 3. [`occupancy`]: [`occupancy::OccupancyGrid::update_occupancy`] derives free / occupied /
-//!    unexplored cells and the navigable island from the TSDF.
-//! 4. [`frontiers`]: [`frontiers::FrontierLayer::update_frontiers`] clusters frontier cells into
-//!    frontiers whose ids persist.
-//! 5. [`paths`]: A* on the navigable grid, resampled into poses facing the target.
-//! 6. [`render`]: the top-down PNG.
+//! 1. `frame`: validates a wire `SensorFrame` into a [`Frame`] (the only place bad input is
+//!    caught).
+//! 2. `tsdf`: [`TsdfLayer::integrate_frame`] fuses depth, colour and semantic label votes into
+//!    block-hashed voxels.
+//! 3. `occupancy`: [`OccupancyGrid::update_occupancy`] derives free / occupied / unexplored
+//!    cells and the navigable island from the TSDF.
+//! 4. `frontiers`: [`FrontierLayer::update_frontiers`] clusters frontier cells into frontiers
+//!    whose ids persist.
+//! 5. `paths`: A* on the navigable grid, resampled into poses facing the target.
+//! 6. `render`: the top-down PNG.
 //!
-//! [`session::SessionStore`] keeps many maps at once; [`LocalMapping`] is the service in
-//! process (it implements [`grapheqa_proto::service::Mapping`]); [`server::MappingGrpc`] is the
-//! thin gRPC edge over it; [`MappingConfig`] holds every parameter.
+//! `session` keeps many maps at once; [`LocalMapping`] is the service in process (it
+//! implements [`grapheqa_proto::service::Mapping`]); [`MappingGrpc`] is the thin gRPC edge over
+//! it; [`MappingConfig`] holds every parameter. The stage types are public for the benchmarks,
+//! the examples and the simulator tests.
 
-pub mod error;
-pub mod frame;
-pub mod frontiers;
-pub mod labels;
-pub mod occupancy;
-pub mod paths;
-pub mod render;
-pub mod server;
+mod error;
+mod frame;
+mod frontiers;
+mod labels;
+mod occupancy;
+mod paths;
+mod render;
+mod server;
 mod service;
-pub mod session;
-pub mod tsdf;
+mod session;
+mod tsdf;
 
 #[cfg(test)]
 mod test_scene;
 
 pub use error::MapError;
+pub use frame::Frame;
+pub use frontiers::FrontierLayer;
+pub use occupancy::{CellState, OccupancyGrid};
+pub use server::MappingGrpc;
 pub use service::LocalMapping;
+pub use session::MapSession;
+pub use tsdf::{BlockBand, DepthView, TsdfLayer};
 
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};

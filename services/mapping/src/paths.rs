@@ -13,7 +13,7 @@ use grapheqa_core::BasePose;
 
 /// Where a path must end.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Goal {
+pub(crate) enum Goal {
     /// At this point (a frontier, a navigable point).
     Reach(Vec2),
     /// Within `view_distance_m` of the target's footprint (a disc of `clear_radius_m` around
@@ -43,7 +43,7 @@ const STRAIGHT: u32 = 10;
 const DIAGONAL: u32 = 14;
 
 /// Plans from `start_m` to `goal` on `grid`'s navigable cells.
-pub fn plan_path(
+pub(crate) fn plan_path(
     grid: &OccupancyGrid,
     start_m: Vec2,
     goal: &Goal,
@@ -117,7 +117,7 @@ pub fn plan_path(
 
 /// Whether the segment between two cells crosses only cells that are not occupied, except
 /// within `clear_radius_cells` of `to` (the target's own footprint).
-pub fn has_line_of_sight(
+pub(crate) fn has_line_of_sight(
     grid: &OccupancyGrid,
     from: IVec2,
     to: IVec2,

@@ -11,21 +11,21 @@ use crate::occupancy::CellState;
 use crate::session::MapSession;
 
 /// Scale when a request leaves it at 0, pixels per metre (a 10-room house fits in ~600 px).
-pub const DEFAULT_PIXELS_PER_M: f32 = 20.0;
+pub(crate) const DEFAULT_PIXELS_PER_M: f32 = 20.0;
 
 /// Largest image side, pixels; a huge `pixels_per_m` is clamped to this.
-pub const MAX_SIDE_PX: u32 = 4096;
+pub(crate) const MAX_SIDE_PX: u32 = 4096;
 
 /// A rendered PNG.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct TopDown {
+pub(crate) struct TopDown {
     pub png: Vec<u8>,
     pub width: u32,
     pub height: u32,
 }
 
 /// Renders `session` at `pixels_per_m`, north (+y) up.
-pub fn render_top_down(
+pub(crate) fn render_top_down(
     session: &MapSession,
     pixels_per_m: f32,
 ) -> Result<TopDown, image::ImageError> {

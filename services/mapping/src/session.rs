@@ -5,7 +5,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use glam::{Vec2, Vec3};
-pub use grapheqa_core::lock;
+pub(crate) use grapheqa_core::lock;
 use grapheqa_core::{FreeSpaceGrid, FrontierId, SessionError, SessionLimits};
 use grapheqa_proto::v1;
 use grapheqa_scene_graph::{FrameView, SceneGraphBuilder, SceneGraphError, ids};
@@ -319,13 +319,13 @@ impl MapSession {
 /// Every live map, in the shared [`grapheqa_core::SessionStore`] (bounded by
 /// `sessions.max_sessions`, idle maps dropped after `sessions.idle_expiry_s`).
 #[derive(Debug)]
-pub struct SessionStore {
+pub(crate) struct SessionStore {
     config: Arc<MappingConfig>,
     sessions: grapheqa_core::SessionStore<MapSession>,
 }
 
 impl SessionStore {
-    pub fn new(config: Arc<MappingConfig>) -> Self {
+    pub(crate) fn new(config: Arc<MappingConfig>) -> Self {
         let limits = SessionLimits {
             max_sessions: config.sessions.max_sessions,
             idle_expiry: Duration::from_secs(config.sessions.idle_expiry_s),
@@ -336,14 +336,14 @@ impl SessionStore {
         }
     }
 
-    pub fn config(&self) -> &MappingConfig {
+    pub(crate) fn config(&self) -> &MappingConfig {
         &self.config
     }
 
     /// The session for a frame: existing, or new when `frame_index` is 0 (the start of an
     /// environment session). A later frame of an unknown session is refused: it means the map
     /// was deleted or expired mid-episode, and a silently fresh map would mislead the planner.
-    pub fn session_for_frame(
+    pub(crate) fn session_for_frame(
         &self,
         session_id: &str,
         frame_index: u64,
@@ -363,16 +363,16 @@ impl SessionStore {
     }
 
     /// An existing session.
-    pub fn get(&self, session_id: &str) -> Result<Arc<Mutex<MapSession>>, MapError> {
+    pub(crate) fn get(&self, session_id: &str) -> Result<Arc<Mutex<MapSession>>, MapError> {
         Ok(self.sessions.get(session_id)?)
     }
 
-    pub fn delete(&self, session_id: &str) -> Result<(), MapError> {
+    pub(crate) fn delete(&self, session_id: &str) -> Result<(), MapError> {
         Ok(self.sessions.remove(session_id)?)
     }
 
     /// Live session ids, sorted.
-    pub fn list(&self) -> Vec<String> {
+    pub(crate) fn list(&self) -> Vec<String> {
         self.sessions.ids()
     }
 }

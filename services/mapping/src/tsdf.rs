@@ -14,9 +14,9 @@ use crate::TsdfConfig;
 use crate::labels::LabelId;
 
 /// Voxels along one edge of a block.
-pub const BLOCK_SIDE: usize = 8;
+pub(crate) const BLOCK_SIDE: usize = 8;
 /// Voxels in a block.
-pub const VOXELS_PER_BLOCK: usize = BLOCK_SIDE * BLOCK_SIDE * BLOCK_SIDE;
+pub(crate) const VOXELS_PER_BLOCK: usize = BLOCK_SIDE * BLOCK_SIDE * BLOCK_SIDE;
 
 /// One voxel: signed distance to the nearest surface, its confidence, colour and label vote.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -53,7 +53,7 @@ impl TsdfVoxel {
 }
 
 /// Integer coordinates of a block: block `b` spans `[b, b + 1) * block_size_m` on each axis.
-pub type BlockIndex = IVec3;
+pub(crate) type BlockIndex = IVec3;
 
 /// `BLOCK_SIDE^3` voxels, x fastest then y then z.
 #[derive(Debug, Clone)]

@@ -10,7 +10,7 @@
 
 use std::net::SocketAddr;
 
-use grapheqa_mapping::{MappingConfig, server::MappingGrpc};
+use grapheqa_mapping::{MappingConfig, MappingGrpc};
 use grapheqa_proto::v1::{
     GetSceneGraphRequest, GetSceneGraphResponse, IntegrateRequest,
     mapping_service_client::MappingServiceClient,

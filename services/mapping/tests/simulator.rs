@@ -5,10 +5,7 @@
 #![allow(clippy::expect_used, reason = "tests fail loudly")]
 
 use glam::{IVec2, Vec2};
-use grapheqa_mapping::MappingConfig;
-use grapheqa_mapping::frame::Frame;
-use grapheqa_mapping::occupancy::CellState;
-use grapheqa_mapping::session::MapSession;
+use grapheqa_mapping::{CellState, Frame, MapSession, MappingConfig};
 use grapheqa_sim::{BasePose, CameraConfig, House, Renderer};
 
 fn integrate(session: &mut MapSession, renderer: &Renderer, poses: &[BasePose], first_index: u64) {

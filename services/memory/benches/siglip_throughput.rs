@@ -16,9 +16,8 @@
 use std::{path::PathBuf, time::Instant};
 
 use grapheqa_memory::{
-    SigLipConfig,
+    Query, SigLipConfig,
     scorer::{FrameFeatures, Scorer, siglip::SigLip},
-    task::Query,
 };
 
 const ROUNDS: usize = 3;

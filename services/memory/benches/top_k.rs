@@ -12,7 +12,7 @@
 #![allow(clippy::expect_used, reason = "benchmark setup fails loudly")]
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use grapheqa_memory::{ImageFormat, MemoryConfig, composite, store::MemoryStore};
+use grapheqa_memory::{ImageFormat, MemoryConfig, MemoryStore, composite};
 use grapheqa_proto::v1::{AddFramesResponse, ImageLayout, SensorFrame, Task, TopKRequest};
 use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer};
 

@@ -15,7 +15,7 @@ use crate::{
 
 /// What happened to an offered frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Intake {
+pub(crate) enum Intake {
     Kept,
     DroppedBySampling,
     DroppedBlack,
@@ -37,7 +37,7 @@ struct Entry {
 
 /// A frame in a [`TopK`] answer.
 #[derive(Debug, Clone)]
-pub struct RankedFrame {
+pub(crate) struct RankedFrame {
     pub frame_index: u64,
     pub score: f32,
     pub world_from_camera: Affine3A,
@@ -46,7 +46,7 @@ pub struct RankedFrame {
 
 /// The answer to a top-K request.
 #[derive(Debug, Clone)]
-pub struct TopK {
+pub(crate) struct TopK {
     /// Best first; never the current view's frame.
     pub frames: Vec<RankedFrame>,
     pub current_view: RankedFrame,
@@ -54,7 +54,7 @@ pub struct TopK {
 
 /// One session's buffer.
 #[derive(Debug)]
-pub struct SessionBuffer {
+pub(crate) struct SessionBuffer {
     config: BufferConfig,
     trajectory: u64,
     frames_in_trajectory: u64,
@@ -70,7 +70,7 @@ pub struct SessionBuffer {
 }
 
 impl SessionBuffer {
-    pub fn new(config: BufferConfig) -> Self {
+    pub(crate) fn new(config: BufferConfig) -> Self {
         Self {
             config,
             trajectory: 0,
@@ -83,17 +83,14 @@ impl SessionBuffer {
         }
     }
 
-    /// Frames whose features are kept (waiting ones included).
-    pub fn len(&self) -> usize {
+    /// Frames whose features are kept (waiting ones included); the tests read it.
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
         self.entries.len() + self.pending.len()
     }
 
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
     /// Remembers the layout of the latest `TopK`: [`Self::encode_ahead`] follows it.
-    pub fn set_separate_images(&mut self, separate: bool) {
+    pub(crate) fn set_separate_images(&mut self, separate: bool) {
         self.separate_images = separate;
     }
 
@@ -102,7 +99,7 @@ impl SessionBuffer {
     /// it). Frames encoded before are skipped, so each is encoded once, while the map is still
     /// integrating the same frames rather than on the planning step's path. Nothing is done
     /// before a `TopK` asked for separate images (a composite is drawn from the pixels).
-    pub fn encode_ahead(&self, format: ImageFormat, quality: u8) -> Result<(), MemoryError> {
+    pub(crate) fn encode_ahead(&self, format: ImageFormat, quality: u8) -> Result<(), MemoryError> {
         if !self.separate_images {
             return Ok(());
         }
@@ -117,14 +114,15 @@ impl SessionBuffer {
         Ok(())
     }
 
-    /// Frames whose pixels are kept, not counting the current view.
-    pub fn frames_with_pixels(&self) -> usize {
+    /// Frames whose pixels are kept, not counting the current view; the tests read it.
+    #[cfg(test)]
+    pub(crate) fn frames_with_pixels(&self) -> usize {
         self.entries.iter().filter(|e| e.pixels.is_some()).count() + self.pending.len()
     }
 
     /// Runs the filters on `frame` and keeps it if it passes. The frame becomes the current
     /// view either way.
-    pub fn offer(
+    pub(crate) fn offer(
         &mut self,
         frame: Frame,
         starts_trajectory: bool,
@@ -180,7 +178,7 @@ impl SessionBuffer {
     /// Computes features of the waiting frames, then applies the policy and the bounds. On a
     /// scorer error the waiting frames are dropped (they were never kept) and the buffer is
     /// otherwise unchanged.
-    pub fn flush(&mut self, scorer: &dyn Scorer) -> Result<(), MemoryError> {
+    pub(crate) fn flush(&mut self, scorer: &dyn Scorer) -> Result<(), MemoryError> {
         if self.pending.is_empty() {
             return Ok(());
         }
@@ -237,7 +235,7 @@ impl SessionBuffer {
 
     /// The `k` frames most relevant to `query` that still have pixels, best first, and the
     /// current view. Errors if no frame was received yet.
-    pub fn top_k(
+    pub(crate) fn top_k(
         &mut self,
         query: &Query,
         k: usize,

@@ -8,7 +8,7 @@ use std::{
 };
 
 use glam::Affine3A;
-pub use grapheqa_core::Segmentation;
+pub(crate) use grapheqa_core::Segmentation;
 use grapheqa_proto::v1;
 use image::RgbImage;
 
@@ -82,7 +82,7 @@ impl Frame {
 }
 
 /// The share of all pixels covered by each label (unlabelled pixels count in the total).
-pub fn label_shares(segmentation: &Segmentation) -> HashMap<&str, f32> {
+pub(crate) fn label_shares(segmentation: &Segmentation) -> HashMap<&str, f32> {
     let mut counts: HashMap<u32, u32> = HashMap::new();
     for &id in segmentation.instance_ids.iter().filter(|&&id| id != 0) {
         *counts.entry(id).or_default() += 1;
@@ -98,7 +98,7 @@ pub fn label_shares(segmentation: &Segmentation) -> HashMap<&str, f32> {
 }
 
 /// The share of pixels whose brightest channel is at most `max_intensity`.
-pub fn black_fraction(rgb: &RgbImage, max_intensity: u8) -> f32 {
+pub(crate) fn black_fraction(rgb: &RgbImage, max_intensity: u8) -> f32 {
     let total = (rgb.width() as usize * rgb.height() as usize).max(1);
     let black = rgb
         .pixels()

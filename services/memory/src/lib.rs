@@ -2,25 +2,25 @@
 //! agent moves; the service keeps a bounded buffer per session and answers which K frames are
 //! most relevant to the question, plus the current view, for the planner's next prompt.
 //!
-//! Pipeline stages, one module each: [`frame`] (validate a wire frame), [`buffer`] (sampling,
-//! black-frame and duplicate filters, policy, bounded pixels), [`task`] (question → query
+//! Pipeline stages, one module each: `frame` (validate a wire frame), `buffer` (sampling,
+//! black-frame and duplicate filters, policy, bounded pixels), `task` (question → [`Query`]
 //! words), [`scorer`] (label overlap or SigLIP on ONNX Runtime, one trait), [`composite`]
-//! (the labelled "Image 1 … Image K+1" strip) and [`store`] (the sessions).
+//! (the labelled "Image 1 … Image K+1" strip) and `store` (the sessions). The scorers and the
+//! strip are public for the SigLIP tests and the benchmarks.
 //!
-//! Entry types: [`MemoryConfig`] (the `[memory]` table of the config file),
-//! [`store::MemoryStore`] (the sessions, synchronous), [`LocalMemory`] (the service in
-//! process: it implements [`grapheqa_proto::service::Memory`]) and [`server::MemoryGrpc`], the
-//! thin gRPC edge over it.
+//! Entry types: [`MemoryConfig`] (the `[memory]` table of the config file), [`MemoryStore`]
+//! (the sessions, synchronous), [`LocalMemory`] (the service in process: it implements
+//! [`grapheqa_proto::service::Memory`]) and [`MemoryGrpc`], the thin gRPC edge over it.
 
-pub mod buffer;
+mod buffer;
 pub mod composite;
-pub mod error;
-pub mod frame;
+mod error;
+mod frame;
 pub mod scorer;
-pub mod server;
+mod server;
 mod service;
-pub mod store;
-pub mod task;
+mod store;
+mod task;
 
 use std::path::PathBuf;
 
@@ -28,7 +28,10 @@ use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
 pub use error::MemoryError;
+pub use server::MemoryGrpc;
 pub use service::LocalMemory;
+pub use store::{AddFramesSummary, MemoryStore};
+pub use task::Query;
 
 /// Configuration of the memory service.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -57,7 +57,7 @@ impl Query {
 }
 
 /// Words worth matching in `question` and the real `choices`, in order, each once.
-pub fn derive_keywords(question: &str, choices: &[String]) -> Vec<String> {
+pub(crate) fn derive_keywords(question: &str, choices: &[String]) -> Vec<String> {
     let mut seen = HashSet::new();
     std::iter::once(question)
         .chain(

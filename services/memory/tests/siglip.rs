@@ -14,9 +14,8 @@
 use std::path::{Path, PathBuf};
 
 use grapheqa_memory::{
-    MemoryConfig, MemoryError, ScorerKind, SigLipConfig,
+    AddFramesSummary, MemoryConfig, MemoryError, MemoryStore, ScorerKind, SigLipConfig,
     scorer::{preprocess::push_pixel_values, siglip::SigLip},
-    store::{AddFramesSummary, MemoryStore},
 };
 use grapheqa_proto::v1::{
     ImageLayout, Pose, Quaternion, RgbImage, SensorFrame, Task, TopKRequest, Vec3,
