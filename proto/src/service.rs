@@ -17,7 +17,7 @@ use crate::v1::{
     GetSceneGraphResponse, IntegrateRequest, IntegrateResponse, LabelRoomsRequest,
     LabelRoomsResponse, PlanPathRequest, PlanPathResponse, PlanRequest, PlanResponse,
     RenderTopDownRequest, RenderTopDownResponse, ResetRequest, ResetResponse, SetRoomLabelsRequest,
-    TopKRequest, TopKResponse,
+    SetRoomLabelsResponse, TopKRequest, TopKResponse,
 };
 
 /// Messages a caller streams to a service.
@@ -40,7 +40,11 @@ pub trait Mapping: Send + Sync {
         request: GetSceneGraphRequest,
     ) -> Result<GetSceneGraphResponse, ServiceError>;
 
-    async fn set_room_labels(&self, request: SetRoomLabelsRequest) -> Result<(), ServiceError>;
+    /// Labels rooms; the answer names the graph version that carries the labels.
+    async fn set_room_labels(
+        &self,
+        request: SetRoomLabelsRequest,
+    ) -> Result<SetRoomLabelsResponse, ServiceError>;
 
     async fn plan_path(&self, request: PlanPathRequest) -> Result<PlanPathResponse, ServiceError>;
 

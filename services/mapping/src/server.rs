@@ -82,10 +82,7 @@ impl MappingService for MappingGrpc {
         &self,
         request: Request<SetRoomLabelsRequest>,
     ) -> Result<Response<SetRoomLabelsResponse>, Status> {
-        let response = self
-            .service
-            .set_room_labels_versioned(request.into_inner())
-            .await?;
+        let response = self.service.set_room_labels(request.into_inner()).await?;
         Ok(Response::new(response))
     }
 

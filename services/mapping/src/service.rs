@@ -59,25 +59,6 @@ impl LocalMapping {
         .await
     }
 
-    /// `SetRoomLabels` as the wire answers it: with the graph version that carries the labels
-    /// (the [`Mapping`] trait's form drops it). Unknown rooms are refused and nothing changes.
-    pub async fn set_room_labels_versioned(
-        &self,
-        request: SetRoomLabelsRequest,
-    ) -> Result<SetRoomLabelsResponse, ServiceError> {
-        let labels: Vec<(String, String)> = request
-            .labels
-            .into_iter()
-            .map(|label| (label.room_id, label.label))
-            .collect();
-        self.with_session(request.session_id, move |session, _| {
-            Ok(SetRoomLabelsResponse {
-                graph_version: session.set_room_labels(&labels)?,
-            })
-        })
-        .await
-    }
-
     /// Live session ids, sorted.
     pub fn list_sessions(&self) -> Vec<String> {
         self.store.list()
@@ -268,8 +249,22 @@ impl Mapping for LocalMapping {
         .await
     }
 
-    async fn set_room_labels(&self, request: SetRoomLabelsRequest) -> Result<(), ServiceError> {
-        self.set_room_labels_versioned(request).await.map(drop)
+    /// Unknown rooms are refused and nothing changes.
+    async fn set_room_labels(
+        &self,
+        request: SetRoomLabelsRequest,
+    ) -> Result<SetRoomLabelsResponse, ServiceError> {
+        let labels: Vec<(String, String)> = request
+            .labels
+            .into_iter()
+            .map(|label| (label.room_id, label.label))
+            .collect();
+        self.with_session(request.session_id, move |session, _| {
+            Ok(SetRoomLabelsResponse {
+                graph_version: session.set_room_labels(&labels)?,
+            })
+        })
+        .await
     }
 
     async fn plan_path(&self, request: PlanPathRequest) -> Result<PlanPathResponse, ServiceError> {

@@ -17,9 +17,7 @@ use grapheqa_memory::{
     AddFramesSummary, MemoryConfig, MemoryError, MemoryStore, ScorerKind, SigLipConfig,
     scorer::{preprocess::push_pixel_values, siglip::SigLip},
 };
-use grapheqa_proto::v1::{
-    ImageLayout, Pose, Quaternion, RgbImage, SensorFrame, Task, TopKRequest, Vec3,
-};
+use grapheqa_proto::v1::{ImageLayout, RgbImage, SensorFrame, Task, TopKRequest};
 use serde::Deserialize;
 
 fn model_dir() -> PathBuf {
@@ -201,29 +199,14 @@ fn models_that_are_not_a_siglip_pair_are_refused_by_name() {
     );
 }
 
+/// A frame along the test corridor showing `image` and nothing else (no segmentation).
 fn rgb_frame(index: u64, x_m: f64, image: &image::RgbImage) -> SensorFrame {
-    SensorFrame {
-        index,
-        world_from_camera: Some(Pose {
-            translation: Some(Vec3 {
-                x: x_m,
-                y: 0.0,
-                z: 1.5,
-            }),
-            rotation: Some(Quaternion {
-                w: 1.0,
-                x: 0.0,
-                y: 0.0,
-                z: 0.0,
-            }),
-        }),
-        rgb: Some(RgbImage {
-            width: image.width(),
-            height: image.height(),
-            data: image.as_raw().clone().into(),
-        }),
-        ..Default::default()
-    }
+    let rgb = RgbImage {
+        width: image.width(),
+        height: image.height(),
+        data: image.as_raw().clone().into(),
+    };
+    grapheqa_tests::frames::along_corridor(index, x_m, rgb)
 }
 
 #[test]

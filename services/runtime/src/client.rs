@@ -19,7 +19,7 @@ use grapheqa_proto::{
         GetSceneGraphRequest, GetSceneGraphResponse, IntegrateRequest, IntegrateResponse,
         LabelRoomsRequest, LabelRoomsResponse, PlanPathRequest, PlanPathResponse, PlanRequest,
         PlanResponse, RenderTopDownRequest, RenderTopDownResponse, ResetRequest, ResetResponse,
-        SetRoomLabelsRequest, TopKRequest, TopKResponse,
+        SetRoomLabelsRequest, SetRoomLabelsResponse, TopKRequest, TopKResponse,
         environment_service_client::EnvironmentServiceClient,
         mapping_service_client::MappingServiceClient, memory_service_client::MemoryServiceClient,
         planner_service_client::PlannerServiceClient,
@@ -170,12 +170,16 @@ impl Mapping for MappingClient {
         Ok(response.into_inner())
     }
 
-    async fn set_room_labels(&self, request: SetRoomLabelsRequest) -> Result<(), ServiceError> {
-        self.client
+    async fn set_room_labels(
+        &self,
+        request: SetRoomLabelsRequest,
+    ) -> Result<SetRoomLabelsResponse, ServiceError> {
+        let response = self
+            .client
             .clone()
             .set_room_labels(within(request, self.deadline))
             .await?;
-        Ok(())
+        Ok(response.into_inner())
     }
 
     async fn plan_path(&self, request: PlanPathRequest) -> Result<PlanPathResponse, ServiceError> {

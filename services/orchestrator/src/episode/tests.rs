@@ -162,8 +162,8 @@ pub(crate) mod fakes {
             IntegrateRequest, IntegrateResponse, LabelRoomsRequest, LabelRoomsResponse, PathStatus,
             PlanPathRequest, PlanPathResponse, PlanRequest, PlanResponse, PlannerDecision, Pose2D,
             RenderTopDownRequest, RenderTopDownResponse, ResetRequest, ResetResponse, RoomLabel,
-            SceneGraph, ScoredFrame, SensorFrame, SetRoomLabelsRequest, TopKRequest, TopKResponse,
-            Vec3, plan_path_request,
+            SceneGraph, ScoredFrame, SensorFrame, SetRoomLabelsRequest, SetRoomLabelsResponse,
+            TopKRequest, TopKResponse, Vec3, plan_path_request,
         },
     };
     use tokio_stream::StreamExt as _;
@@ -229,8 +229,11 @@ pub(crate) mod fakes {
             })
         }
 
-        async fn set_room_labels(&self, _: SetRoomLabelsRequest) -> Result<(), ServiceError> {
-            Ok(())
+        async fn set_room_labels(
+            &self,
+            _: SetRoomLabelsRequest,
+        ) -> Result<SetRoomLabelsResponse, ServiceError> {
+            Ok(SetRoomLabelsResponse::default())
         }
 
         async fn plan_path(
