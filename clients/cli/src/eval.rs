@@ -43,6 +43,8 @@ enum Action {
 enum Planner {
     /// The rule-based baseline (no network).
     Heuristic,
+    /// The blind prior: answers from the question and options alone, never explores.
+    Prior,
     /// The configured OpenAI-compatible backend ([planner.openai]).
     Openai,
     /// The configured Anthropic backend ([planner.anthropic]).
@@ -144,6 +146,7 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         .context("--dataset is required (e.g. synth:0..49)")?;
     let backend = match args.planner {
         Planner::Heuristic => BackendKind::Heuristic,
+        Planner::Prior => BackendKind::Prior,
         Planner::Openai => BackendKind::Openai,
         Planner::Anthropic => BackendKind::Anthropic,
     };

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 pub struct PlannerConfig {
     /// `[planner.server]`: listen address (default `0.0.0.0:50053`) and message limit.
     pub server: ServerConfig,
-    /// Which backend plans: `heuristic` (offline default), `openai` (any OpenAI-compatible chat
+    /// Which backend plans: `heuristic` (offline default), `prior` (question only), `openai` (any OpenAI-compatible chat
     /// completions server) or `anthropic`.
     pub backend: BackendKind,
     /// Directory holding the prompt text files (see `prompts/README.md`); unset means the copies
@@ -44,6 +44,8 @@ pub struct PlannerConfig {
 pub enum BackendKind {
     /// The rule-based baseline: no network, no model.
     Heuristic,
+    /// The blind prior: answers from the question and options alone, never explores.
+    Prior,
     /// OpenAI-compatible `POST {base_url}/chat/completions` with a JSON-schema response format.
     Openai,
     /// Anthropic `POST {base_url}/messages` with a forced tool whose input schema is the plan.

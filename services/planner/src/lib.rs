@@ -4,7 +4,7 @@
 //!
 //! Pipeline of one step: [`prompt`] assembles the prompt from the text files of `prompts/`;
 //! [`schema`] builds the reply's JSON Schema from the graph's ids; a backend answers — the
-//! `heuristic` baseline offline, or a model over HTTP (`openai`, `anthropic`, both on
+//! `heuristic` baseline or the question-only `prior` offline, or a model over HTTP (`openai`, `anthropic`, both on
 //! `http`'s timeouts and retries); `validate` checks the reply and [`Planner`] retries
 //! with the error fed back. [`judge`] grades open-vocabulary answers (OpenEQA's LLM-Match).
 //! Entry types: [`PlannerConfig`] (the `[planner]` table), [`Planner`] (the logic, also the
@@ -22,6 +22,7 @@ pub mod judge;
 mod model;
 mod openai;
 mod planner;
+mod prior;
 pub mod prompt;
 pub mod schema;
 mod server;

@@ -26,6 +26,7 @@ use crate::{
     judge,
     model::{Conversation, Model, Retry},
     openai::OpenAiClient,
+    prior::Prior,
     prompt::{self, Prompts},
     schema::{self, ActionSpace},
     validate,
@@ -34,12 +35,16 @@ use crate::{
 /// The model name reported in [`Usage`] for the rule-based baseline.
 pub(crate) const HEURISTIC_MODEL: &str = "heuristic-baseline";
 
+/// The model name reported in [`Usage`] for the question-only prior.
+pub(crate) const PRIOR_MODEL: &str = "blind-prior";
+
 /// MIME types accepted for images (what every backend can decode).
 const IMAGE_TYPES: [&str; 2] = ["image/png", "image/jpeg"];
 
 #[derive(Debug)]
 enum Backend {
     Heuristic(Heuristic),
+    Prior(Prior),
     Model(Box<Model>),
 }
 
@@ -117,6 +122,7 @@ impl Planner {
     pub fn with_env(config: &PlannerConfig, env: &Env<'_>) -> Result<Self, SetupError> {
         let backend = match config.backend {
             BackendKind::Heuristic => Backend::Heuristic(Heuristic::new(config.heuristic.clone())),
+            BackendKind::Prior => Backend::Prior(Prior),
             BackendKind::Openai => Backend::Model(Box::new(Model::OpenAi(OpenAiClient::new(
                 &config.openai,
                 &config.http,
@@ -230,20 +236,14 @@ impl Planner {
         let user = prompt::plan_user(request, graph);
         let prompt_text = format!("{system}\n\n{user}");
         let (decision, raw) = match &self.backend {
-            Backend::Heuristic(heuristic) => {
-                let raw = heuristic.plan(request, graph, &space);
-                meter.add(&Usage {
-                    attempts: 1,
-                    model: HEURISTIC_MODEL.into(),
-                    ..Usage::default()
-                });
-                // The baseline's reply goes through the same check as a model's.
-                let decision =
-                    validate::validate_plan(&raw, &space).map_err(|e| PlanError::NoValidReply {
-                        attempts: 1,
-                        last: ReplyError::Invalid(e),
-                    })?;
-                (decision, raw)
+            Backend::Heuristic(heuristic) => local_plan(
+                heuristic.plan(request, graph, &space),
+                HEURISTIC_MODEL,
+                &space,
+                &mut meter,
+            )?,
+            Backend::Prior(prior) => {
+                local_plan(prior.plan(request, &space), PRIOR_MODEL, &space, &mut meter)?
             }
             Backend::Model(model) => {
                 let conversation = Conversation {
@@ -352,6 +352,8 @@ impl Planner {
         meter: &mut Meter,
     ) -> Result<Option<String>, PlanError> {
         match &self.backend {
+            // The prior looks at nothing, rooms included.
+            Backend::Prior(_) => Ok(None),
             Backend::Heuristic(heuristic) => {
                 meter.add(&Usage {
                     attempts: 1,
@@ -401,7 +403,7 @@ impl Planner {
         let user = judge::judge_user(request);
         let prompt_text = format!("{}\n\n{user}", self.judge_system);
         let (score, raw) = match &self.backend {
-            Backend::Heuristic(_) => {
+            Backend::Heuristic(_) | Backend::Prior(_) => {
                 meter.add(&Usage {
                     attempts: 1,
                     model: judge::STRING_MATCH_MODEL.into(),
@@ -440,6 +442,25 @@ impl Planner {
             .lock()
             .unwrap_or_else(std::sync::PoisonError::into_inner)
     }
+}
+
+/// The reply of an in-process backend, checked like a model's and metered as one attempt.
+fn local_plan(
+    raw: String,
+    model: &str,
+    space: &ActionSpace,
+    meter: &mut Meter,
+) -> Result<(grapheqa_proto::v1::PlannerDecision, String), PlanError> {
+    meter.add(&Usage {
+        attempts: 1,
+        model: model.into(),
+        ..Usage::default()
+    });
+    let decision = validate::validate_plan(&raw, space).map_err(|e| PlanError::NoValidReply {
+        attempts: 1,
+        last: ReplyError::Invalid(e),
+    })?;
+    Ok((decision, raw))
 }
 
 /// The planner in-process, as the orchestrator calls it: the same logic as the gRPC edge,

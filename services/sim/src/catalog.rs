@@ -210,6 +210,124 @@ impl Category {
     }
 }
 
+impl RoomType {
+    /// What the room recipe can place (besides windows, which every room may get, and doors):
+    /// the plausible contents questions draw absent targets and distractors from.
+    pub fn contents(self) -> &'static [Category] {
+        use Category::*;
+        match self {
+            Self::LivingRoom => &[
+                Couch,
+                Cushion,
+                Picture,
+                CoffeeTable,
+                Rug,
+                Cup,
+                Book,
+                Lamp,
+                TvStand,
+                Tv,
+                Plant,
+                Shelf,
+                Vase,
+                Chair,
+                Clock,
+            ],
+            Self::Kitchen => &[
+                Refrigerator,
+                Stove,
+                Pan,
+                Kettle,
+                Sink,
+                Counter,
+                Microwave,
+                Cup,
+                Bottle,
+                Oven,
+                Cabinet,
+                TrashCan,
+                Table,
+                Chair,
+                Clock,
+            ],
+            Self::DiningRoom => &[
+                Table, Chair, Cup, Bottle, Vase, Cabinet, Plant, Picture, Lamp,
+            ],
+            Self::Bedroom => &[
+                Bed, Pillow, Nightstand, Lamp, Rug, Wardrobe, Dresser, Vase, Book, Mirror,
+                Backpack, Chair, Plant, Picture, Clock,
+            ],
+            Self::Bathroom => &[Toilet, Sink, Mirror, Bathtub, Towel, TrashCan, Cabinet, Rug],
+            Self::Office => &[
+                Desk,
+                OfficeChair,
+                Laptop,
+                Monitor,
+                Lamp,
+                Book,
+                Cup,
+                Shelf,
+                Plant,
+                TrashCan,
+                Backpack,
+                Picture,
+                Clock,
+            ],
+            Self::LaundryRoom => &[
+                WashingMachine,
+                ClothesDryer,
+                LaundryBasket,
+                Shelf,
+                Towel,
+                Bottle,
+                Cabinet,
+                TrashCan,
+            ],
+            Self::Hallway => &[Plant, CoatRack, Bench, ShoeRack, Rug, Mirror, Picture, Lamp],
+        }
+    }
+
+    /// What the recipe places in every room of this type: "is there a bed in the bedroom?" has
+    /// no uncertainty a question could test, so existence questions leave these out.
+    pub fn staples(self) -> &'static [Category] {
+        use Category::*;
+        match self {
+            Self::LivingRoom => &[Couch, Cushion],
+            Self::Kitchen => &[Refrigerator, Stove, Sink, Counter],
+            Self::DiningRoom => &[Table, Chair],
+            Self::Bedroom => &[Bed, Pillow, Nightstand],
+            Self::Bathroom => &[Toilet, Sink, Towel],
+            Self::Office => &[Desk, OfficeChair],
+            Self::LaundryRoom => &[WashingMachine],
+            Self::Hallway => &[],
+        }
+    }
+}
+
+impl Category {
+    /// The furniture a small object may rest on, as the recipes put it there (empty: it
+    /// stands on the floor or hangs).
+    pub fn rests_on(self) -> &'static [Category] {
+        use Category::*;
+        match self {
+            Cushion => &[Couch],
+            Pillow => &[Bed],
+            Cup => &[CoffeeTable, Counter, Table, Desk],
+            Book => &[CoffeeTable, Shelf, Dresser, Desk],
+            Vase => &[Shelf, Table, Cabinet, Dresser],
+            Bottle => &[Counter, Table, Shelf],
+            Tv => &[TvStand],
+            Pan => &[Stove],
+            Kettle => &[Stove, Counter],
+            Microwave => &[Counter],
+            Lamp => &[Nightstand, Desk],
+            Laptop | Monitor => &[Desk],
+            Towel => &[Shelf],
+            _ => &[],
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

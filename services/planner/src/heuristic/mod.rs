@@ -24,7 +24,7 @@
 
 mod answer;
 mod explore;
-mod question;
+pub(crate) mod question;
 mod scope;
 #[cfg(test)]
 mod tests;

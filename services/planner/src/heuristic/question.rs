@@ -4,7 +4,7 @@
 use grapheqa_core::vocabulary::{PALETTE, is_colour_word, number_value};
 
 /// Whether the word sequence of `phrase` occurs in `text`.
-pub(super) fn mentions(text: &[String], phrase: &str) -> bool {
+pub(crate) fn mentions(text: &[String], phrase: &str) -> bool {
     let phrase: Vec<&str> = phrase.split(' ').filter(|w| !w.is_empty()).collect();
     !phrase.is_empty()
         && text
@@ -21,7 +21,7 @@ pub(super) fn first_mention(text: &[String], phrase: &str) -> usize {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(super) enum Kind {
+pub(crate) enum Kind {
     Counting,
     Existence,
     Location,
@@ -31,7 +31,7 @@ pub(super) enum Kind {
 }
 
 /// The kind of question, from its wording and its options.
-pub(super) fn classify(question: &str, choices: &[String]) -> Kind {
+pub(crate) fn classify(question: &str, choices: &[String]) -> Kind {
     let q = question.to_lowercase();
     let yes_no = !choices.is_empty()
         && choices.iter().all(|c| {
@@ -78,12 +78,12 @@ pub(super) fn classify(question: &str, choices: &[String]) -> Kind {
 }
 
 /// A choice that is a real option (HM-EQA pads with "(Do not choose this option)").
-pub(super) fn usable(choice: &str) -> bool {
+pub(crate) fn usable(choice: &str) -> bool {
     !choice.to_lowercase().contains("do not choose")
 }
 
 /// The number an option names, in digits or words ("None" is 0).
-pub(super) fn number_of(choice: &str) -> Option<usize> {
+pub(crate) fn number_of(choice: &str) -> Option<usize> {
     choice.split(|c: char| !c.is_alphanumeric()).find_map(|w| {
         w.parse()
             .ok()
@@ -112,7 +112,7 @@ fn places(choices: &[String]) -> bool {
 /// The question's object phrase, without colour words: the words after the first determiner up
 /// to a preposition or verb ("Is there a tv stand in the living room?" → "tv stand", "Where is
 /// the white towel?" → "towel"). It names the target even before the graph holds the label.
-pub(super) fn object_phrase(question: &[String]) -> Option<String> {
+pub(crate) fn object_phrase(question: &[String]) -> Option<String> {
     const DETERMINERS: [&str; 5] = ["a", "an", "the", "many", "any"];
     const ENDS: [&str; 20] = [
         "in", "on", "at", "of", "by", "near", "next", "between", "are", "is", "there", "turned",

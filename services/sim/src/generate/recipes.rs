@@ -318,102 +318,6 @@ mod tests {
     use super::*;
     use crate::generate::sample_houses;
 
-    /// What each recipe can place (besides windows, which every room may get, and doors).
-    fn recipe(room_type: RoomType) -> &'static [Category] {
-        use Category::*;
-        match room_type {
-            RoomType::LivingRoom => &[
-                Couch,
-                Cushion,
-                Picture,
-                CoffeeTable,
-                Rug,
-                Cup,
-                Book,
-                Lamp,
-                TvStand,
-                Tv,
-                Plant,
-                Shelf,
-                Vase,
-                Chair,
-                Clock,
-            ],
-            RoomType::Kitchen => &[
-                Refrigerator,
-                Stove,
-                Pan,
-                Kettle,
-                Sink,
-                Counter,
-                Microwave,
-                Cup,
-                Bottle,
-                Oven,
-                Cabinet,
-                TrashCan,
-                Table,
-                Chair,
-                Clock,
-            ],
-            RoomType::DiningRoom => &[
-                Table, Chair, Cup, Bottle, Vase, Cabinet, Plant, Picture, Lamp,
-            ],
-            RoomType::Bedroom => &[
-                Bed, Pillow, Nightstand, Lamp, Rug, Wardrobe, Dresser, Vase, Book, Mirror,
-                Backpack, Chair, Plant, Picture, Clock,
-            ],
-            RoomType::Bathroom => &[Toilet, Sink, Mirror, Bathtub, Towel, TrashCan, Cabinet, Rug],
-            RoomType::Office => &[
-                Desk,
-                OfficeChair,
-                Laptop,
-                Monitor,
-                Lamp,
-                Book,
-                Cup,
-                Shelf,
-                Plant,
-                TrashCan,
-                Backpack,
-                Picture,
-                Clock,
-            ],
-            RoomType::LaundryRoom => &[
-                WashingMachine,
-                ClothesDryer,
-                LaundryBasket,
-                Shelf,
-                Towel,
-                Bottle,
-                Cabinet,
-                TrashCan,
-            ],
-            RoomType::Hallway => &[Plant, CoatRack, Bench, ShoeRack, Rug, Mirror, Picture, Lamp],
-        }
-    }
-
-    /// The furniture each small object may rest on, as the recipes put it there.
-    fn supports(category: Category) -> &'static [Category] {
-        use Category::*;
-        match category {
-            Cushion => &[Couch],
-            Pillow => &[Bed],
-            Cup => &[CoffeeTable, Counter, Table, Desk],
-            Book => &[CoffeeTable, Shelf, Dresser, Desk],
-            Vase => &[Shelf, Table, Cabinet, Dresser],
-            Bottle => &[Counter, Table, Shelf],
-            Tv => &[TvStand],
-            Pan => &[Stove],
-            Kettle => &[Stove, Counter],
-            Microwave => &[Counter],
-            Lamp => &[Nightstand, Desk],
-            Laptop | Monitor => &[Desk],
-            Towel => &[Shelf],
-            _ => &[],
-        }
-    }
-
     #[test]
     fn each_room_gets_only_what_its_recipe_places() {
         for house in sample_houses() {
@@ -421,7 +325,7 @@ mod tests {
                 let room_type = house.rooms[o.room as usize].room_type;
                 assert!(
                     matches!(o.category, Category::Window | Category::Door)
-                        || recipe(room_type).contains(&o.category),
+                        || room_type.contents().contains(&o.category),
                     "seed {}: a {} in a {room_type}",
                     house.seed,
                     o.category
@@ -440,7 +344,7 @@ mod tests {
             for o in &house.objects {
                 match o.support.and_then(|id| house.object(id)) {
                     Some(parent) => assert!(
-                        supports(o.category).contains(&parent.category),
+                        o.category.rests_on().contains(&parent.category),
                         "seed {}: a {} on a {}",
                         house.seed,
                         o.category,

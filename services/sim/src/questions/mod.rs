@@ -47,31 +47,27 @@ pub struct HouseQuestions {
     pub start: StartPose,
 }
 
-/// Colours a person might confuse, never offered as each other's distractors.
-const COLOUR_FAMILIES: &[&[ColourName]] = &[
-    &[ColourName::White, ColourName::Beige, ColourName::Silver],
-    &[ColourName::Gray, ColourName::Silver],
-    &[ColourName::Brown, ColourName::DarkBrown, ColourName::Orange],
-    &[
-        ColourName::Blue,
-        ColourName::DarkBlue,
-        ColourName::LightBlue,
-        ColourName::Purple,
-    ],
-    &[ColourName::Green, ColourName::DarkGreen],
-    &[ColourName::Red, ColourName::Pink, ColourName::Orange],
-    &[
-        ColourName::Black,
-        ColourName::DarkBlue,
-        ColourName::DarkBrown,
-    ],
-];
+/// Colours closer than this in sRGB are near: offered as each other's distractors (blue and
+/// dark blue, white and silver), still distinct names of the scene graph's palette.
+const NEAR_COLOUR_DISTANCE: f32 = 105.0;
 
+/// The colours near `c`, in palette order.
+fn near_colours(c: ColourName) -> impl Iterator<Item = ColourName> {
+    let distance = |a: [u8; 3], b: [u8; 3]| {
+        (0..3)
+            .map(|i| (f32::from(a[i]) - f32::from(b[i])).powi(2))
+            .sum::<f32>()
+            .sqrt()
+    };
+    ColourName::ALL
+        .iter()
+        .copied()
+        .filter(move |&o| o != c && distance(o.rgb(), c.rgb()) < NEAR_COLOUR_DISTANCE)
+}
+
+/// Colours a person might confuse, so a colour does not tell two objects apart.
 fn confusable(a: ColourName, b: ColourName) -> bool {
-    a == b
-        || COLOUR_FAMILIES
-            .iter()
-            .any(|f| f.contains(&a) && f.contains(&b))
+    a == b || near_colours(a).any(|n| n == b)
 }
 
 /// Categories whose colour is worth asking (not fixed by the category, not scenery).
@@ -146,18 +142,103 @@ pub(crate) fn visible_pixels(house: &House, camera: &CameraConfig) -> BTreeMap<u
     best
 }
 
+/// The largest count asked: every count question offers `None`, `One`, `Two` and `Three`.
+const MAX_COUNT: usize = 3;
+
+/// How often each count is drawn, so that each is asked equally often: the inverse of how
+/// often a house offers a count question with that answer (measured over houses 50..149:
+/// always for none and one, 95 % for two, 39 % for three).
+const COUNT_DRAW_WEIGHTS: [f64; MAX_COUNT + 1] = [1.0, 1.0, 1.05, 2.5];
+
 struct Asker<'a> {
     house: &'a House,
     visible: BTreeSet<u32>,
     rng: ChaCha8Rng,
 }
 
-/// A question before its choices are shuffled: the right answer and the wrong ones.
+/// A question before its choices are shuffled: the right answer and the distractors offered.
 struct Draft {
     label: &'static str,
     question: String,
     answer: String,
     wrong: Vec<String>,
+    /// The value the draw balances over (0 yes / 1 no; the count), for pools drawn stratified.
+    stratum: usize,
+}
+
+/// Yes and no drawn equally often.
+const YES_NO: [f64; 2] = [1.0, 1.0];
+
+/// One category's candidates. A stratified pool is drawn value first (yes or no, the count),
+/// uniformly and whatever the house offers, so its answers carry no prior; a draw whose value
+/// the house lacks is lost rather than retried, since a retry would favour common values.
+struct Pool {
+    drafts: Vec<Draft>,
+    /// How often each stratum is drawn (empty: the pool is drawn in order).
+    weights: &'static [f64],
+    draws_left: usize,
+}
+
+impl Pool {
+    fn plain(drafts: Vec<Draft>) -> Self {
+        Self {
+            drafts,
+            weights: &[],
+            draws_left: usize::MAX,
+        }
+    }
+
+    fn stratified(drafts: Vec<Draft>, weights: &'static [f64], draws: usize) -> Self {
+        Self {
+            drafts,
+            weights,
+            draws_left: draws,
+        }
+    }
+
+    fn open(&self) -> bool {
+        self.draws_left > 0 && !self.drafts.is_empty()
+    }
+
+    /// The next candidate not asked yet, or none when this draw's value is missing.
+    fn draw(&mut self, rng: &mut ChaCha8Rng, asked: &BTreeSet<String>) -> Option<Draft> {
+        self.drafts.retain(|d| !asked.contains(&d.question));
+        if !self.open() {
+            return None;
+        }
+        self.draws_left -= 1;
+        let stratum = if self.weights.is_empty() {
+            0
+        } else {
+            let mut x = rng.random_range(0.0..self.weights.iter().sum::<f64>());
+            self.weights
+                .iter()
+                .position(|&w| {
+                    x -= w;
+                    x < 0.0
+                })
+                .unwrap_or(self.weights.len() - 1)
+        };
+        let i = self.drafts.iter().rposition(|d| d.stratum == stratum)?;
+        Some(self.drafts.remove(i))
+    }
+}
+
+/// `n` of `items` in random order (all of them when there are fewer).
+fn pick<T>(rng: &mut ChaCha8Rng, mut items: Vec<T>, n: usize) -> Vec<T> {
+    let mut out = Vec::new();
+    while out.len() < n && !items.is_empty() {
+        out.push(items.swap_remove(rng.random_range(0..items.len())));
+    }
+    out
+}
+
+fn article(category: Category) -> &'static str {
+    if category.label().starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    }
 }
 
 impl Asker<'_> {
@@ -192,7 +273,42 @@ impl Asker<'_> {
             question,
             answer: answer.into(),
             wrong: vec![wrong.into()],
+            stratum: usize::from(!yes),
         }
+    }
+
+    /// Three colours besides `answer`, from the colours this category comes in and their near
+    /// colours: a near colour of the answer, and another colour with one of its near colours,
+    /// so no option stands out for having (or lacking) a near twin.
+    fn colour_distractors(&mut self, category: Category, answer: ColourName) -> Vec<String> {
+        let universe: BTreeSet<ColourName> = category
+            .colours()
+            .iter()
+            .flat_map(|&c| std::iter::once(c).chain(near_colours(c)))
+            .filter(|&c| c != answer)
+            .collect();
+        let mut wrong = pick(&mut self.rng, near_colours(answer).collect(), 1);
+        let rest = |wrong: &[ColourName]| -> Vec<ColourName> {
+            universe
+                .iter()
+                .copied()
+                .filter(|c| !wrong.contains(c))
+                .collect()
+        };
+        wrong.extend(pick(&mut self.rng, rest(&wrong), 1));
+        if let Some(&other) = wrong.get(1) {
+            let twins: Vec<ColourName> = near_colours(other)
+                .filter(|c| universe.contains(c) && !wrong.contains(c))
+                .collect();
+            let third = pick(&mut self.rng, twins, 1);
+            let third = if third.is_empty() {
+                pick(&mut self.rng, rest(&wrong), 1)
+            } else {
+                third
+            };
+            wrong.extend(third);
+        }
+        wrong.iter().map(|c| capitalised(c.label())).collect()
     }
 
     fn identification(&mut self) -> Vec<Draft> {
@@ -202,20 +318,18 @@ impl Asker<'_> {
                 continue;
             }
             if let Some(name) = self.refer(o) {
-                let wrong: Vec<String> = ColourName::ALL
-                    .iter()
-                    .filter(|&&c| !confusable(c, o.colour))
-                    .map(|c| capitalised(c.label()))
-                    .collect();
+                let wrong = self.colour_distractors(o.category, o.colour);
                 out.push(Draft {
                     label: "identification",
                     question: format!("What color is {name}?"),
                     answer: capitalised(o.colour.label()),
                     wrong,
+                    stratum: 0,
                 });
             }
         }
-        // What rests on a support, when everything on it is one category and seen.
+        // What rests on a support, when everything on it is one category and seen; the
+        // distractors are other small objects the support's room type holds.
         for support in &self.house.objects {
             let on: Vec<&Object> = self
                 .house
@@ -227,41 +341,36 @@ impl Asker<'_> {
             if kinds.len() != 1 || !on.iter().all(|o| self.seen(o)) || !self.seen(support) {
                 continue;
             }
-            let Some(name) = self.refer(support) else {
+            let (Some(name), Some(&kind)) = (self.refer(support), kinds.iter().next()) else {
                 continue;
             };
-            let Some(&kind) = kinds.iter().next() else {
+            let others: Vec<Category> = self
+                .room_type(support)
+                .contents()
+                .iter()
+                .copied()
+                .filter(|&c| c != kind && !c.rests_on().is_empty())
+                .collect();
+            if others.len() < 2 {
                 continue;
-            };
-            let wrong = [
-                Category::Cup,
-                Category::Bottle,
-                Category::Book,
-                Category::Vase,
-                Category::Laptop,
-                Category::Lamp,
-                Category::Kettle,
-                Category::Pan,
-                Category::Microwave,
-                Category::Pillow,
-                Category::Cushion,
-                Category::Tv,
-                Category::Towel,
-            ]
-            .into_iter()
-            .filter(|&c| c != kind)
-            .map(|c| capitalised(&format!("a {c}")))
-            .collect();
+            }
+            let wrong = pick(&mut self.rng, others, 3)
+                .into_iter()
+                .map(|c| capitalised(&format!("{} {c}", article(c))))
+                .collect();
             out.push(Draft {
                 label: "identification",
                 question: format!("What is on {name}?"),
-                answer: capitalised(&format!("a {kind}")),
+                answer: capitalised(&format!("{} {kind}", article(kind))),
                 wrong,
+                stratum: 0,
             });
         }
         out
     }
 
+    /// Counts up to three of what the room type may hold (zero included), each offered with
+    /// the other three values.
     fn count(&mut self) -> Vec<Draft> {
         let mut out = Vec::new();
         for room in &self.house.rooms {
@@ -279,12 +388,13 @@ impl Asker<'_> {
                     .house
                     .objects_in(room.id)
                     .any(|o| o.category != category && kin(o.category, category));
-                if n == 0 || n > 6 || kin_here || !here.iter().all(|o| self.seen(o)) {
+                let plausible =
+                    category == Category::Window || room.room_type.contents().contains(&category);
+                if n > MAX_COUNT || kin_here || !plausible || !here.iter().all(|o| self.seen(o)) {
                     continue;
                 }
-                let wrong = [n + 1, n + 2, n.saturating_sub(1), n + 3]
-                    .into_iter()
-                    .filter(|&k| k != n && (k > 0 || n > 1))
+                let wrong = (0..=MAX_COUNT)
+                    .filter(|&k| k != n)
                     .map(|k| NUMBER_WORDS[k].to_owned())
                     .collect();
                 out.push(Draft {
@@ -296,28 +406,27 @@ impl Asker<'_> {
                     ),
                     answer: NUMBER_WORDS[n].into(),
                     wrong,
+                    stratum: n,
                 });
             }
         }
         out
     }
 
+    /// Whether a room holds something its type may or may not hold (staples left out), so
+    /// present and absent targets are equally plausible for the room.
     fn existence(&mut self) -> Vec<Draft> {
         let mut out = Vec::new();
-        let in_house: BTreeSet<Category> = self
-            .house
-            .objects
-            .iter()
-            .filter(|o| !matches!(o.category, Category::Door | Category::Window))
-            .map(|o| o.category)
-            .collect();
         for room in &self.house.rooms {
             if !self.room_type_unique(room.room_type) {
                 continue;
             }
             let here: BTreeSet<Category> =
                 self.house.objects_in(room.id).map(|o| o.category).collect();
-            for &category in &in_house {
+            for &category in room.room_type.contents() {
+                if room.room_type.staples().contains(&category) {
+                    continue;
+                }
                 let present = here.contains(&category);
                 // "Is there a table?" beside a coffee table has no clear answer.
                 if !present && here.iter().any(|&c| kin(c, category)) {
@@ -332,11 +441,7 @@ impl Asker<'_> {
                 }
                 let question = format!(
                     "Is there {} {category} in the {}?",
-                    if category.label().starts_with(['a', 'e', 'i', 'o', 'u']) {
-                        "an"
-                    } else {
-                        "a"
-                    },
+                    article(category),
                     room.room_type
                 );
                 out.push(self.yes_no("existence", question, present));
@@ -420,17 +525,24 @@ impl Asker<'_> {
                 continue;
             };
             let here = self.room_type(o);
-            let wrong = RoomType::ALL
+            // Room types that may hold one of these but in this house do not.
+            let others: Vec<RoomType> = RoomType::ALL
                 .iter()
-                .filter(|&&t| t != here)
-                .filter(|&&t| {
-                    // Never offer a room type that also has one of these.
+                .copied()
+                .filter(|&t| t != here && t.contents().contains(&o.category))
+                .filter(|&t| {
                     !self
                         .house
                         .objects
                         .iter()
                         .any(|p| kin(p.category, o.category) && self.room_type(p) == t)
                 })
+                .collect();
+            if others.len() < 2 {
+                continue;
+            }
+            let wrong = pick(&mut self.rng, others, 3)
+                .into_iter()
                 .map(|t| format!("In the {t}"))
                 .collect();
             out.push(Draft {
@@ -438,27 +550,17 @@ impl Asker<'_> {
                 question: format!("Where is {name}?"),
                 answer: format!("In the {here}"),
                 wrong,
+                stratum: 0,
             });
         }
         out
     }
 
-    /// Lays out a draft as HM-EQA does: yes/no questions padded to four choices, the rest
-    /// with three distractors, the answer at a random position.
+    /// Lays out a draft as HM-EQA does: padded to four choices, the answer at a random
+    /// position.
     fn finish(&mut self, draft: Draft) -> Option<EqaQuestion> {
         let mut choices: Vec<String> = vec![draft.answer.clone()];
-        let mut wrong = draft.wrong;
-        wrong.sort();
-        wrong.dedup();
-        wrong.retain(|w| *w != draft.answer);
-        let want = if wrong.len() == 1 { 1 } else { 3 };
-        if wrong.len() < want {
-            return None;
-        }
-        for _ in 0..want {
-            let i = self.rng.random_range(0..wrong.len());
-            choices.push(wrong.swap_remove(i));
-        }
+        choices.extend(draft.wrong);
         while choices.len() < 4 {
             choices.push(PADDING_CHOICE.into());
         }
@@ -479,7 +581,8 @@ impl Asker<'_> {
 }
 
 /// Questions for `house`: candidates of each category, then drawn round-robin across the five
-/// categories so each is represented, deterministically from the house seed.
+/// categories so each is represented, deterministically from the house seed. Count, existence
+/// and state are drawn stratified (see [`Pool`]), each with a share of the questions.
 pub fn generate_questions(house: &House, config: &QuestionConfig) -> HouseQuestions {
     let visible = visible_pixels(house, &config.visibility_camera)
         .into_iter()
@@ -491,41 +594,34 @@ pub fn generate_questions(house: &House, config: &QuestionConfig) -> HouseQuesti
         visible,
         rng: ChaCha8Rng::seed_from_u64(house.seed ^ 0x5EED),
     };
+    let share = config.per_house.div_ceil(5);
     let mut pools = [
-        asker.identification(),
-        asker.count(),
-        asker.existence(),
-        asker.state(),
-        asker.location(),
+        Pool::plain(asker.identification()),
+        Pool::stratified(asker.count(), &COUNT_DRAW_WEIGHTS, share),
+        Pool::stratified(asker.existence(), &YES_NO, share),
+        Pool::stratified(asker.state(), &YES_NO, share),
+        Pool::plain(asker.location()),
     ];
     for pool in &mut pools {
-        for i in (1..pool.len()).rev() {
-            pool.swap(i, asker.rng.random_range(0..=i));
+        for i in (1..pool.drafts.len()).rev() {
+            pool.drafts.swap(i, asker.rng.random_range(0..=i));
         }
     }
     let mut questions: Vec<EqaQuestion> = Vec::new();
     let mut asked = BTreeSet::new();
-    'fill: while questions.len() < config.per_house {
-        let mut any = false;
+    while questions.len() < config.per_house && pools.iter().any(Pool::open) {
         for pool in &mut pools {
             if questions.len() >= config.per_house {
-                break 'fill;
+                break;
             }
-            while let Some(draft) = pool.pop() {
-                if asked.contains(&draft.question) {
-                    continue;
-                }
-                let text = draft.question.clone();
-                if let Some(q) = asker.finish(draft) {
-                    asked.insert(text);
-                    questions.push(q);
-                    any = true;
-                    break;
-                }
+            let Some(draft) = pool.draw(&mut asker.rng, &asked) else {
+                continue;
+            };
+            let text = draft.question.clone();
+            if let Some(q) = asker.finish(draft) {
+                asked.insert(text);
+                questions.push(q);
             }
-        }
-        if !any {
-            break;
         }
     }
     let route = house.coverage_route();
@@ -544,216 +640,4 @@ pub fn generate_questions(house: &House, config: &QuestionConfig) -> HouseQuesti
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::dataset::{read_questions, read_start_poses, write_questions, write_start_poses};
-
-    /// Resolves a name as the questions use them, independently of the generator: it must
-    /// pick out exactly one object.
-    fn resolve<'h>(house: &'h House, name: &str) -> &'h Object {
-        let name = name.strip_prefix("the ").unwrap();
-        let room_type = |s: &str| RoomType::from_label(s).unwrap();
-        let matches: Vec<&Object> = if let Some(rest) = name.strip_prefix("door between the ") {
-            let (a, b) = rest.split_once(" and the ").unwrap();
-            let (a, b) = (room_type(a), room_type(b));
-            house
-                .openings
-                .iter()
-                .filter(|o| {
-                    let t = o.rooms.map(|r| house.rooms[r as usize].room_type);
-                    t == [a, b] || t == [b, a]
-                })
-                .filter_map(|o| o.door.and_then(|d| house.object(d)))
-                .collect()
-        } else if let Some((cat, room)) = name.split_once(" in the ") {
-            let cat = Category::from_label(cat).unwrap();
-            house
-                .objects
-                .iter()
-                .filter(|o| {
-                    o.category == cat && house.rooms[o.room as usize].room_type == room_type(room)
-                })
-                .collect()
-        } else if let Some(cat) = Category::from_label(name) {
-            house.objects.iter().filter(|o| o.category == cat).collect()
-        } else {
-            let (colour, cat) = ColourName::ALL
-                .iter()
-                .find_map(|c| {
-                    name.strip_prefix(c.label())
-                        .and_then(|r| r.strip_prefix(' '))
-                        .and_then(Category::from_label)
-                        .map(|cat| (*c, cat))
-                })
-                .unwrap();
-            house
-                .objects
-                .iter()
-                .filter(|o| o.category == cat && o.colour == colour)
-                .collect()
-        };
-        assert_eq!(matches.len(), 1, "{name:?} names {} objects", matches.len());
-        matches[0]
-    }
-
-    /// The answer a question's text implies, computed from the house.
-    fn derive(house: &House, q: &EqaQuestion) -> String {
-        let text = q.question.as_str();
-        let yes = |b: bool| if b { "Yes" } else { "No" }.to_owned();
-        if let Some(name) = text
-            .strip_prefix("What color is ")
-            .and_then(|t| t.strip_suffix('?'))
-        {
-            return capitalised(resolve(house, name).colour.label());
-        }
-        if let Some(name) = text
-            .strip_prefix("What is on ")
-            .and_then(|t| t.strip_suffix('?'))
-        {
-            let support = resolve(house, name);
-            let kinds: BTreeSet<Category> = house
-                .objects
-                .iter()
-                .filter(|o| o.support == Some(support.id))
-                .map(|o| o.category)
-                .collect();
-            assert_eq!(kinds.len(), 1);
-            return capitalised(&format!("a {}", kinds.iter().next().unwrap()));
-        }
-        if let Some(rest) = text.strip_prefix("How many ") {
-            let (plural, room) = rest
-                .strip_suffix('?')
-                .unwrap()
-                .split_once(" are there in the ")
-                .unwrap();
-            let cat = *Category::ALL.iter().find(|c| c.plural() == plural).unwrap();
-            let rooms: Vec<_> = house
-                .rooms_of(RoomType::from_label(room).unwrap())
-                .collect();
-            assert_eq!(rooms.len(), 1);
-            let n = house
-                .objects_in(rooms[0].id)
-                .filter(|o| o.category == cat)
-                .count();
-            return NUMBER_WORDS[n].to_owned();
-        }
-        if let Some(rest) = text.strip_prefix("Is there ") {
-            let rest = rest.strip_suffix('?').unwrap();
-            let rest = rest
-                .strip_prefix("an ")
-                .or_else(|| rest.strip_prefix("a "))
-                .unwrap();
-            let (cat, room) = rest.split_once(" in the ").unwrap();
-            let cat = Category::from_label(cat).unwrap();
-            let rooms: Vec<_> = house
-                .rooms_of(RoomType::from_label(room).unwrap())
-                .collect();
-            assert_eq!(rooms.len(), 1);
-            return yes(house.objects_in(rooms[0].id).any(|o| o.category == cat));
-        }
-        if let Some(name) = text
-            .strip_prefix("Is ")
-            .and_then(|t| t.strip_suffix(" turned on?"))
-        {
-            return yes(resolve(house, name).state == Some(ObjectState::On));
-        }
-        if let Some(name) = text
-            .strip_prefix("Is ")
-            .and_then(|t| t.strip_suffix(" open?"))
-        {
-            return yes(resolve(house, name).state == Some(ObjectState::Open));
-        }
-        if let Some(name) = text
-            .strip_prefix("Where is ")
-            .and_then(|t| t.strip_suffix('?'))
-        {
-            let o = resolve(house, name);
-            return format!("In the {}", house.rooms[o.room as usize].room_type);
-        }
-        panic!("unknown question form: {text}");
-    }
-
-    #[test]
-    fn every_answer_is_re_derived_from_the_house() {
-        let mut labels = BTreeSet::new();
-        for seed in 0..4 {
-            let house = House::generate(seed);
-            let generated = generate_questions(&house, &QuestionConfig::default());
-            assert!(
-                generated.questions.len() >= 8,
-                "seed {seed}: {}",
-                generated.questions.len()
-            );
-            for q in &generated.questions {
-                assert_eq!(q.choices.len(), 4, "{q:?}");
-                let real = q.choices.iter().filter(|c| *c != PADDING_CHOICE).count();
-                assert!((2..=4).contains(&real), "{q:?}");
-                let distinct: BTreeSet<_> =
-                    q.choices.iter().filter(|c| *c != PADDING_CHOICE).collect();
-                assert_eq!(distinct.len(), real, "{q:?}");
-                assert_eq!(q.answer_text(), Some(derive(&house, q).as_str()), "{q:?}");
-                // The HM-EQA categories, as its `label` column spells them.
-                let kinds = ["identification", "count", "existence", "state", "location"];
-                assert!(kinds.contains(&q.label.as_str()));
-                labels.insert(q.label.clone());
-            }
-            let start = generated.start.base_pose();
-            assert!(house.is_free(start.x, start.y));
-        }
-        assert_eq!(labels.len(), 5, "{labels:?}");
-    }
-
-    #[test]
-    fn questions_are_deterministic_and_round_trip_through_the_hm_eqa_loader() {
-        let house = House::generate(9);
-        let a = generate_questions(&house, &QuestionConfig::default());
-        assert_eq!(
-            a,
-            generate_questions(&House::generate(9), &QuestionConfig::default())
-        );
-        let csv = write_questions(&a.questions);
-        assert_eq!(read_questions(&csv).unwrap(), a.questions);
-        let poses = write_start_poses(std::slice::from_ref(&a.start));
-        assert_eq!(read_start_poses(&poses).unwrap(), vec![a.start.clone()]);
-        assert_eq!(a.questions[0].scene_floor(), a.start.scene_floor);
-    }
-
-    /// The files `grapheqa sim questions --seeds 3..3` wrote before the house generator was
-    /// split into stages: a change to houses, visibility or wording shows here.
-    #[test]
-    fn the_questions_of_seed_3_are_pinned() {
-        let generated = generate_questions(&House::generate(3), &QuestionConfig::default());
-        let questions = write_questions(&generated.questions);
-        let poses = write_start_poses(&[generated.start]);
-        let fnv1a = crate::generate::fnv1a;
-        assert_eq!(fnv1a(questions.as_bytes()), 0x1239_0f8f_9a58_3649);
-        assert_eq!(fnv1a(poses.as_bytes()), 0x268c_40cc_9467_2606);
-    }
-
-    #[test]
-    fn questions_ask_only_about_objects_the_renderer_shows() {
-        let house = House::generate(2);
-        let config = QuestionConfig::default();
-        let seen = visible_pixels(&house, &config.visibility_camera);
-        let generated = generate_questions(&house, &config);
-        for q in generated
-            .questions
-            .iter()
-            .filter(|q| q.label != "existence" && q.label != "count")
-        {
-            let name = q
-                .question
-                .trim_end_matches('?')
-                .trim_end_matches(" turned on")
-                .trim_end_matches(" open")
-                .split_once(" the ")
-                .map(|(_, n)| format!("the {n}"))
-                .unwrap();
-            let o = resolve(&house, &name);
-            assert!(
-                seen.get(&o.id).copied().unwrap_or(0) >= config.min_visible_pixels,
-                "{q:?}"
-            );
-        }
-    }
-}
+mod tests;

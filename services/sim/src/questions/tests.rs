@@ -1,0 +1,332 @@
+use super::*;
+use crate::dataset::{read_questions, read_start_poses, write_questions, write_start_poses};
+
+/// Resolves a name as the questions use them, independently of the generator: it must
+/// pick out exactly one object.
+fn resolve<'h>(house: &'h House, name: &str) -> &'h Object {
+    let name = name.strip_prefix("the ").unwrap();
+    let room_type = |s: &str| RoomType::from_label(s).unwrap();
+    let matches: Vec<&Object> = if let Some(rest) = name.strip_prefix("door between the ") {
+        let (a, b) = rest.split_once(" and the ").unwrap();
+        let (a, b) = (room_type(a), room_type(b));
+        house
+            .openings
+            .iter()
+            .filter(|o| {
+                let t = o.rooms.map(|r| house.rooms[r as usize].room_type);
+                t == [a, b] || t == [b, a]
+            })
+            .filter_map(|o| o.door.and_then(|d| house.object(d)))
+            .collect()
+    } else if let Some((cat, room)) = name.split_once(" in the ") {
+        let cat = Category::from_label(cat).unwrap();
+        house
+            .objects
+            .iter()
+            .filter(|o| {
+                o.category == cat && house.rooms[o.room as usize].room_type == room_type(room)
+            })
+            .collect()
+    } else if let Some(cat) = Category::from_label(name) {
+        house.objects.iter().filter(|o| o.category == cat).collect()
+    } else {
+        let (colour, cat) = ColourName::ALL
+            .iter()
+            .find_map(|c| {
+                name.strip_prefix(c.label())
+                    .and_then(|r| r.strip_prefix(' '))
+                    .and_then(Category::from_label)
+                    .map(|cat| (*c, cat))
+            })
+            .unwrap();
+        house
+            .objects
+            .iter()
+            .filter(|o| o.category == cat && o.colour == colour)
+            .collect()
+    };
+    assert_eq!(matches.len(), 1, "{name:?} names {} objects", matches.len());
+    matches[0]
+}
+
+/// The answer a question's text implies, computed from the house.
+fn derive(house: &House, q: &EqaQuestion) -> String {
+    let text = q.question.as_str();
+    let yes = |b: bool| if b { "Yes" } else { "No" }.to_owned();
+    if let Some(name) = text
+        .strip_prefix("What color is ")
+        .and_then(|t| t.strip_suffix('?'))
+    {
+        return capitalised(resolve(house, name).colour.label());
+    }
+    if let Some(name) = text
+        .strip_prefix("What is on ")
+        .and_then(|t| t.strip_suffix('?'))
+    {
+        let support = resolve(house, name);
+        let kinds: BTreeSet<Category> = house
+            .objects
+            .iter()
+            .filter(|o| o.support == Some(support.id))
+            .map(|o| o.category)
+            .collect();
+        assert_eq!(kinds.len(), 1);
+        return capitalised(&format!("a {}", kinds.iter().next().unwrap()));
+    }
+    if let Some(rest) = text.strip_prefix("How many ") {
+        let (plural, room) = rest
+            .strip_suffix('?')
+            .unwrap()
+            .split_once(" are there in the ")
+            .unwrap();
+        let cat = *Category::ALL.iter().find(|c| c.plural() == plural).unwrap();
+        let rooms: Vec<_> = house
+            .rooms_of(RoomType::from_label(room).unwrap())
+            .collect();
+        assert_eq!(rooms.len(), 1);
+        let n = house
+            .objects_in(rooms[0].id)
+            .filter(|o| o.category == cat)
+            .count();
+        return NUMBER_WORDS[n].to_owned();
+    }
+    if let Some(rest) = text.strip_prefix("Is there ") {
+        let rest = rest.strip_suffix('?').unwrap();
+        let rest = rest
+            .strip_prefix("an ")
+            .or_else(|| rest.strip_prefix("a "))
+            .unwrap();
+        let (cat, room) = rest.split_once(" in the ").unwrap();
+        let cat = Category::from_label(cat).unwrap();
+        let rooms: Vec<_> = house
+            .rooms_of(RoomType::from_label(room).unwrap())
+            .collect();
+        assert_eq!(rooms.len(), 1);
+        return yes(house.objects_in(rooms[0].id).any(|o| o.category == cat));
+    }
+    if let Some(name) = text
+        .strip_prefix("Is ")
+        .and_then(|t| t.strip_suffix(" turned on?"))
+    {
+        return yes(resolve(house, name).state == Some(ObjectState::On));
+    }
+    if let Some(name) = text
+        .strip_prefix("Is ")
+        .and_then(|t| t.strip_suffix(" open?"))
+    {
+        return yes(resolve(house, name).state == Some(ObjectState::Open));
+    }
+    if let Some(name) = text
+        .strip_prefix("Where is ")
+        .and_then(|t| t.strip_suffix('?'))
+    {
+        let o = resolve(house, name);
+        return format!("In the {}", house.rooms[o.room as usize].room_type);
+    }
+    panic!("unknown question form: {text}");
+}
+
+#[test]
+fn every_answer_is_re_derived_from_the_house() {
+    let mut labels = BTreeSet::new();
+    for seed in 0..4 {
+        let house = House::generate(seed);
+        let generated = generate_questions(&house, &QuestionConfig::default());
+        assert!(
+            generated.questions.len() >= 8,
+            "seed {seed}: {}",
+            generated.questions.len()
+        );
+        for q in &generated.questions {
+            assert_eq!(q.choices.len(), 4, "{q:?}");
+            let real = q.choices.iter().filter(|c| *c != PADDING_CHOICE).count();
+            assert!((2..=4).contains(&real), "{q:?}");
+            let distinct: BTreeSet<_> = q.choices.iter().filter(|c| *c != PADDING_CHOICE).collect();
+            assert_eq!(distinct.len(), real, "{q:?}");
+            assert_eq!(q.answer_text(), Some(derive(&house, q).as_str()), "{q:?}");
+            // The HM-EQA categories, as its `label` column spells them.
+            let kinds = ["identification", "count", "existence", "state", "location"];
+            assert!(kinds.contains(&q.label.as_str()));
+            labels.insert(q.label.clone());
+        }
+        let start = generated.start.base_pose();
+        assert!(house.is_free(start.x, start.y));
+    }
+    assert_eq!(labels.len(), 5, "{labels:?}");
+}
+
+#[test]
+fn questions_are_deterministic_and_round_trip_through_the_hm_eqa_loader() {
+    let house = House::generate(9);
+    let a = generate_questions(&house, &QuestionConfig::default());
+    assert_eq!(
+        a,
+        generate_questions(&House::generate(9), &QuestionConfig::default())
+    );
+    let csv = write_questions(&a.questions);
+    assert_eq!(read_questions(&csv).unwrap(), a.questions);
+    let poses = write_start_poses(std::slice::from_ref(&a.start));
+    assert_eq!(read_start_poses(&poses).unwrap(), vec![a.start.clone()]);
+    assert_eq!(a.questions[0].scene_floor(), a.start.scene_floor);
+}
+
+/// The files `grapheqa sim questions --seeds 3..3` writes since the questions were balanced
+/// against blind priors: a change to houses, visibility, wording or draws shows here.
+#[test]
+fn the_questions_of_seed_3_are_pinned() {
+    let generated = generate_questions(&House::generate(3), &QuestionConfig::default());
+    let questions = write_questions(&generated.questions);
+    let poses = write_start_poses(&[generated.start]);
+    let fnv1a = crate::generate::fnv1a;
+    assert_eq!(fnv1a(questions.as_bytes()), 0x670b_5c9a_1987_237d);
+    assert_eq!(fnv1a(poses.as_bytes()), 0xa3cc_72fe_a417_bcfb);
+}
+
+#[test]
+fn questions_ask_only_about_objects_the_renderer_shows() {
+    let house = House::generate(2);
+    let config = QuestionConfig::default();
+    let seen = visible_pixels(&house, &config.visibility_camera);
+    let generated = generate_questions(&house, &config);
+    for q in generated
+        .questions
+        .iter()
+        .filter(|q| q.label != "existence" && q.label != "count")
+    {
+        let name = q
+            .question
+            .trim_end_matches('?')
+            .trim_end_matches(" turned on")
+            .trim_end_matches(" open")
+            .split_once(" the ")
+            .map(|(_, n)| format!("the {n}"))
+            .unwrap();
+        let o = resolve(&house, &name);
+        assert!(
+            seen.get(&o.id).copied().unwrap_or(0) >= config.min_visible_pixels,
+            "{q:?}"
+        );
+    }
+}
+
+type Generated = [(House, Vec<EqaQuestion>)];
+
+fn of_label<'a>(houses: &'a Generated, label: &str) -> Vec<&'a EqaQuestion> {
+    houses
+        .iter()
+        .flat_map(|(_, qs)| qs)
+        .filter(|q| q.label == label)
+        .collect()
+}
+
+/// The share of `questions` for which `pred` holds.
+fn share(questions: &[&EqaQuestion], pred: impl Fn(&EqaQuestion) -> bool) -> f64 {
+    questions.iter().filter(|q| pred(q)).count() as f64 / questions.len() as f64
+}
+
+/// The answer's value as a count (`None` is 0).
+fn count_of(choice: &str) -> usize {
+    NUMBER_WORDS.iter().position(|w| *w == choice).unwrap()
+}
+
+/// The questions of houses 0..50 (one test: generating them is the slow part), checked for
+/// every regularity a blind prior could use; the generator before the balancing failed the
+/// existence and count checks (73 % "No", 76 % smallest count).
+#[test]
+fn the_questions_of_fifty_houses_give_a_blind_prior_nothing() {
+    use rayon::prelude::*;
+    let houses: Vec<(House, Vec<EqaQuestion>)> = (0..50u64)
+        .into_par_iter()
+        .map(|seed| {
+            let house = House::generate(seed);
+            let questions = generate_questions(&house, &QuestionConfig::default()).questions;
+            (house, questions)
+        })
+        .collect();
+    answers_are_equally_likely_at_every_position(&houses);
+    yes_no_answers_are_balanced_and_absent_targets_are_plausible_for_the_room(&houses);
+    count_answers_are_uniform_over_values_and_over_their_rank_among_the_options(&houses);
+    colour_options_come_in_near_pairs_so_the_answer_has_no_tell(&houses);
+}
+
+fn answers_are_equally_likely_at_every_position(houses: &Generated) {
+    for label in ["identification", "count", "existence", "state", "location"] {
+        let questions = of_label(houses, label);
+        assert!(questions.len() >= 40, "{label}: {}", questions.len());
+        for letter in ["A", "B", "C", "D"] {
+            let s = share(&questions, |q| q.answer == letter);
+            assert!((s - 0.25).abs() < 0.1, "{label}: answer {letter} {s:.2}");
+        }
+    }
+    // Every answer still re-derives from its house.
+    for (house, questions) in houses {
+        for q in questions {
+            assert_eq!(q.answer_text(), Some(derive(house, q).as_str()), "{q:?}");
+        }
+    }
+}
+
+fn yes_no_answers_are_balanced_and_absent_targets_are_plausible_for_the_room(houses: &Generated) {
+    for label in ["existence", "state"] {
+        let questions = of_label(houses, label);
+        let yes = share(&questions, |q| q.answer_text() == Some("Yes"));
+        assert!((yes - 0.5).abs() < 0.1, "{label}: Yes {yes:.2}");
+    }
+    for q in of_label(houses, "existence") {
+        let rest = q.question.strip_prefix("Is there ").unwrap();
+        let (target, room) = rest.trim_end_matches('?').split_once(" in the ").unwrap();
+        let target = target.split_once(' ').unwrap().1;
+        let (cat, room) = (
+            Category::from_label(target).unwrap(),
+            RoomType::from_label(room).unwrap(),
+        );
+        assert!(room.contents().contains(&cat), "{q:?}");
+        assert!(!room.staples().contains(&cat), "{q:?}");
+    }
+}
+
+fn count_answers_are_uniform_over_values_and_over_their_rank_among_the_options(houses: &Generated) {
+    let questions = of_label(houses, "count");
+    for value in 0..=MAX_COUNT {
+        let s = share(&questions, |q| count_of(q.answer_text().unwrap()) == value);
+        assert!((s - 0.25).abs() < 0.1, "count {value}: {s:.2}");
+    }
+    // Rank of the right count among the offered ones: the smallest, second, ... largest.
+    for rank in 0..4 {
+        let s = share(&questions, |q| {
+            let n = count_of(q.answer_text().unwrap());
+            q.choices.iter().filter(|c| count_of(c) < n).count() == rank
+        });
+        assert!((s - 0.25).abs() < 0.1, "rank {rank}: {s:.2}");
+    }
+    assert!(questions.iter().any(|q| q.answer_text() == Some("None")));
+}
+
+fn colour_options_come_in_near_pairs_so_the_answer_has_no_tell(houses: &Generated) {
+    let questions: Vec<_> = of_label(houses, "identification")
+        .into_iter()
+        .filter(|q| q.question.starts_with("What color"))
+        .collect();
+    assert!(questions.len() >= 20, "{}", questions.len());
+    let colour = |c: &str| ColourName::from_label(&c.to_lowercase()).unwrap();
+    let has_twin = |q: &EqaQuestion, c: &str| {
+        q.choices
+            .iter()
+            .any(|o| o != c && confusable(colour(o), colour(c)))
+    };
+    // The answer always has a near colour beside it; so do most distractors.
+    assert!(
+        questions
+            .iter()
+            .all(|q| has_twin(q, q.answer_text().unwrap()))
+    );
+    let distractors_with_twin = questions
+        .iter()
+        .flat_map(|q| q.choices.iter().map(move |c| (q, c)))
+        .filter(|(q, c)| Some(c.as_str()) != q.answer_text())
+        .map(|(q, c)| has_twin(q, c))
+        .collect::<Vec<_>>();
+    let s = distractors_with_twin.iter().filter(|&&b| b).count() as f64
+        / distractors_with_twin.len() as f64;
+    assert!(s > 0.75, "distractors with a near twin {s:.2}");
+}
