@@ -36,7 +36,16 @@ enum Action {
     /// Join a directory's shard files into episodes.jsonl (refuses missing or overlapping shards).
     Merge { dir: PathBuf },
     /// Print the paper's tables for a results directory; write report.md, report.csv and PNG charts.
-    Report { dir: PathBuf },
+    Report {
+        dir: PathBuf,
+        /// The blind prior's results directory (`eval --planner prior` on the same dataset), to
+        /// compare every planner with; lines labelled `prior` in DIR are used as well.
+        #[arg(long)]
+        prior: Option<PathBuf>,
+        /// Also write the Markdown report here (e.g. bench/results/NAME.md, to commit).
+        #[arg(long)]
+        summary: Option<PathBuf>,
+    },
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -110,12 +119,34 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
             );
             Ok(ExitCode::SUCCESS)
         }
-        Some(Action::Report { dir }) => {
+        Some(Action::Report {
+            dir,
+            prior,
+            summary,
+        }) => {
             let path = dir.join("episodes.jsonl");
             let (lines, _) = results::read_lines(&path)?;
             anyhow::ensure!(!lines.is_empty(), "{}: no episodes", path.display());
-            let markdown = report::markdown(&lines);
+            let mut prior_lines: Vec<_> = lines
+                .iter()
+                .filter(|l| l.planner == report::PRIOR_PLANNER)
+                .cloned()
+                .collect();
+            if let Some(prior) = prior {
+                let path = prior.join("episodes.jsonl");
+                let (more, _) = results::read_lines(&path)?;
+                anyhow::ensure!(!more.is_empty(), "--prior {}: no episodes", path.display());
+                prior_lines.extend(more);
+            }
+            let markdown = report::markdown(&lines, &prior_lines);
             std::fs::write(dir.join("report.md"), &markdown)?;
+            if let Some(summary) = summary {
+                if let Some(parent) = summary.parent() {
+                    std::fs::create_dir_all(parent)?;
+                }
+                std::fs::write(&summary, &markdown)
+                    .with_context(|| format!("writing {}", summary.display()))?;
+            }
             std::fs::write(dir.join("report.csv"), report::csv(&lines))?;
             std::fs::write(
                 dir.join("success_by_category.png"),

@@ -531,6 +531,29 @@ mod tests {
     }
 
     #[tokio::test]
+    async fn the_prior_backend_stops_at_once_whatever_the_graph_offers() {
+        let config = PlannerConfig {
+            backend: BackendKind::Prior,
+            ..PlannerConfig::default()
+        };
+        let planner = Planner::new(&config).unwrap();
+        let response = planner.plan(&request()).await.unwrap();
+        let decision = response.decision.unwrap();
+        assert!(decision.is_confident);
+        assert!(decision.steps.is_empty());
+        assert_eq!(response.usage.unwrap().model, PRIOR_MODEL);
+        // It labels no room: it looks at nothing.
+        let rooms = LabelRoomsRequest {
+            rooms: vec![RoomObjects {
+                room_id: "room_0".into(),
+                object_labels: vec!["bed".into()],
+            }],
+            vocabulary: Vec::new(),
+        };
+        assert!(planner.label_rooms(&rooms).await.unwrap().labels.is_empty());
+    }
+
+    #[tokio::test]
     async fn the_mapping_services_prompt_form_is_used_verbatim() {
         let planner = Planner::new(&PlannerConfig::default()).unwrap();
         let request = PlanRequest {

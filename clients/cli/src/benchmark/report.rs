@@ -1,8 +1,15 @@
 //! The paper's tables from a results file: Table 1 (success, planning steps and trajectory
 //! length over successes), success per category, and token and latency statistics.
 //!
+//! Success counts only episodes that finished (no stage failed), as the paper defines it; a
+//! failed episode scores no success whatever its last answer. Confident successes (the planner
+//! stopped itself) and successes at T_max (the step budget ran out) are reported apart.
 //! Averages of steps and length divide by the number of successes (the reference script divides
 //! by the number of episodes, which understates both).
+//!
+//! Next to every planner the report puts the blind prior (`--planner prior`, lines labelled
+//! [`PRIOR_PLANNER`]) on the same questions, per category, and the gain over it: the floor a
+//! method must beat. Its lines come from the same results file or a second one.
 //!
 //! Open-vocabulary episodes (OpenEQA) have no success; their LLM-Match mark `s` (1–5) counts as
 //! OpenEQA does: LLM-Match % is the mean of (s − 1) / 4 × 100 over the judged episodes.
@@ -19,6 +26,21 @@ use super::results::EpisodeLine;
 /// HM-EQA's categories in the paper's order (HM-EQA's `label` spells counting `count`).
 const CATEGORIES: [&str; 5] = ["identification", "count", "existence", "state", "location"];
 
+/// The label the blind prior's lines carry (the default label of `--planner prior`).
+pub const PRIOR_PLANNER: &str = "prior";
+
+/// A success as the paper counts it: right, and the episode finished without a failure.
+fn succeeded(line: &EpisodeLine) -> bool {
+    line.failure.is_none() && line.success == Some(true)
+}
+
+/// The stage a failure names (`"planner: unavailable"` -> `planner`).
+fn failed_stage(failure: &str) -> &str {
+    failure
+        .split_once(':')
+        .map_or(failure, |(stage, _)| stage.trim())
+}
+
 /// Table 1's row for one planner.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Summary {
@@ -29,6 +51,12 @@ pub struct Summary {
     pub scored: usize,
     pub successes: usize,
     pub success_pct: f64,
+    /// Successes where the planner stopped itself, confident.
+    pub confident_successes: usize,
+    /// Successes answered when the step budget (T_max) ran out, not confident.
+    pub tmax_successes: usize,
+    /// Failed episodes per failing stage.
+    pub failures_by_stage: BTreeMap<String, usize>,
     pub mean_steps_successes: f64,
     pub mean_length_successes_m: f64,
     pub prompt_tokens_per_step: f64,
@@ -67,7 +95,13 @@ fn by_planner(lines: &[EpisodeLine]) -> BTreeMap<&str, Vec<&EpisodeLine>> {
 }
 
 fn summarise(planner: &str, lines: &[&EpisodeLine]) -> Summary {
-    let successes: Vec<_> = lines.iter().filter(|l| l.success == Some(true)).collect();
+    let successes: Vec<_> = lines.iter().filter(|l| succeeded(l)).collect();
+    let mut failures_by_stage = BTreeMap::new();
+    for failure in lines.iter().filter_map(|l| l.failure.as_deref()) {
+        *failures_by_stage
+            .entry(failed_stage(failure).to_owned())
+            .or_default() += 1;
+    }
     let scored = lines.iter().filter(|l| l.success.is_some()).count();
     let steps: u64 = lines.iter().map(|l| u64::from(l.planning_steps)).sum();
     Summary {
@@ -77,6 +111,9 @@ fn summarise(planner: &str, lines: &[&EpisodeLine]) -> Summary {
         scored,
         successes: successes.len(),
         success_pct: 100.0 * mean(successes.len() as f64, scored),
+        confident_successes: successes.iter().filter(|l| l.confident).count(),
+        tmax_successes: successes.iter().filter(|l| !l.confident).count(),
+        failures_by_stage,
         mean_steps_successes: mean(
             successes.iter().map(|l| f64::from(l.planning_steps)).sum(),
             successes.len(),
@@ -124,7 +161,7 @@ pub fn by_category(lines: &[EpisodeLine]) -> BTreeMap<String, BTreeMap<String, O
                         .iter()
                         .filter(|l| &l.category == category && l.success.is_some())
                         .collect();
-                    let wins = scored.iter().filter(|l| l.success == Some(true)).count();
+                    let wins = scored.iter().filter(|l| succeeded(l)).count();
                     let pct = (!scored.is_empty()).then(|| 100.0 * mean(wins as f64, scored.len()));
                     (category.clone(), pct)
                 })
@@ -176,29 +213,41 @@ pub fn latencies(lines: &[EpisodeLine]) -> BTreeMap<String, f64> {
         .collect()
 }
 
-/// The report as Markdown.
-pub fn markdown(lines: &[EpisodeLine]) -> String {
+/// The report as Markdown; `prior` holds the blind prior's lines for the comparison (those
+/// among `lines` too).
+pub fn markdown(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "## Table 1\n");
     let _ = writeln!(
         out,
-        "| planner | episodes | failed | success % | planning steps (successes) | trajectory m (successes) | prompt tokens / step | completion tokens / step |"
+        "| planner | episodes | failed | success % | confident success % | success at T_max % | planning steps (successes) | trajectory m (successes) | prompt tokens / step | completion tokens / step |"
     );
-    let _ = writeln!(out, "|---|---:|---:|---:|---:|---:|---:|---:|");
-    for s in summaries(lines) {
+    let _ = writeln!(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let summaries = summaries(lines);
+    for s in &summaries {
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {:.1} | {:.2} | {:.1} | {:.0} | {:.0} |",
+            "| {} | {} | {} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {:.0} | {:.0} |",
             s.planner,
             s.episodes,
             s.failed,
             s.success_pct,
+            100.0 * mean(s.confident_successes as f64, s.scored),
+            100.0 * mean(s.tmax_successes as f64, s.scored),
             s.mean_steps_successes,
             s.mean_length_successes_m,
             s.prompt_tokens_per_step,
             s.completion_tokens_per_step
         );
     }
+    let _ = writeln!(
+        out,
+        "\nSuccess counts only episodes that finished (no stage failed); percentages are of the \
+         scored episodes. Confident: the planner stopped itself; at T_max: the step budget ran out \
+         first. Steps and trajectory length are averaged over successes."
+    );
+    write_failures(&mut out, &summaries);
+    write_prior(&mut out, lines, prior);
     let table = by_category(lines);
     if let Some(first) = table.values().next() {
         let _ = writeln!(out, "\n## Success % per category\n");
@@ -227,6 +276,124 @@ pub fn markdown(lines: &[EpisodeLine]) -> String {
         }
     }
     out
+}
+
+/// Failed episodes per planner and stage, when any failed.
+fn write_failures(out: &mut String, summaries: &[Summary]) {
+    if summaries.iter().all(|s| s.failures_by_stage.is_empty()) {
+        return;
+    }
+    let _ = writeln!(out, "\n## Failures by stage\n");
+    let _ = writeln!(out, "| planner | stage | episodes |");
+    let _ = writeln!(out, "|---|---|---:|");
+    for s in summaries {
+        for (stage, n) in &s.failures_by_stage {
+            let _ = writeln!(out, "| {} | {stage} | {n} |", s.planner);
+        }
+    }
+}
+
+/// One planner against the blind prior on the questions both answered.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PriorGain {
+    pub planner: String,
+    /// A category, or `all`.
+    pub category: String,
+    /// Scored questions of the planner that the prior answered too.
+    pub questions: usize,
+    pub success_pct: f64,
+    pub prior_pct: f64,
+}
+
+/// Every planner but the prior against the prior, overall (`all`) and per category, over the
+/// scored questions both ran (matched by episode id).
+pub fn prior_gains(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> Vec<PriorGain> {
+    let prior: BTreeMap<&str, &EpisodeLine> = prior
+        .iter()
+        .filter(|l| l.success.is_some())
+        .map(|l| (l.id.as_str(), l))
+        .collect();
+    let mut out = Vec::new();
+    for (planner, mine) in by_planner(lines) {
+        if planner == PRIOR_PLANNER {
+            continue;
+        }
+        let both: Vec<(&EpisodeLine, &EpisodeLine)> = mine
+            .iter()
+            .filter(|l| l.success.is_some())
+            .filter_map(|l| prior.get(l.id.as_str()).map(|p| (*l, *p)))
+            .collect();
+        let mut categories: Vec<&str> = vec!["all"];
+        categories.extend(CATEGORIES);
+        for (l, _) in &both {
+            if !categories.contains(&l.category.as_str()) {
+                categories.push(&l.category);
+            }
+        }
+        for category in categories {
+            let pairs: Vec<_> = both
+                .iter()
+                .filter(|(l, _)| category == "all" || l.category == category)
+                .collect();
+            if pairs.is_empty() {
+                continue;
+            }
+            let pct = |wins: usize| 100.0 * mean(wins as f64, pairs.len());
+            out.push(PriorGain {
+                planner: planner.to_owned(),
+                category: category.to_owned(),
+                questions: pairs.len(),
+                success_pct: pct(pairs.iter().filter(|(l, _)| succeeded(l)).count()),
+                prior_pct: pct(pairs.iter().filter(|(_, p)| succeeded(p)).count()),
+            });
+        }
+    }
+    out
+}
+
+/// The planners against the blind prior, or why the comparison is missing.
+fn write_prior(out: &mut String, lines: &[EpisodeLine], prior: &[EpisodeLine]) {
+    let _ = writeln!(out, "\n## Against the blind prior\n");
+    if prior.is_empty() {
+        let _ = writeln!(
+            out,
+            "No blind-prior results are among this report's inputs, so no planner is compared \
+             with the floor it must beat: run `grapheqa eval --planner prior` on the same dataset \
+             into another directory and pass it with `--prior DIR`."
+        );
+        return;
+    }
+    let gains = prior_gains(lines, prior);
+    if gains.is_empty() {
+        let _ = writeln!(
+            out,
+            "The blind prior answered none of the other planners' questions (no episode id in \
+             common)."
+        );
+        return;
+    }
+    let _ = writeln!(
+        out,
+        "The prior answers from the question and options alone and never explores; both columns \
+         are over the questions both ran.\n"
+    );
+    let _ = writeln!(
+        out,
+        "| planner | category | questions | success % | prior success % | gain (points) |"
+    );
+    let _ = writeln!(out, "|---|---|---:|---:|---:|---:|");
+    for g in gains {
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {:.1} | {:.1} | {:+.1} |",
+            g.planner,
+            g.category,
+            g.questions,
+            g.success_pct,
+            g.prior_pct,
+            g.success_pct - g.prior_pct
+        );
+    }
 }
 
 /// The LLM-Match section, when any episode was judged: per planner, the judges, the overall
@@ -295,6 +462,8 @@ pub fn csv(lines: &[EpisodeLine]) -> String {
             "scored",
             "successes",
             "success_pct",
+            "confident_successes",
+            "tmax_successes",
             "mean_steps_successes",
             "mean_length_successes_m",
             "prompt_tokens_per_step",
@@ -312,6 +481,8 @@ pub fn csv(lines: &[EpisodeLine]) -> String {
             s.scored.to_string(),
             s.successes.to_string(),
             format!("{:.2}", s.success_pct),
+            s.confident_successes.to_string(),
+            s.tmax_successes.to_string(),
             format!("{:.3}", s.mean_steps_successes),
             format!("{:.3}", s.mean_length_successes_m),
             format!("{:.1}", s.prompt_tokens_per_step),
@@ -345,7 +516,7 @@ mod tests {
         let mut reader = csv::Reader::from_reader(text.as_bytes());
         let row = reader.records().next().unwrap().unwrap();
         assert_eq!(&row[0], "vlm \"q\", v2");
-        assert_eq!(row.len(), 12, "{text}");
+        assert_eq!(row.len(), 14, "{text}");
     }
 
     #[test]
@@ -369,13 +540,16 @@ mod tests {
         assert_eq!(categories["count"], Some(50.0));
         assert_eq!(categories["state"], Some(50.0));
         assert_eq!(categories["existence"], None);
-        assert!(markdown(&lines).contains("| heuristic | 4 | 1 | 50.0 | 3.00 | 6.0 |"));
+        assert!(
+            markdown(&lines, &[])
+                .contains("| heuristic | 4 | 1 | 50.0 | 50.0 | 0.0 | 3.00 | 6.0 |")
+        );
         assert!(
             csv(&lines)
                 .lines()
                 .nth(1)
                 .unwrap()
-                .starts_with("heuristic,4,1,4,2,50.00,3.000,6.000")
+                .starts_with("heuristic,4,1,4,2,50.00,2,0,3.000,6.000")
         );
     }
 
@@ -454,7 +628,7 @@ mod tests {
         assert!((gpt["spatial understanding"].unwrap() - 125.0 / 3.0).abs() < 1e-9);
         assert_eq!(table["heuristic"]["spatial understanding"], None);
 
-        let text = markdown(&lines);
+        let text = markdown(&lines, &[]);
         assert!(
             text.contains("| planner | judge | judged | LLM-Match % | object recognition | spatial understanding |"),
             "{text}"
@@ -482,6 +656,81 @@ mod tests {
         assert!(row("heuristic,").ends_with(",1,75.00"), "{csv}");
         assert!(row("mc-only,").ends_with(",0,"), "{csv}");
         // Without judged episodes there is no LLM-Match section.
-        assert!(!markdown(&lines[6..]).contains("LLM-Match"));
+        assert!(!markdown(&lines[6..], &[]).contains("LLM-Match"));
+    }
+
+    #[test]
+    fn a_failed_episode_is_no_success_and_is_counted_by_stage() {
+        let mut lines = vec![
+            line("a", "count", true, 2, 4.0),
+            line("b", "count", true, 20, 9.0),
+            line("c", "state", true, 3, 1.0),
+        ];
+        // Right answer, but the mapping stage died: no success.
+        lines[2].failure = Some("mapping: connection reset".into());
+        lines[1].confident = false;
+        let s = &summaries(&lines)[0];
+        assert_eq!(
+            (s.successes, s.confident_successes, s.tmax_successes),
+            (2, 1, 1)
+        );
+        assert_eq!(
+            s.failures_by_stage,
+            BTreeMap::from([("mapping".to_owned(), 1)])
+        );
+        assert_eq!(s.mean_steps_successes, 11.0);
+        assert_eq!(by_category(&lines)["heuristic"]["state"], Some(0.0));
+        let text = markdown(&lines, &[]);
+        assert!(text.contains("| heuristic | mapping | 1 |"), "{text}");
+        assert!(
+            text.contains("| heuristic | 3 | 1 | 66.7 | 33.3 | 33.3 |"),
+            "{text}"
+        );
+        assert!(text.contains("No blind-prior results"), "{text}");
+    }
+
+    #[test]
+    fn each_planner_is_set_against_the_prior_on_the_questions_both_ran() {
+        let mut lines = vec![
+            line("a", "count", true, 2, 4.0),
+            line("b", "count", true, 3, 4.0),
+            line("c", "state", false, 3, 4.0),
+            line("d", "state", true, 3, 4.0),
+        ];
+        let mut prior = vec![
+            line("a", "count", false, 1, 0.0),
+            line("b", "count", true, 1, 0.0),
+            line("c", "state", true, 1, 0.0),
+        ];
+        for p in &mut prior {
+            p.planner = PRIOR_PLANNER.into();
+        }
+        // d has no prior answer: it is left out of both columns.
+        let gains = prior_gains(&lines, &prior);
+        let row = |c: &str| gains.iter().find(|g| g.category == c).unwrap().clone();
+        assert_eq!(
+            (
+                row("all").questions,
+                row("all").success_pct,
+                row("all").prior_pct
+            ),
+            (3, 100.0 * (2.0 / 3.0), 100.0 * (2.0 / 3.0))
+        );
+        assert_eq!(
+            (row("count").success_pct, row("count").prior_pct),
+            (100.0, 50.0)
+        );
+        assert_eq!(
+            (row("state").success_pct, row("state").prior_pct),
+            (0.0, 100.0)
+        );
+        // The prior's own lines in the same file are used and not compared with themselves.
+        lines.extend(prior.clone());
+        let text = markdown(&lines, &prior);
+        assert!(
+            text.contains("| heuristic | count | 2 | 100.0 | 50.0 | +50.0 |"),
+            "{text}"
+        );
+        assert!(!text.contains("| prior | all"), "{text}");
     }
 }
