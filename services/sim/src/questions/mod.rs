@@ -75,6 +75,17 @@ fn colour_askable(category: Category) -> bool {
     category.colours().len() > 1 && !matches!(category, Category::Plant | Category::Door)
 }
 
+/// How often an object of `category` is on or open, as the house generator draws states
+/// (doors: 333 of 359 open over houses 100..199, most doors standing open on the room tree).
+fn yes_share(category: Category) -> f64 {
+    match category {
+        Category::Refrigerator => 0.3,
+        Category::Cabinet => 0.35,
+        Category::Door => 333.0 / 359.0,
+        _ => 0.5,
+    }
+}
+
 /// Categories counted in count questions.
 const COUNTABLE: &[Category] = &[
     Category::Chair,
@@ -277,38 +288,21 @@ impl Asker<'_> {
         }
     }
 
-    /// Three colours besides `answer`, from the colours this category comes in and their near
-    /// colours: a near colour of the answer, and another colour with one of its near colours,
-    /// so no option stands out for having (or lacking) a near twin.
+    /// Up to three other colours this category comes in, a random subset: every colour of
+    /// the category is drawn equally often, so given the options each is equally likely the
+    /// answer. Near colours are offered whenever the category has them (blue and dark blue
+    /// couches, white and silver fridges).
     fn colour_distractors(&mut self, category: Category, answer: ColourName) -> Vec<String> {
-        let universe: BTreeSet<ColourName> = category
+        let others = category
             .colours()
             .iter()
-            .flat_map(|&c| std::iter::once(c).chain(near_colours(c)))
+            .copied()
             .filter(|&c| c != answer)
             .collect();
-        let mut wrong = pick(&mut self.rng, near_colours(answer).collect(), 1);
-        let rest = |wrong: &[ColourName]| -> Vec<ColourName> {
-            universe
-                .iter()
-                .copied()
-                .filter(|c| !wrong.contains(c))
-                .collect()
-        };
-        wrong.extend(pick(&mut self.rng, rest(&wrong), 1));
-        if let Some(&other) = wrong.get(1) {
-            let twins: Vec<ColourName> = near_colours(other)
-                .filter(|c| universe.contains(c) && !wrong.contains(c))
-                .collect();
-            let third = pick(&mut self.rng, twins, 1);
-            let third = if third.is_empty() {
-                pick(&mut self.rng, rest(&wrong), 1)
-            } else {
-                third
-            };
-            wrong.extend(third);
-        }
-        wrong.iter().map(|c| capitalised(c.label())).collect()
+        pick(&mut self.rng, others, 3)
+            .into_iter()
+            .map(|c| capitalised(c.label()))
+            .collect()
     }
 
     fn identification(&mut self) -> Vec<Draft> {
@@ -329,7 +323,7 @@ impl Asker<'_> {
             }
         }
         // What rests on a support, when everything on it is one category and seen; the
-        // distractors are other small objects the support's room type holds.
+        // distractors are other things that rest on that kind of furniture.
         for support in &self.house.objects {
             let on: Vec<&Object> = self
                 .house
@@ -344,14 +338,12 @@ impl Asker<'_> {
             let (Some(name), Some(&kind)) = (self.refer(support), kinds.iter().next()) else {
                 continue;
             };
-            let others: Vec<Category> = self
-                .room_type(support)
-                .contents()
+            let others: Vec<Category> = Category::ALL
                 .iter()
                 .copied()
-                .filter(|&c| c != kind && !c.rests_on().is_empty())
+                .filter(|&c| c != kind && c.rests_on().contains(&support.category))
                 .collect();
-            if others.len() < 2 {
+            if others.is_empty() {
                 continue;
             }
             let wrong = pick(&mut self.rng, others, 3)
@@ -492,7 +484,12 @@ impl Asker<'_> {
                 ObjectState::Open | ObjectState::Closed => format!("Is {name} open?"),
             };
             let yes = matches!(state, ObjectState::On | ObjectState::Open);
-            out.push(self.yes_no("state", question, yes));
+            // Kept with the chance that makes yes and no equally likely for the category.
+            let p = yes_share(o.category);
+            let keep = if yes { (1.0 - p) / p } else { p / (1.0 - p) };
+            if self.rng.random::<f64>() < keep {
+                out.push(self.yes_no("state", question, yes));
+            }
         }
         out
     }

@@ -219,6 +219,12 @@ fn of_label<'a>(houses: &'a Generated, label: &str) -> Vec<&'a EqaQuestion> {
         .collect()
 }
 
+/// How far a share of `n` draws may stray from `p` by chance: three standard errors (at
+/// least 0.1).
+fn tolerance(p: f64, n: usize) -> f64 {
+    (3.0 * (p * (1.0 - p) / n as f64).sqrt()).max(0.1)
+}
+
 /// The share of `questions` for which `pred` holds.
 fn share(questions: &[&EqaQuestion], pred: impl Fn(&EqaQuestion) -> bool) -> f64 {
     questions.iter().filter(|q| pred(q)).count() as f64 / questions.len() as f64
@@ -246,7 +252,7 @@ fn the_questions_of_fifty_houses_give_a_blind_prior_nothing() {
     answers_are_equally_likely_at_every_position(&houses);
     yes_no_answers_are_balanced_and_absent_targets_are_plausible_for_the_room(&houses);
     count_answers_are_uniform_over_values_and_over_their_rank_among_the_options(&houses);
-    colour_options_come_in_near_pairs_so_the_answer_has_no_tell(&houses);
+    colour_options_are_colours_the_object_comes_in_near_ones_included(&houses);
 }
 
 fn answers_are_equally_likely_at_every_position(houses: &Generated) {
@@ -255,7 +261,10 @@ fn answers_are_equally_likely_at_every_position(houses: &Generated) {
         assert!(questions.len() >= 40, "{label}: {}", questions.len());
         for letter in ["A", "B", "C", "D"] {
             let s = share(&questions, |q| q.answer == letter);
-            assert!((s - 0.25).abs() < 0.1, "{label}: answer {letter} {s:.2}");
+            assert!(
+                (s - 0.25).abs() < tolerance(0.25, questions.len()),
+                "{label}: answer {letter} {s:.2}"
+            );
         }
     }
     // Every answer still re-derives from its house.
@@ -267,10 +276,31 @@ fn answers_are_equally_likely_at_every_position(houses: &Generated) {
 }
 
 fn yes_no_answers_are_balanced_and_absent_targets_are_plausible_for_the_room(houses: &Generated) {
+    // State per category too: lamps, doors and fridges are each asked yes and no alike.
+    {
+        let label = "state";
+        let questions = of_label(houses, label);
+        let mut by_object: BTreeMap<String, (usize, usize)> = BTreeMap::new();
+        for q in &questions {
+            let about = q.question.split_whitespace().nth(2).unwrap().to_owned();
+            let e = by_object.entry(about).or_default();
+            e.0 += 1;
+            e.1 += usize::from(q.answer_text() == Some("Yes"));
+        }
+        for (about, (n, yes)) in by_object {
+            assert!(
+                n < 12 || (yes as f64 / n as f64 - 0.5).abs() < 0.25,
+                "{label} {about}: {yes} of {n} yes"
+            );
+        }
+    }
     for label in ["existence", "state"] {
         let questions = of_label(houses, label);
         let yes = share(&questions, |q| q.answer_text() == Some("Yes"));
-        assert!((yes - 0.5).abs() < 0.1, "{label}: Yes {yes:.2}");
+        assert!(
+            (yes - 0.5).abs() < tolerance(0.5, questions.len()),
+            "{label}: Yes {yes:.2}"
+        );
     }
     for q in of_label(houses, "existence") {
         let rest = q.question.strip_prefix("Is there ").unwrap();
@@ -289,7 +319,10 @@ fn count_answers_are_uniform_over_values_and_over_their_rank_among_the_options(h
     let questions = of_label(houses, "count");
     for value in 0..=MAX_COUNT {
         let s = share(&questions, |q| count_of(q.answer_text().unwrap()) == value);
-        assert!((s - 0.25).abs() < 0.1, "count {value}: {s:.2}");
+        assert!(
+            (s - 0.25).abs() < tolerance(0.25, questions.len()),
+            "count {value}: {s:.2}"
+        );
     }
     // Rank of the right count among the offered ones: the smallest, second, ... largest.
     for rank in 0..4 {
@@ -297,36 +330,45 @@ fn count_answers_are_uniform_over_values_and_over_their_rank_among_the_options(h
             let n = count_of(q.answer_text().unwrap());
             q.choices.iter().filter(|c| count_of(c) < n).count() == rank
         });
-        assert!((s - 0.25).abs() < 0.1, "rank {rank}: {s:.2}");
+        assert!(
+            (s - 0.25).abs() < tolerance(0.25, questions.len()),
+            "rank {rank}: {s:.2}"
+        );
     }
     assert!(questions.iter().any(|q| q.answer_text() == Some("None")));
 }
 
-fn colour_options_come_in_near_pairs_so_the_answer_has_no_tell(houses: &Generated) {
+fn colour_options_are_colours_the_object_comes_in_near_ones_included(houses: &Generated) {
     let questions: Vec<_> = of_label(houses, "identification")
         .into_iter()
         .filter(|q| q.question.starts_with("What color"))
         .collect();
     assert!(questions.len() >= 20, "{}", questions.len());
     let colour = |c: &str| ColourName::from_label(&c.to_lowercase()).unwrap();
-    let has_twin = |q: &EqaQuestion, c: &str| {
-        q.choices
+    let mut near = 0;
+    for q in &questions {
+        let (house, _) = houses.iter().find(|(_, qs)| qs.contains(q)).unwrap();
+        let name = q.question.strip_prefix("What color is ").unwrap();
+        let category = resolve(house, name.trim_end_matches('?')).category;
+        let offered: Vec<ColourName> = q
+            .choices
             .iter()
-            .any(|o| o != c && confusable(colour(o), colour(c)))
-    };
-    // The answer always has a near colour beside it; so do most distractors.
+            .filter(|c| *c != PADDING_CHOICE)
+            .map(|c| colour(c))
+            .collect();
+        assert!(
+            offered.iter().all(|c| category.colours().contains(c)),
+            "{q:?}"
+        );
+        near += usize::from(offered.iter().any(|&a| {
+            offered
+                .iter()
+                .any(|&b| a != b && near_colours(a).any(|n| n == b))
+        }));
+    }
     assert!(
-        questions
-            .iter()
-            .all(|q| has_twin(q, q.answer_text().unwrap()))
+        near * 2 > questions.len(),
+        "{near} of {} offer near colours",
+        questions.len()
     );
-    let distractors_with_twin = questions
-        .iter()
-        .flat_map(|q| q.choices.iter().map(move |c| (q, c)))
-        .filter(|(q, c)| Some(c.as_str()) != q.answer_text())
-        .map(|(q, c)| has_twin(q, c))
-        .collect::<Vec<_>>();
-    let s = distractors_with_twin.iter().filter(|&&b| b).count() as f64
-        / distractors_with_twin.len() as f64;
-    assert!(s > 0.75, "distractors with a near twin {s:.2}");
 }
