@@ -6,7 +6,7 @@
 //!
 //! It measures how far a question set lets a guess from the text alone beat chance.
 
-use std::collections::BTreeMap;
+use std::{collections::BTreeMap, io::Write as _};
 
 use anyhow::Context as _;
 use grapheqa_planner::{BackendKind, Planner, PlannerConfig};
@@ -46,14 +46,19 @@ async fn main() -> anyhow::Result<()> {
             row.2 += 1.0 / real as f64;
         }
     }
-    println!("| category | questions | prior success % | chance % | prior − chance (points) |");
-    println!("|---|---:|---:|---:|---:|");
+    let mut out = std::io::stdout().lock();
+    writeln!(
+        out,
+        "| category | questions | prior success % | chance % | prior − chance (points) |"
+    )?;
+    writeln!(out, "|---|---:|---:|---:|---:|")?;
     for (category, (n, wins, chance)) in rows {
         let (prior, chance) = (100.0 * wins as f64 / n as f64, 100.0 * chance / n as f64);
-        println!(
+        writeln!(
+            out,
             "| {category} | {n} | {prior:.1} | {chance:.1} | {:+.1} |",
             prior - chance
-        );
+        )?;
     }
     Ok(())
 }
