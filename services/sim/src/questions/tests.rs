@@ -178,8 +178,8 @@ fn the_questions_of_seed_3_are_pinned() {
     let questions = write_questions(&generated.questions);
     let poses = write_start_poses(&[generated.start]);
     let fnv1a = crate::generate::fnv1a;
-    assert_eq!(fnv1a(questions.as_bytes()), 0x670b_5c9a_1987_237d);
-    assert_eq!(fnv1a(poses.as_bytes()), 0xa3cc_72fe_a417_bcfb);
+    assert_eq!(fnv1a(questions.as_bytes()), 0xe928_9fd6_fa58_2b66);
+    assert_eq!(fnv1a(poses.as_bytes()), 0x2354_a4d2_b3cc_af29);
 }
 
 #[test]
