@@ -189,10 +189,10 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
 /// generated questions, what it asks). The question is regenerated and its own answer key
 /// checked, so a change to the generator shows up as a mismatch of the named question.
 const EASY_QUESTIONS: [(u64, usize, &str); 4] = [
-    (0, 0, "What color is the coffee table?"),
-    (3, 1, "How many lamps are there in the bedroom?"),
-    (2, 2, "Is there a microwave in the kitchen?"),
-    (2, 9, "Where is the backpack?"),
+    (0, 8, "What color is the coffee table?"),
+    (2, 6, "How many windows are there in the office?"),
+    (1, 5, "Is there an oven in the kitchen?"),
+    (1, 8, "Where is the mirror?"),
 ];
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
