@@ -104,15 +104,7 @@ impl<S> SessionStore<S> {
             return Ok(entry.session.clone());
         }
         self.check_room(&sessions)?;
-        let session = Arc::new(Mutex::new(create()?));
-        sessions.insert(
-            session_id.to_owned(),
-            Entry {
-                session: session.clone(),
-                last_used: now,
-            },
-        );
-        Ok(session)
+        Ok(open(&mut sessions, session_id, create()?, now))
     }
 
     /// Opens `session` under `session_id`, replacing a session of that id if there is one.
@@ -123,15 +115,7 @@ impl<S> SessionStore<S> {
         if !sessions.contains_key(session_id) {
             self.check_room(&sessions)?;
         }
-        let session = Arc::new(Mutex::new(session));
-        sessions.insert(
-            session_id.to_owned(),
-            Entry {
-                session: session.clone(),
-                last_used: now,
-            },
-        );
-        Ok(session)
+        Ok(open(&mut sessions, session_id, session, now))
     }
 
     /// Whether `session` is still the one open under `session_id` (not replaced or closed).
@@ -187,6 +171,24 @@ impl<S> SessionStore<S> {
             session_id: session_id.to_owned(),
         }
     }
+}
+
+/// Puts `session` under `session_id` (replacing any), used as of `now`.
+fn open<S>(
+    sessions: &mut HashMap<String, Entry<S>>,
+    session_id: &str,
+    session: S,
+    now: Instant,
+) -> Arc<Mutex<S>> {
+    let session = Arc::new(Mutex::new(session));
+    sessions.insert(
+        session_id.to_owned(),
+        Entry {
+            session: session.clone(),
+            last_used: now,
+        },
+    );
+    session
 }
 
 fn check_id(session_id: &str) -> Result<(), SessionError> {
