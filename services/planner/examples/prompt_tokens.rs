@@ -7,7 +7,7 @@
 
 use grapheqa_planner::{
     fixture,
-    prompt::{self, Prompts},
+    prompt::{self, ImageNote, Prompts},
     schema::{ActionSpace, plan_schema},
 };
 use grapheqa_proto::v1::{
@@ -51,7 +51,7 @@ fn main() -> anyhow::Result<()> {
             step: 5,
             ..Default::default()
         };
-        let system = tokens(&prompts.plan_system(true, true));
+        let system = tokens(&prompts.plan_system(ImageNote::Images, true));
         let user = tokens(&prompt::plan_user(&request, &graph));
         let scene = tokens(&prompt::render_scene_graph(&graph));
         let space = ActionSpace::new(&graph, &request.choices)?;

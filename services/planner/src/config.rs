@@ -52,15 +52,43 @@ pub enum BackendKind {
     Anthropic,
 }
 
-/// How the response schema reaches an OpenAI-compatible server.
+/// How the reply's schema reaches the server: the constrained-decoding parameter each server
+/// family takes. Whatever the mode, our validation checks every reply.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ResponseFormat {
-    /// `response_format: {type: "json_schema", json_schema: {name, strict, schema}}`.
+    /// `response_format: {type: "json_schema", json_schema: {name, strict, schema}}`: OpenAI,
+    /// Gemini's OpenAI endpoint, vLLM, llama.cpp's own `llama-server`, Ollama's `/v1`. With
+    /// `strict = true` the schema keeps to OpenAI's documented strict subset (no `maxLength`).
     JsonSchema,
-    /// `response_format: {type: "json_object"}` with the schema written into the system prompt,
-    /// for servers that reject `json_schema`. Our validation still enforces the schema.
+    /// `response_format: {type: "json_object", schema}`: llama-cpp-python's server, which
+    /// turns the schema into a grammar (it rejects `json_schema`).
+    JsonObjectSchema,
+    /// `guided_json: <schema>` beside the OpenAI fields: vLLM up to 0.11 (removed in 0.12).
+    GuidedJson,
+    /// `structured_outputs: {json: <schema>}` beside the OpenAI fields: vLLM 0.10.2 and later.
+    StructuredOutputs,
+    /// Ollama's native chat API (`POST {base_url}/chat` with `base_url` ending in `/api`):
+    /// `format: <schema>`, options `num_predict` and `temperature`, images per message.
+    OllamaFormat,
+    /// `response_format: {type: "json_object"}` with the schema written into the system prompt:
+    /// the fallback for servers with JSON mode only. Nothing constrains the ids; our
+    /// validation rejects bad ones and the model tries again.
     JsonObject,
+}
+
+impl ResponseFormat {
+    /// The config value, as written in TOML.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::JsonSchema => "json_schema",
+            Self::JsonObjectSchema => "json_object_schema",
+            Self::GuidedJson => "guided_json",
+            Self::StructuredOutputs => "structured_outputs",
+            Self::OllamaFormat => "ollama_format",
+            Self::JsonObject => "json_object",
+        }
+    }
 }
 
 /// The OpenAI-compatible backend (OpenAI, Gemini's `/v1beta/openai`, vLLM, Ollama's `/v1`,
@@ -75,10 +103,13 @@ pub struct OpenAiConfig {
     /// Environment variable holding the API key, sent as `Authorization: Bearer`; empty sends no
     /// key (local servers).
     pub api_key_env: String,
-    /// How the schema is sent (server quirk).
+    /// How the schema is sent: the server's constrained-decoding parameter ([`ResponseFormat`]).
     pub response_format: ResponseFormat,
     /// `strict: true` in `json_schema` (OpenAI's constrained decoding); some servers reject it.
     pub strict: bool,
+    /// Whether the model reads images. `false` (text-only models) sends no image parts and tells
+    /// the model it sees none; the `sg` variant is the natural way to run such a model.
+    pub vision: bool,
     /// Keep `additionalProperties: false` in the schema; some servers (some Gemini versions)
     /// reject the keyword. Our validation refuses unknown fields either way.
     pub additional_properties: bool,
@@ -184,6 +215,7 @@ impl Default for OpenAiConfig {
             api_key_env: "OPENAI_API_KEY".into(),
             response_format: ResponseFormat::JsonSchema,
             strict: true,
+            vision: true,
             additional_properties: true,
             max_tokens_field: "max_completion_tokens".into(),
             max_output_tokens: 4096,
@@ -282,6 +314,18 @@ impl ServiceConfig for PlannerConfig {
                 ));
             }
         }
+        if self.openai.response_format == ResponseFormat::OllamaFormat
+            && !self.openai.base_url.trim_end_matches('/').ends_with("/api")
+        {
+            return Err(invalid(
+                "openai.base_url",
+                format!(
+                    "response_format = \"ollama_format\" talks to Ollama's native API, whose \
+                     root ends in /api (http://localhost:11434/api); got {:?}",
+                    self.openai.base_url
+                ),
+            ));
+        }
         if !["max_completion_tokens", "max_tokens"].contains(&self.openai.max_tokens_field.as_str())
         {
             return Err(invalid(
@@ -361,14 +405,14 @@ mod tests {
     #[test]
     fn the_readme_config_blocks_load_and_build() {
         let blocks = readme_blocks();
-        assert_eq!(blocks.len(), 5, "{blocks:?}");
-        for block in &blocks[..4] {
+        assert_eq!(blocks.len(), 6, "{blocks:?}");
+        for block in &blocks[..5] {
             let config = load(block);
             assert_eq!(config.backend, BackendKind::Openai, "{block}");
             crate::Planner::with_env(&config, &|_| Some("key".into())).unwrap();
         }
         // The shared-settings block lists the defaults.
-        let shared = load(&blocks[4]);
+        let shared = load(&blocks[5]);
         assert_eq!(shared.prompts_dir.as_deref(), Some(Path::new("prompts")));
         assert_eq!(
             PlannerConfig {

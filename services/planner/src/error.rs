@@ -3,6 +3,17 @@
 
 use grapheqa_proto::{ErrorCode, ServiceError};
 
+use crate::config::ResponseFormat;
+
+/// Words of a rejection that point at the constrained-decoding fields we send.
+const FORMAT_FIELDS: [&str; 5] = [
+    "response_format",
+    "json_schema",
+    "guided_json",
+    "structured_outputs",
+    "'format'",
+];
+
 /// Why a model call failed after the HTTP layer's retries.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum BackendError {
@@ -12,11 +23,43 @@ pub enum BackendError {
     RateLimited { attempts: u32 },
     #[error("model API unavailable after {attempts} request(s): {message}")]
     Unavailable { attempts: u32, message: String },
-    /// A 4xx other than 429: bad key, unknown model, schema the server rejects. Not retried.
+    /// A 4xx other than 429, or a 5xx whose body is a request-validation error: bad key,
+    /// unknown model, a body the server cannot take. Not retried.
     #[error("model API rejected the request with HTTP {status}: {message}")]
     Rejected { status: u16, message: String },
+    /// The server refused the constrained-decoding field itself: a configuration to change, so
+    /// the message names the setting.
+    #[error(
+        "the model server rejects planner.openai.response_format = \"{format}\" (HTTP {status}: \
+         {message}); set planner.openai.response_format to the form this server takes: \
+         json_schema, json_object_schema (llama-cpp-python), guided_json or structured_outputs \
+         (vLLM), ollama_format (Ollama's /api), or json_object as the last resort"
+    )]
+    FormatRejected {
+        format: &'static str,
+        status: u16,
+        message: String,
+    },
     #[error("model API reply is not the expected envelope: {0}")]
     Decode(String),
+}
+
+impl BackendError {
+    /// A rejection that names the constrained-decoding field becomes [`Self::FormatRejected`].
+    pub(crate) fn naming_format(self, format: ResponseFormat) -> Self {
+        match self {
+            Self::Rejected { status, message }
+                if FORMAT_FIELDS.iter().any(|field| message.contains(field)) =>
+            {
+                Self::FormatRejected {
+                    format: format.name(),
+                    status,
+                    message,
+                }
+            }
+            other => other,
+        }
+    }
 }
 
 /// Why one model reply could not be used; fed back to the model on the next attempt.
@@ -76,7 +119,9 @@ impl From<PlanError> for ServiceError {
             PlanError::Backend(BackendError::Timeout { .. }) => ErrorCode::DeadlineExceeded,
             PlanError::Backend(BackendError::RateLimited { .. }) => ErrorCode::ResourceExhausted,
             // A key, model or schema the API refuses: fix the configuration.
-            PlanError::Backend(BackendError::Rejected { .. }) => ErrorCode::FailedPrecondition,
+            PlanError::Backend(
+                BackendError::Rejected { .. } | BackendError::FormatRejected { .. },
+            ) => ErrorCode::FailedPrecondition,
             PlanError::Backend(BackendError::Unavailable { .. } | BackendError::Decode(_))
             | PlanError::NoValidReply { .. } => ErrorCode::Unavailable,
         };

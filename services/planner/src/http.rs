@@ -1,6 +1,7 @@
 //! The HTTP layer under every model backend: connect and request timeouts, and bounded retries
 //! with exponential backoff and jitter on 429, 5xx, timeouts and connection errors, honouring
-//! `Retry-After` (seconds or HTTP date). Other 4xx fail at once. Header values are never logged, and
+//! `Retry-After` (seconds or HTTP date). Other 4xx fail at once, and so does a 5xx whose body is a
+//! request-validation error (llama-cpp-python answers those with 500; a retry cannot help). Header values are never logged, and
 //! API keys travel in headers marked sensitive.
 
 use std::time::Duration;
@@ -74,6 +75,21 @@ fn snippet(text: &str) -> String {
         s.push('…');
     }
     s
+}
+
+/// Whether an error body reports that the request failed validation: FastAPI/pydantic's error
+/// list (`'loc': ('body', ...)`, "Input should be", "Field required"), as some servers wrap it
+/// in a 500.
+fn is_request_validation_error(body: &str) -> bool {
+    [
+        "'loc': ('body'",
+        "\"loc\":[\"body\"",
+        "\"loc\": [\"body\"",
+        "Input should be",
+        "Field required",
+    ]
+    .iter()
+    .any(|marker| body.contains(marker))
 }
 
 /// `Retry-After` as delta-seconds or an HTTP date (a date in the past means now).
@@ -150,10 +166,13 @@ impl HttpClient {
                             return Ok(HttpReply { body, requests });
                         }
                         Ok(bytes) => {
-                            let message = snippet(&String::from_utf8_lossy(&bytes));
+                            let text = String::from_utf8_lossy(&bytes);
+                            let message = snippet(&text);
                             if status == StatusCode::TOO_MANY_REQUESTS {
                                 (BackendError::RateLimited { attempts: requests }, wait)
-                            } else if status.is_server_error() {
+                            } else if status.is_server_error()
+                                && !is_request_validation_error(&text)
+                            {
                                 (
                                     BackendError::Unavailable {
                                         attempts: requests,

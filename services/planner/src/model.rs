@@ -57,13 +57,27 @@ pub(crate) enum Model {
 }
 
 impl Model {
-    /// The schema in the form this server accepts.
+    /// The schema in the form this server accepts: without `additionalProperties` where the
+    /// server rejects it, without `maxLength` under OpenAI's strict mode (not in its documented
+    /// subset; grammar-based servers honour it).
     pub(crate) fn prepare(&self, schema: Schema) -> Box<RawValue> {
-        match self {
-            Self::OpenAi(client) if !client.sends_additional_properties() => {
-                schema.without("additionalProperties").to_raw()
+        let mut schema = schema;
+        if let Self::OpenAi(client) = self {
+            if !client.sends_additional_properties() {
+                schema = schema.without("additionalProperties");
             }
-            Self::OpenAi(_) | Self::Anthropic(_) => schema.to_raw(),
+            if client.strict_subset() {
+                schema = schema.without("maxLength");
+            }
+        }
+        schema.to_raw()
+    }
+
+    /// Whether the model is shown images.
+    pub(crate) fn vision(&self) -> bool {
+        match self {
+            Self::OpenAi(client) => client.vision(),
+            Self::Anthropic(_) => true,
         }
     }
 

@@ -1,8 +1,10 @@
 //! The OpenAI-compatible chat completions backend: one client for OpenAI, Gemini's OpenAI
-//! endpoint, vLLM, Ollama's `/v1`, llama.cpp's server and Together. The schema goes in
-//! `response_format` (or, for servers without `json_schema`, into the system prompt with
-//! `json_object`); images go as base64 `data:` URLs with their MIME type. Server quirks are
-//! configuration ([`OpenAiConfig`]), not code paths.
+//! endpoint, vLLM, Ollama, llama.cpp's servers and Together. The schema goes where the server's
+//! constrained decoding reads it ([`ResponseFormat`]; into the system prompt for the
+//! `json_object` fallback); images go as base64 `data:` URLs with their MIME type, and message
+//! content is a plain string when there is no image (chat templates of text-only models want
+//! one). Ollama's native chat API differs only in path, body and reply envelope, so it lives here
+//! too. Server quirks are configuration ([`OpenAiConfig`]), not code paths.
 
 use base64::Engine as _;
 use reqwest::header::{AUTHORIZATION, HeaderMap};
@@ -25,19 +27,33 @@ pub(crate) struct OpenAiClient {
     headers: HeaderMap,
 }
 
-/// A chat completions request; the schema is embedded verbatim to keep its key order.
+/// A chat request; the schema is embedded verbatim to keep its key order, in the one field the
+/// configured [`ResponseFormat`] names.
 #[derive(Debug, Serialize)]
 pub(crate) struct ChatBody<'c> {
     #[serde(flatten)]
     fields: Value,
-    response_format: FormatBody<'c>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    response_format: Option<FormatBody<'c>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    guided_json: Option<&'c RawValue>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    structured_outputs: Option<StructuredOutputsBody<'c>>,
+    /// Ollama's native `format`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    format: Option<&'c RawValue>,
 }
 
 #[derive(Debug, Serialize)]
 #[serde(tag = "type", rename_all = "snake_case")]
 enum FormatBody<'c> {
-    JsonSchema { json_schema: JsonSchemaBody<'c> },
-    JsonObject,
+    JsonSchema {
+        json_schema: JsonSchemaBody<'c>,
+    },
+    JsonObject {
+        #[serde(skip_serializing_if = "Option::is_none")]
+        schema: Option<&'c RawValue>,
+    },
 }
 
 #[derive(Debug, Serialize)]
@@ -45,6 +61,11 @@ struct JsonSchemaBody<'c> {
     name: &'c str,
     strict: bool,
     schema: &'c RawValue,
+}
+
+#[derive(Debug, Serialize)]
+struct StructuredOutputsBody<'c> {
+    json: &'c RawValue,
 }
 
 /// `data:<mime>;base64,<data>`.
@@ -69,7 +90,14 @@ impl OpenAiClient {
         Ok(Self {
             http: HttpClient::new(http)?,
             config: config.clone(),
-            url: format!("{}/chat/completions", config.base_url.trim_end_matches('/')),
+            url: format!(
+                "{}/{}",
+                config.base_url.trim_end_matches('/'),
+                match config.response_format {
+                    ResponseFormat::OllamaFormat => "chat",
+                    _ => "chat/completions",
+                }
+            ),
             headers,
         })
     }
@@ -79,46 +107,95 @@ impl OpenAiClient {
         self.config.additional_properties
     }
 
+    /// Whether the model reads images (`vision`); the planner sends none otherwise.
+    pub(crate) fn vision(&self) -> bool {
+        self.config.vision
+    }
+
+    /// Whether the schema must keep to OpenAI's strict subset (no `maxLength`).
+    pub(crate) fn strict_subset(&self) -> bool {
+        self.config.response_format == ResponseFormat::JsonSchema && self.config.strict
+    }
+
     /// The request body for `conversation`.
     pub(crate) fn body<'c>(&self, conversation: &'c Conversation<'_>) -> ChatBody<'c> {
+        let format = self.config.response_format;
+        let schema = &*conversation.schema;
         let mut system = conversation.system.clone();
-        let response_format = match self.config.response_format {
-            ResponseFormat::JsonSchema => FormatBody::JsonSchema {
-                json_schema: JsonSchemaBody {
-                    name: conversation.schema_name,
-                    strict: self.config.strict,
-                    schema: &conversation.schema,
-                },
-            },
-            ResponseFormat::JsonObject => {
-                system.push_str(
-                    "\n\nReply with one JSON object that validates against this JSON Schema:\n",
-                );
-                system.push_str(conversation.schema.get());
-                FormatBody::JsonObject
+        if format == ResponseFormat::JsonObject {
+            system.push_str(
+                "\n\nReply with one JSON object that validates against this JSON Schema:\n",
+            );
+            system.push_str(schema.get());
+        }
+        let native = format == ResponseFormat::OllamaFormat;
+        let images = conversation.images;
+        let user = if native {
+            let b64 = |data: &[u8]| base64::engine::general_purpose::STANDARD.encode(data);
+            let mut user = json!({"role": "user", "content": conversation.user});
+            if !images.is_empty() {
+                user["images"] = images.iter().map(|image| json!(b64(&image.data))).collect();
             }
+            user
+        } else if images.is_empty() {
+            json!({"role": "user", "content": conversation.user})
+        } else {
+            let mut parts = vec![json!({"type": "text", "text": conversation.user})];
+            parts.extend(images.iter().map(|image| {
+                json!({"type": "image_url", "image_url": {"url": data_url(&image.mime_type, &image.data)}})
+            }));
+            json!({"role": "user", "content": parts})
         };
-        let mut user = vec![json!({"type": "text", "text": conversation.user})];
-        user.extend(conversation.images.iter().map(|image| {
-            json!({"type": "image_url", "image_url": {"url": data_url(&image.mime_type, &image.data)}})
-        }));
-        let mut messages = vec![
-            json!({"role": "system", "content": system}),
-            json!({"role": "user", "content": user}),
-        ];
+        let mut messages = vec![json!({"role": "system", "content": system}), user];
         for retry in &conversation.retries {
             messages.push(json!({"role": "assistant", "content": retry.reply}));
             messages.push(json!({"role": "user", "content": retry.feedback}));
         }
         let mut fields = json!({"model": self.config.model, "messages": messages});
-        fields[&self.config.max_tokens_field] = json!(self.config.max_output_tokens);
-        if let Some(temperature) = self.config.temperature {
-            fields["temperature"] = json!(temperature);
+        if native {
+            fields["stream"] = json!(false);
+            fields["options"] = json!({"num_predict": self.config.max_output_tokens});
+            if let Some(temperature) = self.config.temperature {
+                fields["options"]["temperature"] = json!(temperature);
+            }
+        } else {
+            fields[&self.config.max_tokens_field] = json!(self.config.max_output_tokens);
+            if let Some(temperature) = self.config.temperature {
+                fields["temperature"] = json!(temperature);
+            }
         }
-        ChatBody {
+        let mut body = ChatBody {
             fields,
-            response_format,
+            response_format: None,
+            guided_json: None,
+            structured_outputs: None,
+            format: None,
+        };
+        match format {
+            ResponseFormat::JsonSchema => {
+                body.response_format = Some(FormatBody::JsonSchema {
+                    json_schema: JsonSchemaBody {
+                        name: conversation.schema_name,
+                        strict: self.config.strict,
+                        schema,
+                    },
+                });
+            }
+            ResponseFormat::JsonObjectSchema => {
+                body.response_format = Some(FormatBody::JsonObject {
+                    schema: Some(schema),
+                });
+            }
+            ResponseFormat::GuidedJson => body.guided_json = Some(schema),
+            ResponseFormat::StructuredOutputs => {
+                body.structured_outputs = Some(StructuredOutputsBody { json: schema });
+            }
+            ResponseFormat::OllamaFormat => body.format = Some(schema),
+            ResponseFormat::JsonObject => {
+                body.response_format = Some(FormatBody::JsonObject { schema: None });
+            }
         }
+        body
     }
 
     pub(crate) async fn complete(
@@ -128,9 +205,46 @@ impl OpenAiClient {
         let reply = self
             .http
             .post_json(&self.url, &self.headers, &self.body(conversation))
-            .await?;
-        parse_reply(&reply.body, reply.requests, &self.config.model)
+            .await
+            .map_err(|error| error.naming_format(self.config.response_format))?;
+        match self.config.response_format {
+            ResponseFormat::OllamaFormat => {
+                parse_ollama_reply(&reply.body, reply.requests, &self.config.model)
+            }
+            _ => parse_reply(&reply.body, reply.requests, &self.config.model),
+        }
     }
+}
+
+/// Reads Ollama's native reply: `message.content`, `done_reason`, the eval counts.
+fn parse_ollama_reply(
+    body: &Value,
+    requests: u32,
+    configured_model: &str,
+) -> Result<ModelReply, BackendError> {
+    let text = body["message"]["content"]
+        .as_str()
+        .ok_or_else(|| BackendError::Decode("no `message.content` in the reply".into()))?;
+    let count = |field: &str| {
+        body[field]
+            .as_u64()
+            .map_or(0, |n| u32::try_from(n).unwrap_or(u32::MAX))
+    };
+    Ok(ModelReply {
+        text: text.to_owned(),
+        tool_use_id: None,
+        status: match body["done_reason"].as_str() {
+            Some("length") => Err(ReplyError::Truncated),
+            _ => Ok(()),
+        },
+        prompt_tokens: count("prompt_eval_count"),
+        completion_tokens: count("eval_count"),
+        requests,
+        model: body["model"]
+            .as_str()
+            .unwrap_or(configured_model)
+            .to_owned(),
+    })
 }
 
 /// Reads the first choice: its text, and whether it was cut off or refused.

@@ -27,7 +27,7 @@ use crate::{
     model::{Conversation, Model, Retry},
     openai::OpenAiClient,
     prior::Prior,
-    prompt::{self, Prompts},
+    prompt::{self, ImageNote, Prompts},
     schema::{self, ActionSpace},
     validate,
 };
@@ -215,12 +215,25 @@ impl Planner {
                 return Err(PlanError::invalid(format!("images[{i}].data"), "empty"));
             }
         }
+        // A text-only model is shown no images and told so.
+        let vision = match &self.backend {
+            Backend::Model(model) => model.vision(),
+            Backend::Heuristic(_) | Backend::Prior(_) => true,
+        };
+        let images = if vision { &request.images[..] } else { &[] };
         // Without a scene graph (GraphEQA-Vis) the planner answers from the images and has no
         // node to choose; with neither there is nothing to answer from.
         let no_graph = SceneGraph::default();
         let graph = match &request.scene_graph {
             Some(graph) => graph,
-            None if !request.images.is_empty() => &no_graph,
+            None if !images.is_empty() => &no_graph,
+            None if !request.images.is_empty() => {
+                return Err(PlanError::invalid(
+                    "scene_graph",
+                    "missing, and the model reads no images (planner.openai.vision = false): \
+                     nothing to plan from; run a variant with the scene graph (sg)",
+                ));
+            }
             None => {
                 return Err(PlanError::invalid(
                     "scene_graph",
@@ -230,9 +243,12 @@ impl Planner {
         };
         let with_graph = request.scene_graph.is_some();
         let space = ActionSpace::new(graph, &request.choices)?;
-        let system = self
-            .prompts
-            .plan_system(!request.images.is_empty(), with_graph);
+        let note = match (vision, images.is_empty()) {
+            (false, _) => ImageNote::TextOnly,
+            (true, false) => ImageNote::Images,
+            (true, true) => ImageNote::None,
+        };
+        let system = self.prompts.plan_system(note, with_graph);
         let user = prompt::plan_user(request, graph);
         let prompt_text = format!("{system}\n\n{user}");
         let (decision, raw) = match &self.backend {
@@ -249,7 +265,7 @@ impl Planner {
                 let conversation = Conversation {
                     system,
                     user,
-                    images: &request.images,
+                    images,
                     schema_name: "plan",
                     schema: model.prepare(match with_graph {
                         true => schema::plan_schema(&space, self.max_enum_values),
@@ -505,6 +521,7 @@ mod tests {
             "instructions.txt",
             "images.txt",
             "answer_only.txt",
+            "text_only.txt",
             "room_labelling.txt",
             judge::PROMPT_FILE,
         ] {

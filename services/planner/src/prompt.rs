@@ -22,6 +22,8 @@ pub struct Prompts {
     pub images: String,
     /// Replaces `scene_graph` and `instructions` when no scene graph is sent.
     pub answer_only: String,
+    /// Replaces `images` for a model without vision (`vision = false`).
+    pub text_only: String,
     pub room_labelling: String,
 }
 
@@ -35,6 +37,7 @@ impl Prompts {
             instructions: include_str!("../../../prompts/instructions.txt").into(),
             images: include_str!("../../../prompts/images.txt").into(),
             answer_only: include_str!("../../../prompts/answer_only.txt").into(),
+            text_only: include_str!("../../../prompts/text_only.txt").into(),
             room_labelling: include_str!("../../../prompts/room_labelling.txt").into(),
         }
     }
@@ -55,20 +58,24 @@ impl Prompts {
             instructions: read("instructions.txt")?,
             images: read("images.txt")?,
             answer_only: read("answer_only.txt")?,
+            text_only: read("text_only.txt")?,
             room_labelling: read("room_labelling.txt")?,
         })
     }
 
-    /// The system prompt of `Plan`; the image note only when images are sent, the graph's
-    /// description and the action instructions only when a scene graph is.
-    pub fn plan_system(&self, with_images: bool, with_scene_graph: bool) -> String {
+    /// The system prompt of `Plan`; the image note only when images are sent (the text-only
+    /// note instead for a model without vision), the graph's description and the action
+    /// instructions only when a scene graph is.
+    pub fn plan_system(&self, images: ImageNote, with_scene_graph: bool) -> String {
         let mut parts = vec![self.agent_role.trim()];
         if with_scene_graph {
             parts.push(self.scene_graph.trim());
         }
         parts.push(self.agent_state.trim());
-        if with_images {
-            parts.push(self.images.trim());
+        match images {
+            ImageNote::Images => parts.push(self.images.trim()),
+            ImageNote::TextOnly => parts.push(self.text_only.trim()),
+            ImageNote::None => {}
         }
         parts.push(match with_scene_graph {
             true => self.instructions.trim(),
@@ -76,6 +83,17 @@ impl Prompts {
         });
         parts.join("\n\n")
     }
+}
+
+/// What the system prompt says about images.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ImageNote {
+    /// Images are sent: what they are.
+    Images,
+    /// No image is sent, so nothing is said.
+    None,
+    /// The model reads no images (`vision = false`): it is told so.
+    TextOnly,
 }
 
 /// Rounds to the map's 0.1 m resolution: finer digits cost tokens and carry no information.
@@ -316,19 +334,19 @@ mod tests {
     #[test]
     fn without_a_scene_graph_the_prompt_has_no_graph_and_no_actions() {
         let prompts = Prompts::built_in();
-        let full = prompts.plan_system(true, true);
-        let answer_only = prompts.plan_system(true, false);
+        let full = prompts.plan_system(ImageNote::Images, true);
+        let answer_only = prompts.plan_system(ImageNote::Images, false);
         assert!(full.contains(prompts.scene_graph.trim()));
         assert!(full.contains(prompts.instructions.trim()));
         assert!(!answer_only.contains(prompts.scene_graph.trim()));
         assert!(!answer_only.contains(prompts.instructions.trim()));
         assert!(answer_only.contains(prompts.answer_only.trim()));
         assert!(answer_only.contains(prompts.images.trim()));
-        assert!(
-            !prompts
-                .plan_system(false, true)
-                .contains(prompts.images.trim())
-        );
+        let no_images = prompts.plan_system(ImageNote::None, true);
+        assert!(!no_images.contains("ABOUT THE IMAGES"));
+        let text_only = prompts.plan_system(ImageNote::TextOnly, true);
+        assert!(!text_only.contains(prompts.images.trim()));
+        assert!(text_only.contains(prompts.text_only.trim()));
 
         let request = PlanRequest {
             question: "Is the stove on?".into(),

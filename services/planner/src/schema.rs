@@ -3,8 +3,13 @@
 //! [`ActionSpace`] gathers what a step may name (frontier ids, room ids, the object ids of each
 //! room, answer letters) from a [`SceneGraph`]; [`plan_schema`] turns it into a JSON Schema that
 //! satisfies OpenAI's strict mode: every object has `additionalProperties: false` and lists all
-//! its properties as required, a step is an `anyOf` of the two action objects, and nothing has a
-//! `default`. An action type with nothing to choose is left out of the schema.
+//! its properties as required, a step is an `anyOf` of the action objects (an object step per
+//! room, so the object lies in the chosen room, and a frontier step), and nothing has a
+//! `default`. An action type with nothing to choose is left out of the schema. Every part is
+//! bounded so a grammar-constrained model must stop (llama.cpp, vLLM and Ollama compile the
+//! schema into a grammar): free text has `maxLength`, `steps` has `maxItems`, and the confidence
+//! is an enum of levels, the one number bound every converter honours (they ignore `minimum` and
+//! `maximum` on numbers). These bounds steer decoding; [`crate::validate`] checks meaning only.
 //! [`answer_only_schema`] is the reply to a request without a scene graph: an image description
 //! and the answer, no ids to choose.
 
@@ -18,6 +23,20 @@ use crate::error::PlanError;
 
 /// Answer letters, in order: choice `i` is `LETTERS[i]`.
 const LETTERS: &str = "ABCDEFGHIJKLMNOPQRSTUVWXYZ";
+
+/// Longest explanation (of a room, object, frontier, answer or confidence), characters.
+pub const MAX_EXPLANATION_CHARS: u32 = 120;
+
+/// Longest image or scene-graph description, characters. llama.cpp's grammar parser nests one
+/// level per character of `maxLength` and refuses more than 256 levels (llama-cpp-python 0.3.38
+/// then crashes), so no bound may come near that.
+pub const MAX_DESCRIPTION_CHARS: u32 = 200;
+
+/// Most steps one reply may plan; the orchestrator executes the first.
+pub const MAX_STEPS: usize = 3;
+
+/// Confidence levels offered, in steps of 1 / `CONFIDENCE_STEPS`: 0, 0.05, …, 1.
+const CONFIDENCE_STEPS: u32 = 20;
 
 /// What the model may name in its reply to one request.
 #[derive(Debug, Clone, PartialEq)]
@@ -152,7 +171,10 @@ impl Schema {
     /// The schema without `key` anywhere (a server quirk: some reject `additionalProperties`).
     pub fn without(self, key: &str) -> Self {
         match self {
-            Self::Leaf(value) => Self::Leaf(value),
+            Self::Leaf(mut value) => {
+                strip(&mut value, key);
+                Self::Leaf(value)
+            }
             Self::Object(entries) => Self::Object(
                 entries
                     .into_iter()
@@ -173,8 +195,34 @@ impl Schema {
     }
 }
 
-fn string() -> Schema {
-    Schema::Leaf(json!({"type": "string"}))
+/// Removes `key` from every object in `value`.
+fn strip(value: &mut Value, key: &str) {
+    match value {
+        Value::Object(map) => {
+            map.remove(key);
+            map.values_mut().for_each(|v| strip(v, key));
+        }
+        Value::Array(items) => items.iter_mut().for_each(|v| strip(v, key)),
+        _ => {}
+    }
+}
+
+/// Free text of at most `max_chars` characters.
+fn text(max_chars: u32) -> Schema {
+    Schema::Leaf(json!({"type": "string", "maxLength": max_chars}))
+}
+
+/// An id outside the enums (past `max_enum_values`); ids are short.
+fn id() -> Schema {
+    text(MAX_EXPLANATION_CHARS)
+}
+
+/// The confidence levels 0, 0.05, …, 1.
+fn confidence() -> Schema {
+    let levels: Vec<f64> = (0..=CONFIDENCE_STEPS)
+        .map(|i| f64::from(i) / f64::from(CONFIDENCE_STEPS))
+        .collect();
+    Schema::Leaf(json!({"type": "number", "enum": levels}))
 }
 
 fn enum_of<'a>(values: impl IntoIterator<Item = &'a String>) -> Schema {
@@ -208,41 +256,44 @@ fn object(properties: Vec<(&str, Schema)>) -> Schema {
 /// validation still rejects any id that was not offered.
 pub fn plan_schema(space: &ActionSpace, max_enum_values: usize) -> Schema {
     let object_ids: Vec<&String> = space.objects_by_room.values().flatten().collect();
-    let small = space.objects_by_room.len() + space.answer_letters.len();
+    let small =
+        space.objects_by_room.len() + space.answer_letters.len() + CONFIDENCE_STEPS as usize + 1;
     let enum_objects = small + object_ids.len() + space.frontier_ids.len() <= max_enum_values;
     let enum_frontiers = enum_objects || small + space.frontier_ids.len() <= max_enum_values;
     let mut actions = Vec::new();
-    if space.offers_objects() {
-        actions.push(object(vec![
-            ("explanation_room", string()),
-            ("room_id", enum_of(space.objects_by_room.keys())),
-            ("explanation_object", string()),
-            (
-                "object_id",
-                if enum_objects {
-                    enum_of(object_ids)
-                } else {
-                    string()
-                },
-            ),
-        ]));
+    let object_step = |rooms: Schema, objects: Schema| {
+        object(vec![
+            ("explanation_room", text(MAX_EXPLANATION_CHARS)),
+            ("room_id", rooms),
+            ("explanation_object", text(MAX_EXPLANATION_CHARS)),
+            ("object_id", objects),
+        ])
+    };
+    if enum_objects {
+        // One object step per room, offering that room's objects only: a grammar-constrained
+        // model cannot pick an object outside the room it chose.
+        for (room, objects) in &space.objects_by_room {
+            actions.push(object_step(enum_of([room]), enum_of(objects)));
+        }
+    } else if space.offers_objects() {
+        actions.push(object_step(enum_of(space.objects_by_room.keys()), id()));
     }
     if space.offers_frontiers() {
         actions.push(object(vec![
-            ("explanation_frontier", string()),
+            ("explanation_frontier", text(MAX_EXPLANATION_CHARS)),
             (
                 "frontier_id",
                 if enum_frontiers {
                     enum_of(&space.frontier_ids)
                 } else {
-                    string()
+                    id()
                 },
             ),
         ]));
     }
     let mut properties = vec![
-        ("image_description", string()),
-        ("scene_graph_description", string()),
+        ("image_description", text(MAX_DESCRIPTION_CHARS)),
+        ("scene_graph_description", text(MAX_DESCRIPTION_CHARS)),
         ("answer", answer_object(&space.answer_letters)),
     ];
     if !actions.is_empty() {
@@ -256,6 +307,10 @@ pub fn plan_schema(space: &ActionSpace, max_enum_values: usize) -> Schema {
             Schema::Object(vec![
                 ("type".into(), Schema::Leaf(json!("array"))),
                 ("items".into(), item),
+                // At least one: validation asks for a step while the model is unsure, and a
+                // confident reply's step is not taken.
+                ("minItems".into(), Schema::Leaf(json!(1))),
+                ("maxItems".into(), Schema::Leaf(json!(MAX_STEPS))),
             ]),
         ));
     }
@@ -265,15 +320,15 @@ pub fn plan_schema(space: &ActionSpace, max_enum_values: usize) -> Schema {
 /// The answer, its confidence and the reasoning for both: a letter for multiple choice.
 fn answer_object(answer_letters: &[String]) -> Schema {
     let answer = if answer_letters.is_empty() {
-        string()
+        text(MAX_EXPLANATION_CHARS)
     } else {
         enum_of(answer_letters)
     };
     object(vec![
-        ("explanation_answer", string()),
+        ("explanation_answer", text(MAX_EXPLANATION_CHARS)),
         ("answer", answer),
-        ("explanation_confidence", string()),
-        ("confidence_level", Schema::Leaf(json!({"type": "number"}))),
+        ("explanation_confidence", text(MAX_EXPLANATION_CHARS)),
+        ("confidence_level", confidence()),
         ("is_confident", Schema::Leaf(json!({"type": "boolean"}))),
     ])
 }
@@ -282,7 +337,7 @@ fn answer_object(answer_letters: &[String]) -> Schema {
 /// describes the images and answers; there is no graph to describe and no node to go to.
 pub fn answer_only_schema(answer_letters: &[String]) -> Schema {
     object(vec![
-        ("image_description", string()),
+        ("image_description", text(MAX_DESCRIPTION_CHARS)),
         ("answer", answer_object(answer_letters)),
     ])
 }
@@ -290,7 +345,7 @@ pub fn answer_only_schema(answer_letters: &[String]) -> Schema {
 /// The schema of one room-labelling reply.
 pub fn room_label_schema(vocabulary: &[String]) -> Schema {
     object(vec![
-        ("reasoning", string()),
+        ("reasoning", text(MAX_EXPLANATION_CHARS)),
         ("label", enum_of(vocabulary)),
     ])
 }
@@ -430,7 +485,7 @@ mod tests {
         let open = serde_json::to_value(answer_only_schema(&[])).unwrap();
         assert_eq!(
             open["properties"]["answer"]["properties"]["answer"],
-            json!({"type": "string"})
+            json!({"type": "string", "maxLength": MAX_EXPLANATION_CHARS})
         );
     }
 
@@ -441,6 +496,46 @@ mod tests {
         }
         assert_strict(&serde_json::to_value(answer_only_schema(&choices())).unwrap());
         assert_strict(&serde_json::to_value(room_label_schema(&["kitchen".into()])).unwrap());
+    }
+
+    /// What a grammar converter needs to stop: no unbounded string, array or number.
+    fn assert_bounded(value: &Value) {
+        match value {
+            Value::Object(map) => {
+                let bounded = match map.get("type").and_then(Value::as_str) {
+                    Some("string") => map.contains_key("enum") || map.contains_key("maxLength"),
+                    Some("array") => map.contains_key("maxItems"),
+                    Some("number" | "integer") => map.contains_key("enum"),
+                    _ => true,
+                };
+                assert!(bounded, "unbounded: {value}");
+                map.values().for_each(assert_bounded);
+            }
+            Value::Array(items) => items.iter().for_each(assert_bounded),
+            _ => {}
+        }
+    }
+
+    #[test]
+    fn every_value_is_bounded_for_grammar_converters() {
+        // Regression: a grammar-constrained 135M model grew `steps` until max_tokens ran out and
+        // returned a confidence_level of 1024893675.
+        for (f, o) in [(2, 3), (0, 3), (2, 0), (0, 0)] {
+            assert_bounded(&schema_of(f, o));
+        }
+        let space = ActionSpace::new(&graph(2, 3), &choices()).unwrap();
+        assert_bounded(&serde_json::to_value(plan_schema(&space, 1)).unwrap());
+        assert_bounded(&serde_json::to_value(answer_only_schema(&[])).unwrap());
+        assert_bounded(&serde_json::to_value(room_label_schema(&["kitchen".into()])).unwrap());
+        assert_bounded(&serde_json::to_value(crate::judge::judge_schema()).unwrap());
+        let schema = schema_of(2, 3);
+        assert_eq!(schema["properties"]["steps"]["maxItems"], json!(MAX_STEPS));
+        let levels = &schema["properties"]["answer"]["properties"]["confidence_level"]["enum"];
+        assert_eq!(levels.as_array().unwrap().len(), 21);
+        assert_eq!(
+            (&levels[0], &levels[3], &levels[20]),
+            (&json!(0.0), &json!(0.15), &json!(1.0))
+        );
     }
 
     #[test]
@@ -459,16 +554,23 @@ mod tests {
         let space = ActionSpace::new(&graph(2, 3), &choices()).unwrap();
         let ids = |max: usize| {
             let schema = serde_json::to_value(plan_schema(&space, max)).unwrap();
-            let items = &schema["properties"]["steps"]["items"]["anyOf"];
-            (
-                items[0]["properties"]["object_id"].get("enum").is_some(),
-                items[1]["properties"]["frontier_id"].get("enum").is_some(),
-            )
+            let items = schema["properties"]["steps"]["items"]["anyOf"]
+                .as_array()
+                .unwrap()
+                .clone();
+            let objects: Vec<bool> = items
+                .iter()
+                .filter_map(|i| i["properties"].get("object_id"))
+                .map(|id| id.get("enum").is_some())
+                .collect();
+            let frontier = &items.last().unwrap()["properties"]["frontier_id"];
+            (objects, frontier.get("enum").is_some())
         };
-        // 2 rooms + 3 letters + 3 objects + 2 frontiers = 10 enum values.
-        assert_eq!(ids(10), (true, true));
-        assert_eq!(ids(9), (false, true));
-        assert_eq!(ids(6), (false, false));
+        // 2 rooms + 3 letters + 21 confidence levels + 3 objects + 2 frontiers = 31 values:
+        // an object step per room while object ids fit, then one step with a free object id.
+        assert_eq!(ids(31), (vec![true, true], true));
+        assert_eq!(ids(30), (vec![false], true));
+        assert_eq!(ids(27), (vec![false], false));
     }
 
     #[test]
@@ -479,18 +581,24 @@ mod tests {
             .to_raw();
         assert!(!raw.get().contains("additionalProperties"));
         assert!(raw.get().contains("\"required\""));
+        let raw = plan_schema(&space, 1000).without("maxLength").to_raw();
+        assert!(!raw.get().contains("maxLength") && raw.get().contains("\"maxItems\""));
     }
 
     #[test]
     fn enums_hold_ids_not_labels() {
         let schema = schema_of(1, 3);
-        let object = &schema["properties"]["steps"]["items"]["anyOf"][0]["properties"];
-        // Three chairs stay three distinct choices.
+        let items = &schema["properties"]["steps"]["items"]["anyOf"];
+        // Three chairs stay three distinct choices, each offered with its own room only.
+        let (room_0, room_1) = (&items[0]["properties"], &items[1]["properties"]);
+        assert_eq!(room_0["room_id"]["enum"], json!(["room_0"]));
+        assert_eq!(room_0["object_id"]["enum"], json!(["object_0", "object_2"]));
+        assert_eq!(room_1["room_id"]["enum"], json!(["room_1"]));
+        assert_eq!(room_1["object_id"]["enum"], json!(["object_1"]));
         assert_eq!(
-            object["object_id"]["enum"],
-            json!(["object_0", "object_2", "object_1"])
+            items[2]["properties"]["frontier_id"]["enum"],
+            json!(["frontier_0"])
         );
-        assert_eq!(object["room_id"]["enum"], json!(["room_0", "room_1"]));
         assert_eq!(
             schema["properties"]["answer"]["properties"]["answer"]["enum"],
             json!(["A", "B", "C"])

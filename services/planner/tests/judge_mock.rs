@@ -60,7 +60,8 @@ async fn the_judge_prompt_is_sent_and_the_mark_parsed() {
     let system = messages[0]["content"].as_str().unwrap();
     assert_eq!(system, judge::system_prompt(None).unwrap());
     assert!(system.contains("LLM-Match"), "{system}");
-    let user = messages[1]["content"][0]["text"].as_str().unwrap();
+    // No image: the content is a plain string (text-only chat templates need one).
+    let user = messages[1]["content"].as_str().unwrap();
     for part in [
         "QUESTION: What is on the stove?",
         "CORRECT ANSWER: a red kettle",

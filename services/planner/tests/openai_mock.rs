@@ -141,9 +141,10 @@ async fn the_request_carries_schema_images_and_key() {
     assert_eq!(format["json_schema"]["name"], "plan");
     assert_eq!(format["json_schema"]["strict"], true);
     let space = ActionSpace::new(&graph(), &choices()).unwrap();
+    // OpenAI's strict subset: the schema without `maxLength`.
     assert_eq!(
         format["json_schema"]["schema"],
-        serde_json::to_value(plan_schema(&space, 1000)).unwrap()
+        serde_json::to_value(plan_schema(&space, 1000).without("maxLength")).unwrap()
     );
 
     let system = body["messages"][0]["content"].as_str().unwrap();
@@ -576,7 +577,7 @@ async fn room_labels_are_structured_and_cached_by_object_set() {
         15
     );
     assert!(
-        first["messages"][1]["content"][0]["text"]
+        first["messages"][1]["content"]
             .as_str()
             .unwrap()
             .contains("OBJECTS: sink, stove")
