@@ -1,6 +1,7 @@
 //! TLS, mutual TLS and bearer tokens on a real server: a plaintext client, a client without a
 //! certificate and a wrong token are refused, touching no state; the right client is served;
-//! health stays open for probes.
+//! health stays open for probes. With a token required by every service, an episode runs to
+//! the end: the orchestrator's unary and streamed calls all carry it.
 
 #![allow(
     clippy::unwrap_used,
@@ -10,16 +11,20 @@
 
 use std::{path::Path, time::Duration};
 
+use grapheqa_cli::stack::StackConfig;
 use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
 use grapheqa_proto::v1::{
-    EnvironmentTarget, ListEpisodesRequest, RunEpisodeRequest, SceneSpec,
-    orchestrator_service_client::OrchestratorServiceClient, scene_spec,
+    EnvironmentTarget, ListEpisodesRequest, ListMapSessionsRequest, ListMemorySessionsRequest,
+    LoopOverrides, RunEpisodeRequest, SceneSpec, mapping_service_client::MappingServiceClient,
+    memory_service_client::MemoryServiceClient,
+    orchestrator_service_client::OrchestratorServiceClient, run_episode_response::Event,
+    scene_spec,
 };
 use grapheqa_runtime::{
     ServerConfig, ServiceSet,
     security::{ClientSecurity, ServerAuth, ServerTls, authorize},
 };
-use grapheqa_tests::TestServer;
+use grapheqa_tests::{Stack, TestServer};
 use rcgen::{BasicConstraints, CertificateParams, CertifiedIssuer, IsCa, KeyPair};
 use tonic::Code;
 use tonic_health::pb::{HealthCheckRequest, health_client::HealthClient};
@@ -175,4 +180,71 @@ async fn tls_and_token_gate_every_rpc_but_health() {
     assert_eq!(health.status, 1, "{health:?}");
 
     server.stop().await.unwrap();
+}
+
+/// Issue 17: mapping, memory, planner and the simulator all require a token; the episode runs
+/// to the end (the frame streams into mapping and memory carry it too), a caller without the
+/// token cannot list the sessions, and the episode frees them.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_episode_runs_with_a_token_required_by_every_service() {
+    let dir = tempfile::tempdir().unwrap();
+    let tokens = dir.path().join("tokens");
+    std::fs::write(&tokens, "stack-token\n").unwrap();
+    let auth = || {
+        Some(ServerAuth {
+            tokens_file: Some(tokens.clone()),
+            token_env: None,
+        })
+    };
+    let mut config = StackConfig::default();
+    config.mapping.server.auth = auth();
+    config.memory.server.auth = auth();
+    config.planner.server.auth = auth();
+    config.sim.server.auth = auth();
+    config.orchestrator.client.token_file = Some(tokens.clone());
+    config.orchestrator.record_dir = dir.path().join("episodes");
+    let stack = Stack::start(config, None).await;
+
+    let request = RunEpisodeRequest {
+        choices: vec!["yes".into(), "no".into()],
+        overrides: Some(LoopOverrides {
+            max_steps: Some(2),
+            ..Default::default()
+        }),
+        ..episode_request()
+    };
+    let mut events = stack
+        .client()
+        .await
+        .run_episode(request)
+        .await
+        .unwrap()
+        .into_inner();
+    let mut last = None;
+    while let Some(event) = events.message().await.unwrap() {
+        last = event.event;
+    }
+    assert!(
+        matches!(last, Some(Event::Finished(_))),
+        "the episode ends: {last:?}"
+    );
+
+    let mut mapping = MappingServiceClient::new(stack.mapping.channel().await);
+    let status = mapping
+        .list_map_sessions(ListMapSessionsRequest {})
+        .await
+        .unwrap_err();
+    assert_eq!(status.code(), Code::Unauthenticated, "{status:?}");
+    let maps = mapping
+        .list_map_sessions(with_token(ListMapSessionsRequest {}, "stack-token"))
+        .await
+        .unwrap()
+        .into_inner();
+    let memories = MemoryServiceClient::new(stack.memory.channel().await)
+        .list_memory_sessions(with_token(ListMemorySessionsRequest {}, "stack-token"))
+        .await
+        .unwrap()
+        .into_inner();
+    assert!(maps.session_ids.is_empty(), "{maps:?}");
+    assert!(memories.session_ids.is_empty(), "{memories:?}");
 }

@@ -120,14 +120,15 @@ impl Episode {
             look_around_frames: self.params.look_around_frames,
             session_id: self.id.clone(),
         };
+        // Recorded before the call: an episode cancelled while the session is being opened
+        // still closes it (closing one that never opened is a harmless NOT_FOUND).
+        self.state.environment_session = Some(self.id.clone());
         let frames = self
             .services
             .environment
             .reset(reset)
             .await
             .map_err(|e| EpisodeError::new(Stage::Environment, e))?;
-        // The session exists from here on, whatever fails next.
-        self.state.environment_session = Some(self.id.clone());
         let mut reported_session = None;
         let frames = frames.map(|item| {
             item.map(|response| {
