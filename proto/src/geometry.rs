@@ -17,7 +17,7 @@ pub const UNIT_QUATERNION_TOLERANCE: f64 = 1e-3;
 pub enum GeometryError {
     #[error("{field} is missing")]
     Missing { field: String },
-    #[error("{field} is not finite")]
+    #[error("{field} is not finite as the f32 it is computed in")]
     NotFinite { field: String },
     #[error("{field} is not a unit quaternion (norm {norm})")]
     NonUnitQuaternion { field: String, norm: f64 },
@@ -34,17 +34,24 @@ impl GeometryError {
     }
 }
 
-/// Reads a point, refusing NaN and infinities.
+/// `value` as the f32 every service computes in, if it is finite there too: a finite f64
+/// beyond f32's range (1e300) becomes infinite, and is refused like NaN.
+pub fn finite_f32(value: f64) -> Option<f32> {
+    let narrowed = value as f32;
+    narrowed.is_finite().then_some(narrowed)
+}
+
+/// Reads a point, refusing NaN and values that are not finite as f32.
 pub fn vec3_from_proto(v: Option<&v1::Vec3>, field: &str) -> Result<Vec3, GeometryError> {
     let v = v.ok_or_else(|| GeometryError::Missing {
         field: field.into(),
     })?;
-    if ![v.x, v.y, v.z].iter().all(|c| c.is_finite()) {
-        return Err(GeometryError::NotFinite {
+    match (finite_f32(v.x), finite_f32(v.y), finite_f32(v.z)) {
+        (Some(x), Some(y), Some(z)) => Ok(Vec3::new(x, y, z)),
+        _ => Err(GeometryError::NotFinite {
             field: field.into(),
-        });
+        }),
     }
-    Ok(Vec3::new(v.x as f32, v.y as f32, v.z as f32))
 }
 
 /// Reads a rotation, refusing quaternions that are not unit length within
@@ -179,7 +186,21 @@ mod tests {
             rotation: Some(Quat::IDENTITY.into()),
         };
         let error = affine_from_proto(Some(&pose), "pose").unwrap_err();
-        assert_eq!(error.to_string(), "pose.translation is not finite");
+        assert_eq!(
+            error.to_string(),
+            "pose.translation is not finite as the f32 it is computed in"
+        );
+        // Finite as f64, infinite as f32: refused the same way (issue 17).
+        let pose = v1::Pose {
+            translation: Some(v1::Vec3 {
+                x: 1e300,
+                y: 0.0,
+                z: 0.0,
+            }),
+            rotation: Some(Quat::IDENTITY.into()),
+        };
+        let error = affine_from_proto(Some(&pose), "pose").unwrap_err();
+        assert_eq!(error.field(), "pose.translation");
         let error = affine_from_proto(None, "frame.world_from_camera").unwrap_err();
         assert_eq!(error.to_string(), "frame.world_from_camera is missing");
     }

@@ -6,16 +6,20 @@
 use std::collections::HashMap;
 
 use glam::{Affine3A, Vec2};
-use grapheqa_proto::geometry::{GeometryError, affine_from_proto};
+use grapheqa_proto::geometry::{GeometryError, affine_from_proto, finite_f32};
 use grapheqa_proto::v1::{self, DepthEncoding};
 
 use crate::camera::{Intrinsics, base_pose_below};
 use crate::grid::BasePose;
+use crate::world::WorldExtent;
 
 /// The largest accepted image side, pixels.
 pub const MAX_IMAGE_SIDE_PX: usize = 8192;
 /// The largest accepted image, pixels (a 16 MiB message cannot carry more anyway).
 pub const MAX_IMAGE_PIXELS: usize = 16_000_000;
+/// Accepted focal lengths, pixels: below the minimum a pixel's ray is nearly parallel to the
+/// image plane (a 1e-50 focal length is 0 as f32), above the maximum no lens exists.
+pub(crate) const FOCAL_RANGE_PX: (f32, f32) = (0.01, 1e6);
 
 /// A decoded frame. Every image it has is `width x height`, row-major.
 #[derive(Debug, Clone, PartialEq)]
@@ -81,10 +85,18 @@ pub fn normalize_label(label: &str) -> String {
 
 impl Frame {
     /// Decodes and checks `frame`: sizes agree with the intrinsics (or, without them, with the
-    /// first image), depth is finite and non-negative, every segmented id has a label.
-    pub fn from_proto(frame: &v1::SensorFrame) -> Result<Self, FrameError> {
+    /// first image), the intrinsics are a plausible camera, the camera and agent are inside
+    /// `world`, depth is finite and non-negative, every segmented id has a label.
+    pub fn from_proto(frame: &v1::SensorFrame, world: &WorldExtent) -> Result<Self, FrameError> {
         let world_from_camera =
             affine_from_proto(frame.world_from_camera.as_ref(), "frame.world_from_camera")?;
+        let camera_m = world_from_camera.translation.to_array();
+        if !world.contains(&camera_m) {
+            return Err(invalid(
+                "frame.world_from_camera.translation",
+                world.outside(&camera_m),
+            ));
+        }
         let intrinsics = frame
             .intrinsics
             .as_ref()
@@ -116,15 +128,7 @@ impl Frame {
             .map(|segmentation| decode_segmentation(segmentation, &size))
             .transpose()?;
         let agent_pose = match &frame.agent_pose {
-            Some(pose) => {
-                if ![pose.x, pose.y, pose.yaw_rad].iter().all(|c| c.is_finite()) {
-                    return Err(invalid("frame.agent_pose", "not finite"));
-                }
-                BasePose {
-                    position_m: Vec2::new(pose.x as f32, pose.y as f32),
-                    yaw_rad: pose.yaw_rad as f32,
-                }
-            }
+            Some(pose) => agent_pose_from_proto(pose, world)?,
             None => base_pose_below(&world_from_camera),
         };
         Ok(Self {
@@ -209,24 +213,54 @@ fn image_size(
     Ok((width, height))
 }
 
+/// The agent pose as sent, finite as f32 and inside `world`.
+fn agent_pose_from_proto(pose: &v1::Pose2D, world: &WorldExtent) -> Result<BasePose, FrameError> {
+    let (Some(x), Some(y), Some(yaw_rad)) = (
+        finite_f32(pose.x),
+        finite_f32(pose.y),
+        finite_f32(pose.yaw_rad),
+    ) else {
+        return Err(invalid(
+            "frame.agent_pose",
+            "not finite as the f32 it is computed in",
+        ));
+    };
+    if !world.contains(&[x, y]) {
+        return Err(invalid("frame.agent_pose", world.outside(&[x, y])));
+    }
+    Ok(BasePose {
+        position_m: Vec2::new(x, y),
+        yaw_rad,
+    })
+}
+
+/// The camera, with focal lengths in [`FOCAL_RANGE_PX`] and the principal point within one
+/// image size of the image (as f32, the type unprojection computes in).
 fn intrinsics_from_proto(k: &v1::CameraIntrinsics) -> Result<Intrinsics, FrameError> {
-    let focal = [k.fx, k.fy];
-    if !focal.iter().all(|f| f.is_finite() && *f > 0.0) {
+    let (min_focal, max_focal) = FOCAL_RANGE_PX;
+    let focal = |f: f64| finite_f32(f).filter(|f| (min_focal..=max_focal).contains(f));
+    let (Some(fx), Some(fy)) = (focal(k.fx), focal(k.fy)) else {
         return Err(invalid(
             "frame.intrinsics",
-            "fx and fy must be finite and > 0",
+            format!("fx and fy must be in [{min_focal}, {max_focal}] pixels"),
         ));
-    }
-    if !(k.cx.is_finite() && k.cy.is_finite()) {
-        return Err(invalid("frame.intrinsics", "cx and cy must be finite"));
-    }
+    };
+    // A 0-pixel side is refused by `image_size`, naming the size; here it counts as 1.
+    let (width, height) = (k.width.max(1) as f32, k.height.max(1) as f32);
+    let principal = |c: f64, side: f32| finite_f32(c).filter(|c| (-side..=2.0 * side).contains(c));
+    let (Some(cx), Some(cy)) = (principal(k.cx, width), principal(k.cy, height)) else {
+        return Err(invalid(
+            "frame.intrinsics",
+            "cx and cy must be within one image width (height) of the image",
+        ));
+    };
     Ok(Intrinsics {
         width: k.width as usize,
         height: k.height as usize,
-        fx: k.fx as f32,
-        fy: k.fy as f32,
-        cx: k.cx as f32,
-        cy: k.cy as f32,
+        fx,
+        fy,
+        cx,
+        cy,
     })
 }
 
@@ -397,12 +431,14 @@ mod tests {
     }
 
     fn error_of(frame: &v1::SensorFrame) -> String {
-        Frame::from_proto(frame).unwrap_err().to_string()
+        Frame::from_proto(frame, &WorldExtent::default())
+            .unwrap_err()
+            .to_string()
     }
 
     #[test]
     fn a_full_frame_decodes_with_one_label_rule() {
-        let frame = Frame::from_proto(&full()).unwrap();
+        let frame = Frame::from_proto(&full(), &WorldExtent::default()).unwrap();
         assert_eq!((frame.index, frame.width, frame.height), (7, 4, 3));
         assert_eq!(frame.depth_m.unwrap(), vec![2.0; 12]);
         assert_eq!(frame.rgb.unwrap()[..3], [10, 20, 30]);
@@ -420,7 +456,10 @@ mod tests {
         let depth = msg.depth.as_mut().unwrap();
         depth.encoding = DepthEncoding::U16Mm as i32;
         depth.data = 1500u16.to_le_bytes().repeat(12).into();
-        let depth_m = Frame::from_proto(&msg).unwrap().depth_m.unwrap();
+        let depth_m = Frame::from_proto(&msg, &WorldExtent::default())
+            .unwrap()
+            .depth_m
+            .unwrap();
         assert!((depth_m[0] - 1.5).abs() < 1e-6);
     }
 
@@ -429,7 +468,7 @@ mod tests {
         let mut msg = full();
         msg.intrinsics = None;
         msg.depth = None;
-        let frame = Frame::from_proto(&msg).unwrap();
+        let frame = Frame::from_proto(&msg, &WorldExtent::default()).unwrap();
         assert_eq!((frame.width, frame.height, frame.intrinsics), (4, 3, None));
         msg.segmentation.as_mut().unwrap().width = 5;
         assert_eq!(
@@ -480,11 +519,14 @@ mod tests {
             y: 0.0,
             yaw_rad: 0.0,
         });
-        assert_eq!(error_of(&msg), "frame.agent_pose: not finite");
+        assert_eq!(
+            error_of(&msg),
+            "frame.agent_pose: not finite as the f32 it is computed in"
+        );
 
         let mut msg = full();
         msg.world_from_camera = None;
-        let error = Frame::from_proto(&msg).unwrap_err();
+        let error = Frame::from_proto(&msg, &WorldExtent::default()).unwrap_err();
         assert_eq!(error.field(), "frame.world_from_camera");
         assert_eq!(error.to_string(), "frame.world_from_camera is missing");
 
@@ -493,5 +535,51 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(error_of(&bare), "frame.intrinsics is missing");
+    }
+
+    /// Issue 17: finite f64 values that are infinite or zero as f32, and coordinates outside
+    /// the world extent, are refused naming the field.
+    #[test]
+    fn f32_gaps_and_far_coordinates_are_refused() {
+        let translation = |x: f64| {
+            let mut msg = full();
+            msg.world_from_camera
+                .as_mut()
+                .and_then(|p| p.translation.as_mut())
+                .unwrap()
+                .x = x;
+            msg
+        };
+        for x in [1e9, 1e300, 500.5] {
+            let error = Frame::from_proto(&translation(x), &WorldExtent::default()).unwrap_err();
+            assert_eq!(error.field(), "frame.world_from_camera.translation", "{x}");
+        }
+        // The camera is at (x, 2, 1.5): inside a ±3 m world, outside a ±1.8 m one.
+        let small = |half_extent_m| WorldExtent { half_extent_m };
+        assert!(Frame::from_proto(&translation(0.5), &small(3.0)).is_ok());
+        assert!(Frame::from_proto(&translation(0.5), &small(1.8)).is_err());
+
+        for (x, y, yaw_rad) in [
+            (1e300, 0.0, 0.0),
+            (0.0, 0.0, 1e300),
+            (10_000.0, 10_000.0, 0.0),
+        ] {
+            let mut msg = full();
+            msg.agent_pose = Some(v1::Pose2D { x, y, yaw_rad });
+            assert!(
+                error_of(&msg).starts_with("frame.agent_pose: "),
+                "{x} {y} {yaw_rad}"
+            );
+        }
+
+        let intrinsics = |change: &dyn Fn(&mut v1::CameraIntrinsics)| {
+            let mut msg = full();
+            change(msg.intrinsics.as_mut().unwrap());
+            error_of(&msg)
+        };
+        assert!(intrinsics(&|k| k.fx = 1e-50).starts_with("frame.intrinsics: fx and fy"));
+        assert!(intrinsics(&|k| k.fy = 1e300).starts_with("frame.intrinsics: fx and fy"));
+        assert!(intrinsics(&|k| k.cx = 1e300).starts_with("frame.intrinsics: cx and cy"));
+        assert!(intrinsics(&|k| k.cy = -4.0).starts_with("frame.intrinsics: cx and cy"));
     }
 }

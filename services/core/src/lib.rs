@@ -7,6 +7,7 @@
 //! * [`StableIds`]: ids that survive re-derivation (frontiers, regions, rooms).
 //! * [`SessionStore`]: per-episode state, bounded and expiring, one error per condition.
 //! * [`stable_hash`]: seeds and fingerprints that are the same on every machine.
+//! * [`WorldExtent`]: the box every accepted coordinate lies in.
 
 mod camera;
 mod frame;
@@ -15,6 +16,7 @@ mod hash;
 mod ids;
 mod session;
 pub mod vocabulary;
+mod world;
 
 pub use camera::{Intrinsics, base_pose_below, world_from_mounted_camera};
 pub use frame::{
@@ -24,3 +26,4 @@ pub use grid::{BasePose, CellState, FreeSpaceGrid, Frontier, FrontierId, GridErr
 pub use hash::stable_hash;
 pub use ids::{Assignment, StableIds};
 pub use session::{SessionError, SessionLimits, SessionStore, lock};
+pub use world::WorldExtent;

@@ -33,17 +33,39 @@ pub enum SessionError {
     TooMany { kind: &'static str, max: usize },
     #[error("session_id: is empty")]
     EmptyId,
+    /// The session was closed after the request that would open it began (a cancelled
+    /// episode's late frame): it is not reopened, so a cancel at any instant leaks nothing.
+    #[error(
+        "session_id: {kind} session {session_id:?} was closed while this request was in flight; it is not reopened"
+    )]
+    ClosedMeanwhile {
+        kind: &'static str,
+        session_id: String,
+    },
+    /// An update of the session panicked part-way: its state may be half-applied, so it only
+    /// answers this until it is deleted or expires.
+    #[error(
+        "session_id: {kind} session {session_id:?} is broken (an update of it failed part-way); delete it and start a new one"
+    )]
+    Broken {
+        kind: &'static str,
+        session_id: String,
+    },
 }
 
 impl From<SessionError> for ServiceError {
     fn from(error: SessionError) -> Self {
         let message = error.to_string();
         match error {
-            SessionError::Unknown { session_id, .. } => {
+            SessionError::Unknown { session_id, .. }
+            | SessionError::ClosedMeanwhile { session_id, .. } => {
                 ServiceError::session_not_found(session_id, message)
             }
             SessionError::TooMany { max, .. } => ServiceError::too_many_sessions(max, message),
             SessionError::EmptyId => ServiceError::invalid_field("session_id", message),
+            SessionError::Broken { .. } => {
+                ServiceError::new(grapheqa_proto::ErrorCode::FailedPrecondition, message)
+            }
         }
     }
 }
@@ -55,7 +77,13 @@ pub struct SessionStore<S> {
     kind: &'static str,
     limits: SessionLimits,
     sessions: Mutex<HashMap<String, Entry<S>>>,
+    /// When each recently closed id was closed, so a request that began before the close
+    /// cannot reopen it; locked only while `sessions` is (in that order).
+    closed: Mutex<HashMap<String, Instant>>,
 }
+
+/// How long a closed id is remembered: longer than any request takes to open a session.
+const CLOSED_MEMORY: Duration = Duration::from_secs(600);
 
 #[derive(Debug)]
 struct Entry<S> {
@@ -63,8 +91,9 @@ struct Entry<S> {
     last_used: Instant,
 }
 
-/// Locks a mutex, recovering the data if a panicking holder poisoned it: every session
-/// mutation is validated before it starts, so the state is still consistent.
+/// Locks a mutex that guards no session (a table, a counter), recovering the data if a
+/// panicking holder poisoned it: those are changed in single steps that cannot be half-done.
+/// Sessions are locked with [`SessionStore::lock`], which refuses a poisoned one.
 pub fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
     mutex.lock().unwrap_or_else(PoisonError::into_inner)
 }
@@ -75,6 +104,7 @@ impl<S> SessionStore<S> {
             kind,
             limits,
             sessions: Mutex::new(HashMap::new()),
+            closed: Mutex::new(HashMap::new()),
         }
     }
 
@@ -90,31 +120,70 @@ impl<S> SessionStore<S> {
         Ok(entry.session.clone())
     }
 
-    /// The session, created by `create` if there is none (and there is room for one).
+    /// The session, created by `create` if there is none (and there is room for one, and it
+    /// was not closed after `requested_at`, when the request began), and whether it was
+    /// created (a caller whose first request on it fails [`Self::discard`]s it, so a refused
+    /// request opens nothing).
     pub fn get_or_create<E: From<SessionError>>(
         &self,
         session_id: &str,
+        requested_at: Instant,
         create: impl FnOnce() -> Result<S, E>,
-    ) -> Result<Arc<Mutex<S>>, E> {
+    ) -> Result<(Arc<Mutex<S>>, bool), E> {
         check_id(session_id)?;
         let now = Instant::now();
         let mut sessions = self.live(now);
         if let Some(entry) = sessions.get_mut(session_id) {
             entry.last_used = now;
-            return Ok(entry.session.clone());
+            return Ok((entry.session.clone(), false));
         }
         self.check_room(&sessions)?;
-        Ok(open(&mut sessions, session_id, create()?, now))
+        self.check_not_closed_since(session_id, requested_at)?;
+        Ok((open(&mut sessions, session_id, create()?, now), true))
     }
 
-    /// Opens `session` under `session_id`, replacing a session of that id if there is one.
-    pub fn insert(&self, session_id: &str, session: S) -> Result<Arc<Mutex<S>>, SessionError> {
+    /// Locks `session` (opened as `session_id`) for one request. A session whose holder
+    /// panicked is [`SessionError::Broken`]: later requests never run on its half-applied state.
+    pub fn lock<'a>(
+        &self,
+        session_id: &str,
+        session: &'a Mutex<S>,
+    ) -> Result<MutexGuard<'a, S>, SessionError> {
+        session.lock().map_err(|_| {
+            tracing::error!(session_id = %session_id, kind = self.kind, "session broken by a panic");
+            SessionError::Broken {
+                kind: self.kind,
+                session_id: session_id.to_owned(),
+            }
+        })
+    }
+
+    /// Closes `session` if it is still the one open under `session_id`.
+    pub fn discard(&self, session_id: &str, session: &Arc<Mutex<S>>) {
+        let mut sessions = lock(&self.sessions);
+        if sessions
+            .get(session_id)
+            .is_some_and(|entry| Arc::ptr_eq(&entry.session, session))
+        {
+            sessions.remove(session_id);
+        }
+    }
+
+    /// Opens `session` under `session_id`, replacing a session of that id if there is one,
+    /// unless the id was closed after `requested_at` (when the request began).
+    pub fn insert(
+        &self,
+        session_id: &str,
+        requested_at: Instant,
+        session: S,
+    ) -> Result<Arc<Mutex<S>>, SessionError> {
         check_id(session_id)?;
         let now = Instant::now();
         let mut sessions = self.live(now);
         if !sessions.contains_key(session_id) {
             self.check_room(&sessions)?;
         }
+        self.check_not_closed_since(session_id, requested_at)?;
         Ok(open(&mut sessions, session_id, session, now))
     }
 
@@ -125,13 +194,33 @@ impl<S> SessionStore<S> {
             .is_some_and(|entry| Arc::ptr_eq(&entry.session, session))
     }
 
-    /// Closes a session.
+    /// Closes a session. The id is remembered even if nothing was open under it: a request
+    /// still opening it (begun before now) will not.
     pub fn remove(&self, session_id: &str) -> Result<(), SessionError> {
         check_id(session_id)?;
-        self.live(Instant::now())
-            .remove(session_id)
-            .map(|_| ())
-            .ok_or_else(|| self.unknown(session_id))
+        let now = Instant::now();
+        let mut sessions = self.live(now);
+        let removed = sessions.remove(session_id);
+        let mut closed = lock(&self.closed);
+        closed.retain(|_, at| now.duration_since(*at) < CLOSED_MEMORY);
+        closed.insert(session_id.to_owned(), now);
+        removed.map(|_| ()).ok_or_else(|| self.unknown(session_id))
+    }
+
+    /// Refuses to open `session_id` for a request begun at `requested_at` if the id was closed
+    /// since.
+    fn check_not_closed_since(
+        &self,
+        session_id: &str,
+        requested_at: Instant,
+    ) -> Result<(), SessionError> {
+        match lock(&self.closed).get(session_id) {
+            Some(closed_at) if *closed_at >= requested_at => Err(SessionError::ClosedMeanwhile {
+                kind: self.kind,
+                session_id: session_id.to_owned(),
+            }),
+            _ => Ok(()),
+        }
     }
 
     /// Live session ids, sorted.
@@ -219,17 +308,24 @@ mod tests {
     #[test]
     fn sessions_are_bounded_listed_and_removed() {
         let store = store(2, Duration::from_secs(60));
-        *lock(&store.get_or_create("a", create(1)).unwrap()) += 10;
-        store.get_or_create("b", create(2)).unwrap();
+        let (a, created) = store.get_or_create("a", Instant::now(), create(1)).unwrap();
+        assert!(created);
+        *lock(&a) += 10;
+        store.get_or_create("b", Instant::now(), create(2)).unwrap();
         assert_eq!(
-            store.get_or_create("c", create(3)).unwrap_err(),
+            store
+                .get_or_create("c", Instant::now(), create(3))
+                .unwrap_err(),
             SessionError::TooMany {
                 kind: "test",
                 max: 2
             }
         );
         // The same id is the same session, full or not.
-        assert_eq!(*lock(&store.get_or_create("a", create(99)).unwrap()), 11);
+        let (again, created) = store
+            .get_or_create("a", Instant::now(), create(99))
+            .unwrap();
+        assert_eq!((*lock(&again), created), (11, false));
         assert_eq!(store.ids(), ["a", "b"]);
         store.remove("b").unwrap();
         assert_eq!(
@@ -245,12 +341,12 @@ mod tests {
     #[test]
     fn insert_replaces_and_the_replaced_session_is_no_longer_current() {
         let store = store(1, Duration::from_secs(60));
-        let first = store.insert("a", 1).unwrap();
-        let second = store.insert("a", 2).unwrap();
+        let first = store.insert("a", Instant::now(), 1).unwrap();
+        let second = store.insert("a", Instant::now(), 2).unwrap();
         assert!(!store.is_current("a", &first));
         assert!(store.is_current("a", &second));
         assert!(matches!(
-            store.insert("b", 3),
+            store.insert("b", Instant::now(), 3),
             Err(SessionError::TooMany { .. })
         ));
     }
@@ -258,7 +354,7 @@ mod tests {
     #[test]
     fn idle_sessions_expire() {
         let store = store(4, Duration::ZERO);
-        store.get_or_create("a", create(1)).unwrap();
+        store.get_or_create("a", Instant::now(), create(1)).unwrap();
         assert!(store.ids().is_empty());
         assert!(matches!(store.get("a"), Err(SessionError::Unknown { .. })));
     }
@@ -288,8 +384,72 @@ mod tests {
     fn a_failed_create_opens_nothing() {
         let store = store(4, Duration::from_secs(60));
         let failed: Result<_, SessionError> =
-            store.get_or_create("a", || Err(SessionError::EmptyId));
+            store.get_or_create("a", Instant::now(), || Err(SessionError::EmptyId));
         assert!(failed.is_err());
         assert!(store.ids().is_empty());
+    }
+
+    #[test]
+    fn a_session_whose_holder_panicked_is_broken_and_can_be_deleted() {
+        let store = store(4, Duration::from_secs(60));
+        let (a, _) = store.get_or_create("a", Instant::now(), create(1)).unwrap();
+        let held = a.clone();
+        let panicked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let _guard = held.lock();
+            panic!("an update failed part-way");
+        }));
+        assert!(panicked.is_err());
+        let error = store.lock("a", &a).map(|_| ()).unwrap_err();
+        assert_eq!(
+            error,
+            SessionError::Broken {
+                kind: "test",
+                session_id: "a".into()
+            }
+        );
+        assert_eq!(
+            ServiceError::from(error).code(),
+            grapheqa_proto::ErrorCode::FailedPrecondition
+        );
+        store.remove("a").unwrap();
+        let (fresh, created) = store.get_or_create("a", Instant::now(), create(2)).unwrap();
+        assert!(created);
+        assert_eq!(*store.lock("a", &fresh).unwrap(), 2);
+    }
+
+    #[test]
+    fn discard_closes_only_the_session_it_was_given() {
+        let store = store(4, Duration::from_secs(60));
+        let first = store.insert("a", Instant::now(), 1).unwrap();
+        let second = store.insert("a", Instant::now(), 2).unwrap();
+        store.discard("a", &first);
+        assert_eq!(store.ids(), ["a"]);
+        store.discard("a", &second);
+        assert!(store.ids().is_empty());
+    }
+
+    /// Issue 17: a cancelled episode's close can overtake the request that opens its session;
+    /// that request then opens nothing, and a request begun after the close opens it again.
+    #[test]
+    fn a_request_begun_before_a_close_does_not_reopen_the_session() {
+        let store = store(4, Duration::from_secs(60));
+        let begun = Instant::now();
+        assert!(store.remove("late").is_err(), "nothing was open yet");
+        assert_eq!(
+            store.get_or_create("late", begun, create(1)).unwrap_err(),
+            SessionError::ClosedMeanwhile {
+                kind: "test",
+                session_id: "late".into()
+            }
+        );
+        assert!(matches!(
+            store.insert("late", begun, 1),
+            Err(SessionError::ClosedMeanwhile { .. })
+        ));
+        assert!(store.ids().is_empty());
+        let (_, created) = store
+            .get_or_create("late", Instant::now(), create(2))
+            .unwrap();
+        assert!(created, "a new request reopens the id");
     }
 }

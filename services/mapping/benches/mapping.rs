@@ -31,7 +31,8 @@ fn simulator_frames() -> Vec<Frame> {
         .enumerate()
         .map(|(index, pose)| {
             let proto = renderer.render(pose).to_proto(index as u64, 0);
-            Frame::from_proto(Some(&proto)).expect("simulator frames are valid")
+            Frame::from_proto(Some(&proto), &grapheqa_core::WorldExtent::default())
+                .expect("simulator frames are valid")
         })
         .collect()
 }

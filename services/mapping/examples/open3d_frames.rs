@@ -58,8 +58,11 @@ fn main() {
         .take(count)
         .enumerate()
         .map(|(index, pose)| {
-            Frame::from_proto(Some(&renderer.render(pose).to_proto(index as u64, 0)))
-                .expect("valid frame")
+            Frame::from_proto(
+                Some(&renderer.render(pose).to_proto(index as u64, 0)),
+                &grapheqa_core::WorldExtent::default(),
+            )
+            .expect("valid frame")
         })
         .collect();
 

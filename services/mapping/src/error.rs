@@ -30,12 +30,13 @@ pub enum MapError {
     /// A path target id that names nothing in the map.
     #[error("target.node_id: no node {0:?} in this map")]
     NodeNotFound(String),
-    /// The session would grow past its memory bound.
+    /// The session would grow past its memory bound (with a frame, or for a render).
     #[error(
-        "session {session_id:?} would need {needed_mib:.1} MiB of TSDF, over the bound of {bound_mib} MiB (sessions.max_memory_mib)"
+        "session {session_id:?} would need {needed_mib:.1} MiB with {what}, over the bound of {bound_mib} MiB (sessions.max_memory_mib); nothing changed"
     )]
     MemoryBound {
         session_id: String,
+        what: &'static str,
         needed_mib: f64,
         bound_mib: usize,
     },

@@ -5,7 +5,7 @@
 use glam::Affine3A;
 use grapheqa_proto::v1;
 
-pub(crate) use grapheqa_core::{BasePose, FrameError, Intrinsics, Segmentation};
+pub(crate) use grapheqa_core::{BasePose, FrameError, Intrinsics, Segmentation, WorldExtent};
 
 /// A frame mapping can integrate: decoded, with a camera and depth.
 #[derive(Debug, Clone, PartialEq)]
@@ -23,11 +23,16 @@ pub struct Frame {
 }
 
 impl Frame {
-    /// Decodes `frame` and requires its intrinsics and depth; `field` prefixes are relative to
-    /// the `IntegrateRequest`.
-    pub fn from_proto(frame: Option<&v1::SensorFrame>) -> Result<Self, FrameError> {
-        let frame =
-            grapheqa_core::Frame::from_proto(frame.ok_or(FrameError::Missing { field: "frame" })?)?;
+    /// Decodes `frame` (its camera and agent inside `world`) and requires its intrinsics and
+    /// depth; `field` prefixes are relative to the `IntegrateRequest`.
+    pub fn from_proto(
+        frame: Option<&v1::SensorFrame>,
+        world: &WorldExtent,
+    ) -> Result<Self, FrameError> {
+        let frame = grapheqa_core::Frame::from_proto(
+            frame.ok_or(FrameError::Missing { field: "frame" })?,
+            world,
+        )?;
         let intrinsics = frame.intrinsics.ok_or(FrameError::Missing {
             field: "frame.intrinsics",
         })?;
@@ -58,12 +63,14 @@ mod tests {
     }
 
     fn error_of(frame: &v1::SensorFrame) -> String {
-        Frame::from_proto(Some(frame)).unwrap_err().to_string()
+        Frame::from_proto(Some(frame), &WorldExtent::default())
+            .unwrap_err()
+            .to_string()
     }
 
     #[test]
     fn a_rendered_frame_is_valid() {
-        let frame = Frame::from_proto(Some(&good())).unwrap();
+        let frame = Frame::from_proto(Some(&good()), &WorldExtent::default()).unwrap();
         assert_eq!(frame.depth_m.len(), 640 * 480);
         assert!(frame.agent_pose.position_m.distance(Vec2::new(1.0, 1.5)) < 1e-5);
     }
@@ -119,7 +126,9 @@ mod tests {
         assert!(error_of(&frame).starts_with("frame.depth.encoding"));
 
         assert_eq!(
-            Frame::from_proto(None).unwrap_err().to_string(),
+            Frame::from_proto(None, &WorldExtent::default())
+                .unwrap_err()
+                .to_string(),
             "frame is missing"
         );
     }

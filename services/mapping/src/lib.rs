@@ -45,6 +45,7 @@ pub use service::LocalMapping;
 pub use session::MapSession;
 pub use tsdf::{BlockBand, DepthView, TsdfLayer};
 
+use grapheqa_core::WorldExtent;
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
@@ -67,6 +68,9 @@ pub struct MappingConfig {
     pub sessions: SessionConfig,
     /// `[mapping.scene_graph]`: objects, regions, rooms and enrichment (issue #5).
     pub scene_graph: grapheqa_scene_graph::SceneGraphConfig,
+    /// `[mapping.world]`: frames whose camera or agent is outside `±half_extent_m` (default
+    /// 500 m) on any axis, and path targets outside it, are refused.
+    pub world: WorldExtent,
 }
 
 /// Voxel grid and projective integration.
@@ -150,8 +154,10 @@ pub struct SessionConfig {
     pub max_sessions: usize,
     /// A session untouched this long is deleted, seconds. Default 1800 (a long episode's pause).
     pub idle_expiry_s: u64,
-    /// TSDF memory one session may use, MiB; frames that would exceed it are refused. Default
-    /// 512 (a 10-room house at 0.1 m needs about 20).
+    /// Memory one session may use, MiB: its TSDF blocks and its 2D grids (with what the
+    /// per-frame and layout stages allocate per cell); frames that would exceed it, and renders
+    /// that would, are refused with RESOURCE_EXHAUSTED. Default 512 (a 10-room house at 0.1 m
+    /// needs about 20).
     pub max_memory_mib: usize,
 }
 
@@ -165,6 +171,7 @@ impl Default for MappingConfig {
             paths: PathConfig::default(),
             sessions: SessionConfig::default(),
             scene_graph: grapheqa_scene_graph::SceneGraphConfig::default(),
+            world: WorldExtent::default(),
         }
     }
 }
@@ -233,6 +240,9 @@ impl ServiceConfig for MappingConfig {
 
     fn validate(&self) -> Result<(), ConfigError> {
         self.server.validate(Self::SECTION)?;
+        if let Err(message) = self.world.validate() {
+            return Err(invalid("world.half_extent_m", &message));
+        }
         if let Err(error) = self.scene_graph.validate() {
             return Err(invalid("scene_graph", &error.to_string()));
         }

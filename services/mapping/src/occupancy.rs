@@ -133,17 +133,9 @@ impl OccupancyGrid {
         config: &OccupancyConfig,
     ) -> OccupancyUpdate {
         let side = BLOCK_SIDE as i32;
-        let mut columns: Vec<IVec2> = blocks.iter().map(|b| IVec2::new(b.x, b.y)).collect();
-        columns.sort_unstable_by_key(|c| (c.y, c.x));
-        columns.dedup();
-        let radius_cells = (config.robot_radius_m / self.cell_size_m).ceil() as i32;
+        let columns = block_columns(blocks);
         let agent_cell = self.world_cell(agent_m);
-        let mut min = agent_cell - IVec2::splat(radius_cells + 1);
-        let mut max = agent_cell + IVec2::splat(radius_cells + 1);
-        for column in &columns {
-            min = min.min(*column * side);
-            max = max.max(*column * side + IVec2::splat(side - 1));
-        }
+        let (min, max) = self.cells_to_cover(&columns, agent_m, config);
         self.grow_to(min, max);
 
         let mut cells_changed = 0;
@@ -256,8 +248,42 @@ impl OccupancyGrid {
         changed
     }
 
-    /// Re-allocates so the grid covers world cells `min..=max` as well.
-    fn grow_to(&mut self, min: IVec2, max: IVec2) {
+    /// How many cells the grid will have after [`Self::update_occupancy`] with these
+    /// arguments, computed without allocating (the session's memory bound is checked on it).
+    pub fn cells_after_update(
+        &self,
+        blocks: &[BlockIndex],
+        agent_m: Vec2,
+        config: &OccupancyConfig,
+    ) -> usize {
+        let (min, max) = self.cells_to_cover(&block_columns(blocks), agent_m, config);
+        match self.grown_bounds(min, max) {
+            Some((new_min, new_max)) => cell_count(new_min, new_max),
+            None => self.cells.len(),
+        }
+    }
+
+    /// The world cells an update must cover: the block columns and the robot's footprint.
+    fn cells_to_cover(
+        &self,
+        columns: &[IVec2],
+        agent_m: Vec2,
+        config: &OccupancyConfig,
+    ) -> (IVec2, IVec2) {
+        let side = BLOCK_SIDE as i32;
+        let radius_cells = (config.robot_radius_m / self.cell_size_m).ceil() as i32;
+        let agent_cell = self.world_cell(agent_m);
+        let mut min = agent_cell - IVec2::splat(radius_cells + 1);
+        let mut max = agent_cell + IVec2::splat(radius_cells + 1);
+        for column in columns {
+            min = min.min(*column * side);
+            max = max.max(*column * side + IVec2::splat(side - 1));
+        }
+        (min, max)
+    }
+
+    /// The grid's new world-cell bounds once it covers `min..=max`, or `None` if it does.
+    fn grown_bounds(&self, min: IVec2, max: IVec2) -> Option<(IVec2, IVec2)> {
         let (old_min, old_max) = if self.width == 0 {
             (min, max)
         } else {
@@ -269,14 +295,23 @@ impl OccupancyGrid {
         let new_min = old_min.min(min);
         let new_max = old_max.max(max);
         if self.width != 0 && new_min == old_min && new_max == old_max {
-            return;
+            return None;
         }
         // Grow with a margin so a moving agent does not re-allocate every frame.
         const MARGIN_CELLS: i32 = 16;
         let grow_low = (new_min - old_min).cmplt(IVec2::ZERO);
         let grow_high = (new_max - old_max).cmpgt(IVec2::ZERO);
-        let new_min = IVec2::select(grow_low, new_min - MARGIN_CELLS, new_min);
-        let new_max = IVec2::select(grow_high, new_max + MARGIN_CELLS, new_max);
+        Some((
+            IVec2::select(grow_low, new_min - MARGIN_CELLS, new_min),
+            IVec2::select(grow_high, new_max + MARGIN_CELLS, new_max),
+        ))
+    }
+
+    /// Re-allocates so the grid covers world cells `min..=max` as well.
+    fn grow_to(&mut self, min: IVec2, max: IVec2) {
+        let Some((new_min, new_max)) = self.grown_bounds(min, max) else {
+            return;
+        };
         let size = new_max - new_min + IVec2::ONE;
         let (width, height) = (size.x as usize, size.y as usize);
         let mut cells = vec![CellState::Unexplored; width * height];
@@ -296,6 +331,20 @@ impl OccupancyGrid {
         self.cells = cells;
         self.navigable = navigable;
     }
+}
+
+/// The distinct block columns of `blocks`, row by row.
+fn block_columns(blocks: &[BlockIndex]) -> Vec<IVec2> {
+    let mut columns: Vec<IVec2> = blocks.iter().map(|b| IVec2::new(b.x, b.y)).collect();
+    columns.sort_unstable_by_key(|c| (c.y, c.x));
+    columns.dedup();
+    columns
+}
+
+/// Cells of the box `min..=max` (in i64: a far block must not overflow the count).
+fn cell_count(min: IVec2, max: IVec2) -> usize {
+    let side = |lo: i32, hi: i32| (i64::from(hi) - i64::from(lo) + 1).max(0) as u64;
+    usize::try_from(side(min.x, max.x).saturating_mul(side(min.y, max.y))).unwrap_or(usize::MAX)
 }
 
 pub(crate) const NEIGHBOURS_4: [IVec2; 4] = [IVec2::X, IVec2::NEG_X, IVec2::Y, IVec2::NEG_Y];

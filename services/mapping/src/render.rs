@@ -7,7 +7,7 @@ use std::io::Cursor;
 use glam::{IVec2, Vec2};
 use image::{ImageFormat, Rgb, RgbImage};
 
-use crate::occupancy::CellState;
+use crate::occupancy::{CellState, OccupancyGrid};
 use crate::session::MapSession;
 
 /// Scale when a request leaves it at 0, pixels per metre (a 10-room house fits in ~600 px).
@@ -24,18 +24,25 @@ pub(crate) struct TopDown {
     pub height: u32,
 }
 
-/// Renders `session` at `pixels_per_m`, north (+y) up.
-pub(crate) fn render_top_down(
-    session: &MapSession,
-    pixels_per_m: f32,
-) -> Result<TopDown, image::ImageError> {
-    let grid = session.occupancy();
+/// The image's width and height, pixels, and its scale, pixels per metre: `pixels_per_m`,
+/// clamped so the larger side is at most [`MAX_SIDE_PX`].
+pub(crate) fn image_size(grid: &OccupancyGrid, pixels_per_m: f32) -> (u32, u32, f32) {
     let cell_size_m = grid.cell_size_m();
     let extent_m = Vec2::new(grid.width() as f32, grid.height() as f32) * cell_size_m;
     let largest_m = extent_m.max_element().max(cell_size_m);
     let scale = pixels_per_m.min(MAX_SIDE_PX as f32 / largest_m).max(1.0);
     let width = ((extent_m.x * scale).ceil() as u32).max(1);
     let height = ((extent_m.y * scale).ceil() as u32).max(1);
+    (width, height, scale)
+}
+
+/// Renders `session` at `pixels_per_m`, north (+y) up.
+pub(crate) fn render_top_down(
+    session: &MapSession,
+    pixels_per_m: f32,
+) -> Result<TopDown, image::ImageError> {
+    let grid = session.occupancy();
+    let (width, height, scale) = image_size(grid, pixels_per_m);
     let origin_m = grid.origin_m();
     let to_pixel = |p: Vec2| {
         let q = (p - origin_m) * scale;

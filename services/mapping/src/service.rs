@@ -9,6 +9,7 @@
 //! integration (back-pressure it can use to pace a robot or simulator).
 
 use std::sync::Arc;
+use std::time::Instant;
 
 use grapheqa_core::BasePose;
 use grapheqa_proto::ServiceError;
@@ -28,7 +29,7 @@ use tokio_stream::wrappers::ReceiverStream;
 use crate::frame::Frame;
 use crate::paths::PathOutcome;
 use crate::render::{self, render_top_down};
-use crate::session::{MapSession, PathTarget, SessionStore, lock};
+use crate::session::{MapSession, PathTarget, SessionStore};
 use crate::{MapError, MappingConfig};
 
 /// Acks buffered per `Integrate` stream before integration waits for the caller to read.
@@ -71,12 +72,7 @@ impl LocalMapping {
         work: impl FnOnce(&mut MapSession, &MappingConfig) -> Result<T, MapError> + Send + 'static,
     ) -> Result<T, ServiceError> {
         let store = self.store.clone();
-        blocking(move || {
-            let session = store.get(&session_id)?;
-            let mut session = lock(&session);
-            work(&mut session, store.config())
-        })
-        .await
+        blocking(move || store.with_session(&session_id, work)).await
     }
 }
 
@@ -94,16 +90,15 @@ fn integrate_one(
     store: &SessionStore,
     request: &IntegrateRequest,
 ) -> Result<IntegrateResponse, MapError> {
+    let requested_at = Instant::now();
     if request.session_id.is_empty() {
         return Err(MapError::InvalidRequest {
             field: "session_id".into(),
             reason: "is empty".into(),
         });
     }
-    let frame = Frame::from_proto(request.frame.as_ref())?;
-    let session = store.session_for_frame(&request.session_id, frame.index)?;
-    let mut session = lock(&session);
-    let report = session.integrate_frame(&frame, store.config())?;
+    let frame = Frame::from_proto(request.frame.as_ref(), &store.config().world)?;
+    let report = store.integrate_frame(&request.session_id, &frame, requested_at)?;
     Ok(IntegrateResponse {
         frame_index: report.frame_index,
         integrate_ms: report.integrate_ms,
@@ -300,10 +295,10 @@ impl Mapping for LocalMapping {
                 .into());
             }
         };
-        self.with_session(request.session_id, move |session, _| {
+        self.with_session(request.session_id, move |session, config| {
             // The scene graph's picture (rooms, objects, frontier links) once it has a layout;
             // the occupancy picture before.
-            if let Some(png) = session.render_scene_graph() {
+            if let Some(png) = session.render_scene_graph(config) {
                 let png = png?;
                 let (width, height) = png_size(&png);
                 return Ok(RenderTopDownResponse {
@@ -315,6 +310,8 @@ impl Mapping for LocalMapping {
                     }),
                 });
             }
+            let (width, height, _) = render::image_size(session.occupancy(), pixels_per_m);
+            session.check_render(width as usize * height as usize, config)?;
             let top_down = render_top_down(session, pixels_per_m).map_err(|error| {
                 MapError::InvalidRequest {
                     field: "pixels_per_m".into(),

@@ -5,7 +5,6 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use glam::{Vec2, Vec3};
-pub(crate) use grapheqa_core::lock;
 use grapheqa_core::{FreeSpaceGrid, FrontierId, SessionError, SessionLimits};
 use grapheqa_proto::v1;
 use grapheqa_scene_graph::{FrameView, SceneGraphBuilder, SceneGraphError, ids};
@@ -43,6 +42,14 @@ pub enum PathTarget {
     Node(String),
     Point(Vec3),
 }
+
+/// Memory a session needs per 2D grid cell, bytes: the grid's states and navigability, their
+/// copies while it grows, the navigable flood fill, the scene graph's free-space copy and its
+/// layout arrays. Measured at about 19 bytes per cell over 100 M cells (issue 17: 1.9 GB).
+const GRID_BYTES_PER_CELL: usize = 24;
+
+/// Memory a top-down render needs per pixel, bytes (RGB8).
+const RENDER_BYTES_PER_PIXEL: usize = 3;
 
 /// The map of one episode.
 #[derive(Debug)]
@@ -106,8 +113,9 @@ impl MapSession {
         self.frames
     }
 
-    /// Runs the pipeline on one validated frame. Refusals (memory bound, label vocabulary full)
-    /// happen before anything changes.
+    /// Runs the pipeline on one validated frame. Every refusal (memory bound over the TSDF and
+    /// the grown grids, label vocabulary full, a segmentation the scene graph cannot read)
+    /// happens before anything changes.
     pub fn integrate_frame(
         &mut self,
         frame: &Frame,
@@ -122,14 +130,17 @@ impl MapSession {
             labels: None,
         };
         let band = self.tsdf.block_band(&probe, &config.tsdf);
-        let needed = (self.tsdf.block_count() + band.new_blocks) * TsdfLayer::bytes_per_block();
-        let bound = config.sessions.max_memory_mib * 1024 * 1024;
-        if needed > bound {
-            return Err(MapError::MemoryBound {
-                session_id: self.id.clone(),
-                needed_mib: needed as f64 / (1024.0 * 1024.0),
-                bound_mib: config.sessions.max_memory_mib,
-            });
+        let blocks_bytes =
+            (self.tsdf.block_count() + band.new_blocks) * TsdfLayer::bytes_per_block();
+        let cells = self.occupancy.cells_after_update(
+            &band.blocks,
+            frame.agent_pose.position_m,
+            &config.occupancy,
+        );
+        let needed = blocks_bytes.saturating_add(cells.saturating_mul(GRID_BYTES_PER_CELL));
+        self.check_memory("this frame", needed, config)?;
+        if let Some(view) = scene_view(frame) {
+            view.validate()?;
         }
         if self.labels.new_names_in(frame) > self.labels.capacity_left() {
             return Err(MapError::InvalidRequest {
@@ -170,6 +181,42 @@ impl MapSession {
         })
     }
 
+    /// What the session holds now: TSDF blocks and the grids with their per-cell work memory.
+    fn memory_bytes(&self) -> usize {
+        self.tsdf.memory_bytes() + self.occupancy.cells().len() * GRID_BYTES_PER_CELL
+    }
+
+    /// Refuses `what` if the session would need more than `sessions.max_memory_mib` for it.
+    fn check_memory(
+        &self,
+        what: &'static str,
+        needed_bytes: usize,
+        config: &MappingConfig,
+    ) -> Result<(), MapError> {
+        let bound_mib = config.sessions.max_memory_mib;
+        if needed_bytes > bound_mib.saturating_mul(1024 * 1024) {
+            return Err(MapError::MemoryBound {
+                session_id: self.id.clone(),
+                what,
+                needed_mib: needed_bytes as f64 / (1024.0 * 1024.0),
+                bound_mib,
+            });
+        }
+        Ok(())
+    }
+
+    /// Refuses a render of `pixels` RGB pixels that would take the session over its bound.
+    pub(crate) fn check_render(
+        &self,
+        pixels: usize,
+        config: &MappingConfig,
+    ) -> Result<(), MapError> {
+        let needed = self
+            .memory_bytes()
+            .saturating_add(pixels.saturating_mul(RENDER_BYTES_PER_PIXEL));
+        self.check_memory("this render", needed, config)
+    }
+
     /// Feeds the scene graph: this frame's segments, the agent, the frontiers, and — when the
     /// layout stages are due — the free-space grid.
     fn update_scene_graph(
@@ -177,15 +224,7 @@ impl MapSession {
         frame: &Frame,
         config: &MappingConfig,
     ) -> Result<(), MapError> {
-        if let Some(segmentation) = &frame.segmentation {
-            let view = FrameView {
-                world_from_camera: frame.world_from_camera,
-                intrinsics: frame.intrinsics,
-                depth_m: &frame.depth_m,
-                instance_ids: &segmentation.instance_ids,
-                instance_labels: &segmentation.labels,
-                rgb: frame.rgb.as_deref(),
-            };
+        if let Some(view) = scene_view(frame) {
             self.scene.integrate_frame(&view)?;
         }
         self.scene.set_agent(frame.agent_pose);
@@ -229,8 +268,16 @@ impl MapSession {
     }
 
     /// The scene graph's top-down PNG (rooms, objects, frontier links, agent, trajectory), once
-    /// there is a layout.
-    pub fn render_scene_graph(&mut self) -> Option<Result<Vec<u8>, MapError>> {
+    /// there is a layout; refused if its pixels would take the session over its memory bound.
+    pub fn render_scene_graph(
+        &mut self,
+        config: &MappingConfig,
+    ) -> Option<Result<Vec<u8>, MapError>> {
+        let side = grapheqa_scene_graph::TOPDOWN_PIXELS_PER_CELL as usize;
+        let pixels = self.occupancy.cells().len().saturating_mul(side * side);
+        if let Err(error) = self.check_render(pixels, config) {
+            return Some(Err(error));
+        }
         if let Err(error) = self.scene_graph() {
             return Some(Err(error));
         }
@@ -288,10 +335,10 @@ impl MapSession {
         let goal = match target {
             PathTarget::Node(id) => self.goal_for_node(id, config)?,
             PathTarget::Point(point) => {
-                if !point.is_finite() {
+                if !config.world.contains(&point.to_array()) {
                     return Err(MapError::InvalidRequest {
                         field: "target.point".into(),
-                        reason: "not finite".into(),
+                        reason: config.world.outside(&point.to_array()),
                     });
                 }
                 let point_m = Vec2::new(point.x, point.y);
@@ -314,6 +361,19 @@ impl MapSession {
             &config.paths,
         ))
     }
+}
+
+/// What the scene graph reads of a segmented frame.
+fn scene_view(frame: &Frame) -> Option<FrameView<'_>> {
+    let segmentation = frame.segmentation.as_ref()?;
+    Some(FrameView {
+        world_from_camera: frame.world_from_camera,
+        intrinsics: frame.intrinsics,
+        depth_m: &frame.depth_m,
+        instance_ids: &segmentation.instance_ids,
+        instance_labels: &segmentation.labels,
+        rgb: frame.rgb.as_deref(),
+    })
 }
 
 /// Every live map, in the shared [`grapheqa_core::SessionStore`] (bounded by
@@ -340,31 +400,62 @@ impl SessionStore {
         &self.config
     }
 
+    /// Integrates a validated frame, whose request began at `requested_at`, into its session;
+    /// a frame refused on a session it would have opened leaves no session behind, and a
+    /// session deleted since `requested_at` is not reopened.
+    pub(crate) fn integrate_frame(
+        &self,
+        session_id: &str,
+        frame: &Frame,
+        requested_at: Instant,
+    ) -> Result<FrameReport, MapError> {
+        let (session, created) = self.session_for_frame(session_id, frame.index, requested_at)?;
+        let report = self
+            .sessions
+            .lock(session_id, &session)
+            .map_err(MapError::from)
+            .and_then(|mut map| map.integrate_frame(frame, &self.config));
+        if report.is_err() && created {
+            self.sessions.discard(session_id, &session);
+        }
+        report
+    }
+
     /// The session for a frame: existing, or new when `frame_index` is 0 (the start of an
-    /// environment session). A later frame of an unknown session is refused: it means the map
-    /// was deleted or expired mid-episode, and a silently fresh map would mislead the planner.
-    pub(crate) fn session_for_frame(
+    /// environment session), and whether it is new. A later frame of an unknown session is
+    /// refused: it means the map was deleted or expired mid-episode, and a silently fresh map
+    /// would mislead the planner.
+    fn session_for_frame(
         &self,
         session_id: &str,
         frame_index: u64,
-    ) -> Result<Arc<Mutex<MapSession>>, MapError> {
+        requested_at: Instant,
+    ) -> Result<(Arc<Mutex<MapSession>>, bool), MapError> {
         if frame_index == 0 {
-            return self
-                .sessions
-                .get_or_create(session_id, || MapSession::new(session_id, &self.config));
+            return self.sessions.get_or_create(session_id, requested_at, || {
+                MapSession::new(session_id, &self.config)
+            });
         }
-        self.sessions.get(session_id).map_err(|error| match error {
+        let session = self.sessions.get(session_id).map_err(|error| match error {
             SessionError::Unknown { .. } => MapError::UnknownSessionForFrame {
                 session_id: session_id.to_owned(),
                 frame_index,
             },
             other => other.into(),
-        })
+        })?;
+        Ok((session, false))
     }
 
-    /// An existing session.
-    pub(crate) fn get(&self, session_id: &str) -> Result<Arc<Mutex<MapSession>>, MapError> {
-        Ok(self.sessions.get(session_id)?)
+    /// Runs `work` on an existing session under its lock (refused if an earlier request on it
+    /// panicked part-way).
+    pub(crate) fn with_session<T>(
+        &self,
+        session_id: &str,
+        work: impl FnOnce(&mut MapSession, &MappingConfig) -> Result<T, MapError>,
+    ) -> Result<T, MapError> {
+        let session = self.sessions.get(session_id)?;
+        let mut map = self.sessions.lock(session_id, &session)?;
+        work(&mut map, &self.config)
     }
 
     pub(crate) fn delete(&self, session_id: &str) -> Result<(), MapError> {
@@ -383,7 +474,12 @@ mod tests {
     use crate::test_scene::{robot_camera, spin, two_rooms};
 
     fn frame(index: u64, x: f32) -> Frame {
-        Frame::from_proto(Some(&two_rooms().render(index, robot_camera(x, 2.0, 0.0)))).unwrap()
+        let world = grapheqa_core::WorldExtent::default();
+        Frame::from_proto(
+            Some(&two_rooms().render(index, robot_camera(x, 2.0, 0.0))),
+            &world,
+        )
+        .unwrap()
     }
 
     #[test]
@@ -409,17 +505,24 @@ mod tests {
         config.sessions.max_sessions = 2;
         let store = SessionStore::new(Arc::new(config.clone()));
         assert_eq!(
-            store.session_for_frame("late", 5).unwrap_err(),
+            store
+                .integrate_frame("late", &frame(5, 1.5), Instant::now())
+                .unwrap_err(),
             MapError::UnknownSessionForFrame {
                 session_id: "late".into(),
                 frame_index: 5
             }
         );
-        let a = store.session_for_frame("a", 0).unwrap();
-        lock(&a).integrate_frame(&frame(0, 1.5), &config).unwrap();
-        store.session_for_frame("b", 0).unwrap();
+        store
+            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .unwrap();
+        store
+            .integrate_frame("b", &frame(0, 1.5), Instant::now())
+            .unwrap();
         assert_eq!(
-            store.session_for_frame("c", 0).unwrap_err(),
+            store
+                .integrate_frame("c", &frame(0, 1.5), Instant::now())
+                .unwrap_err(),
             MapError::Session(SessionError::TooMany {
                 kind: "map",
                 max: 2
@@ -427,8 +530,11 @@ mod tests {
         );
         assert_eq!(store.list(), ["a", "b"]);
         // The same id continues the same map.
-        let again = store.session_for_frame("a", 1).unwrap();
-        assert_eq!(lock(&again).frames_integrated(), 1);
+        store
+            .integrate_frame("a", &frame(1, 2.0), Instant::now())
+            .unwrap();
+        let frames = |id: &str| store.with_session(id, |map, _| Ok(map.frames_integrated()));
+        assert_eq!(frames("a"), Ok(2));
         store.delete("b").unwrap();
         let unknown = |id: &str| {
             MapError::Session(SessionError::Unknown {
@@ -438,16 +544,61 @@ mod tests {
         };
         assert_eq!(store.delete("b").unwrap_err(), unknown("b"));
         assert_eq!(store.list(), ["a"]);
-        assert_eq!(
-            store.get("").unwrap_err(),
-            MapError::Session(SessionError::EmptyId)
-        );
+        assert_eq!(frames(""), Err(MapError::Session(SessionError::EmptyId)));
 
         config.sessions.idle_expiry_s = 0;
         let expiring = SessionStore::new(Arc::new(config));
-        expiring.session_for_frame("a", 0).unwrap();
+        expiring
+            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .unwrap();
         assert!(expiring.list().is_empty());
-        assert_eq!(expiring.get("a").unwrap_err(), unknown("a"));
+        assert_eq!(
+            expiring.with_session("a", |_, _| Ok(())).unwrap_err(),
+            unknown("a")
+        );
+    }
+
+    /// Issue 17: a frame refused on the session it would open (here over the memory bound)
+    /// leaves no session behind.
+    #[test]
+    fn a_refused_first_frame_opens_no_session() {
+        let mut config = MappingConfig::default();
+        config.sessions.max_memory_mib = 1;
+        let store = SessionStore::new(Arc::new(config));
+        let error = store
+            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .unwrap_err();
+        assert!(matches!(error, MapError::MemoryBound { .. }), "{error}");
+        assert!(store.list().is_empty());
+    }
+
+    /// Issue 17: a panic while a session is locked marks it broken; later frames and queries
+    /// are refused naming it instead of running on its half-applied state.
+    #[test]
+    fn a_session_whose_update_panicked_is_refused_until_deleted() {
+        let store = SessionStore::new(Arc::new(MappingConfig::default()));
+        store
+            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .unwrap();
+        let session = store.sessions.get("a").unwrap();
+        let panicked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let _map = session.lock();
+            panic!("an update failed part-way");
+        }));
+        assert!(panicked.is_err());
+        let broken = MapError::Session(SessionError::Broken {
+            kind: "map",
+            session_id: "a".into(),
+        });
+        assert_eq!(
+            store.integrate_frame("a", &frame(1, 2.0), Instant::now()),
+            Err(broken.clone())
+        );
+        assert_eq!(store.with_session("a", |_, _| Ok(())), Err(broken));
+        store.delete("a").unwrap();
+        store
+            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .unwrap();
     }
 
     #[test]

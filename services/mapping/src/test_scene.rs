@@ -220,9 +220,11 @@ pub(crate) fn spin(
     for view in 0..views {
         let yaw = view as f32 * std::f32::consts::TAU / views as f32;
         let index = first_index + view as u64;
-        let frame =
-            crate::frame::Frame::from_proto(Some(&scene.render(index, robot_camera(x, y, yaw))))
-                .unwrap_or_else(|e| panic!("test frame invalid: {e}"));
+        let frame = crate::frame::Frame::from_proto(
+            Some(&scene.render(index, robot_camera(x, y, yaw))),
+            &grapheqa_core::WorldExtent::default(),
+        )
+        .unwrap_or_else(|e| panic!("test frame invalid: {e}"));
         session
             .integrate_frame(&frame, &config)
             .unwrap_or_else(|e| panic!("integration failed: {e}"));

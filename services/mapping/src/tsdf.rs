@@ -442,7 +442,11 @@ mod tests {
         pose: Affine3A,
     ) {
         let config = TsdfConfig::default();
-        let frame = Frame::from_proto(Some(&scene.render(0, pose))).unwrap();
+        let frame = Frame::from_proto(
+            Some(&scene.render(0, pose)),
+            &grapheqa_core::WorldExtent::default(),
+        )
+        .unwrap();
         let pixel_labels = labels.pixel_labels(&frame);
         let view = DepthView {
             world_from_camera: frame.world_from_camera,

@@ -14,7 +14,8 @@ fn integrate(session: &mut MapSession, renderer: &Renderer, poses: &[BasePose], 
         let proto = renderer
             .render(*pose)
             .to_proto(first_index + offset as u64, 0);
-        let frame = Frame::from_proto(Some(&proto)).expect("simulator frames are valid");
+        let frame = Frame::from_proto(Some(&proto), &grapheqa_core::WorldExtent::default())
+            .expect("simulator frames are valid");
         session
             .integrate_frame(&frame, &config)
             .expect("integrates");

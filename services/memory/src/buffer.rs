@@ -330,15 +330,10 @@ mod tests {
     use crate::{frame::tests::frame_message, scorer::label_overlap::LabelOverlap};
 
     fn frame(index: u64, x_m: f64, label: &str) -> Frame {
-        Frame::from_proto(&frame_message(
-            index,
-            4,
-            4,
-            [120, 120, 120],
-            x_m,
-            0.0,
-            Some(label),
-        ))
+        Frame::from_proto(
+            &frame_message(index, 4, 4, [120, 120, 120], x_m, 0.0, Some(label)),
+            &grapheqa_core::WorldExtent::default(),
+        )
         .unwrap()
     }
 
@@ -396,7 +391,7 @@ mod tests {
         let mut msg = frame_message(0, 10, 10, [200, 200, 200], 0.0, 0.0, Some("bed"));
         // 30 of 100 pixels black: dropped (>= 30%).
         zero_prefix(&mut msg.rgb.as_mut().unwrap().data, 90);
-        let black = Frame::from_proto(&msg).unwrap();
+        let black = Frame::from_proto(&msg, &grapheqa_core::WorldExtent::default()).unwrap();
         assert_eq!(
             buffer.offer(black, false, &LabelOverlap).unwrap(),
             Intake::DroppedBlack
@@ -404,7 +399,7 @@ mod tests {
         // 29 black pixels: kept.
         let mut msg = frame_message(1, 10, 10, [200, 200, 200], 0.0, 0.0, Some("bed"));
         zero_prefix(&mut msg.rgb.as_mut().unwrap().data, 87);
-        let ok = Frame::from_proto(&msg).unwrap();
+        let ok = Frame::from_proto(&msg, &grapheqa_core::WorldExtent::default()).unwrap();
         assert_eq!(
             buffer.offer(ok, false, &LabelOverlap).unwrap(),
             Intake::Kept
@@ -415,8 +410,11 @@ mod tests {
     fn drops_near_duplicates_by_distance_and_angle() {
         let mut buffer = SessionBuffer::new(config());
         let offer = |buffer: &mut SessionBuffer, i: u64, x: f64, yaw: f64| {
-            let f = Frame::from_proto(&frame_message(i, 4, 4, [90, 90, 90], x, yaw, Some("bed")))
-                .unwrap();
+            let f = Frame::from_proto(
+                &frame_message(i, 4, 4, [90, 90, 90], x, yaw, Some("bed")),
+                &grapheqa_core::WorldExtent::default(),
+            )
+            .unwrap();
             buffer.offer(f, false, &LabelOverlap).unwrap()
         };
         assert_eq!(offer(&mut buffer, 0, 0.0, 0.0), Intake::Kept);
@@ -437,7 +435,7 @@ mod tests {
             frame(0, 0.0, "bed"),
             frame(1, 1.0, "couch"),
             frame(2, 2.0, "sink"),
-            Frame::from_proto(&half).unwrap(),
+            Frame::from_proto(&half, &grapheqa_core::WorldExtent::default()).unwrap(),
             frame(4, 4.0, "sofa"),
         ] {
             assert_eq!(buffer.offer(f, false, &LabelOverlap).unwrap(), Intake::Kept);

@@ -8,7 +8,7 @@ use std::{
 };
 
 use glam::Affine3A;
-pub(crate) use grapheqa_core::Segmentation;
+pub(crate) use grapheqa_core::{Segmentation, WorldExtent};
 use grapheqa_proto::v1;
 use image::RgbImage;
 
@@ -64,8 +64,8 @@ impl FramePixels {
 impl Frame {
     /// Decodes `frame` (the one decoder, [`grapheqa_core::Frame`]) and requires its colour;
     /// errors name the field (`frame.rgb.data`).
-    pub fn from_proto(frame: &v1::SensorFrame) -> Result<Self, MemoryError> {
-        let frame = grapheqa_core::Frame::from_proto(frame)?;
+    pub fn from_proto(frame: &v1::SensorFrame, world: &WorldExtent) -> Result<Self, MemoryError> {
+        let frame = grapheqa_core::Frame::from_proto(frame, world)?;
         let rgb = frame
             .rgb
             .ok_or_else(|| MemoryError::invalid("frame.rgb", "is missing"))?;
@@ -160,7 +160,9 @@ pub(crate) mod tests {
     fn wrong_rgb_size_names_the_field() {
         let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, None);
         msg.rgb.as_mut().unwrap().data.truncate(10);
-        let err = Frame::from_proto(&msg).unwrap_err().to_string();
+        let err = Frame::from_proto(&msg, &WorldExtent::default())
+            .unwrap_err()
+            .to_string();
         assert!(
             err.contains("frame.rgb.data") && err.contains("expected 36"),
             "{err}"
@@ -172,7 +174,7 @@ pub(crate) mod tests {
         let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, None);
         msg.rgb.as_mut().unwrap().width = 0;
         assert!(
-            Frame::from_proto(&msg)
+            Frame::from_proto(&msg, &WorldExtent::default())
                 .unwrap_err()
                 .to_string()
                 .contains("frame.rgb")
@@ -180,7 +182,7 @@ pub(crate) mod tests {
         let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, None);
         msg.world_from_camera = None;
         assert!(
-            Frame::from_proto(&msg)
+            Frame::from_proto(&msg, &WorldExtent::default())
                 .unwrap_err()
                 .to_string()
                 .contains("frame.world_from_camera")
@@ -192,14 +194,16 @@ pub(crate) mod tests {
         let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, Some("chair"));
         msg.segmentation.as_mut().unwrap().width = 5;
         assert!(
-            Frame::from_proto(&msg)
+            Frame::from_proto(&msg, &WorldExtent::default())
                 .unwrap_err()
                 .to_string()
                 .contains("frame.segmentation: 5x3 does not match")
         );
         let mut msg = frame_message(0, 4, 3, [9, 9, 9], 0.0, 0.0, Some("chair"));
         msg.segmentation.as_mut().unwrap().labels.clear();
-        let err = Frame::from_proto(&msg).unwrap_err().to_string();
+        let err = Frame::from_proto(&msg, &WorldExtent::default())
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("instance id 1"), "{err}");
     }
 
@@ -215,7 +219,7 @@ pub(crate) mod tests {
             instance_id: 2,
             label: "chair".into(),
         });
-        let frame = Frame::from_proto(&msg).unwrap();
+        let frame = Frame::from_proto(&msg, &WorldExtent::default()).unwrap();
         let segmentation = frame.segmentation.unwrap();
         let shares = label_shares(&segmentation).get("chair").copied();
         assert_eq!(shares, Some(0.75));

@@ -24,6 +24,7 @@ mod task;
 
 use std::path::PathBuf;
 
+use grapheqa_core::WorldExtent;
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
@@ -56,6 +57,9 @@ pub struct MemoryConfig {
     /// A session untouched this long is deleted, seconds. Default 1800 (as mapping's: an
     /// episode's orchestrator that died without deleting its sessions frees them in 30 min).
     pub idle_expiry_s: u64,
+    /// `[memory.world]`: frames whose camera is outside `±half_extent_m` (default 500 m) on any
+    /// axis are refused.
+    pub world: WorldExtent,
 }
 
 impl Default for MemoryConfig {
@@ -70,6 +74,7 @@ impl Default for MemoryConfig {
             jpeg_quality: 90,
             max_sessions: 256,
             idle_expiry_s: 1800,
+            world: WorldExtent::default(),
         }
     }
 }
@@ -180,6 +185,9 @@ impl ServiceConfig for MemoryConfig {
             key: format!("memory.{key}"),
             message,
         };
+        self.world
+            .validate()
+            .map_err(|message| invalid("world.half_extent_m", message))?;
         let b = &self.buffer;
         if b.sample_every_n_frames == 0 {
             return Err(invalid(

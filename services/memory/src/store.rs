@@ -3,9 +3,9 @@
 //! messages out; [`crate::LocalMemory`] runs them off the async threads.
 
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
-use grapheqa_core::{SessionLimits, SessionStore, lock};
+use grapheqa_core::{SessionLimits, SessionStore};
 
 use grapheqa_proto::v1::{
     AddFramesResponse, ImageLayout, ScoredFrame, SensorFrame, TopKRequest, TopKResponse,
@@ -66,15 +66,32 @@ impl MemoryStore {
         starts_trajectory: bool,
         summary: &mut AddFramesSummary,
     ) -> Result<(), MemoryError> {
-        let frame =
-            Frame::from_proto(frame.ok_or_else(|| MemoryError::invalid("frame", "is missing"))?)?;
+        let requested_at = Instant::now();
+        let frame = Frame::from_proto(
+            frame.ok_or_else(|| MemoryError::invalid("frame", "is missing"))?,
+            &self.config.world,
+        )?;
         self.scorer.check_frame(&frame)?;
-        let session = self.sessions.get_or_create(session_id, || {
+        let (session, created) = self.sessions.get_or_create(session_id, requested_at, || {
             Ok::<_, MemoryError>(SessionBuffer::new(self.config.buffer.clone()))
         })?;
-        let mut buffer = lock(&session);
+        let intake = self
+            .sessions
+            .lock(session_id, &session)
+            .map_err(MemoryError::from)
+            .and_then(|mut buffer| buffer.offer(frame, starts_trajectory, &*self.scorer));
+        let intake = match intake {
+            Ok(intake) => intake,
+            // A refused first frame opens no session.
+            Err(error) => {
+                if created {
+                    self.sessions.discard(session_id, &session);
+                }
+                return Err(error);
+            }
+        };
         summary.received += 1;
-        match buffer.offer(frame, starts_trajectory, &*self.scorer)? {
+        match intake {
             Intake::Kept => summary.kept += 1,
             Intake::DroppedBySampling => summary.dropped_by_sampling += 1,
             Intake::DroppedBlack => summary.dropped_black += 1,
@@ -87,7 +104,7 @@ impl MemoryStore {
     /// ahead what the next `TopK` will send.
     pub fn finish_stream(&self, session_id: &str) -> Result<(), MemoryError> {
         let session = self.session(session_id)?;
-        let mut buffer = lock(&session);
+        let mut buffer = self.sessions.lock(session_id, &session)?;
         buffer.flush(&*self.scorer)?;
         buffer.encode_ahead(self.config.image_format, self.config.jpeg_quality)
     }
@@ -118,7 +135,7 @@ impl MemoryStore {
         let separate = layout != ImageLayout::Composite;
         let session = self.session(&request.session_id)?;
         let top = {
-            let mut buffer = lock(&session);
+            let mut buffer = self.sessions.lock(&request.session_id, &session)?;
             buffer.set_separate_images(separate);
             buffer.top_k(&query, k, &*self.scorer)?
         };

@@ -11,8 +11,8 @@ use image::{ImageFormat, Rgb, RgbImage};
 use crate::grid::NONE;
 use crate::{SceneGraphError, ids};
 
-/// Image pixels per grid cell.
-pub(crate) const PIXELS_PER_CELL: u32 = 4;
+/// Image pixels per grid cell (each way), so a render has 16 pixels per cell.
+pub const PIXELS_PER_CELL: u32 = 4;
 
 /// Renders the PNG. `room_of_cell` is the room id of every grid cell ([`NONE`] outside rooms).
 pub(crate) fn render(

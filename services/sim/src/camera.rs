@@ -4,6 +4,7 @@
 
 use glam::Affine3A;
 use grapheqa_core::{Intrinsics, world_from_mounted_camera};
+use grapheqa_proto::geometry::finite_f32;
 use grapheqa_proto::v1;
 use serde::{Deserialize, Serialize};
 
@@ -26,19 +27,25 @@ impl BasePose {
         glam::Vec2::new(self.x, self.y)
     }
 
-    /// Reads a wire pose, refusing missing or non-finite values; `field` names it in errors.
+    /// Reads a wire pose, refusing missing values and values that are not finite as the f32 the
+    /// simulator computes in (a yaw of 1e300 would render NaN rotations); `field` names it in
+    /// errors.
     pub fn from_proto(pose: Option<&v1::Pose2D>, field: &str) -> Result<Self, SimError> {
         let pose = pose.ok_or_else(|| SimError::InvalidPose {
             field: field.into(),
             reason: "is missing".into(),
         })?;
-        if ![pose.x, pose.y, pose.yaw_rad].iter().all(|v| v.is_finite()) {
-            return Err(SimError::InvalidPose {
+        match (
+            finite_f32(pose.x),
+            finite_f32(pose.y),
+            finite_f32(pose.yaw_rad),
+        ) {
+            (Some(x), Some(y), Some(yaw_rad)) => Ok(Self::new(x, y, yaw_rad)),
+            _ => Err(SimError::InvalidPose {
                 field: field.into(),
-                reason: "is not finite".into(),
-            });
+                reason: "is not finite as the f32 it is computed in".into(),
+            }),
         }
-        Ok(Self::new(pose.x as f32, pose.y as f32, pose.yaw_rad as f32))
     }
 }
 

@@ -3,7 +3,7 @@
 //! and streams the frames.
 
 use std::sync::{Arc, Mutex};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use glam::Vec2;
 use grapheqa_core::{SessionError, SessionLimits, SessionStore, lock};
@@ -116,13 +116,15 @@ impl Sessions {
     }
 
     /// Opens (or reopens) a session in `scene` at `start` (or the house's first coverage
-    /// viewpoint) and plans the look-around turn.
+    /// viewpoint) and plans the look-around turn; a session closed since `requested_at` (the
+    /// caller gave up while its house was being built) is not opened.
     pub(crate) fn reset(
         &self,
         scene: Scene,
         start: Option<BasePose>,
         look_around_frames: u32,
         session_id: Option<String>,
+        requested_at: Instant,
     ) -> Result<RenderJob, EnvironmentError> {
         let house = match scene {
             Scene::Seed(seed) => House::generate_with(seed, &self.config.house),
@@ -164,6 +166,7 @@ impl Sessions {
         let frames = poses.len() as u64;
         self.sessions.insert(
             &id,
+            requested_at,
             Session {
                 world: world.clone(),
                 pose: start,
@@ -194,7 +197,7 @@ impl Sessions {
         }
         let session = self.sessions.get(session_id)?;
         let (world, mut at, first_frame) = {
-            let s = lock(&session);
+            let s = self.sessions.lock(session_id, &session)?;
             (s.world.clone(), s.pose, s.next_frame)
         };
         let mut checked = Vec::with_capacity(poses.len());
@@ -223,7 +226,7 @@ impl Sessions {
             }
             .into());
         }
-        let mut s = lock(&session);
+        let mut s = self.sessions.lock(session_id, &session)?;
         s.pose = at;
         s.next_frame = first_frame + checked.len() as u64;
         Ok(RenderJob {

@@ -4,6 +4,7 @@
 //! ([`crate::server`]) only turns the [`ServiceError`]s into statuses.
 
 use std::sync::Arc;
+use std::time::Instant;
 
 use grapheqa_proto::v1::{
     CloseEnvironmentSessionRequest, ExecuteRequest, ExecuteResponse, ResetRequest, ResetResponse,
@@ -121,6 +122,7 @@ fn stream<T: Send + 'static>(
 impl Environments {
     /// Opens the session and plans the look-around turn.
     async fn reset_job(&self, request: ResetRequest) -> Result<RenderJob, EnvironmentError> {
+        let requested_at = Instant::now();
         let scene = scene(request.scene)?;
         let start = request
             .start_pose
@@ -131,7 +133,7 @@ impl Environments {
         let sessions = self.sessions.clone();
         let look = request.look_around_frames;
         blocking("reset", move || {
-            sessions.reset(scene, start, look, session_id)
+            sessions.reset(scene, start, look, session_id, requested_at)
         })
         .await
     }

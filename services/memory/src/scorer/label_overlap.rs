@@ -105,7 +105,7 @@ mod tests {
             instance_id: 2,
             label: "kitchen cabinets".into(),
         });
-        Frame::from_proto(&msg).unwrap()
+        Frame::from_proto(&msg, &grapheqa_core::WorldExtent::default()).unwrap()
     }
 
     fn score(frame: &Frame, keywords: &[&str]) -> f32 {
@@ -128,7 +128,11 @@ mod tests {
 
     #[test]
     fn frames_without_segmentation_are_refused_by_name() {
-        let frame = Frame::from_proto(&frame_message(7, 2, 2, [1, 2, 3], 0.0, 0.0, None)).unwrap();
+        let frame = Frame::from_proto(
+            &frame_message(7, 2, 2, [1, 2, 3], 0.0, 0.0, None),
+            &grapheqa_core::WorldExtent::default(),
+        )
+        .unwrap();
         let err = LabelOverlap
             .embed_frames(&[&frame])
             .unwrap_err()
