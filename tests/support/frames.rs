@@ -13,10 +13,15 @@ pub const FLAT_HEIGHT: u32 = 48;
 
 /// The first `count` frames of the simulator's coverage route through house `seed`, 0.1 s
 /// apart.
-#[allow(clippy::expect_used, reason = "the default camera always renders")]
 pub fn simulated(seed: u64, count: usize) -> Vec<SensorFrame> {
+    simulated_with(seed, count, CameraConfig::default())
+}
+
+/// [`simulated`] through `camera` (small frames keep debug-build tests quick).
+#[allow(clippy::expect_used, reason = "a valid camera always renders")]
+pub fn simulated_with(seed: u64, count: usize, camera: CameraConfig) -> Vec<SensorFrame> {
     let house = House::generate(seed);
-    let renderer = Renderer::new(&house, CameraConfig::default()).expect("renderer");
+    let renderer = Renderer::new(&house, camera).expect("renderer");
     house
         .coverage_route()
         .into_iter()

@@ -17,6 +17,8 @@ use crate::world::WorldExtent;
 pub const MAX_IMAGE_SIDE_PX: usize = 8192;
 /// The largest accepted image, pixels (a 16 MiB message cannot carry more anyway).
 pub const MAX_IMAGE_PIXELS: usize = 16_000_000;
+/// The longest accepted label, bytes after normalising (category names are a few words).
+pub const MAX_LABEL_BYTES: usize = 128;
 /// Accepted focal lengths, pixels: below the minimum a pixel's ray is nearly parallel to the
 /// image plane (a 1e-50 focal length is 0 as f32), above the maximum no lens exists.
 pub(crate) const FOCAL_RANGE_PX: (f32, f32) = (0.01, 1e6);
@@ -343,11 +345,28 @@ fn decode_segmentation(
         pixels,
         4,
     )?;
-    let labels: HashMap<u32, String> = segmentation
-        .labels
-        .iter()
-        .map(|l| (l.instance_id, normalize_label(&l.label)))
-        .collect();
+    let mut labels: HashMap<u32, String> = HashMap::with_capacity(segmentation.labels.len());
+    for entry in &segmentation.labels {
+        let label = normalize_label(&entry.label);
+        let id = entry.instance_id;
+        if label.is_empty() || label.len() > MAX_LABEL_BYTES || label.chars().any(char::is_control)
+        {
+            return Err(invalid(
+                "frame.segmentation.labels",
+                format!(
+                    "instance id {id}: a label is 1-{MAX_LABEL_BYTES} bytes without control \
+                     characters"
+                ),
+            ));
+        }
+        if labels.get(&id).is_some_and(|known| *known != label) {
+            return Err(invalid(
+                "frame.segmentation.labels",
+                format!("instance id {id} has two different labels"),
+            ));
+        }
+        labels.insert(id, label);
+    }
     let instance_ids: Vec<u32> = segmentation
         .data
         .chunks_exact(4)
@@ -581,5 +600,97 @@ mod tests {
         assert!(intrinsics(&|k| k.fy = 1e300).starts_with("frame.intrinsics: fx and fy"));
         assert!(intrinsics(&|k| k.cx = 1e300).starts_with("frame.intrinsics: cx and cy"));
         assert!(intrinsics(&|k| k.cy = -4.0).starts_with("frame.intrinsics: cx and cy"));
+    }
+
+    /// Issue 17: empty, oversized and conflicting labels are refused without echoing them.
+    #[test]
+    fn labels_are_bounded_and_one_per_instance() {
+        let with_labels = |labels: &[(u32, &str)]| {
+            let mut msg = full();
+            msg.segmentation.as_mut().unwrap().labels = labels
+                .iter()
+                .map(|&(instance_id, label)| v1::InstanceLabel {
+                    instance_id,
+                    label: label.into(),
+                })
+                .collect();
+            msg
+        };
+        let long = "a".repeat(MAX_LABEL_BYTES + 1);
+        for labels in [
+            vec![(5, " ")],
+            vec![(5, long.as_str())],
+            vec![(5, "chair\0")],
+        ] {
+            let error = error_of(&with_labels(&labels));
+            assert!(error.starts_with("frame.segmentation.labels: instance id 5: a label"));
+            assert!(error.len() < 200, "{error}");
+        }
+        assert_eq!(
+            error_of(&with_labels(&[(5, "chair"), (5, "table")])),
+            "frame.segmentation.labels: instance id 5 has two different labels"
+        );
+        // The same label twice is one label.
+        assert!(
+            Frame::from_proto(
+                &with_labels(&[(5, "chair"), (5, "Chair")]),
+                &WorldExtent::default()
+            )
+            .is_ok()
+        );
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(256))]
+
+        /// Issue 17: any pose and camera values (NaN, infinities, 1e300, subnormals) either
+        /// decode to finite f32 inside the world or are refused naming a frame field; never a
+        /// panic.
+        #[test]
+        fn any_pose_and_camera_decode_inside_the_world_or_are_refused_by_name(
+            translation in proptest::array::uniform3(proptest::num::f64::ANY),
+            agent in proptest::option::of(proptest::array::uniform3(proptest::num::f64::ANY)),
+            focal in proptest::array::uniform2(proptest::num::f64::ANY),
+            principal in proptest::array::uniform2(proptest::num::f64::ANY),
+        ) {
+            let mut msg = full();
+            let t = msg.world_from_camera.as_mut().unwrap().translation.as_mut().unwrap();
+            (t.x, t.y, t.z) = (translation[0], translation[1], translation[2]);
+            msg.agent_pose = agent.map(|[x, y, yaw_rad]| v1::Pose2D { x, y, yaw_rad });
+            let k = msg.intrinsics.as_mut().unwrap();
+            (k.fx, k.fy, k.cx, k.cy) = (focal[0], focal[1], principal[0], principal[1]);
+            let world = WorldExtent::default();
+            match Frame::from_proto(&msg, &world) {
+                Ok(frame) => {
+                    let camera = frame.world_from_camera.translation.to_array();
+                    proptest::prop_assert!(world.contains(&camera));
+                    let pose = frame.agent_pose;
+                    proptest::prop_assert!(world.contains(&pose.position_m.to_array()));
+                    proptest::prop_assert!(pose.yaw_rad.is_finite());
+                    let k = frame.intrinsics.unwrap();
+                    proptest::prop_assert!(k.fx > 0.0 && k.fy > 0.0 && k.fx.is_finite());
+                    proptest::prop_assert!(k.cx.is_finite() && k.cy.is_finite());
+                }
+                Err(error) => proptest::prop_assert!(error.field().starts_with("frame.")),
+            }
+        }
+
+        /// Arbitrary segmentation bytes and labels are decoded or refused, never a panic.
+        #[test]
+        fn any_segmentation_decodes_or_is_refused_by_name(
+            data in proptest::collection::vec(proptest::num::u8::ANY, 0..64),
+            labels in proptest::collection::vec((0u32..8, ".{0,3}"), 0..6),
+        ) {
+            let mut msg = full();
+            let segmentation = msg.segmentation.as_mut().unwrap();
+            segmentation.data = data.into();
+            segmentation.labels = labels
+                .into_iter()
+                .map(|(instance_id, label)| v1::InstanceLabel { instance_id, label })
+                .collect();
+            if let Err(error) = Frame::from_proto(&msg, &WorldExtent::default()) {
+                proptest::prop_assert!(error.field().starts_with("frame.segmentation"));
+            }
+        }
     }
 }

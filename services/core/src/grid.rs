@@ -274,4 +274,31 @@ mod tests {
         assert_eq!(FrontierId::parse("frontier_7"), Some(FrontierId(7)));
         assert_eq!(FrontierId::parse("object_7"), None);
     }
+
+    proptest::proptest! {
+        /// Issue 17: any wire grid (sizes, cell bytes, origin) is read or refused naming a
+        /// field, never a panic; a grid that is read holds width x height cells.
+        #[test]
+        fn any_wire_grid_is_read_or_refused_by_name(
+            width in 0u32..12,
+            height in 0u32..12,
+            cells in proptest::collection::vec(0u8..5, 0..150),
+            navigable in proptest::collection::vec(proptest::num::u8::ANY, 0..150),
+            cell_size_m in proptest::num::f64::ANY,
+            origin in proptest::array::uniform2(proptest::num::f64::ANY),
+        ) {
+            let wire = v1::OccupancyGrid {
+                cell_size_m,
+                origin: Some(v1::Vec2 { x: origin[0], y: origin[1] }),
+                width,
+                height,
+                cells: cells.into(),
+                navigable: navigable.into(),
+            };
+            match FreeSpaceGrid::from_proto(&wire) {
+                Ok(grid) => proptest::prop_assert_eq!(grid.cells.len(), grid.width * grid.height),
+                Err(error) => proptest::prop_assert!(error.field.starts_with("grid.")),
+            }
+        }
+    }
 }

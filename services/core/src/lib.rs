@@ -20,10 +20,11 @@ mod world;
 
 pub use camera::{Intrinsics, base_pose_below, world_from_mounted_camera};
 pub use frame::{
-    Frame, FrameError, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE_PX, Segmentation, normalize_label,
+    Frame, FrameError, MAX_IMAGE_PIXELS, MAX_IMAGE_SIDE_PX, MAX_LABEL_BYTES, Segmentation,
+    normalize_label,
 };
 pub use grid::{BasePose, CellState, FreeSpaceGrid, Frontier, FrontierId, GridError};
 pub use hash::stable_hash;
 pub use ids::{Assignment, StableIds};
-pub use session::{SessionError, SessionLimits, SessionStore, lock};
+pub use session::{MAX_SESSION_ID_BYTES, SessionError, SessionLimits, SessionStore, lock};
 pub use world::WorldExtent;

@@ -33,6 +33,9 @@ pub enum SessionError {
     TooMany { kind: &'static str, max: usize },
     #[error("session_id: is empty")]
     EmptyId,
+    /// Too long, or with control characters (it would be logged and echoed).
+    #[error("session_id: {reason}")]
+    BadId { reason: String },
     /// The session was closed after the request that would open it began (a cancelled
     /// episode's late frame): it is not reopened, so a cancel at any instant leaks nothing.
     #[error(
@@ -62,7 +65,9 @@ impl From<SessionError> for ServiceError {
                 ServiceError::session_not_found(session_id, message)
             }
             SessionError::TooMany { max, .. } => ServiceError::too_many_sessions(max, message),
-            SessionError::EmptyId => ServiceError::invalid_field("session_id", message),
+            SessionError::EmptyId | SessionError::BadId { .. } => {
+                ServiceError::invalid_field("session_id", message)
+            }
             SessionError::Broken { .. } => {
                 ServiceError::new(grapheqa_proto::ErrorCode::FailedPrecondition, message)
             }
@@ -280,9 +285,25 @@ fn open<S>(
     session
 }
 
+/// The longest accepted session id, bytes (episode ids are a few dozen).
+pub const MAX_SESSION_ID_BYTES: usize = 256;
+
 fn check_id(session_id: &str) -> Result<(), SessionError> {
     if session_id.trim().is_empty() {
         return Err(SessionError::EmptyId);
+    }
+    if session_id.len() > MAX_SESSION_ID_BYTES {
+        return Err(SessionError::BadId {
+            reason: format!(
+                "{} bytes, more than {MAX_SESSION_ID_BYTES}",
+                session_id.len()
+            ),
+        });
+    }
+    if session_id.chars().any(char::is_control) {
+        return Err(SessionError::BadId {
+            reason: "contains a control character".into(),
+        });
     }
     Ok(())
 }
@@ -336,6 +357,16 @@ mod tests {
             }
         );
         assert_eq!(store.get(" ").unwrap_err(), SessionError::EmptyId);
+        // Issue 17: ids that would flood logs and status messages are refused unechoed.
+        let long = "x".repeat(MAX_SESSION_ID_BYTES + 1);
+        let error = store
+            .get_or_create(&long, Instant::now(), create(1))
+            .unwrap_err();
+        assert_eq!(error.to_string(), "session_id: 257 bytes, more than 256");
+        assert!(matches!(
+            store.get("a\n\0"),
+            Err(SessionError::BadId { .. })
+        ));
     }
 
     #[test]

@@ -557,4 +557,35 @@ mod tests {
             CellState::Free
         );
     }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
+
+        /// Issue 17: the memory bound is checked on `cells_after_update` before a frame
+        /// changes anything, so it must be exactly the grid's size after the update, whatever
+        /// the blocks and agent positions.
+        #[test]
+        fn the_predicted_grid_size_is_the_size_after_the_update(
+            moves in proptest::collection::vec(
+                (
+                    -15.0f32..15.0,
+                    -15.0f32..15.0,
+                    proptest::collection::vec((-3i32..3, -3i32..3, -1i32..2), 0..5),
+                ),
+                1..5,
+            )
+        ) {
+            let config = MappingConfig::default();
+            let tsdf = TsdfLayer::new(config.tsdf.voxel_size_m, config.tsdf.truncation_m);
+            let mut grid = OccupancyGrid::new(config.tsdf.voxel_size_m);
+            for (x, y, blocks) in moves {
+                let blocks: Vec<BlockIndex> =
+                    blocks.into_iter().map(|(a, b, c)| IVec3::new(a, b, c)).collect();
+                let agent_m = Vec2::new(x, y);
+                let predicted = grid.cells_after_update(&blocks, agent_m, &config.occupancy);
+                grid.update_occupancy(&tsdf, &blocks, agent_m, &config.occupancy);
+                proptest::prop_assert_eq!(predicted, grid.cells().len());
+            }
+        }
+    }
 }

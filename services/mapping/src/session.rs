@@ -61,6 +61,8 @@ pub struct MapSession {
     labels: LabelVocabulary,
     trajectory: Vec<BasePose>,
     frames: u64,
+    /// The index of the last integrated frame: indices strictly increase within a map.
+    last_frame_index: Option<u64>,
     /// The hierarchical scene graph on top of this map (objects every frame, layout stages
     /// on the first frame and every `scene_graph.layout_period_frames`).
     scene: SceneGraphBuilder,
@@ -76,6 +78,7 @@ impl MapSession {
             labels: LabelVocabulary::default(),
             trajectory: Vec::new(),
             frames: 0,
+            last_frame_index: None,
             scene: SceneGraphBuilder::new(config.scene_graph.clone(), config.occupancy.floor_z_m)?,
         })
     }
@@ -122,6 +125,17 @@ impl MapSession {
         config: &MappingConfig,
     ) -> Result<FrameReport, MapError> {
         let started = Instant::now();
+        if let Some(last) = self.last_frame_index
+            && frame.index <= last
+        {
+            return Err(MapError::InvalidRequest {
+                field: "frame.index".into(),
+                reason: format!(
+                    "{} does not follow this map's last frame {last}; indices strictly increase",
+                    frame.index
+                ),
+            });
+        }
         let probe = DepthView {
             world_from_camera: frame.world_from_camera,
             intrinsics: frame.intrinsics,
@@ -161,6 +175,7 @@ impl MapSession {
         let agent_m = frame.agent_pose.position_m;
         self.trajectory.push(frame.agent_pose);
         self.frames += 1;
+        self.last_frame_index = Some(frame.index);
         let occupancy =
             self.occupancy
                 .update_occupancy(&self.tsdf, &band.blocks, agent_m, &config.occupancy);
@@ -560,6 +575,22 @@ mod tests {
 
     /// Issue 17: a frame refused on the session it would open (here over the memory bound)
     /// leaves no session behind.
+    /// Issue 17: a repeated or older frame index on a live map is refused and changes nothing.
+    #[test]
+    fn frame_indices_strictly_increase() {
+        let config = MappingConfig::default();
+        let mut session = MapSession::new("s", &config).unwrap();
+        session.integrate_frame(&frame(3, 1.5), &config).unwrap();
+        for index in [3, 0] {
+            let error = session
+                .integrate_frame(&frame(index, 2.0), &config)
+                .unwrap_err();
+            assert!(error.to_string().starts_with("frame.index: "), "{error}");
+        }
+        assert_eq!(session.frames_integrated(), 1);
+        session.integrate_frame(&frame(4, 2.0), &config).unwrap();
+    }
+
     #[test]
     fn a_refused_first_frame_opens_no_session() {
         let mut config = MappingConfig::default();
