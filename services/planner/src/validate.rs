@@ -64,9 +64,34 @@ fn unfence(text: &str) -> &str {
     inner.strip_suffix("```").unwrap_or(inner).trim()
 }
 
+/// The reply as strict JSON: unfenced, with raw control characters inside strings escaped.
+/// llama-cpp-python's grammar lets a model write a raw newline inside a string, which JSON
+/// forbids; the text is still what the model meant.
+fn as_json(text: &str) -> std::borrow::Cow<'_, str> {
+    let text = unfence(text);
+    if !text.chars().any(char::is_control) {
+        return text.into();
+    }
+    let (mut out, mut in_string, mut escaped) = (String::with_capacity(text.len()), false, false);
+    for c in text.chars() {
+        match c {
+            _ if escaped => escaped = false,
+            '\\' if in_string => escaped = true,
+            '"' => in_string = !in_string,
+            c if in_string && u32::from(c) < 0x20 => {
+                out.push_str(&format!("\\u{:04x}", u32::from(c)));
+                continue;
+            }
+            _ => {}
+        }
+        out.push(c);
+    }
+    out.into()
+}
+
 /// Parses and checks one planner reply against the ids offered in `space`.
 pub(crate) fn validate_plan(text: &str, space: &ActionSpace) -> Result<PlannerDecision, String> {
-    let reply: Reply = serde_json::from_str(unfence(text))
+    let reply: Reply = serde_json::from_str(&as_json(text))
         .map_err(|e| format!("invalid JSON for the schema: {e}"))?;
     let answer = reply.answer;
     if !space.answer_letters.is_empty() && !space.answer_letters.contains(&answer.answer) {
@@ -162,7 +187,7 @@ struct LabelReply {
 
 /// Parses and checks one room-labelling reply.
 pub(crate) fn validate_label(text: &str, vocabulary: &[String]) -> Result<String, String> {
-    let reply: LabelReply = serde_json::from_str(unfence(text))
+    let reply: LabelReply = serde_json::from_str(&as_json(text))
         .map_err(|e| format!("invalid JSON for the schema: {e}"))?;
     if vocabulary.contains(&reply.label) {
         Ok(reply.label)
@@ -271,6 +296,18 @@ mod tests {
             let error = validate_plan(text, &space()).unwrap_err();
             assert!(error.contains(expected), "{expected:?} not in {error:?}");
         }
+    }
+
+    #[test]
+    fn raw_control_characters_inside_strings_are_read_as_escapes() {
+        // Regression: SmolLM2 under llama-cpp-python's grammar wrote a raw newline inside
+        // `image_description`, and the reply was rejected as invalid JSON.
+        let text = reply(&json!([object_step("room_0", "object_0")]), "A", 0.5)
+            .replace("a kitchen", "a kitchen\n\twith a \\\"stove\\\"");
+        assert!(text.contains('\n'));
+        let decision = validate_plan(&format!("{text}\n"), &space()).unwrap();
+        assert_eq!(decision.image_description, "a kitchen\n\twith a \"stove\"");
+        assert!(validate_plan("{\"answer\": \"\n", &space()).is_err());
     }
 
     #[test]
