@@ -32,6 +32,9 @@ use crate::render::{self, render_top_down};
 use crate::session::{MapSession, PathTarget, SessionStore};
 use crate::{MapError, MappingConfig};
 
+/// The longest accepted path target node id, bytes.
+const MAX_NODE_ID_BYTES: usize = 64;
+
 /// Acks buffered per `Integrate` stream before integration waits for the caller to read.
 const INTEGRATE_ACK_BUFFER: usize = 4;
 
@@ -176,6 +179,12 @@ fn png_size(png: &[u8]) -> (u32, u32) {
 
 fn path_target(request: &PlanPathRequest) -> Result<PathTarget, MapError> {
     match &request.target {
+        // Node ids are short (`object_12`); a long one is refused unechoed (issue 17: a 1 MiB
+        // id echoed in the status broke the 16 KiB metadata limit).
+        Some(Target::NodeId(id)) if id.len() > MAX_NODE_ID_BYTES => Err(MapError::InvalidRequest {
+            field: "target.node_id".into(),
+            reason: format!("{} bytes, more than {MAX_NODE_ID_BYTES}", id.len()),
+        }),
         Some(Target::NodeId(id)) if !id.is_empty() => Ok(PathTarget::Node(id.clone())),
         Some(Target::NodeId(_)) => Err(MapError::InvalidRequest {
             field: "target.node_id".into(),
@@ -413,6 +422,23 @@ mod tests {
             .await
             .unwrap();
         assert!(local.list_sessions().is_empty());
+    }
+
+    #[tokio::test]
+    async fn a_long_node_id_is_refused_without_echoing_it() {
+        let local = LocalMapping::new(&MappingConfig::default());
+        let error = local
+            .plan_path(PlanPathRequest {
+                session_id: "ep".into(),
+                target: Some(Target::NodeId("x".repeat(1 << 20))),
+            })
+            .await
+            .unwrap_err();
+        assert_eq!(error.code(), ErrorCode::InvalidArgument, "{error}");
+        assert_eq!(
+            error.message(),
+            "target.node_id: 1048576 bytes, more than 64"
+        );
     }
 
     #[tokio::test]
