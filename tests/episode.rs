@@ -28,7 +28,7 @@ use grapheqa_proto::{
     },
 };
 use grapheqa_runtime::ServiceSet;
-use grapheqa_sim::{House, QuestionConfig, generate_questions};
+use grapheqa_sim::{Census, House, HouseConfig, QuestionConfig, generate_questions};
 use grapheqa_tests::{MockVlm, Stack, TestServer, vlm::Canned};
 use tonic::{Request, Response, Status, codegen::BoxStream, transport::Channel};
 
@@ -120,7 +120,8 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
     let mut client = stack.client().await;
     let seed = 3;
     let house = House::generate(seed);
-    let generated = generate_questions(&house, &QuestionConfig::default());
+    let census = Census::of(&HouseConfig::default());
+    let generated = generate_questions(&house, &census, &QuestionConfig::default());
     let question = generated
         .questions
         .iter()
@@ -200,9 +201,10 @@ async fn the_heuristic_baseline_answers_easy_generated_questions_right() {
     let records = tempfile::tempdir().unwrap();
     let stack = start_stack(records.path(), None).await;
     let mut client = stack.client().await;
+    let census = Census::of(&HouseConfig::default());
     for (seed, index, asked) in EASY_QUESTIONS {
         let house = House::generate(seed);
-        let generated = generate_questions(&house, &QuestionConfig::default());
+        let generated = generate_questions(&house, &census, &QuestionConfig::default());
         let question = &generated.questions[index];
         assert_eq!(question.question, asked, "house {seed} question {index}");
         let start = generated.start.base_pose();

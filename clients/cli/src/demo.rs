@@ -5,7 +5,7 @@ use std::{io::Write as _, path::PathBuf, process::ExitCode};
 
 use anyhow::Context as _;
 use clap::Args;
-use grapheqa_sim::{House, QuestionConfig, generate_questions};
+use grapheqa_sim::{Census, House, HouseConfig, QuestionConfig, generate_questions};
 
 use crate::{
     ask::{self, AskArgs},
@@ -40,7 +40,11 @@ pub(crate) struct DemoArgs {
 
 pub(crate) async fn run(args: DemoArgs) -> anyhow::Result<ExitCode> {
     let house = House::generate(args.seed);
-    let generated = generate_questions(&house, &QuestionConfig::default());
+    let generated = generate_questions(
+        &house,
+        &Census::of(&HouseConfig::default()),
+        &QuestionConfig::default(),
+    );
     let count = generated.questions.len();
     let question = generated
         .questions

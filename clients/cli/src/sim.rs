@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
 use grapheqa_sim::{
-    BasePose, CameraConfig, House, HouseConfig, QuestionConfig, Renderer, bench_renderer,
+    BasePose, CameraConfig, Census, House, HouseConfig, QuestionConfig, Renderer, bench_renderer,
     frame_files, generate_questions, topdown_png, write_questions, write_start_poses,
 };
 
@@ -254,10 +254,11 @@ fn questions(seeds: &str, out: &Path, per_house: usize, save_houses: bool) -> an
         per_house,
         ..QuestionConfig::default()
     };
+    let census = Census::of(&HouseConfig::default());
     let (mut questions, mut starts) = (Vec::new(), Vec::new());
     for seed in seeds {
         let house = House::generate(seed);
-        let generated = generate_questions(&house, &config);
+        let generated = generate_questions(&house, &census, &config);
         if save_houses {
             let path = out
                 .join("houses")

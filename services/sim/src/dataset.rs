@@ -45,6 +45,14 @@ impl EqaQuestion {
         self.choices.get(index).map(String::as_str)
     }
 
+    /// The choices a person may pick: the padding choice left out.
+    pub fn options(&self) -> impl Iterator<Item = &str> {
+        self.choices
+            .iter()
+            .map(String::as_str)
+            .filter(|c| *c != PADDING_CHOICE)
+    }
+
     /// `scene_floor` key of the start pose file (`00800-TEEsavR23oF_0`).
     pub fn scene_floor(&self) -> String {
         format!("{}_{}", self.scene, self.floor)

@@ -58,7 +58,7 @@ pub use house::{
 };
 pub use images::{frame_files, topdown_png};
 pub use noise::SensorNoiseConfig;
-pub use questions::{HouseQuestions, QuestionConfig, generate_questions};
+pub use questions::{Census, HouseQuestions, QuestionConfig, generate_questions};
 pub use render::{CEILING_ID, FLOOR_ID, Frame, Renderer, WALL_ID};
 pub use server::SimGrpc;
 pub use service::Environments;

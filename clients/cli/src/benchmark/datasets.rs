@@ -8,8 +8,8 @@
 use std::{collections::HashMap, ops::RangeInclusive, path::Path};
 
 use grapheqa_sim::{
-    EqaQuestion, House, HouseConfig, QuestionConfig, StartPose, generate_questions, read_questions,
-    read_start_poses,
+    Census, EqaQuestion, House, HouseConfig, QuestionConfig, StartPose, generate_questions,
+    read_questions, read_start_poses,
 };
 use serde::Deserialize;
 
@@ -98,10 +98,11 @@ fn specs_from_rows(
 /// The simulator's questions for each seed's house (the generator is deterministic per seed).
 pub fn synthetic(seeds: RangeInclusive<u64>, house: &HouseConfig) -> Vec<EpisodeSpec> {
     let config = QuestionConfig::default();
+    let census = Census::of(house);
     seeds
         .flat_map(|seed| {
             let house = House::generate_with(seed, house);
-            let generated = generate_questions(&house, &config);
+            let generated = generate_questions(&house, &census, &config);
             let poses = HashMap::from([(generated.start.scene_floor.clone(), generated.start)]);
             specs_from_rows(
                 "synth",
@@ -367,8 +368,11 @@ mod tests {
     fn synthetic_questions_describe_the_configured_house() {
         let eight = HouseConfig::with_rooms(8);
         let specs = load("synth:5..5", &eight).unwrap();
-        let expected =
-            generate_questions(&House::generate_with(5, &eight), &QuestionConfig::default());
+        let expected = generate_questions(
+            &House::generate_with(5, &eight),
+            &Census::of(&eight),
+            &QuestionConfig::default(),
+        );
         let asked: Vec<&str> = specs.iter().map(|s| s.question.as_str()).collect();
         let generated: Vec<&str> = expected
             .questions

@@ -4,6 +4,7 @@
 //! LLM-Match grading of open-vocabulary answers ([`judge`]), and
 //! the paper's tables ([`report`]) and charts ([`charts`]).
 
+pub mod blind;
 pub mod charts;
 pub mod datasets;
 pub mod fingerprint;

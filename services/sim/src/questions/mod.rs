@@ -2,6 +2,8 @@
 //! answers taken from the ground truth, asked only about what the renderer shows from the
 //! coverage route's viewpoints.
 
+mod census;
+
 use std::collections::{BTreeMap, BTreeSet};
 
 use rand::{RngExt, SeedableRng};
@@ -13,6 +15,8 @@ use crate::catalog::{Category, ColourName, RoomType};
 use crate::dataset::{EqaQuestion, PADDING_CHOICE, StartPose, format_question};
 use crate::house::{House, Object, ObjectState};
 use crate::render::Renderer;
+
+pub use census::Census;
 
 /// Question generation parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -163,6 +167,7 @@ const COUNT_DRAW_WEIGHTS: [f64; MAX_COUNT + 1] = [1.0, 1.0, 1.05, 2.5];
 
 struct Asker<'a> {
     house: &'a House,
+    census: &'a Census,
     visible: BTreeSet<u32>,
     rng: ChaCha8Rng,
 }
@@ -405,8 +410,8 @@ impl Asker<'_> {
         out
     }
 
-    /// Whether a room holds something its type may or may not hold (staples left out), so
-    /// present and absent targets are equally plausible for the room.
+    /// Whether a room holds something its type may or may not hold (staples left out), kept
+    /// with the chance that makes yes and no equally likely for that room type and category.
     fn existence(&mut self) -> Vec<Draft> {
         let mut out = Vec::new();
         for room in &self.house.rooms {
@@ -429,6 +434,12 @@ impl Asker<'_> {
                     .objects_in(room.id)
                     .any(|o| o.category == category && self.seen(o));
                 if present && !seen {
+                    continue;
+                }
+                let keep = self
+                    .census
+                    .keep_existence(room.room_type, category, present);
+                if self.rng.random::<f64>() >= keep {
                     continue;
                 }
                 let question = format!(
@@ -522,11 +533,16 @@ impl Asker<'_> {
                 continue;
             };
             let here = self.room_type(o);
-            // Room types that may hold one of these but in this house do not.
-            let others: Vec<RoomType> = RoomType::ALL
-                .iter()
-                .copied()
-                .filter(|&t| t != here && t.contents().contains(&o.category))
+            // Every room type that often holds one is the answer equally often.
+            if self.rng.random::<f64>() >= self.census.keep_location(here, o.category) {
+                continue;
+            }
+            // Room types that often hold one of these but in this house do not.
+            let others: Vec<RoomType> = self
+                .census
+                .location_types(o.category)
+                .into_iter()
+                .filter(|&t| t != here)
                 .filter(|&t| {
                     !self
                         .house
@@ -579,8 +595,13 @@ impl Asker<'_> {
 
 /// Questions for `house`: candidates of each category, then drawn round-robin across the five
 /// categories so each is represented, deterministically from the house seed. Count, existence
-/// and state are drawn stratified (see [`Pool`]), each with a share of the questions.
-pub fn generate_questions(house: &House, config: &QuestionConfig) -> HouseQuestions {
+/// and state are drawn stratified (see [`Pool`]), each with a share of the questions;
+/// existence and location are balanced by the `census` of houses built like this one.
+pub fn generate_questions(
+    house: &House,
+    census: &Census,
+    config: &QuestionConfig,
+) -> HouseQuestions {
     let visible = visible_pixels(house, &config.visibility_camera)
         .into_iter()
         .filter(|&(_, n)| n >= config.min_visible_pixels)
@@ -588,6 +609,7 @@ pub fn generate_questions(house: &House, config: &QuestionConfig) -> HouseQuesti
         .collect();
     let mut asker = Asker {
         house,
+        census,
         visible,
         rng: ChaCha8Rng::seed_from_u64(house.seed ^ 0x5EED),
     };

@@ -1,5 +1,12 @@
 use super::*;
 use crate::dataset::{read_questions, read_start_poses, write_questions, write_start_poses};
+use crate::generate::HouseConfig;
+
+/// The census of default houses, counted once for all tests.
+fn census() -> &'static Census {
+    static CENSUS: std::sync::OnceLock<Census> = std::sync::OnceLock::new();
+    CENSUS.get_or_init(|| Census::of(&HouseConfig::default()))
+}
 
 /// Resolves a name as the questions use them, independently of the generator: it must
 /// pick out exactly one object.
@@ -131,7 +138,7 @@ fn every_answer_is_re_derived_from_the_house() {
     let mut labels = BTreeSet::new();
     for seed in 0..4 {
         let house = House::generate(seed);
-        let generated = generate_questions(&house, &QuestionConfig::default());
+        let generated = generate_questions(&house, census(), &QuestionConfig::default());
         assert!(
             generated.questions.len() >= 8,
             "seed {seed}: {}",
@@ -158,10 +165,10 @@ fn every_answer_is_re_derived_from_the_house() {
 #[test]
 fn questions_are_deterministic_and_round_trip_through_the_hm_eqa_loader() {
     let house = House::generate(9);
-    let a = generate_questions(&house, &QuestionConfig::default());
+    let a = generate_questions(&house, census(), &QuestionConfig::default());
     assert_eq!(
         a,
-        generate_questions(&House::generate(9), &QuestionConfig::default())
+        generate_questions(&House::generate(9), census(), &QuestionConfig::default())
     );
     let csv = write_questions(&a.questions);
     assert_eq!(read_questions(&csv).unwrap(), a.questions);
@@ -174,11 +181,11 @@ fn questions_are_deterministic_and_round_trip_through_the_hm_eqa_loader() {
 /// against blind priors: a change to houses, visibility, wording or draws shows here.
 #[test]
 fn the_questions_of_seed_3_are_pinned() {
-    let generated = generate_questions(&House::generate(3), &QuestionConfig::default());
+    let generated = generate_questions(&House::generate(3), census(), &QuestionConfig::default());
     let questions = write_questions(&generated.questions);
     let poses = write_start_poses(&[generated.start]);
     let fnv1a = crate::generate::fnv1a;
-    assert_eq!(fnv1a(questions.as_bytes()), 0xe928_9fd6_fa58_2b66);
+    assert_eq!(fnv1a(questions.as_bytes()), 0x9526_a7d8_9476_4df4);
     assert_eq!(fnv1a(poses.as_bytes()), 0x2354_a4d2_b3cc_af29);
 }
 
@@ -187,7 +194,7 @@ fn questions_ask_only_about_objects_the_renderer_shows() {
     let house = House::generate(2);
     let config = QuestionConfig::default();
     let seen = visible_pixels(&house, &config.visibility_camera);
-    let generated = generate_questions(&house, &config);
+    let generated = generate_questions(&house, census(), &config);
     for q in generated
         .questions
         .iter()
@@ -245,7 +252,8 @@ fn the_questions_of_fifty_houses_give_a_blind_prior_nothing() {
         .into_par_iter()
         .map(|seed| {
             let house = House::generate(seed);
-            let questions = generate_questions(&house, &QuestionConfig::default()).questions;
+            let questions =
+                generate_questions(&house, census(), &QuestionConfig::default()).questions;
             (house, questions)
         })
         .collect();

@@ -1,0 +1,131 @@
+//! How often the generator's rooms hold each category, counted over reference houses built
+//! with the settings the simulator serves. Existence and location questions are kept with the
+//! chance that makes their answers independent of the words they are asked in, so even a
+//! prior that knew the recipes would only guess.
+
+use std::collections::BTreeMap;
+
+use rayon::prelude::*;
+
+use crate::catalog::{Category, RoomType};
+use crate::generate::HouseConfig;
+use crate::house::House;
+
+/// Reference houses counted: a room type seen in a third of them still has ~70 rooms, enough
+/// to know a 50 % presence to ±6 points.
+const REFERENCE_HOUSES: u64 = 200;
+
+/// The first reference seed, far from the seeds benchmarks use.
+const REFERENCE_SEED: u64 = 1 << 40;
+
+/// Room types a location answer is drawn from hold the category at least this share as often
+/// as the room type that holds it most (a chair in a bathroom is no fair answer).
+const LOCATION_SHARE: f64 = 0.25;
+
+/// Room and category counts of the reference houses.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Census {
+    /// Rooms counted, per type.
+    rooms: BTreeMap<RoomType, u32>,
+    /// Rooms of a type that hold at least one object of a category.
+    holding: BTreeMap<(RoomType, Category), u32>,
+}
+
+impl Census {
+    /// The census of houses generated with `config`.
+    pub fn of(config: &HouseConfig) -> Self {
+        let houses: Vec<House> = (REFERENCE_SEED..REFERENCE_SEED + REFERENCE_HOUSES)
+            .into_par_iter()
+            .map(|seed| House::generate_with(seed, config))
+            .collect();
+        let mut census = Self {
+            rooms: BTreeMap::new(),
+            holding: BTreeMap::new(),
+        };
+        for house in &houses {
+            for room in &house.rooms {
+                *census.rooms.entry(room.room_type).or_default() += 1;
+                let mut held: Vec<Category> =
+                    house.objects_in(room.id).map(|o| o.category).collect();
+                held.sort();
+                held.dedup();
+                for category in held {
+                    *census
+                        .holding
+                        .entry((room.room_type, category))
+                        .or_default() += 1;
+                }
+            }
+        }
+        census
+    }
+
+    fn holding(&self, room_type: RoomType, category: Category) -> u32 {
+        self.holding
+            .get(&(room_type, category))
+            .copied()
+            .unwrap_or(0)
+    }
+
+    /// The share of rooms of `room_type` that hold a `category`.
+    fn presence(&self, room_type: RoomType, category: Category) -> f64 {
+        match self.rooms.get(&room_type) {
+            Some(&n) if n > 0 => f64::from(self.holding(room_type, category)) / f64::from(n),
+            _ => 0.0,
+        }
+    }
+
+    /// The chance to keep an existence question about `category` in `room_type` whose answer
+    /// is `present`, so that yes and no are equally likely for every pair (zero when the pair
+    /// is always or never so).
+    pub(super) fn keep_existence(
+        &self,
+        room_type: RoomType,
+        category: Category,
+        present: bool,
+    ) -> f64 {
+        let p = self.presence(room_type, category);
+        if p <= 0.0 || p >= 1.0 {
+            return 0.0;
+        }
+        let keep = if present {
+            (1.0 - p) / p
+        } else {
+            p / (1.0 - p)
+        };
+        keep.min(1.0)
+    }
+
+    /// The room types a `category` is asked to be found in: those that hold it often enough.
+    pub(super) fn location_types(&self, category: Category) -> Vec<RoomType> {
+        let most = RoomType::ALL
+            .iter()
+            .map(|&t| self.holding(t, category))
+            .max()
+            .unwrap_or(0);
+        RoomType::ALL
+            .iter()
+            .copied()
+            .filter(|&t| {
+                t.contents().contains(&category)
+                    && most > 0
+                    && f64::from(self.holding(t, category)) >= LOCATION_SHARE * f64::from(most)
+            })
+            .collect()
+    }
+
+    /// The chance to keep a location question whose answer is `room_type`, so that every room
+    /// type of [`Self::location_types`] is the answer equally often for `category`.
+    pub(super) fn keep_location(&self, room_type: RoomType, category: Category) -> f64 {
+        let types = self.location_types(category);
+        if !types.contains(&room_type) {
+            return 0.0;
+        }
+        let least = types
+            .iter()
+            .map(|&t| self.holding(t, category))
+            .min()
+            .unwrap_or(0);
+        f64::from(least) / f64::from(self.holding(room_type, category))
+    }
+}
