@@ -160,7 +160,9 @@ pub struct HttpConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct HeuristicConfig {
-    /// An object counts as verified once seen from at most this distance, metres.
+    /// An object counts as verified once the camera stood at most this far from it (floor
+    /// plane, to its nearest point) while seeing it, metres; above the mapping's approach
+    /// distance (`paths.view_distance_m`, 1 m) so that walking to an object verifies it.
     pub close_view_m: f64,
     /// Confidence once every object the answer rests on is verified.
     pub verified_confidence: f64,

@@ -57,6 +57,7 @@ struct Segment {
     voxels: HashSet<IVec3>,
     color_sum: [f64; 3],
     color_samples: u64,
+    /// How close the camera stood to it: the floor-plane distance to its nearest point seen.
     view_distance_m: f32,
 }
 
@@ -72,7 +73,8 @@ pub(crate) struct TrackedObject {
     color_samples: u64,
     /// Frames in which the object was seen.
     pub observation_count: u32,
-    /// The closest camera-to-object distance it was seen from, metres.
+    /// The closest the camera stood to it while seeing it (floor-plane distance to its
+    /// nearest point seen), metres: what "seen from close by" means to a planner.
     pub closest_view_m: f32,
 }
 
@@ -327,8 +329,8 @@ fn extract_segments(
     let k = frame.intrinsics;
     let (width, height) = (k.width, k.height);
     let stride = config.object_pixel_stride.max(1) as usize;
-    let camera_m = frame.world_from_camera.translation;
-    let mut by_id: HashMap<u32, (Segment, Vec3, u32)> = HashMap::new();
+    let camera_m = Vec3::from(frame.world_from_camera.translation).truncate();
+    let mut by_id: HashMap<u32, (Segment, u32)> = HashMap::new();
     for v in (1..height.saturating_sub(1)).step_by(stride) {
         for u in (1..width.saturating_sub(1)).step_by(stride) {
             let i = v * width + u;
@@ -355,23 +357,24 @@ fn extract_segments(
                 structure.insert((point_m / config.object_voxel_size_m).floor().as_ivec3());
                 continue;
             }
-            let (segment, point_sum, points) = by_id.entry(id).or_insert_with(|| {
+            let (segment, points) = by_id.entry(id).or_insert_with(|| {
                 (
                     Segment {
                         label: label.clone(),
                         voxels: HashSet::new(),
                         color_sum: [0.0; 3],
                         color_samples: 0,
-                        view_distance_m: 0.0,
+                        view_distance_m: f32::INFINITY,
                     },
-                    Vec3::ZERO,
                     0,
                 )
             });
             segment
                 .voxels
                 .insert((point_m / config.object_voxel_size_m).floor().as_ivec3());
-            *point_sum += point_m;
+            segment.view_distance_m = segment
+                .view_distance_m
+                .min(point_m.truncate().distance(camera_m));
             *points += 1;
             if let Some(rgb) = frame.rgb {
                 for c in 0..3 {
@@ -383,11 +386,8 @@ fn extract_segments(
     }
     let mut segments: Vec<Segment> = by_id
         .into_values()
-        .filter(|(_, _, points)| *points >= config.object_min_segment_points)
-        .map(|(mut segment, point_sum, points)| {
-            segment.view_distance_m = (point_sum / points as f32).distance(camera_m.into());
-            segment
-        })
+        .filter(|(_, points)| *points >= config.object_min_segment_points)
+        .map(|(segment, _)| segment)
         .collect();
     // Deterministic order: the map's iteration order is not.
     segments.sort_by(|a, b| {
@@ -469,10 +469,9 @@ mod tests {
             "{b:?}"
         );
         assert_eq!(nearest_colour_name(o.mean_color()), "red");
-        // Seen from 2.5 m horizontally and ~1.05 m above the box centre.
-        let expected = (2.5f32.powi(2) + 1.05f32.powi(2)).sqrt();
+        // The eyes stand 2.5 m from the box centre, 2.25 m from its nearest face.
         assert!(
-            (o.closest_view_m - expected).abs() < 0.35,
+            (o.closest_view_m - 2.25).abs() < 0.12,
             "{}",
             o.closest_view_m
         );

@@ -64,10 +64,14 @@ impl Heuristic {
         };
 
         // 1. Verify the evidence from close by, nearest first; an object already walked to is
-        //    as close as the agent gets.
+        //    as close as the agent gets, so it is not chosen again.
         let mut unverified: Vec<&&ObjectNode> = evidence
             .iter()
-            .filter(|o| !self.verified(o, scope) && space.room_of(&o.id).is_some())
+            .filter(|o| {
+                !self.verified(o)
+                    && !visited.contains(o.id.as_str())
+                    && space.room_of(&o.id).is_some()
+            })
             .collect();
         unverified.sort_by(|a, b| distance(a.centroid).total_cmp(&distance(b.centroid)));
         if let Some(object) = unverified.first() {

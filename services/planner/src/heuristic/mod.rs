@@ -9,12 +9,13 @@
 //! * Answer: the question is classified (counting, existence, location, colour, state,
 //!   identification) and answered from the graph's labels, counts, mean colours, support
 //!   geometry ("what is on …") and room types.
-//! * Confidence rises only once the objects the answer rests on were seen from close by
-//!   (`closest_view_m <= close_view_m`) or walked to; counting and "it is not there" also need
+//! * Confidence rises only once the objects the answer rests on were seen from close by: the
+//!   camera stood within `close_view_m` of them while they were in view (`closest_view_m`);
+//!   having chosen or walked to one is not enough. Counting and "it is not there" also need
 //!   the named room found with no frontier opening onto it (the whole house when no room is
 //!   named). State (on/off, open/closed) is not in the scene graph, so state questions stay
 //!   unconfident: the baseline walks to the object but cannot read its state.
-//! * Action, room first: the nearest evidence object not yet verified; else an unvisited
+//! * Action, room first: the nearest evidence object neither verified nor walked to; else an unvisited
 //!   frontier, those opening onto the named room first, then those whose linked objects relate
 //!   most to the question; else the most related unvisited object.
 //!
@@ -50,10 +51,10 @@ impl Heuristic {
         Self { config }
     }
 
-    /// Seen from close by, or walked to already (as close as the agent gets).
-    fn verified(&self, object: &ObjectNode, scope: &Scope<'_>) -> bool {
-        (object.closest_view_m > 0.0 && object.closest_view_m <= self.config.close_view_m)
-            || scope.visited.contains(object.id.as_str())
+    /// Seen with the camera standing within `close_view_m` of it (0 is a graph that does not
+    /// say).
+    fn verified(&self, object: &ObjectNode) -> bool {
+        object.closest_view_m > 0.0 && object.closest_view_m <= self.config.close_view_m
     }
 
     /// The reply, as the JSON a model would send; the caller validates it like any reply.
@@ -90,8 +91,8 @@ impl Heuristic {
 
         // Without a graph nothing counts as explored.
         let explored = request.scene_graph.is_some() && scope.explored(graph);
-        let all_verified = !conclusion.evidence.is_empty()
-            && conclusion.evidence.iter().all(|o| self.verified(o, &scope));
+        let all_verified =
+            !conclusion.evidence.is_empty() && conclusion.evidence.iter().all(|o| self.verified(o));
         let (confidence, reason) = self.confidence(&conclusion, explored, all_verified);
         let is_confident = confidence >= self.config.verified_confidence;
 

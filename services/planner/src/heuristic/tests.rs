@@ -233,8 +233,8 @@ fn absence_is_confident_once_the_named_room_has_no_frontier() {
 }
 
 #[test]
-fn an_object_walked_to_counts_as_seen_and_is_not_chosen_again() {
-    let graph = house();
+fn walking_to_an_object_does_not_verify_it_only_a_close_view_does() {
+    let mut graph = house();
     let question = "Is there a tv in the living room?";
     let (answer, confidence, step) = ask(&graph, question, &["Yes", "No"], vec![]);
     assert_eq!((answer.as_str(), confidence < 0.9), ("A", true));
@@ -249,10 +249,19 @@ fn an_object_walked_to_counts_as_seen_and_is_not_chosen_again() {
         }),
         ..Default::default()
     };
-    let (answer, confidence, step) = ask(&graph, question, &["Yes", "No"], vec![walked]);
+    // Chosen and walked to, but never seen from close by (no path, or the walk was cut).
+    let (answer, confidence, step) = ask(&graph, question, &["Yes", "No"], vec![walked.clone()]);
     assert_eq!(answer, "A");
-    assert!(confidence >= 0.9, "{confidence}");
+    assert!(confidence < 0.9, "{confidence}");
     assert_ne!(step["object_id"], "object_1", "{step}");
+    let tv = graph
+        .objects
+        .iter_mut()
+        .find(|o| o.id == "object_1")
+        .unwrap();
+    tv.closest_view_m = 1.2;
+    let (_, confidence, _) = ask(&graph, question, &["Yes", "No"], vec![walked]);
+    assert!(confidence >= 0.9, "{confidence}");
 }
 
 #[test]
