@@ -190,10 +190,10 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
 /// generated questions, what it asks). The question is regenerated and its own answer key
 /// checked, so a change to the generator shows up as a mismatch of the named question.
 const EASY_QUESTIONS: [(u64, usize, &str); 4] = [
-    (0, 8, "What color is the coffee table?"),
-    (2, 6, "How many windows are there in the office?"),
-    (1, 5, "Is there an oven in the kitchen?"),
-    (1, 8, "Where is the mirror?"),
+    (2, 9, "What color is the office chair in the office?"),
+    (3, 5, "How many plants are there in the living room?"),
+    (2, 5, "Is there a monitor in the office?"),
+    (0, 3, "Where is the bottle?"),
 ];
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
