@@ -186,12 +186,13 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
 }
 
 /// Generated questions the heuristic baseline answers right and confidently within a few
-/// steps, one per category it can read from the graph: (house seed, index among the house's
-/// generated questions, what it asks). The question is regenerated and its own answer key
-/// checked, so a change to the generator shows up as a mismatch of the named question.
-const EASY_QUESTIONS: [(u64, usize, &str); 4] = [
+/// steps, one per category it reads from the graph with a close view: (house seed, index
+/// among the house's generated questions, what it asks). Counts are left out: they offer
+/// "None", so the baseline must see the whole room, and it mostly reaches T_max first. The
+/// question is regenerated and its own answer key checked, so a change to the generator shows
+/// up as a mismatch of the named question.
+const EASY_QUESTIONS: [(u64, usize, &str); 3] = [
     (2, 9, "What color is the office chair in the office?"),
-    (3, 5, "How many plants are there in the living room?"),
     (2, 5, "Is there a monitor in the office?"),
     (0, 3, "Where is the bottle?"),
 ];
