@@ -1,6 +1,6 @@
 //! `grapheqa eval`: run a benchmark (resumable, shardable), merge shards, report the tables.
 
-use std::{io::Write as _, path::PathBuf, process::ExitCode, time::Duration};
+use std::{collections::HashSet, io::Write as _, path::PathBuf, process::ExitCode, time::Duration};
 
 use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
@@ -132,10 +132,18 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
                 .filter(|l| l.planner == report::PRIOR_PLANNER)
                 .cloned()
                 .collect();
+            // The chart sets the prior's bars beside the planners', on the same questions.
+            let mut charted = lines.clone();
             if let Some(prior) = prior {
                 let path = prior.join("episodes.jsonl");
                 let (more, _) = results::read_lines(&path)?;
                 anyhow::ensure!(!more.is_empty(), "--prior {}: no episodes", path.display());
+                let asked: HashSet<&str> = lines.iter().map(|l| l.id.as_str()).collect();
+                charted.extend(
+                    more.iter()
+                        .filter(|p| asked.contains(p.id.as_str()))
+                        .cloned(),
+                );
                 prior_lines.extend(more);
             }
             let markdown = report::markdown(&lines, &prior_lines);
@@ -150,7 +158,7 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
             std::fs::write(dir.join("report.csv"), report::csv(&lines))?;
             std::fs::write(
                 dir.join("success_by_category.png"),
-                charts::success_by_category(&lines)?,
+                charts::success_by_category(&charted)?,
             )?;
             std::fs::write(
                 dir.join("steps_histogram.png"),
