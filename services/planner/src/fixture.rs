@@ -167,6 +167,23 @@ pub fn small_house() -> SceneGraph {
     small_house_seen_from(1.0)
 }
 
+/// [`small_house`] with one frontier (`frontier_0`, linked to `object_0`), so a reply may take
+/// either kind of step: what the model-backend tests ask about.
+pub fn small_house_with_frontier() -> SceneGraph {
+    let mut graph = small_house();
+    graph.frontiers = vec![FrontierNode {
+        id: "frontier_0".into(),
+        object_ids: vec!["object_0".into()],
+        ..Default::default()
+    }];
+    graph
+}
+
+/// The options of the model-backend tests' counting question.
+pub fn count_choices() -> Vec<String> {
+    ["2", "3", "4", "5"].map(String::from).to_vec()
+}
+
 /// A ten-room house with 110 objects, 20 regions and 6 frontiers: the scale of an HM3D episode
 /// midway through exploration, for prompt-size measurements.
 pub fn large_house() -> SceneGraph {

@@ -23,8 +23,7 @@ use grapheqa_planner::{
     schema::{ActionSpace, plan_schema},
 };
 use grapheqa_proto::v1::{
-    EncodedImage, FrontierNode, LabelRoomsRequest, PlanRequest, RoomObjects, SceneGraph,
-    planner_step::Step,
+    EncodedImage, LabelRoomsRequest, PlanRequest, RoomObjects, planner_step::Step,
 };
 use grapheqa_tests::vlm::{Canned, MockVlm, chat};
 use serde_json::{Value, json};
@@ -58,25 +57,11 @@ fn planner(config: &PlannerConfig) -> Planner {
     .unwrap()
 }
 
-fn graph() -> SceneGraph {
-    let mut graph = fixture::small_house();
-    graph.frontiers = vec![FrontierNode {
-        id: "frontier_0".into(),
-        object_ids: vec!["object_0".into()],
-        ..Default::default()
-    }];
-    graph
-}
-
-fn choices() -> Vec<String> {
-    ["2", "3", "4", "5"].map(String::from).to_vec()
-}
-
 fn request() -> PlanRequest {
     PlanRequest {
         question: "How many chairs are in the dining room?".into(),
-        choices: choices(),
-        scene_graph: Some(graph()),
+        choices: fixture::count_choices(),
+        scene_graph: Some(fixture::small_house_with_frontier()),
         images: vec![
             EncodedImage {
                 mime_type: "image/png".into(),
@@ -110,7 +95,7 @@ fn reply_to(room: &str, object: &str) -> String {
 }
 
 fn chair() -> (String, String) {
-    let chair = graph()
+    let chair = fixture::small_house_with_frontier()
         .objects
         .into_iter()
         .find(|o| o.label == "chair")
@@ -140,7 +125,11 @@ async fn the_request_carries_schema_images_and_key() {
     assert_eq!(format["type"], "json_schema");
     assert_eq!(format["json_schema"]["name"], "plan");
     assert_eq!(format["json_schema"]["strict"], true);
-    let space = ActionSpace::new(&graph(), &choices()).unwrap();
+    let space = ActionSpace::new(
+        &fixture::small_house_with_frontier(),
+        &fixture::count_choices(),
+    )
+    .unwrap();
     // OpenAI's strict subset: the schema without `maxLength`.
     assert_eq!(
         format["json_schema"]["schema"],

@@ -14,24 +14,10 @@ use grapheqa_planner::{
     BackendError, PlanError, Planner, PlannerConfig, ResponseFormat, fixture,
     schema::{ActionSpace, MAX_EXPLANATION_CHARS, plan_schema},
 };
-use grapheqa_proto::v1::{EncodedImage, FrontierNode, PlanRequest, SceneGraph};
+use grapheqa_proto::v1::{EncodedImage, PlanRequest};
 use grapheqa_runtime::ServiceConfig as _;
 use grapheqa_tests::vlm::{Canned, MockVlm, chat};
 use serde_json::{Value, json};
-
-fn graph() -> SceneGraph {
-    let mut graph = fixture::small_house();
-    graph.frontiers = vec![FrontierNode {
-        id: "frontier_0".into(),
-        object_ids: vec!["object_0".into()],
-        ..Default::default()
-    }];
-    graph
-}
-
-fn choices() -> Vec<String> {
-    ["2", "3", "4", "5"].map(String::from).to_vec()
-}
 
 fn image() -> EncodedImage {
     EncodedImage {
@@ -45,8 +31,8 @@ fn image() -> EncodedImage {
 fn request(images: Vec<EncodedImage>) -> PlanRequest {
     PlanRequest {
         question: "How many chairs are in the dining room?".into(),
-        choices: choices(),
-        scene_graph: Some(graph()),
+        choices: fixture::count_choices(),
+        scene_graph: Some(fixture::small_house_with_frontier()),
         images,
         ..Default::default()
     }
@@ -95,7 +81,11 @@ async fn sent(format: ResponseFormat, strict: bool) -> Value {
 }
 
 fn plan_schema_value() -> Value {
-    let space = ActionSpace::new(&graph(), &choices()).unwrap();
+    let space = ActionSpace::new(
+        &fixture::small_house_with_frontier(),
+        &fixture::count_choices(),
+    )
+    .unwrap();
     serde_json::to_value(plan_schema(&space, 1000)).unwrap()
 }
 
