@@ -17,19 +17,18 @@ use grapheqa_planner::PlannerConfig;
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
     v1::{
-        CloseEnvironmentSessionRequest, CloseEnvironmentSessionResponse, EnvironmentTarget,
-        ExecuteRequest, ExecuteResponse, LoopOverrides, Pose2D, ResetRequest, ResetResponse,
-        RunEpisodeRequest, RunEpisodeResponse, SceneSpec,
+        CloseEnvironmentSessionRequest, CloseEnvironmentSessionResponse, ExecuteRequest,
+        ExecuteResponse, LoopOverrides, Pose2D, ResetRequest, ResetResponse, RunEpisodeRequest,
+        RunEpisodeResponse,
         environment_service_client::EnvironmentServiceClient,
         environment_service_server::{EnvironmentService, EnvironmentServiceServer},
         orchestrator_service_client::OrchestratorServiceClient,
         run_episode_response::Event,
-        scene_spec,
     },
 };
 use grapheqa_runtime::ServiceSet;
 use grapheqa_sim::{Census, House, HouseConfig, QuestionConfig, generate_questions};
-use grapheqa_tests::{MockVlm, Stack, TestServer, vlm::Canned};
+use grapheqa_tests::{MockVlm, Stack, TestServer, requests, vlm::Canned};
 use tonic::{Request, Response, Status, codegen::BoxStream, transport::Channel};
 
 /// Every service on its own port; the orchestrator records under `record_dir`.
@@ -52,21 +51,12 @@ async fn start_stack_with(
 
 fn episode(question: &str, choices: &[String], seed: u64, answer: &str) -> RunEpisodeRequest {
     RunEpisodeRequest {
-        question: question.into(),
-        choices: choices.to_vec(),
-        environment: Some(EnvironmentTarget {
-            scene: Some(SceneSpec {
-                scene: Some(scene_spec::Scene::HouseSeed(seed)),
-                floor: 0,
-            }),
-            ..Default::default()
-        }),
         overrides: Some(LoopOverrides {
             max_steps: Some(8),
             ..Default::default()
         }),
         answer_key: answer.into(),
-        episode_id: String::new(),
+        ..requests::episode_in_house(question, choices.to_vec(), seed)
     }
 }
 

@@ -24,10 +24,9 @@ use grapheqa_proto::v1::{
 };
 use grapheqa_runtime::ServiceSet;
 use grapheqa_sim::{CameraConfig, SimConfig, SimGrpc};
-use grapheqa_tests::{TestServer, frames};
+use grapheqa_tests::{TestServer, frames, requests};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use tokio_stream::StreamExt as _;
 use tonic::transport::Channel;
 
 /// Requests per service; `GRAPHEQA_FUZZ_CASES` raises it for a longer run by hand.
@@ -155,14 +154,10 @@ async fn integrate(
     client: &mut MappingServiceClient<Channel>,
     request: IntegrateRequest,
 ) -> Result<(), tonic::Status> {
-    let mut acks = client
-        .integrate(tokio_stream::iter([request]))
-        .await?
-        .into_inner();
-    while let Some(ack) = acks.next().await {
-        ack?;
-    }
-    Ok(())
+    requests::integrate(client, vec![request])
+        .await
+        .1
+        .map_or(Ok(()), Err)
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

@@ -16,16 +16,16 @@ use grapheqa_cli::stack::StackConfig;
 use grapheqa_mapping::{MappingConfig, MappingGrpc};
 use grapheqa_memory::{MemoryConfig, MemoryGrpc};
 use grapheqa_proto::v1::{
-    AddFramesRequest, CloseEnvironmentSessionRequest, EnvironmentTarget, ExecuteRequest,
-    GetOccupancyRequest, IntegrateRequest, ListMapSessionsRequest, ListMemorySessionsRequest,
-    LoopOverrides, Pose2D, RenderTopDownRequest, ResetRequest, RunEpisodeRequest, SceneSpec,
-    SensorFrame, environment_service_client::EnvironmentServiceClient,
+    AddFramesRequest, CloseEnvironmentSessionRequest, ExecuteRequest, GetOccupancyRequest,
+    IntegrateRequest, ListMapSessionsRequest, ListMemorySessionsRequest, LoopOverrides, Pose2D,
+    RenderTopDownRequest, ResetRequest, RunEpisodeRequest, SceneSpec, SensorFrame,
+    environment_service_client::EnvironmentServiceClient,
     mapping_service_client::MappingServiceClient, memory_service_client::MemoryServiceClient,
     run_episode_response::Event, scene_spec,
 };
 use grapheqa_runtime::ServiceSet;
 use grapheqa_sim::{CameraConfig, SimConfig, SimGrpc};
-use grapheqa_tests::{Stack, TestServer, frames};
+use grapheqa_tests::{Stack, TestServer, frames, requests};
 use tokio_stream::StreamExt as _;
 use tonic::Code;
 use tonic_health::pb::{
@@ -129,14 +129,10 @@ async fn integrate_one(
         session_id: session_id.into(),
         frame: Some(frame),
     };
-    let mut acks = client
-        .integrate(tokio_stream::iter([request]))
-        .await?
-        .into_inner();
-    while let Some(ack) = acks.next().await {
-        ack?;
-    }
-    Ok(())
+    requests::integrate(client, vec![request])
+        .await
+        .1
+        .map_or(Ok(()), Err)
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -302,20 +298,11 @@ fn cancelled_episodes() -> u64 {
 
 fn short_episode(seed: u64) -> RunEpisodeRequest {
     RunEpisodeRequest {
-        question: "Is there a kettle?".into(),
-        choices: vec!["yes".into(), "no".into()],
-        environment: Some(EnvironmentTarget {
-            scene: Some(SceneSpec {
-                scene: Some(scene_spec::Scene::HouseSeed(seed)),
-                floor: 0,
-            }),
-            ..Default::default()
-        }),
         overrides: Some(LoopOverrides {
             max_steps: Some(2),
             ..Default::default()
         }),
-        ..Default::default()
+        ..requests::episode_in_house("Is there a kettle?", vec!["yes".into(), "no".into()], seed)
     }
 }
 

@@ -12,7 +12,7 @@ use grapheqa_proto::v1::{
     plan_path_request::Target,
 };
 use grapheqa_runtime::ServiceSet;
-use grapheqa_tests::{TestServer, frames};
+use grapheqa_tests::{TestServer, frames, requests::integrate};
 use tonic::{Code, transport::Channel};
 
 async fn start() -> (TestServer, MappingServiceClient<Channel>) {
@@ -34,25 +34,6 @@ fn requests(session_id: &str, frames: &[SensorFrame]) -> Vec<IntegrateRequest> {
             frame: Some(frame.clone()),
         })
         .collect()
-}
-
-/// Streams `requests` and collects the acks, or the status that ended the stream.
-async fn integrate(
-    client: &mut MappingServiceClient<Channel>,
-    requests: Vec<IntegrateRequest>,
-) -> (Vec<IntegrateResponse>, Option<tonic::Status>) {
-    let mut acks = Vec::new();
-    let mut stream = match client.integrate(tokio_stream::iter(requests)).await {
-        Ok(response) => response.into_inner(),
-        Err(status) => return (acks, Some(status)),
-    };
-    loop {
-        match stream.message().await {
-            Ok(Some(ack)) => acks.push(ack),
-            Ok(None) => return (acks, None),
-            Err(status) => return (acks, Some(status)),
-        }
-    }
 }
 
 async fn occupancy(

@@ -14,17 +14,16 @@ use std::{path::Path, time::Duration};
 use grapheqa_cli::stack::StackConfig;
 use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
 use grapheqa_proto::v1::{
-    EnvironmentTarget, ListEpisodesRequest, ListMapSessionsRequest, ListMemorySessionsRequest,
-    LoopOverrides, RunEpisodeRequest, SceneSpec, mapping_service_client::MappingServiceClient,
+    ListEpisodesRequest, ListMapSessionsRequest, ListMemorySessionsRequest, LoopOverrides,
+    RunEpisodeRequest, mapping_service_client::MappingServiceClient,
     memory_service_client::MemoryServiceClient,
     orchestrator_service_client::OrchestratorServiceClient, run_episode_response::Event,
-    scene_spec,
 };
 use grapheqa_runtime::{
     ServerConfig, ServiceSet,
     security::{ClientSecurity, ServerAuth, ServerTls, authorize},
 };
-use grapheqa_tests::{Stack, TestServer};
+use grapheqa_tests::{Stack, TestServer, requests};
 use rcgen::{BasicConstraints, CertificateParams, CertifiedIssuer, IsCa, KeyPair};
 use tonic::Code;
 use tonic_health::pb::{HealthCheckRequest, health_client::HealthClient};
@@ -107,17 +106,7 @@ fn with_token<T>(message: T, token: &str) -> tonic::Request<T> {
 }
 
 fn episode_request() -> RunEpisodeRequest {
-    RunEpisodeRequest {
-        question: "Is there a kettle?".into(),
-        environment: Some(EnvironmentTarget {
-            scene: Some(SceneSpec {
-                scene: Some(scene_spec::Scene::HouseSeed(1)),
-                floor: 0,
-            }),
-            ..Default::default()
-        }),
-        ..Default::default()
-    }
+    requests::episode_in_house("Is there a kettle?", vec![], 1)
 }
 
 #[tokio::test]

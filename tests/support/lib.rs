@@ -4,6 +4,7 @@
 //! the sensor [`frames`] they are fed.
 
 pub mod frames;
+pub mod requests;
 mod server;
 mod stack;
 pub mod vlm;
