@@ -262,8 +262,9 @@ def test_hm3d_annotations_become_instance_ids_and_labels():
 def test_hm_eqa_start_pose_csv(tmp_path):
     path = tmp_path / "scene_init_poses.csv"
     path.write_text("scene_floor,init_x,init_y,init_z,init_angle\n00797-99ML7CGPqsQ_0,1.5,0.1,-2.0,1.0\n")
-    poses = habitat.read_start_poses(path)
-    assert poses["00797-99ML7CGPqsQ_0"] == Pose2D(1.5, 2.0, habitat.wrap_angle(1.0 + math.pi / 2))
+    start = habitat.read_start_poses(path)["00797-99ML7CGPqsQ_0"]
+    assert start.position == (1.5, 0.1, -2.0)
+    assert start.base_pose == Pose2D(1.5, 2.0, habitat.wrap_angle(1.0 + math.pi / 2))
     path.write_text("scene_floor,init_x,init_y,init_z,init_angle\nx_0,1,2,nan,0\n")
     with pytest.raises(ValueError, match="line 2"):
         habitat.read_start_poses(path)
@@ -354,14 +355,17 @@ def test_served_requests_are_validated(walker):
 
 
 class HabitatCorridor:
-    """A test environment that refuses poses with the Habitat bridge's own check: navigable
-    where Habitat's x (ours too) is within [0, 10]."""
+    """A test environment that refuses poses with the Habitat bridge's own step check: a
+    corridor where Habitat's x (ours too) is within [0, 10]."""
 
     def reset(self, spec):
         yield small_frame()
 
     def execute(self, poses):
-        habitat.check_navigable(poses, 0.0, lambda position: 0.0 <= position[0] <= 10.0)
+        def corridor(a, b):
+            return np.array([min(max(b[0], 0.0), 10.0), a[1], b[2]]) if np.isfinite(b).all() else a
+
+        habitat.walk([0.0, 0.0, 0.0], poses, corridor)
         for p in poses:
             yield small_frame(p)
 
@@ -380,7 +384,7 @@ def refusal(error: grpc.RpcError) -> error_details_pb2.ErrorInfo:
 @pytest.mark.parametrize(
     "poses, index, words",
     [
-        ([geometry_pb2.Pose2D(x=1.0), geometry_pb2.Pose2D(x=4.0), geometry_pb2.Pose2D(x=12.0)], 2, "not navigable"),
+        ([geometry_pb2.Pose2D(x=1.0), geometry_pb2.Pose2D(x=4.0), geometry_pb2.Pose2D(x=12.0)], 2, "leaves the navmesh"),
         ([geometry_pb2.Pose2D(x=1.0), geometry_pb2.Pose2D(x=math.inf)], 1, "not finite"),
     ],
 )
