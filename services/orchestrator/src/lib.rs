@@ -10,13 +10,14 @@
 //! Modules: `upstream` (the gRPC clients of the other services), `episode` (the loop, one
 //! module per stage: sense, graph, recall, decide, act, finish), `record` (the episode
 //! directory, written atomically), `registry` (running and finished episodes for
-//! `GetEpisode`/`ListEpisodes`), `variant` (the paper's baselines and ablations as loop
-//! options).
+//! `GetEpisode`/`ListEpisodes`), `retention` (the oldest records deleted beyond a budget),
+//! `variant` (the paper's baselines and ablations as loop options).
 
 mod episode;
 mod orchestrator;
 mod record;
 mod registry;
+mod retention;
 pub mod server;
 mod upstream;
 mod variant;
@@ -25,6 +26,7 @@ pub use episode::{Episode, EpisodeError, EventSink, Services, Stage};
 pub use orchestrator::{Orchestrator, RunError};
 pub use record::RecordWriter;
 pub use registry::Registry;
+pub use retention::RecordRetention;
 pub use upstream::UrlError;
 
 use std::path::PathBuf;
@@ -49,6 +51,8 @@ pub struct OrchestratorConfig {
     pub deadlines: Deadlines,
     /// Directory that receives one sub-directory per episode.
     pub record_dir: PathBuf,
+    /// `[orchestrator.record_retention]`: the oldest finished records are deleted beyond this.
+    pub record_retention: RecordRetention,
     /// Episodes allowed to run at once; more get `RESOURCE_EXHAUSTED`.
     pub max_running_episodes: usize,
     /// Finished episodes kept in memory for `GetEpisode`/`ListEpisodes` (their directories stay).
@@ -126,6 +130,7 @@ impl Default for OrchestratorConfig {
             },
             client: ClientSecurity::default(),
             record_dir: PathBuf::from("episodes"),
+            record_retention: RecordRetention::default(),
             max_running_episodes: 16,
             max_kept_episodes: 1000,
         }

@@ -2,6 +2,7 @@
 //! an episode to its end (finished, failed or cancelled) and always frees its sessions.
 
 use std::{
+    path::PathBuf,
     sync::{
         Arc,
         atomic::{AtomicU64, Ordering},
@@ -21,6 +22,7 @@ use crate::{
     episode::{Episode, EventSink, Services},
     record::RecordWriter,
     registry::{Registry, check_episode_id},
+    retention::{self, RecordRetention},
     upstream::{Upstream, UrlError},
     variant::requested_variant,
 };
@@ -210,6 +212,7 @@ impl Orchestrator {
             sink.clone(),
         );
         let registry = Arc::clone(&self.registry);
+        let (root, retention) = (self.config.record_dir.clone(), self.config.record_retention);
         // The episode's span is a child of the RunEpisode request's, so every call it makes
         // belongs to the client's trace and every log line names the episode.
         let span = tracing::info_span!("episode", episode_id = %id);
@@ -260,8 +263,11 @@ impl Orchestrator {
                 Ok(json) => record.write("result.json", &json).await,
                 Err(error) => Err(std::io::Error::other(error)),
             };
-            if let Err(error) = written.and(record.finish().await.map(|_| ())) {
-                tracing::warn!(episode = %episode.id, %error, "cannot complete the episode record");
+            match written.and(record.finish().await) {
+                Ok(finished) => prune_records(root, retention, finished).await,
+                Err(error) => {
+                    tracing::warn!(episode = %episode.id, %error, "cannot complete the episode record");
+                }
             }
             metrics::record(state, &result);
             registry.end(&episode.id, state, result);
@@ -271,6 +277,21 @@ impl Orchestrator {
         };
         tokio::spawn(episode_task.instrument(span));
         Ok((id, events))
+    }
+}
+
+/// Applies the record retention after `finished` was written, off the async threads.
+async fn prune_records(root: PathBuf, retention: RecordRetention, finished: PathBuf) {
+    let pruned =
+        tokio::task::spawn_blocking(move || retention::prune(&root, &retention, &finished)).await;
+    match pruned {
+        Ok(Ok(deleted)) => {
+            for path in deleted {
+                tracing::info!(record = %path.display(), "old episode record deleted (record_retention)");
+            }
+        }
+        Ok(Err(error)) => tracing::warn!(%error, "cannot apply record_retention"),
+        Err(error) => tracing::warn!(%error, "record_retention worker failed"),
     }
 }
 
@@ -434,6 +455,36 @@ mod tests {
         assert_eq!((result.answer.as_str(), result.planning_steps), ("A", 1));
         assert_eq!(result.success, Some(false));
         assert_eq!(log.lock().unwrap().executed, [5]);
+    }
+
+    #[tokio::test]
+    async fn finished_records_beyond_the_retention_are_deleted_oldest_first() {
+        let records = tempfile::tempdir().unwrap();
+        let down = || Err(ServiceError::new(ErrorCode::Unavailable, "planner down"));
+        let (services, _) = fakes::services(fakes::house(), vec![down(), down(), down()], None);
+        let config = OrchestratorConfig {
+            record_dir: records.path().to_owned(),
+            record_retention: RecordRetention {
+                max_episodes: 2,
+                max_bytes: 0,
+            },
+            ..OrchestratorConfig::default()
+        };
+        let orchestrator = Orchestrator::with_services(config, services);
+        for id in ["ep-1", "ep-2", "ep-3"] {
+            let mut request = valid();
+            request.episode_id = id.into();
+            let (_, mut events) = orchestrator.run_episode(request).await.unwrap();
+            while events.recv().await.is_some() {}
+        }
+        let mut kept: Vec<_> = std::fs::read_dir(records.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .collect();
+        kept.sort();
+        assert_eq!(kept, ["ep-2", "ep-3"]);
+        // The registry still answers for the deleted one.
+        assert!(orchestrator.registry().get("ep-1").is_some());
     }
 
     #[tokio::test]
