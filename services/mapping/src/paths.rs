@@ -34,6 +34,9 @@ pub struct PlannedPath {
 #[derive(Debug, Clone, PartialEq)]
 pub enum PathOutcome {
     Found(PlannedPath),
+    /// A point target that is not navigable (occupied, unknown): the path ends where it is in
+    /// view, so the caller knows it did not get there.
+    InView(PlannedPath),
     /// The target is known but no navigable path reaches it.
     Unreachable,
 }
@@ -212,7 +215,7 @@ mod tests {
     fn found(outcome: PathOutcome) -> PlannedPath {
         match outcome {
             PathOutcome::Found(path) => path,
-            PathOutcome::Unreachable => panic!("no path"),
+            other => panic!("no path to the target: {other:?}"),
         }
     }
 
@@ -283,15 +286,16 @@ mod tests {
     }
 
     #[test]
-    fn an_object_is_approached_to_a_viewing_distance_with_line_of_sight() {
+    fn an_occupied_point_is_approached_to_a_viewing_distance_and_reported_as_such() {
         let mut session = session_east_of_cabinet();
         let config = MappingConfig::default();
         let cabinet = Vec3::new(2.9, 0.8, 0.45);
-        let path = found(
-            session
-                .plan_path(&PathTarget::Point(cabinet), &config)
-                .unwrap(),
-        );
+        let outcome = session
+            .plan_path(&PathTarget::Point(cabinet), &config)
+            .unwrap();
+        let PathOutcome::InView(path) = outcome else {
+            panic!("a point inside the cabinet is reported as {outcome:?}");
+        };
         assert_collision_free(&session, &path);
         assert_faces(&path, cabinet.truncate());
         let end = path.poses.last().unwrap().position_m;

@@ -274,16 +274,20 @@ impl Mapping for LocalMapping {
     async fn plan_path(&self, request: PlanPathRequest) -> Result<PlanPathResponse, ServiceError> {
         let target = path_target(&request)?;
         self.with_session(request.session_id, move |session, config| {
-            Ok(match session.plan_path(&target, config)? {
-                PathOutcome::Found(path) => PlanPathResponse {
-                    status: PathStatus::Found.into(),
-                    poses: path.poses.into_iter().map(pose2d).collect(),
-                    length_m: f64::from(path.length_m),
-                },
-                PathOutcome::Unreachable => PlanPathResponse {
-                    status: PathStatus::Unreachable.into(),
-                    ..PlanPathResponse::default()
-                },
+            let (status, path) = match session.plan_path(&target, config)? {
+                PathOutcome::Found(path) => (PathStatus::Found, path),
+                PathOutcome::InView(path) => (PathStatus::InView, path),
+                PathOutcome::Unreachable => {
+                    return Ok(PlanPathResponse {
+                        status: PathStatus::Unreachable.into(),
+                        ..PlanPathResponse::default()
+                    });
+                }
+            };
+            Ok(PlanPathResponse {
+                status: status.into(),
+                poses: path.poses.into_iter().map(pose2d).collect(),
+                length_m: f64::from(path.length_m),
             })
         })
         .await

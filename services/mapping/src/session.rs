@@ -347,6 +347,7 @@ impl MapSession {
         target: &PathTarget,
         config: &MappingConfig,
     ) -> Result<PathOutcome, MapError> {
+        let mut only_in_view = false;
         let goal = match target {
             PathTarget::Node(id) => self.goal_for_node(id, config)?,
             PathTarget::Point(point) => {
@@ -359,22 +360,25 @@ impl MapSession {
                 let point_m = Vec2::new(point.x, point.y);
                 match self.occupancy.cell_at(point_m) {
                     Some(cell) if self.occupancy.is_navigable(cell) => Goal::Reach(point_m),
-                    _ => Goal::View {
-                        target_m: point_m,
-                        clear_radius_m: config.paths.point_target_radius_m,
-                    },
+                    _ => {
+                        only_in_view = true;
+                        Goal::View {
+                            target_m: point_m,
+                            clear_radius_m: config.paths.point_target_radius_m,
+                        }
+                    }
                 }
             }
         };
         let Some(agent) = self.agent_pose() else {
             return Ok(PathOutcome::Unreachable);
         };
-        Ok(paths::plan_path(
-            &self.occupancy,
-            agent.position_m,
-            &goal,
-            &config.paths,
-        ))
+        Ok(
+            match paths::plan_path(&self.occupancy, agent.position_m, &goal, &config.paths) {
+                PathOutcome::Found(path) if only_in_view => PathOutcome::InView(path),
+                outcome => outcome,
+            },
+        )
     }
 }
 

@@ -22,6 +22,7 @@ class PathStatus(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
     PATH_STATUS_UNSPECIFIED: _ClassVar[PathStatus]
     PATH_STATUS_FOUND: _ClassVar[PathStatus]
     PATH_STATUS_UNREACHABLE: _ClassVar[PathStatus]
+    PATH_STATUS_IN_VIEW: _ClassVar[PathStatus]
 CELL_STATE_UNSPECIFIED: CellState
 CELL_STATE_UNEXPLORED: CellState
 CELL_STATE_FREE: CellState
@@ -29,6 +30,7 @@ CELL_STATE_OCCUPIED: CellState
 PATH_STATUS_UNSPECIFIED: PathStatus
 PATH_STATUS_FOUND: PathStatus
 PATH_STATUS_UNREACHABLE: PathStatus
+PATH_STATUS_IN_VIEW: PathStatus
 
 class IntegrateRequest(_message.Message):
     __slots__ = ("session_id", "frame")
