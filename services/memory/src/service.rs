@@ -52,6 +52,16 @@ impl LocalMemory {
     }
 }
 
+/// What a failed stream kept: the messages before the failing one stay applied (a stream is
+/// one trajectory, applied as it arrives), so the error says how many, for the caller to resume
+/// or start over.
+fn applied_before(position: u32, summary: &AddFramesResponse) -> String {
+    format!(
+        "the {position} messages before it were applied ({} frames kept), the rest of the stream was not read",
+        summary.kept
+    )
+}
+
 #[async_trait]
 impl Memory for LocalMemory {
     async fn add_frames(
@@ -68,8 +78,9 @@ impl Memory for LocalMemory {
                         ErrorCode::InvalidArgument,
                         format!(
                             "session_id: message {position} of the stream names {:?}, but the \
-                             stream started with {id:?}; one stream feeds one session",
-                            message.session_id
+                             stream started with {id:?}; one stream feeds one session; {}",
+                            message.session_id,
+                            applied_before(position, &summary)
                         ),
                     ));
                 }
@@ -91,7 +102,11 @@ impl Memory for LocalMemory {
                 })
                 .await
                 .map_err(|e| {
-                    let message = format!("message {position}: {}", e.message());
+                    let message = format!(
+                        "message {position}: {}; {}",
+                        e.message(),
+                        applied_before(position, &before)
+                    );
                     e.with_message(message)
                 })?;
             position += 1;
@@ -219,9 +234,18 @@ mod tests {
         let error = memory.add_frames(Box::pin(mixed)).await.unwrap_err();
         assert_eq!(error.code(), ErrorCode::InvalidArgument);
         assert!(
-            error.message().starts_with("session_id: message 1"),
+            error.message().starts_with("session_id: message 1")
+                && error.message().ends_with(
+                    "the 1 messages before it were applied (1 frames kept), the rest of the stream was not read"
+                ),
             "{error}"
         );
+        // The message before the failing one stays applied, as the error said.
+        let kept = memory
+            .top_k(top_k_request("a", "Where is the bed?"))
+            .await
+            .unwrap();
+        assert!(kept.current_view.is_some(), "{kept:?}");
         let error = memory
             .add_frames(Box::pin(tokio_stream::empty()))
             .await
