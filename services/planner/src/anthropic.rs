@@ -89,14 +89,18 @@ impl AnthropicClient {
                 }
             }
         }
+        let mut fields = json!({
+            "model": self.config.model,
+            "max_tokens": self.config.max_output_tokens,
+            "messages": messages,
+            "tool_choice": {"type": "tool", "name": conversation.schema_name},
+        });
+        // No system prompt when there is none (OpenEQA's judge sends none).
+        if !conversation.system.is_empty() {
+            fields["system"] = json!(conversation.system);
+        }
         MessagesBody {
-            fields: json!({
-                "model": self.config.model,
-                "max_tokens": self.config.max_output_tokens,
-                "system": conversation.system,
-                "messages": messages,
-                "tool_choice": {"type": "tool", "name": conversation.schema_name},
-            }),
+            fields,
             tools: [ToolBody {
                 name: conversation.schema_name,
                 description: "Submit the reply. Its input is the whole structured reply.",

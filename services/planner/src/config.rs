@@ -36,6 +36,90 @@ pub struct PlannerConfig {
     pub http: HttpConfig,
     /// `[planner.heuristic]`: the rule-based baseline.
     pub heuristic: HeuristicConfig,
+    /// `[planner.judge]`: who grades open-vocabulary answers (`JudgeAnswer`), with which prompt.
+    pub judge: JudgeConfig,
+}
+
+/// Who grades open-vocabulary answers: a model configured apart from the planner's, so the
+/// model that answered does not mark its own answers.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct JudgeConfig {
+    /// `planner` (default): the planning backend's model (warned at startup: a model grading
+    /// its own answers), or the string-match baseline when the planner has no model;
+    /// `string_match`: the offline baseline (not LLM-Match); `openai` or `anthropic`: the model
+    /// of `[planner.judge.openai]` / `[planner.judge.anthropic]`.
+    pub backend: JudgeBackend,
+    /// OpenEQA's single-answer LLM-Match prompt (its `prompts/mmbench.txt`); with
+    /// `prompt_extra_answers_file`, replaces our `llm_match.txt` and judges as OpenEQA's
+    /// scorer prompts. Unset: our prompt, reported as "LLM-Match (our prompt)".
+    pub prompt_file: Option<PathBuf>,
+    /// OpenEQA's prompt for questions with further correct answers (`prompts/mmbench-extra.txt`).
+    pub prompt_extra_answers_file: Option<PathBuf>,
+    /// `[planner.judge.openai]`: the judge's OpenAI-compatible model (same keys as
+    /// `[planner.openai]`).
+    pub openai: OpenAiConfig,
+    /// `[planner.judge.anthropic]`: the judge's Anthropic model.
+    pub anthropic: AnthropicConfig,
+}
+
+/// The judge's backend.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JudgeBackend {
+    /// The planning backend's model (or the string-match baseline without one).
+    Planner,
+    /// The offline string-match baseline.
+    StringMatch,
+    /// `[planner.judge.openai]`.
+    Openai,
+    /// `[planner.judge.anthropic]`.
+    Anthropic,
+}
+
+impl Default for JudgeConfig {
+    fn default() -> Self {
+        Self {
+            backend: JudgeBackend::Planner,
+            prompt_file: None,
+            prompt_extra_answers_file: None,
+            openai: OpenAiConfig::default(),
+            anthropic: AnthropicConfig::default(),
+        }
+    }
+}
+
+impl PlannerConfig {
+    /// The model the planner plans with (`backend/model`), `None` without one.
+    fn planning_model(&self) -> Option<String> {
+        match self.backend {
+            BackendKind::Openai => Some(format!("openai/{}", self.openai.model)),
+            BackendKind::Anthropic => Some(format!("anthropic/{}", self.anthropic.model)),
+            BackendKind::Heuristic | BackendKind::Prior => None,
+        }
+    }
+
+    /// The model that grades open-vocabulary answers (`backend/model`), `None` for the
+    /// string-match baseline.
+    pub fn judge_model(&self) -> Option<String> {
+        match self.judge.backend {
+            JudgeBackend::Planner => self.planning_model(),
+            JudgeBackend::StringMatch => None,
+            JudgeBackend::Openai => Some(format!("openai/{}", self.judge.openai.model)),
+            JudgeBackend::Anthropic => Some(format!("anthropic/{}", self.judge.anthropic.model)),
+        }
+    }
+
+    /// The startup warning when the judge is the planning model itself.
+    pub fn judge_warning(&self) -> Option<String> {
+        let judge = self.judge_model()?;
+        (self.planning_model().as_ref() == Some(&judge)).then(|| {
+            format!(
+                "the judge of open-vocabulary answers is the planner's own model ({judge}): set \
+                 [planner.judge] backend and its model block to grade with another model"
+            )
+        })
+    }
 }
 
 /// The planning backend.
@@ -205,6 +289,7 @@ impl Default for PlannerConfig {
             anthropic: AnthropicConfig::default(),
             http: HttpConfig::default(),
             heuristic: HeuristicConfig::default(),
+            judge: JudgeConfig::default(),
         }
     }
 }
@@ -305,9 +390,18 @@ impl ServiceConfig for PlannerConfig {
         if self.room_label_cache_entries == 0 {
             return Err(invalid("room_label_cache_entries", "must be at least 1"));
         }
+        if self.judge.prompt_file.is_some() != self.judge.prompt_extra_answers_file.is_some() {
+            return Err(invalid(
+                "judge.prompt_file",
+                "give both prompt_file and prompt_extra_answers_file (OpenEQA's mmbench.txt and \
+                 mmbench-extra.txt), or neither",
+            ));
+        }
         for (key, url) in [
             ("openai.base_url", &self.openai.base_url),
             ("anthropic.base_url", &self.anthropic.base_url),
+            ("judge.openai.base_url", &self.judge.openai.base_url),
+            ("judge.anthropic.base_url", &self.judge.anthropic.base_url),
         ] {
             if !(url.starts_with("http://") || url.starts_with("https://")) {
                 return Err(invalid(

@@ -103,6 +103,8 @@ pub enum SetupError {
         path: String,
         source: std::io::Error,
     },
+    #[error("judge prompt {path}: {message}")]
+    JudgePrompt { path: String, message: String },
     #[error("environment variable {0} (the configured API key variable) is not set")]
     MissingApiKey(String),
     #[error("HTTP client: {0}")]

@@ -3,15 +3,21 @@
 //! against the reference answer(s) of the question; benchmarks map the mark to a percentage as
 //! (score − 1) / 4 × 100.
 //!
-//! A model backend reads the system prompt `prompts/llm_match.txt` and [`judge_user`], and its
-//! reply is read by [`parse_score`]. The offline heuristic backend has no model, so it answers
-//! with the [`string_match`] baseline instead: normalised string and token-overlap rules. That
-//! baseline is NOT LLM-Match and its marks are not comparable to published LLM-Match figures;
-//! its [`STRING_MATCH_MODEL`] name is recorded in the response's usage so results say so.
+//! The candidate is first cut as OpenEQA's scorer (`evaluate-predictions.py`) cuts it
+//! ([`openeqa_cut`]). By default a model reads our system prompt `prompts/llm_match.txt` and
+//! [`judge_user`] ([`JudgeRubric::OurPrompt`]); with `[planner.judge] prompt_file` and
+//! `prompt_extra_answers_file` (OpenEQA's `prompts/mmbench.txt` and `mmbench-extra.txt`) it
+//! reads OpenEQA's prompt instead, filled in as OpenEQA fills it ([`OpenEqaPrompt`]). Replies are
+//! read by [`parse_score`]. Without a model the judge is the [`string_match`] baseline:
+//! normalised string and token-overlap rules, NOT LLM-Match, its [`STRING_MATCH_MODEL`] name
+//! recorded in the response's usage so results say so.
 
-use std::{collections::HashMap, path::Path};
+use std::{
+    collections::HashMap,
+    path::{Path, PathBuf},
+};
 
-use grapheqa_proto::v1::JudgeAnswerRequest;
+use grapheqa_proto::v1::{JudgeAnswerRequest, JudgeRubric};
 use serde_json::{Value, json};
 
 use grapheqa_core::vocabulary::number_value;
@@ -31,15 +37,161 @@ pub const PROMPT_FILE: &str = "llm_match.txt";
 pub fn system_prompt(dir: Option<&Path>) -> Result<String, SetupError> {
     let text = match dir {
         None => include_str!("../../../prompts/llm_match.txt").to_owned(),
-        Some(dir) => {
-            let path = dir.join(PROMPT_FILE);
-            std::fs::read_to_string(&path).map_err(|source| SetupError::Prompt {
-                path: path.display().to_string(),
-                source,
-            })?
-        }
+        Some(dir) => read_prompt(&dir.join(PROMPT_FILE))?,
     };
     Ok(text.trim().to_owned())
+}
+
+fn read_prompt(path: &Path) -> Result<String, SetupError> {
+    std::fs::read_to_string(path).map_err(|source| SetupError::Prompt {
+        path: path.display().to_string(),
+        source,
+    })
+}
+
+/// The candidate as OpenEQA's scorer grades it: anything after the last full stop is dropped
+/// (when the answer has a full stop that is not its last character), so a trailing remark
+/// after the answer's sentence does not count.
+pub fn openeqa_cut(answer: &str) -> &str {
+    match answer.rfind('.') {
+        Some(end) if end + 1 < answer.len() => &answer[..=end],
+        _ => answer,
+    }
+}
+
+/// The placeholders OpenEQA's LLM-Match prompts are written with (Python `str.format` fields).
+const TEMPLATE_FIELDS: [&str; 4] = ["question", "answer", "prediction", "extra_answers"];
+
+/// One OpenEQA prompt file: its text, checked to hold only [`TEMPLATE_FIELDS`].
+#[derive(Debug, Clone, PartialEq)]
+struct Template {
+    path: PathBuf,
+    text: String,
+}
+
+impl Template {
+    fn load(path: &Path) -> Result<Self, SetupError> {
+        let template = Self {
+            path: path.to_owned(),
+            // OpenEQA's `load_prompt` strips the file.
+            text: read_prompt(path)?.trim().to_owned(),
+        };
+        template.fill(&HashMap::new()).map(|_| template)
+    }
+
+    /// The text with `{field}` replaced and `{{`/`}}` unescaped, as Python's `str.format`
+    /// does for plain fields; a field missing from `values` is left empty.
+    fn fill(&self, values: &HashMap<&str, String>) -> Result<String, SetupError> {
+        let bad = |message: String| SetupError::JudgePrompt {
+            path: self.path.display().to_string(),
+            message,
+        };
+        let mut out = String::with_capacity(self.text.len());
+        let mut rest = self.text.as_str();
+        while let Some(at) = rest.find(['{', '}']) {
+            out.push_str(&rest[..at]);
+            let tail = &rest[at..];
+            if let Some(after) = tail.strip_prefix("{{").or_else(|| tail.strip_prefix("}}")) {
+                out.push_str(&tail[..1]);
+                rest = after;
+            } else if let Some(field) = tail.strip_prefix('{') {
+                let close = field
+                    .find('}')
+                    .ok_or_else(|| bad(format!("an unclosed {{ at byte {at}")))?;
+                let name = &field[..close];
+                if !TEMPLATE_FIELDS.contains(&name) {
+                    return Err(bad(format!(
+                        "field {{{name}}} is none of {{question}}, {{answer}}, {{prediction}}, \
+                         {{extra_answers}}"
+                    )));
+                }
+                out.push_str(values.get(name).map_or("", String::as_str));
+                rest = &field[close + 1..];
+            } else {
+                return Err(bad(format!("a single }} at byte {at}")));
+            }
+        }
+        out.push_str(rest);
+        Ok(out)
+    }
+}
+
+/// OpenEQA's own LLM-Match prompts, as its scorer uses them: the single-answer file for a
+/// question without further answers, the extra-answers file for one with them, sent as the one
+/// user message with no system prompt.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OpenEqaPrompt {
+    single: Template,
+    extra: Template,
+}
+
+impl OpenEqaPrompt {
+    /// Loads `mmbench.txt` and `mmbench-extra.txt` (any names), refusing fields OpenEQA's
+    /// scorer does not fill.
+    pub fn load(single: &Path, extra: &Path) -> Result<Self, SetupError> {
+        Ok(Self {
+            single: Template::load(single)?,
+            extra: Template::load(extra)?,
+        })
+    }
+
+    /// The prompt for `request`, its candidate already cut ([`openeqa_cut`]); extra answers
+    /// are written as a Python list, as OpenEQA's `str.format` writes one.
+    pub fn user(&self, request: &JudgeAnswerRequest, candidate: &str) -> String {
+        let template = if request.extra_answers.is_empty() {
+            &self.single
+        } else {
+            &self.extra
+        };
+        let values = HashMap::from([
+            ("question", request.question.clone()),
+            ("answer", request.reference_answer.clone()),
+            ("prediction", candidate.to_owned()),
+            ("extra_answers", python_list(&request.extra_answers)),
+        ]);
+        // Both templates were filled once at load, so their fields are all known.
+        template.fill(&values).unwrap_or_default()
+    }
+}
+
+/// Python's `repr` of a list of strings (`['a', "it's"]`).
+fn python_list(items: &[String]) -> String {
+    let repr = |s: &String| {
+        let quote = if s.contains('\'') && !s.contains('"') {
+            '"'
+        } else {
+            '\''
+        };
+        let mut out = String::from(quote);
+        for c in s.chars() {
+            match c {
+                '\\' => out.push_str("\\\\"),
+                '\n' => out.push_str("\\n"),
+                '\r' => out.push_str("\\r"),
+                '\t' => out.push_str("\\t"),
+                c if c == quote => {
+                    out.push('\\');
+                    out.push(c);
+                }
+                c => out.push(c),
+            }
+        }
+        out.push(quote);
+        out
+    };
+    format!(
+        "[{}]",
+        items.iter().map(repr).collect::<Vec<_>>().join(", ")
+    )
+}
+
+/// The rubric's name in results, as the report shows it.
+pub fn rubric_name(rubric: JudgeRubric) -> &'static str {
+    match rubric {
+        JudgeRubric::OpenEqaPrompt => "LLM-Match (OpenEQA's prompt)",
+        JudgeRubric::StringMatch => "string match (not LLM-Match)",
+        JudgeRubric::OurPrompt | JudgeRubric::Unspecified => "LLM-Match (our prompt)",
+    }
 }
 
 /// Rejects a request the judge cannot grade, naming the field.
@@ -248,6 +400,36 @@ mod tests {
 
     fn mark(reference: &str, extra: &[&str], candidate: &str) -> u32 {
         string_match(&request(reference, extra, candidate)).score
+    }
+
+    #[test]
+    fn answers_are_cut_after_their_last_full_stop_as_openeqa_cuts_them() {
+        for (answer, cut) in [
+            ("A kettle. I checked twice", "A kettle."),
+            ("On the table.", "On the table."),
+            ("No full stop", "No full stop"),
+            ("3.5 m away", "3."),
+            ("Red. Blue. Green", "Red. Blue."),
+            ("", ""),
+            ("é. ü", "é."),
+        ] {
+            assert_eq!(openeqa_cut(answer), cut, "{answer:?}");
+        }
+    }
+
+    #[test]
+    fn extra_answers_are_written_as_a_python_list() {
+        let items = |v: &[&str]| v.iter().map(|s| (*s).to_owned()).collect::<Vec<_>>();
+        assert_eq!(python_list(&[]), "[]");
+        assert_eq!(python_list(&items(&["a", "it's"])), "['a', \"it's\"]");
+        assert_eq!(
+            python_list(&items(&["say \"hi\"", "x\\y"])),
+            "['say \"hi\"', 'x\\\\y']"
+        );
+        assert_eq!(
+            python_list(&items(&["both ' and \""])),
+            "['both \\' and \"']"
+        );
     }
 
     #[test]

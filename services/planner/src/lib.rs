@@ -29,8 +29,8 @@ mod server;
 mod validate;
 
 pub use config::{
-    AnthropicConfig, BackendKind, HeuristicConfig, HttpConfig, OpenAiConfig, PlannerConfig,
-    ResponseFormat,
+    AnthropicConfig, BackendKind, HeuristicConfig, HttpConfig, JudgeBackend, JudgeConfig,
+    OpenAiConfig, PlannerConfig, ResponseFormat,
 };
 pub use error::{BackendError, PlanError, ReplyError, SetupError};
 pub use judge::STRING_MATCH_MODEL;

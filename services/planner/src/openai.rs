@@ -146,7 +146,12 @@ impl OpenAiClient {
             }));
             json!({"role": "user", "content": parts})
         };
-        let mut messages = vec![json!({"role": "system", "content": system}), user];
+        // No system message when there is no system prompt (OpenEQA's judge sends none).
+        let mut messages: Vec<_> = (!system.is_empty())
+            .then(|| json!({"role": "system", "content": system}))
+            .into_iter()
+            .chain([user])
+            .collect();
         for retry in &conversation.retries {
             messages.push(json!({"role": "assistant", "content": retry.reply}));
             messages.push(json!({"role": "user", "content": retry.feedback}));

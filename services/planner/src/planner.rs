@@ -12,18 +12,18 @@ use std::{
 use grapheqa_proto::{
     ServiceError, service,
     v1::{
-        JudgeAnswerRequest, JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse,
-        PlanRequest, PlanResponse, RoomLabel, SceneGraph, Usage,
+        JudgeAnswerRequest, JudgeAnswerResponse, JudgeRubric, LabelRoomsRequest,
+        LabelRoomsResponse, PlanRequest, PlanResponse, RoomLabel, SceneGraph, Usage,
     },
 };
 
 use crate::{
     anthropic::AnthropicClient,
-    config::{BackendKind, PlannerConfig},
+    config::{BackendKind, JudgeBackend, PlannerConfig},
     error::{PlanError, ReplyError, SetupError},
     heuristic::Heuristic,
     http::Env,
-    judge,
+    judge::{self, OpenEqaPrompt},
     model::{Conversation, Model, Retry},
     openai::OpenAiClient,
     prior::Prior,
@@ -68,13 +68,25 @@ impl LabelCache {
     }
 }
 
+/// Who grades `JudgeAnswer`.
+#[derive(Debug)]
+enum JudgeModel {
+    /// The planning backend's model, or the string-match baseline without one.
+    Planner,
+    StringMatch,
+    Own(Box<Model>),
+}
+
 /// The planner: a backend, the prompts and the room-label cache. Shared by all requests.
 #[derive(Debug)]
 pub struct Planner {
     backend: Backend,
     prompts: Prompts,
-    /// The system prompt of `JudgeAnswer`.
+    /// The system prompt of `JudgeAnswer` with our rubric.
     judge_system: String,
+    /// OpenEQA's own prompts, when configured: they replace `judge_system`.
+    judge_openeqa: Option<OpenEqaPrompt>,
+    judge_model: JudgeModel,
     max_attempts: u32,
     max_enum_values: usize,
     room_labels: Vec<String>,
@@ -136,10 +148,31 @@ impl Planner {
             Some(dir) => Prompts::load(dir)?,
             None => Prompts::built_in(),
         };
+        let judge = &config.judge;
+        let judge_model =
+            match judge.backend {
+                JudgeBackend::Planner => JudgeModel::Planner,
+                JudgeBackend::StringMatch => JudgeModel::StringMatch,
+                JudgeBackend::Openai => JudgeModel::Own(Box::new(Model::OpenAi(
+                    OpenAiClient::new(&judge.openai, &config.http, env)?,
+                ))),
+                JudgeBackend::Anthropic => JudgeModel::Own(Box::new(Model::Anthropic(
+                    AnthropicClient::new(&judge.anthropic, &config.http, env)?,
+                ))),
+            };
+        if let Some(warning) = config.judge_warning() {
+            tracing::warn!("{warning}");
+        }
+        let judge_openeqa = match (&judge.prompt_file, &judge.prompt_extra_answers_file) {
+            (Some(single), Some(extra)) => Some(OpenEqaPrompt::load(single, extra)?),
+            _ => None,
+        };
         Ok(Self {
             backend,
             prompts,
             judge_system: judge::system_prompt(config.prompts_dir.as_deref())?,
+            judge_openeqa,
+            judge_model,
             max_attempts: config.max_attempts,
             max_enum_values: config.max_enum_values,
             room_labels: config.room_labels.clone(),
@@ -408,29 +441,61 @@ impl Planner {
         }
     }
 
-    /// OpenEQA's LLM-Match mark (1–5) of an open-vocabulary answer; the heuristic backend
-    /// answers with the string-match baseline instead ([`judge`]).
+    /// OpenEQA's LLM-Match mark (1–5) of an open-vocabulary answer, its candidate cut as
+    /// OpenEQA's scorer cuts it, by the judge model with our prompt or OpenEQA's; without a
+    /// judge model, the string-match baseline ([`judge`]).
     pub async fn judge_answer(
         &self,
         request: &JudgeAnswerRequest,
     ) -> Result<JudgeAnswerResponse, PlanError> {
         let mut meter = Meter::new();
         judge::check(request)?;
-        let user = judge::judge_user(request);
-        let prompt_text = format!("{}\n\n{user}", self.judge_system);
-        let (score, raw) = match &self.backend {
-            Backend::Heuristic(_) | Backend::Prior(_) => {
+        let cut = JudgeAnswerRequest {
+            candidate_answer: judge::openeqa_cut(request.candidate_answer.trim()).to_owned(),
+            ..request.clone()
+        };
+        let model = match (&self.judge_model, &self.backend) {
+            (JudgeModel::Own(model), _) | (JudgeModel::Planner, Backend::Model(model)) => {
+                Some(model.as_ref())
+            }
+            (JudgeModel::StringMatch | JudgeModel::Planner, _) => None,
+        };
+        let (system, user, rubric) = match &self.judge_openeqa {
+            Some(openeqa) => (
+                String::new(),
+                openeqa.user(&cut, &cut.candidate_answer),
+                JudgeRubric::OpenEqaPrompt,
+            ),
+            None => (
+                self.judge_system.clone(),
+                judge::judge_user(&cut),
+                JudgeRubric::OurPrompt,
+            ),
+        };
+        let (score, raw, prompt_text, rubric) = match model {
+            None => {
                 meter.add(&Usage {
                     attempts: 1,
                     model: judge::STRING_MATCH_MODEL.into(),
                     ..Usage::default()
                 });
-                let judged = judge::string_match(request);
-                (judged.score, judged.to_json())
+                let judged = judge::string_match(&cut);
+                let prompt = judge::judge_user(&cut);
+                (
+                    judged.score,
+                    judged.to_json(),
+                    prompt,
+                    JudgeRubric::StringMatch,
+                )
             }
-            Backend::Model(model) => {
+            Some(model) => {
+                let prompt_text = if system.is_empty() {
+                    user.clone()
+                } else {
+                    format!("{system}\n\n{user}")
+                };
                 let conversation = Conversation {
-                    system: self.judge_system.clone(),
+                    system,
                     user,
                     images: &[],
                     schema_name: "llm_match",
@@ -441,7 +506,7 @@ impl Planner {
                     .converse(model, conversation, judge::parse_score)
                     .await?;
                 meter.add(&usage);
-                (score, raw)
+                (score, raw, prompt_text, rubric)
             }
         };
         Ok(JudgeAnswerResponse {
@@ -449,6 +514,7 @@ impl Planner {
             usage: Some(meter.finish()),
             raw_response: raw,
             prompt: prompt_text,
+            rubric: rubric.into(),
         })
     }
 

@@ -10,9 +10,13 @@
 )]
 
 use grapheqa_planner::{
-    BackendKind, PlanError, Planner, PlannerConfig, PlannerGrpc, ReplyError, judge,
+    BackendKind, JudgeBackend, PlanError, Planner, PlannerConfig, PlannerGrpc, ReplyError,
+    SetupError, judge,
 };
-use grapheqa_proto::v1::{JudgeAnswerRequest, planner_service_client::PlannerServiceClient};
+use grapheqa_proto::v1::{
+    JudgeAnswerRequest, JudgeRubric, planner_service_client::PlannerServiceClient,
+};
+use grapheqa_runtime::ServiceConfig as _;
 use grapheqa_runtime::ServiceSet;
 use grapheqa_tests::{
     TestServer,
@@ -46,7 +50,8 @@ async fn the_judge_prompt_is_sent_and_the_mark_parsed() {
     let response = openai(&mock).judge_answer(&request()).await.unwrap();
     assert_eq!(response.score, 4);
     assert_eq!(response.raw_response, "{\"score\": 4}");
-    let usage = response.usage.unwrap();
+    assert_eq!(response.rubric(), JudgeRubric::OurPrompt);
+    let usage = response.usage.clone().unwrap();
     assert_eq!(
         (usage.attempts, usage.prompt_tokens, usage.model.as_str()),
         (1, 1200, "mock-model-2025")
@@ -78,6 +83,137 @@ async fn the_judge_prompt_is_sent_and_the_mark_parsed() {
     );
     // The response's prompt is what was sent: system, then user.
     assert_eq!(response.prompt, format!("{system}\n\n{user}"));
+}
+
+/// Prompt files in OpenEQA's template form (Python `str.format` fields), written here.
+fn openeqa_prompts(dir: &std::path::Path) -> PlannerConfig {
+    let single = dir.join("single.txt");
+    let extra = dir.join("extra.txt");
+    std::fs::write(
+        &single,
+        "\nGrade it {{1-5}}.\nQuestion: {question}\nAnswer: {answer}\nResponse: {prediction}\n",
+    )
+    .unwrap();
+    std::fs::write(
+        &extra,
+        "Question: {question}\nAnswer: {answer}\nExtra Answers: {extra_answers}\nResponse: {prediction}",
+    )
+    .unwrap();
+    let mut config = PlannerConfig::default();
+    config.judge.prompt_file = Some(single);
+    config.judge.prompt_extra_answers_file = Some(extra);
+    config
+}
+
+#[tokio::test]
+async fn a_judge_model_apart_from_the_planner_reads_openeqas_prompt_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let mock = MockVlm::start(vec![
+        Canned::json(&chat("{\"score\": 3}", "stop")),
+        Canned::json(&chat("{\"score\": 5}", "stop")),
+    ])
+    .await;
+    // The planner plans with the heuristic; the judge is its own model.
+    let mut config = openeqa_prompts(dir.path());
+    config.judge.backend = JudgeBackend::Openai;
+    config.judge.openai.base_url = mock.base_url();
+    config.judge.openai.api_key_env = String::new();
+    config.judge.openai.model = "judge-model".into();
+    config.validate().unwrap();
+    assert_eq!(config.judge_warning(), None);
+    let planner = Planner::new(&config).unwrap();
+
+    // What follows the last full stop is cut, as OpenEQA's scorer cuts it.
+    let with_extra = JudgeAnswerRequest {
+        candidate_answer: "A kettle. I looked in the kitchen first".into(),
+        extra_answers: vec!["kettle".into(), "the chef's kettle".into()],
+        ..request()
+    };
+    let response = planner.judge_answer(&with_extra).await.unwrap();
+    assert_eq!(
+        (response.score, response.rubric()),
+        (3, JudgeRubric::OpenEqaPrompt)
+    );
+    let without_extra = JudgeAnswerRequest {
+        extra_answers: Vec::new(),
+        ..request()
+    };
+    let single = planner.judge_answer(&without_extra).await.unwrap();
+    assert_eq!(single.score, 5);
+
+    let requests = mock.requests();
+    assert_eq!(requests[0].body["model"], "judge-model");
+    let messages = requests[0].body["messages"].as_array().unwrap();
+    assert_eq!(
+        messages.len(),
+        1,
+        "OpenEQA's prompt is the one user message: {messages:?}"
+    );
+    assert_eq!(messages[0]["role"], "user");
+    assert_eq!(
+        messages[0]["content"],
+        "Question: What is on the stove?\nAnswer: a red kettle\n\
+         Extra Answers: ['kettle', \"the chef's kettle\"]\nResponse: A kettle."
+    );
+    assert_eq!(response.prompt, messages[0]["content"].as_str().unwrap());
+    // No extra answers: the single-answer file, stripped, braces unescaped.
+    assert_eq!(
+        requests[1].body["messages"][0]["content"],
+        "Grade it {1-5}.\nQuestion: What is on the stove?\nAnswer: a red kettle\n\
+         Response: There is a kettle on it."
+    );
+}
+
+#[test]
+fn a_judge_that_is_the_planners_model_is_warned_about() {
+    let mut config = PlannerConfig {
+        backend: BackendKind::Openai,
+        ..PlannerConfig::default()
+    };
+    let warning = config.judge_warning().unwrap();
+    assert!(warning.contains("openai/gpt-4o"), "{warning}");
+    config.judge.backend = JudgeBackend::Openai;
+    assert!(
+        config.judge_warning().is_some(),
+        "the same model in its own block"
+    );
+    config.judge.openai.model = "gpt-4-1106-preview".into();
+    assert_eq!(config.judge_warning(), None);
+    assert_eq!(
+        config.judge_model().as_deref(),
+        Some("openai/gpt-4-1106-preview")
+    );
+    let offline = PlannerConfig::default();
+    assert_eq!(
+        (offline.judge_model(), offline.judge_warning()),
+        (None, None)
+    );
+}
+
+#[test]
+fn openeqa_prompt_files_are_checked_at_startup() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut config = openeqa_prompts(dir.path());
+    config.judge.prompt_extra_answers_file = None;
+    let error = config.validate().unwrap_err().to_string();
+    assert!(error.contains("planner.judge.prompt_file"), "{error}");
+
+    let config = openeqa_prompts(dir.path());
+    std::fs::write(dir.path().join("extra.txt"), "Answer: {answer} {score}").unwrap();
+    match Planner::new(&config).unwrap_err() {
+        SetupError::JudgePrompt { path, message } => {
+            assert!(
+                path.ends_with("extra.txt") && message.contains("{score}"),
+                "{message}"
+            );
+        }
+        other => panic!("unexpected {other:?}"),
+    }
+    std::fs::remove_file(dir.path().join("extra.txt")).unwrap();
+    assert!(matches!(
+        Planner::new(&config),
+        Err(SetupError::Prompt { .. })
+    ));
 }
 
 #[tokio::test]
@@ -191,6 +327,7 @@ async fn the_heuristic_backend_judges_by_string_match_over_grpc() {
         response.score, 5,
         "the extra answer `kettle` is in the candidate"
     );
+    assert_eq!(response.rubric(), JudgeRubric::StringMatch);
     let usage = response.usage.unwrap();
     assert_eq!(usage.model, judge::STRING_MATCH_MODEL);
     let raw: Value = serde_json::from_str(&response.raw_response).unwrap();
@@ -202,6 +339,15 @@ async fn the_heuristic_backend_judges_by_string_match_over_grpc() {
     };
     let response = client.judge_answer(wrong).await.unwrap().into_inner();
     assert_eq!(response.score, 1);
+    // Judged as OpenEQA's scorer cuts the answer: the remark after the full stop is dropped.
+    let remark = JudgeAnswerRequest {
+        reference_answer: "toaster".into(),
+        extra_answers: Vec::new(),
+        candidate_answer: "A kettle. Or maybe a toaster".into(),
+        ..request()
+    };
+    let response = client.judge_answer(remark).await.unwrap().into_inner();
+    assert_eq!(response.score, 1, "{}", response.raw_response);
 
     let status = client
         .judge_answer(JudgeAnswerRequest {

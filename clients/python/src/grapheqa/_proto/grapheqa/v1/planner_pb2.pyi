@@ -1,12 +1,24 @@
 from grapheqa._proto.grapheqa.v1 import scene_graph_pb2 as _scene_graph_pb2
 from grapheqa._proto.grapheqa.v1 import sensor_pb2 as _sensor_pb2
 from google.protobuf.internal import containers as _containers
+from google.protobuf.internal import enum_type_wrapper as _enum_type_wrapper
 from google.protobuf import descriptor as _descriptor
 from google.protobuf import message as _message
 from collections.abc import Iterable as _Iterable, Mapping as _Mapping
 from typing import ClassVar as _ClassVar, Optional as _Optional, Union as _Union
 
 DESCRIPTOR: _descriptor.FileDescriptor
+
+class JudgeRubric(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
+    __slots__ = ()
+    JUDGE_RUBRIC_UNSPECIFIED: _ClassVar[JudgeRubric]
+    JUDGE_RUBRIC_OUR_PROMPT: _ClassVar[JudgeRubric]
+    JUDGE_RUBRIC_OPEN_EQA_PROMPT: _ClassVar[JudgeRubric]
+    JUDGE_RUBRIC_STRING_MATCH: _ClassVar[JudgeRubric]
+JUDGE_RUBRIC_UNSPECIFIED: JudgeRubric
+JUDGE_RUBRIC_OUR_PROMPT: JudgeRubric
+JUDGE_RUBRIC_OPEN_EQA_PROMPT: JudgeRubric
+JUDGE_RUBRIC_STRING_MATCH: JudgeRubric
 
 class GotoObjectStep(_message.Message):
     __slots__ = ("room_id", "object_id", "explanation_room", "explanation_object")
@@ -153,13 +165,15 @@ class JudgeAnswerRequest(_message.Message):
     def __init__(self, question: _Optional[str] = ..., reference_answer: _Optional[str] = ..., extra_answers: _Optional[_Iterable[str]] = ..., candidate_answer: _Optional[str] = ...) -> None: ...
 
 class JudgeAnswerResponse(_message.Message):
-    __slots__ = ("score", "usage", "raw_response", "prompt")
+    __slots__ = ("score", "usage", "raw_response", "prompt", "rubric")
     SCORE_FIELD_NUMBER: _ClassVar[int]
     USAGE_FIELD_NUMBER: _ClassVar[int]
     RAW_RESPONSE_FIELD_NUMBER: _ClassVar[int]
     PROMPT_FIELD_NUMBER: _ClassVar[int]
+    RUBRIC_FIELD_NUMBER: _ClassVar[int]
     score: int
     usage: Usage
     raw_response: str
     prompt: str
-    def __init__(self, score: _Optional[int] = ..., usage: _Optional[_Union[Usage, _Mapping]] = ..., raw_response: _Optional[str] = ..., prompt: _Optional[str] = ...) -> None: ...
+    rubric: JudgeRubric
+    def __init__(self, score: _Optional[int] = ..., usage: _Optional[_Union[Usage, _Mapping]] = ..., raw_response: _Optional[str] = ..., prompt: _Optional[str] = ..., rubric: _Optional[_Union[JudgeRubric, str]] = ...) -> None: ...
