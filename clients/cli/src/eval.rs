@@ -1,6 +1,12 @@
 //! `grapheqa eval`: run a benchmark (resumable, shardable), merge shards, report the tables.
 
-use std::{collections::HashSet, io::Write as _, path::PathBuf, process::ExitCode, time::Duration};
+use std::{
+    collections::HashSet,
+    io::Write as _,
+    path::{Path, PathBuf},
+    process::ExitCode,
+    time::Duration,
+};
 
 use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
@@ -9,7 +15,7 @@ use grapheqa_cli::{
     benchmark::{
         charts, datasets,
         fingerprint::{self, RunFingerprint},
-        report, results, runner,
+        predictions, report, results, runner,
         shard::Shard,
     },
     client::ClientArgs,
@@ -113,10 +119,12 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     match args.action {
         Some(Action::Merge { dir }) => {
             let n = results::merge(&dir)?;
-            eprintln!(
-                "merged {n} episodes into {}",
-                dir.join("episodes.jsonl").display()
-            );
+            let merged = dir.join("episodes.jsonl");
+            eprintln!("merged {n} episodes into {}", merged.display());
+            if let Some(run) = fingerprint::read(&merged)? {
+                let choices = run.choices.as_deref().map(Path::new);
+                write_open_eqa_predictions(&dir, &run.dataset, choices, &merged)?;
+            }
             Ok(ExitCode::SUCCESS)
         }
         Some(Action::Report {
@@ -169,6 +177,32 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
         }
         None => run_benchmark(args.run).await,
     }
+}
+
+/// For an `open-eqa:` dataset, writes OpenEQA's predictions file (and the rows it answers)
+/// next to `results`, for OpenEQA's own `evaluate-predictions.py`.
+fn write_open_eqa_predictions(
+    dir: &Path,
+    dataset: &str,
+    choices: Option<&Path>,
+    results: &Path,
+) -> anyhow::Result<()> {
+    let Some(file) = dataset.strip_prefix("open-eqa:") else {
+        return Ok(());
+    };
+    let mut specs = datasets::open_eqa(Path::new(file))?;
+    if let Some(choices) = choices {
+        specs = datasets::with_choices(specs, choices)?;
+    }
+    let (lines, _) = results::read_lines(results)?;
+    let n = predictions::write(dir, Path::new(file), &specs, &lines)?;
+    eprintln!(
+        "{n} OpenEQA predictions in {} (score: python evaluate-predictions.py {} --dataset {})",
+        dir.join(predictions::FILE).display(),
+        dir.join(predictions::FILE).display(),
+        dir.join(predictions::QUESTIONS_FILE).display(),
+    );
+    Ok(())
 }
 
 /// Peak resident memory of this process, from /proc (Linux).
@@ -288,6 +322,10 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         local_judge.stop().await?;
     }
     let stats = outcome?;
+    // A shard holds part of the questions: `eval merge` writes the predictions of the whole.
+    if args.shard.is_none() {
+        write_open_eqa_predictions(&args.out, &dataset, args.choices.as_deref(), &file)?;
+    }
     eprintln!(
         "{} episodes run ({} skipped as done), {} successes, {} failed, {:.1} s, {:.1} episodes/min with {} workers{}; results in {}",
         stats.ran,

@@ -164,23 +164,40 @@ struct OpenEqaRow {
     extra_answers: Vec<String>,
 }
 
-/// OpenEQA's HM3D episodes (A-EQA), open-vocabulary.
+/// The HM3D scene hash of an OpenEQA HM3D episode name, `NNN-hm3d-<hash>`: NNN is OpenEQA's
+/// episode index and `<hash>` the 11-character HM3D scene id. HM3D names the scene's directory
+/// `<5-digit HM3D index>-<hash>` (`<hash>.basis.glb` inside), with its own index: episode
+/// `000-hm3d-BFRyYbPCCPE` is HM3D val scene `00826-BFRyYbPCCPE`, so an environment finds the
+/// scene by its hash (the Habitat bridge's `resolve_scene`).
+pub fn open_eqa_scene_hash(episode: &str) -> Option<&str> {
+    let (index, hash) = episode.split_once("-hm3d-")?;
+    let index_ok = index.len() == 3 && index.bytes().all(|b| b.is_ascii_digit());
+    let hash_ok = hash.len() == 11 && hash.bytes().all(|b| b.is_ascii_alphanumeric());
+    (index_ok && hash_ok).then_some(hash)
+}
+
+/// OpenEQA's HM3D episodes (A-EQA), open-vocabulary. The scene is the episode's name
+/// (`000-hm3d-BFRyYbPCCPE`), which the Habitat bridge resolves to the HM3D scene by its hash
+/// ([`open_eqa_scene_hash`]) and, given OpenEQA's episode data, starts at the episode
+/// history's first pose; no start pose is sent, so without that data the bridge draws a
+/// seeded navigable start, and says which.
 pub fn open_eqa(path: &Path) -> Result<Vec<EpisodeSpec>, DatasetError> {
     let text = std::fs::read_to_string(path).map_err(|e| file_error(path, e))?;
     let rows: Vec<OpenEqaRow> = serde_json::from_str(&text).map_err(|e| file_error(path, e))?;
-    Ok(rows
-        .into_iter()
+    rows.into_iter()
         .filter(|row| row.episode_history.starts_with("hm3d-v0/"))
         .map(|row| {
-            // `hm3d-v0/000-hm3d-BFRyYbPCCPE` → HM3D scene `00000-BFRyYbPCCPE` style ids vary;
-            // keep the history's last part, which the bridge resolves.
-            let scene = row
-                .episode_history
-                .rsplit('/')
-                .next()
-                .unwrap_or_default()
-                .to_owned();
-            EpisodeSpec {
+            let episode = row.episode_history.trim_start_matches("hm3d-v0/").to_owned();
+            if open_eqa_scene_hash(&episode).is_none() {
+                return Err(file_error(
+                    path,
+                    format!(
+                        "{}.episode_history: {:?} is not hm3d-v0/NNN-hm3d-<11-character HM3D scene id>",
+                        row.question_id, row.episode_history
+                    ),
+                ));
+            }
+            Ok(EpisodeSpec {
                 id: format!("open-eqa-{}", row.question_id),
                 dataset: "open-eqa".into(),
                 category: row.category,
@@ -189,12 +206,12 @@ pub fn open_eqa(path: &Path) -> Result<Vec<EpisodeSpec>, DatasetError> {
                 answer_key: None,
                 answer_text: Some(row.answer),
                 extra_answers: row.extra_answers,
-                scene: Scene::SceneId(scene),
+                scene: Scene::SceneId(episode),
                 floor: 0,
                 start_pose: None,
-            }
+            })
         })
-        .collect())
+        .collect()
 }
 
 /// One question's options in an OpenEQA choices file.
@@ -303,6 +320,50 @@ mod tests {
         assert_eq!(extra.count(), 103);
         let ids: std::collections::HashSet<_> = specs.iter().map(|s| &s.id).collect();
         assert_eq!(ids.len(), specs.len(), "ids are unique");
+        // Every scene is an episode name the bridge resolves by its HM3D hash (issue 18: the
+        // bridge once built `3d-BFRyYbPCCPE.basis.glb` from it).
+        let scenes: std::collections::BTreeSet<&str> = specs
+            .iter()
+            .map(|s| match &s.scene {
+                Scene::SceneId(id) => id.as_str(),
+                Scene::HouseSeed(_) => panic!("{} is not an HM3D scene", s.id),
+            })
+            .collect();
+        assert_eq!(scenes.len(), 63);
+        assert!(scenes.contains("000-hm3d-BFRyYbPCCPE"));
+        assert!(
+            scenes.iter().all(|s| open_eqa_scene_hash(s).is_some()),
+            "{scenes:?}"
+        );
+        assert!(specs.iter().all(|s| s.start_pose.is_none()));
+    }
+
+    #[test]
+    fn open_eqa_episode_names_give_their_hm3d_hash() {
+        assert_eq!(
+            open_eqa_scene_hash("000-hm3d-BFRyYbPCCPE"),
+            Some("BFRyYbPCCPE")
+        );
+        for bad in [
+            "3d-BFRyYbPCCPE",
+            "00826-BFRyYbPCCPE",
+            "0000-hm3d-BFRyYbPCCPE",
+            "000-hm3d-BFRyYbPCCP",
+            "000-hm3d-BFRyYb/CCPE",
+            "002-scannet-scene0709_00",
+        ] {
+            assert_eq!(open_eqa_scene_hash(bad), None, "{bad}");
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("bad.json");
+        std::fs::write(
+            &path,
+            r#"[{"question": "q", "answer": "a", "category": "c", "question_id": "q-1",
+                 "episode_history": "hm3d-v0/hm3d-BFRyYbPCCPE"}]"#,
+        )
+        .unwrap();
+        let error = open_eqa(&path).unwrap_err().to_string();
+        assert!(error.contains("q-1.episode_history"), "{error}");
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! Grading open-vocabulary answers after an episode: OpenEQA's LLM-Match, asked of a planner's
-//! `JudgeAnswer` (a 1–5 mark; the report turns it into (score − 1) / 4 × 100 %). With the
-//! heuristic backend the planner answers with its string-match baseline, and the line records
-//! that judge's name, so baseline marks are never mistaken for LLM-Match.
+//! `JudgeAnswer` (a 1–5 mark; the report turns it into (score − 1) / 4 × 100 %). The line
+//! records the judge's model and rubric (our prompt, OpenEQA's prompt, or the string-match
+//! baseline a planner without a judge model answers with), so marks of one rubric are never
+//! mistaken for another's.
 
 use std::{net::SocketAddr, time::Duration};
 
@@ -40,6 +41,9 @@ pub struct Grade {
     /// The judge's model (`string-match-judge-baseline` for the offline baseline); `None` when
     /// no judge was asked because there was no answer, which scores 1.
     pub model: Option<String>,
+    /// The rubric's name ([`grapheqa_planner::judge::rubric_name`]); `None` when no judge was
+    /// asked.
+    pub rubric: Option<String>,
 }
 
 /// A connected judge, cheap to clone per episode.
@@ -75,6 +79,7 @@ impl Judge {
             return Ok(Grade {
                 score: 1,
                 model: None,
+                rubric: None,
             });
         }
         let mut call = tonic::Request::new(JudgeAnswerRequest {
@@ -99,6 +104,7 @@ impl Judge {
         );
         Ok(Grade {
             score: response.score,
+            rubric: Some(grapheqa_planner::judge::rubric_name(response.rubric()).to_owned()),
             model: response.usage.map(|u| u.model),
         })
     }

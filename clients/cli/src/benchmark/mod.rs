@@ -1,14 +1,15 @@
 //! Benchmarks: datasets as episode specs ([`datasets`]), deterministic shards ([`shard`]),
 //! append-only result files that resume ([`results`]) only the run that started them
 //! ([`fingerprint`]), the concurrent runner ([`runner`]) with
-//! LLM-Match grading of open-vocabulary answers ([`judge`]), and
-//! the paper's tables ([`report`]) and charts ([`charts`]).
+//! LLM-Match grading of open-vocabulary answers ([`judge`]), OpenEQA's predictions file for its
+//! own scorer ([`predictions`]), and the paper's tables ([`report`]) and charts ([`charts`]).
 
 pub mod blind;
 pub mod charts;
 pub mod datasets;
 pub mod fingerprint;
 pub mod judge;
+pub mod predictions;
 pub mod report;
 pub mod results;
 pub mod runner;

@@ -19,7 +19,8 @@ use std::{
     fmt::Write as _,
 };
 
-use grapheqa_planner::STRING_MATCH_MODEL;
+use grapheqa_planner::{STRING_MATCH_MODEL, judge};
+use grapheqa_proto::v1::JudgeRubric;
 
 use super::results::EpisodeLine;
 
@@ -396,32 +397,49 @@ fn write_prior(out: &mut String, lines: &[EpisodeLine], prior: &[EpisodeLine]) {
     }
 }
 
-/// The LLM-Match section, when any episode was judged: per planner, the judges, the overall
-/// and per-category LLM-Match %.
+/// The rubric of a judged line, as the report names it: what the line records, or for lines
+/// written before rubrics were recorded, the string-match baseline by its model name and our
+/// prompt otherwise (the only prompt then).
+fn rubric(line: &EpisodeLine) -> Option<&str> {
+    match (&line.judge_rubric, &line.judge_model) {
+        (Some(rubric), _) => Some(rubric),
+        (None, Some(model)) if model == STRING_MATCH_MODEL => {
+            Some(judge::rubric_name(JudgeRubric::StringMatch))
+        }
+        (None, Some(_)) => Some(judge::rubric_name(JudgeRubric::OurPrompt)),
+        (None, None) => None,
+    }
+}
+
+/// The judged section, when any episode was judged: per planner, the rubrics and judges, the
+/// overall and per-category score %. Our rubric is called "LLM-Match (our prompt)"; only marks
+/// given with OpenEQA's own prompt files are called "LLM-Match (OpenEQA's prompt)".
 fn write_llm_match(out: &mut String, lines: &[EpisodeLine]) {
     let table = llm_match_by_category(lines);
     let Some(first) = table.values().next() else {
         return;
     };
-    let _ = writeln!(out, "\n## LLM-Match % (open-vocabulary answers)\n");
+    let _ = writeln!(out, "\n## Judged open-vocabulary answers\n");
     let _ = writeln!(
         out,
-        "| planner | judge | judged | LLM-Match % | {} |",
+        "| planner | rubric | judge | judged | score % | {} |",
         first.keys().cloned().collect::<Vec<_>>().join(" | ")
     );
-    let _ = writeln!(out, "|---|---|---:|---:|{}", "---:|".repeat(first.len()));
+    let _ = writeln!(
+        out,
+        "|---|---|---|---:|---:|{}",
+        "---:|".repeat(first.len())
+    );
     let summaries: BTreeMap<String, Summary> = summaries(lines)
         .into_iter()
         .map(|s| (s.planner.clone(), s))
         .collect();
-    let mut baseline = false;
+    let mut all_rubrics = BTreeSet::new();
     for (planner, row) in &table {
-        let judges: BTreeSet<&str> = lines
-            .iter()
-            .filter(|l| &l.planner == planner)
-            .filter_map(|l| l.judge_model.as_deref())
-            .collect();
-        baseline |= judges.contains(STRING_MATCH_MODEL);
+        let mine = || lines.iter().filter(|l| &l.planner == planner);
+        let judges: BTreeSet<&str> = mine().filter_map(|l| l.judge_model.as_deref()).collect();
+        let rubrics: BTreeSet<&str> = mine().filter_map(rubric).collect();
+        all_rubrics.extend(rubrics.iter().copied());
         let summary = &summaries[planner];
         let cells: Vec<String> = row
             .values()
@@ -429,7 +447,8 @@ fn write_llm_match(out: &mut String, lines: &[EpisodeLine]) {
             .collect();
         let _ = writeln!(
             out,
-            "| {planner} | {} | {} | {:.1} | {} |",
+            "| {planner} | {} | {} | {} | {:.1} | {} |",
+            rubrics.into_iter().collect::<Vec<_>>().join(", "),
             judges.into_iter().collect::<Vec<_>>().join(", "),
             summary.judged,
             summary.llm_match_pct.unwrap_or_default(),
@@ -438,10 +457,20 @@ fn write_llm_match(out: &mut String, lines: &[EpisodeLine]) {
     }
     let _ = writeln!(
         out,
-        "\nLLM-Match % = mean of (score − 1) / 4 × 100 over judged episodes (score 1–5); an \
-         episode with no answer scores 1."
+        "\nscore % = mean of (score − 1) / 4 × 100 over judged episodes (score 1–5), as OpenEQA \
+         computes LLM-Match; an episode with no answer scores 1."
     );
-    if baseline {
+    if all_rubrics.contains(judge::rubric_name(JudgeRubric::OurPrompt)) {
+        let _ = writeln!(
+            out,
+            "LLM-Match (our prompt) grades with this project's rubric (`prompts/llm_match.txt`), \
+             not OpenEQA's prompt: not comparable to published LLM-Match figures. For those, \
+             give `[planner.judge]` OpenEQA's prompt files, or score `{}` with OpenEQA's \
+             `evaluate-predictions.py`.",
+            super::predictions::FILE
+        );
+    }
+    if all_rubrics.contains(judge::rubric_name(JudgeRubric::StringMatch)) {
         let _ = writeln!(
             out,
             "`{STRING_MATCH_MODEL}` is the offline string-match judge, not an LLM: its marks are \
@@ -630,17 +659,41 @@ mod tests {
 
         let text = markdown(&lines, &[]);
         assert!(
-            text.contains("| planner | judge | judged | LLM-Match % | object recognition | spatial understanding |"),
+            text.contains("| planner | rubric | judge | judged | score % | object recognition | spatial understanding |"),
+            "{text}"
+        );
+        // Lines without a recorded rubric were graded with our prompt, the only one then.
+        assert!(
+            text.contains(
+                "| gpt-4o | LLM-Match (our prompt) | mock-judge | 5 | 50.0 | 62.5 | 41.7 |"
+            ),
             "{text}"
         );
         assert!(
-            text.contains("| gpt-4o | mock-judge | 5 | 50.0 | 62.5 | 41.7 |"),
+            text.contains("| heuristic | string match (not LLM-Match) | string-match-judge-baseline | 1 | 75.0 | 75.0 | – |"),
             "{text}"
         );
         assert!(
-            text.contains("| heuristic | string-match-judge-baseline | 1 | 75.0 | 75.0 | – |"),
+            text.contains("LLM-Match (our prompt) grades with this project's rubric"),
             "{text}"
         );
+        // Marks given with OpenEQA's prompt files are named so, and need no such note.
+        let openeqa: Vec<EpisodeLine> = lines[..5]
+            .iter()
+            .map(|l| EpisodeLine {
+                judge_rubric: l
+                    .judge_model
+                    .as_ref()
+                    .map(|_| "LLM-Match (OpenEQA's prompt)".into()),
+                ..l.clone()
+            })
+            .collect();
+        let named = markdown(&openeqa, &[]);
+        assert!(
+            named.contains("| gpt-4o | LLM-Match (OpenEQA's prompt) | mock-judge | 5 | 50.0 |"),
+            "{named}"
+        );
+        assert!(!named.contains("our prompt"), "{named}");
         assert!(
             text.contains("not comparable to published LLM-Match"),
             "{text}"
@@ -655,8 +708,8 @@ mod tests {
         assert!(row("gpt-4o,").ends_with(",5,50.00"), "{csv}");
         assert!(row("heuristic,").ends_with(",1,75.00"), "{csv}");
         assert!(row("mc-only,").ends_with(",0,"), "{csv}");
-        // Without judged episodes there is no LLM-Match section.
-        assert!(!markdown(&lines[6..], &[]).contains("LLM-Match"));
+        // Without judged episodes there is no judged section.
+        assert!(!markdown(&lines[6..], &[]).contains("Judged open-vocabulary"));
     }
 
     #[test]

@@ -36,6 +36,11 @@ pub struct EpisodeLine {
     /// `None` with a mark of 1 when the episode gave no answer to judge.
     #[serde(default)]
     pub judge_model: Option<String>,
+    /// The rubric of the mark: "LLM-Match (our prompt)", "LLM-Match (OpenEQA's prompt)" or
+    /// "string match (not LLM-Match)"; `None` on lines written before it was recorded (read
+    /// as our prompt, the only one then) and when no judge was asked.
+    #[serde(default)]
+    pub judge_rubric: Option<String>,
     pub planning_steps: u32,
     pub trajectory_length_m: f64,
     pub prompt_tokens: u64,
@@ -263,6 +268,7 @@ pub(crate) mod tests {
             success: Some(success),
             llm_match_score: None,
             judge_model: None,
+            judge_rubric: None,
             planning_steps: steps,
             trajectory_length_m: length,
             prompt_tokens: 100,

@@ -142,6 +142,7 @@ async fn run_one(
         confident: result.confident,
         success: result.success,
         llm_match_score: grade.as_ref().map(|g| g.score),
+        judge_rubric: grade.as_ref().and_then(|g| g.rubric.clone()),
         judge_model: grade.and_then(|g| g.model),
         planning_steps: result.planning_steps,
         trajectory_length_m: result.trajectory_length_m,
@@ -219,7 +220,7 @@ pub async fn run(
             progress.inc(1);
             let judged = match llm_match {
                 (_, 0) => String::new(),
-                (sum, n) => format!(" LLM-Match {:.1}% of {n}", sum / n as f64),
+                (sum, n) => format!(" judged {:.1}% of {n}", sum / n as f64),
             };
             progress.set_message(format!(
                 "success {}/{} failed {}{judged}",
