@@ -6,8 +6,10 @@ episode history or a seeded navigable point."""
 
 import json
 import math
+import os
 import pathlib
 import pickle
+import subprocess
 import sys
 
 import grpc
@@ -20,6 +22,8 @@ from grapheqa.env import habitat
 from grapheqa.env.server import ResetSpec
 
 STUB = pathlib.Path(__file__).resolve().parent / "stub_habitat"
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = os.environ.get("GRAPHEQA_BIN", str(ROOT / "target" / "debug" / "grapheqa"))
 OPEN_EQA = pathlib.Path("/work/shared/datasets/open-eqa/open-eqa-v0.json")
 HM_EQA_POSES = pathlib.Path("/work/shared/datasets/hm-eqa/scene_init_poses.csv")
 #: The mapping service's floor band, relative to the session's floor (services/mapping).
@@ -243,3 +247,31 @@ def test_without_episode_data_an_open_eqa_start_is_a_seeded_navigable_point(tmp_
     other = habitat.HabitatEnvironment(tmp_path / "hm3d", tmp_path / "c.json", look_around_frames=1, start_seed=1)
     moved = list(other.reset(spec(scene="000-hm3d-BFRyYbPCCPE")))[0]
     assert moved.agent_pose != first.agent_pose
+
+
+def test_eval_runs_an_hm_eqa_question_through_the_bridge(tmp_path, monkeypatch):
+    # Small frames keep a debug build's episode short; the sensor is otherwise the paper's.
+    monkeypatch.setattr(habitat, "WIDTH_PX", 160)
+    monkeypatch.setattr(habitat, "HEIGHT_PX", 120)
+    row = f"{SCENE}_0,-2.0,0.1,1.0,0.3\n"
+    env = bridge(tmp_path, row)
+    data = tmp_path / "hm-eqa"
+    data.mkdir()
+    (data / "scene_init_poses.csv").write_text("scene_floor,init_x,init_y,init_z,init_angle\n" + row)
+    (data / "questions.csv").write_text(
+        "scene,floor,question,choices,question_formatted,answer,label\n"
+        f"{SCENE},0,Is there a sofa?,\"['Yes', 'No']\","
+        "Is there a sofa? A) Yes B) No. Answer:,B,existence\n"
+    )
+    results = tmp_path / "results"
+    with serve(env, "127.0.0.1:0") as server:
+        run = subprocess.run(
+            [BIN, "eval", "--dataset", f"hm-eqa:{data}", "--environment", server.address,
+             "--max-steps", "2", "--out", str(results)],
+            capture_output=True, text=True, timeout=900,
+        )
+    assert run.returncode == 0, run.stderr[-4000:]
+    (line,) = [json.loads(l) for l in (results / "episodes.jsonl").read_text().splitlines()]
+    assert line["id"] == "hm-eqa-000" and line["failure"] is None, line
+    assert env.floor_z_m == pytest.approx(0.1)
+    assert line["trajectory_length_m"] > 0, "the agent walked"

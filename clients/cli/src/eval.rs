@@ -101,6 +101,11 @@ struct RunArgs {
     /// A deployed orchestrator; default: every service in this process on loopback ports.
     #[arg(long)]
     orchestrator: Option<String>,
+    /// An external EnvironmentService every episode runs in, e.g. the Habitat bridge
+    /// (`HabitatEnvironment` served from Python) for hm-eqa: and open-eqa: datasets; default:
+    /// the orchestrator's environment (in-process: the simulator).
+    #[arg(long)]
+    environment: Option<String>,
     /// Planner that grades open-vocabulary answers (JudgeAnswer, OpenEQA's LLM-Match); default:
     /// the in-process planner, or with --orchestrator one started here (--planner, [planner]).
     #[arg(long)]
@@ -251,6 +256,7 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
             .orchestrator
             .clone()
             .unwrap_or_else(|| "in-process".into()),
+        environment: args.environment.clone(),
         config: RunFingerprint::config_hash(&config)?,
     };
     let file = args.out.join(
@@ -312,6 +318,7 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         max_steps: args.max_steps,
         variant: Some(args.variant.proto()),
         judge,
+        environment: args.environment.clone(),
     };
     let outcome = runner::run(specs, &mut results_file, options, &progress).await;
     progress.finish_and_clear();

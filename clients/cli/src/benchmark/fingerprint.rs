@@ -22,6 +22,10 @@ pub struct RunFingerprint {
     pub max_steps: Option<u32>,
     /// `in-process`, or the deployed orchestrator's URL.
     pub orchestrator: String,
+    /// The external environment every episode ran in (`--environment`, e.g. a Habitat
+    /// bridge); none: the orchestrator's own.
+    #[serde(default)]
+    pub environment: Option<String>,
     /// The effective configuration of every service: a stable hash of it as JSON, hex.
     pub config: String,
 }
@@ -128,6 +132,7 @@ pub(crate) mod tests {
             variant: variant.into(),
             max_steps: None,
             orchestrator: "in-process".into(),
+            environment: None,
             config: "0123456789abcdef".into(),
         }
     }

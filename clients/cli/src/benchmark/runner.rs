@@ -44,6 +44,9 @@ pub struct RunOptions {
     pub variant: Option<Variant>,
     /// Grades open-vocabulary answers; required when the specs hold any.
     pub judge: Option<JudgeTarget>,
+    /// An external environment every episode runs in (a Habitat bridge); `None`: the
+    /// orchestrator's configured one.
+    pub environment: Option<String>,
 }
 
 /// What a run did.
@@ -78,7 +81,7 @@ fn request(spec: &EpisodeSpec, options: &RunOptions) -> RunEpisodeRequest {
             start_pose: spec
                 .start_pose
                 .map(|[x, y, yaw_rad]| Pose2D { x, y, yaw_rad }),
-            address: String::new(),
+            address: options.environment.clone().unwrap_or_default(),
         }),
         overrides: Some(LoopOverrides {
             max_steps: options.max_steps,
