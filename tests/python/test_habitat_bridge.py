@@ -107,6 +107,11 @@ def test_a_request_pose_takes_the_height_of_its_floor(tmp_path):
     assert frames[0].world_from_camera[2, 3] == pytest.approx(4.4)
     assert (frames[0].agent_pose.x, frames[0].agent_pose.y) == pytest.approx((3.0, 2.5))
     assert "request pose at the height of the HM-EQA start pose" in env.start_source
+    # The dataset's own start sent back by the orchestrator (as f32) is that start.
+    start = habitat.read_start_poses(tmp_path / "scene_init_poses.csv")[f"{SCENE}_1"].base_pose
+    as_f32 = Pose2D(*(float(np.float32(v)) for v in (start.x, start.y, start.yaw_rad)))
+    list(env.reset(spec(floor=1, start=as_f32)))
+    assert env.start_source == f"HM-EQA start pose {SCENE}_1"
     with pytest.raises(InvalidArgument, match="start_pose: no start height for scene .* floor 0"):
         list(env.reset(spec(floor=0, start=Pose2D(3.0, 2.5, 0.0))))
 

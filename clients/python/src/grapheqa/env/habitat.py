@@ -165,6 +165,13 @@ def walk(
     return positions
 
 
+def same_pose(a: Pose2D, b: Pose2D) -> bool:
+    """Within a millimetre and a milliradian: a dataset's start sent back as a request (the
+    orchestrator's poses are f32)."""
+    turn = abs(math.remainder(a.yaw_rad - b.yaw_rad, math.tau))
+    return math.hypot(a.x - b.x, a.y - b.y) < 1e-3 and turn < 1e-3
+
+
 @dataclasses.dataclass(frozen=True)
 class HabitatStart:
     """A start in Habitat's frame: the agent's position on its floor (y up), its heading about
@@ -320,7 +327,10 @@ class HabitatEnvironment:
         glb = resolve_scene(self.scenes_dir, spec.scene_id)
         known = self.known_start(spec.scene_id, spec.floor)
         start = known
-        if spec.start_pose is not None:
+        echoed = known is not None and spec.start_pose is not None and same_pose(
+            spec.start_pose, known.base_pose
+        )
+        if spec.start_pose is not None and not echoed:
             if known is None:
                 raise InvalidArgument(
                     f"start_pose: no start height for scene {spec.scene_id} floor {spec.floor} "
