@@ -9,7 +9,11 @@
     reason = "a failed step fails the test"
 )]
 
-use std::{path::Path, time::Duration};
+use std::{
+    path::Path,
+    sync::{Arc, Mutex},
+    time::Duration,
+};
 
 use grapheqa_cli::stack::StackConfig;
 use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
@@ -236,4 +240,92 @@ async fn an_episode_runs_with_a_token_required_by_every_service() {
         .into_inner();
     assert!(maps.session_ids.is_empty(), "{maps:?}");
     assert!(memories.session_ids.is_empty(), "{memories:?}");
+}
+
+/// Issue 20: the services' token never reaches an environment a client names. With a token
+/// required by mapping, memory, planner and the simulator, an episode runs against a
+/// client-named simulator that records every request's metadata: it saw calls, none with a
+/// token; an address the operator did not allow is refused before anything starts.
+#[tokio::test]
+async fn a_client_named_environment_gets_no_token_and_must_be_allowed() {
+    let dir = tempfile::tempdir().unwrap();
+    let tokens = dir.path().join("tokens");
+    std::fs::write(&tokens, "stack-token\n").unwrap();
+    let auth = || {
+        Some(ServerAuth {
+            tokens_file: Some(tokens.clone()),
+            token_env: None,
+        })
+    };
+
+    // The client's environment: a plain simulator that notes each request's authorization.
+    let seen: Arc<Mutex<Vec<Option<String>>>> = Arc::default();
+    let record = {
+        let seen = Arc::clone(&seen);
+        move |request: tonic::Request<()>| {
+            let authorization = request
+                .metadata()
+                .get("authorization")
+                .map(|v| v.to_str().unwrap_or("<binary>").to_owned());
+            seen.lock().unwrap().push(authorization);
+            Ok(request)
+        }
+    };
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let robot = format!("http://{}", listener.local_addr().unwrap());
+    let mut sim = grapheqa_sim::SimConfig::default();
+    sim.camera.width = 96;
+    sim.camera.height = 72;
+    tokio::spawn(
+        tonic::transport::Server::builder()
+            .layer(tonic::service::InterceptorLayer::new(record))
+            .add_service(grapheqa_sim::SimGrpc::server(&sim))
+            .serve_with_incoming(tonic::transport::server::TcpIncoming::from(listener)),
+    );
+
+    let mut config = StackConfig::default();
+    config.mapping.server.auth = auth();
+    config.memory.server.auth = auth();
+    config.planner.server.auth = auth();
+    config.sim.server.auth = auth();
+    config.orchestrator.client.token_file = Some(tokens.clone());
+    config.orchestrator.external_environments.allowed_addresses = vec![robot.clone()];
+    config.orchestrator.record_dir = dir.path().join("episodes");
+    let stack = Stack::start(config, None).await;
+
+    let at = |address: &str| {
+        let mut request = RunEpisodeRequest {
+            choices: vec!["yes".into(), "no".into()],
+            overrides: Some(LoopOverrides {
+                max_steps: Some(2),
+                ..Default::default()
+            }),
+            ..episode_request()
+        };
+        request.environment.as_mut().unwrap().address = address.into();
+        request
+    };
+    let mut client = stack.client().await;
+    let status = client
+        .run_episode(at("http://127.0.0.1:9"))
+        .await
+        .unwrap_err();
+    assert_eq!(status.code(), Code::InvalidArgument, "{status:?}");
+    assert!(
+        status.message().starts_with("environment.address"),
+        "{status:?}"
+    );
+
+    let mut events = client.run_episode(at(&robot)).await.unwrap().into_inner();
+    let mut last = None;
+    while let Some(event) = events.message().await.unwrap() {
+        last = event.event;
+    }
+    assert!(
+        matches!(last, Some(Event::Finished(_))),
+        "the episode ends: {last:?}"
+    );
+    let seen = seen.lock().unwrap();
+    assert!(seen.len() >= 2, "reset and close at least: {seen:?}");
+    assert!(seen.iter().all(Option::is_none), "{seen:?}");
 }

@@ -43,8 +43,14 @@ pub struct OrchestratorConfig {
     /// `[orchestrator.services]`: where the other services are.
     pub services: ServiceUrls,
     /// `[orchestrator.client]`: TLS roots, client certificate and bearer token for calling
-    /// them (and external environments); empty means plaintext without a token.
+    /// the configured services; empty means plaintext without a token.
     pub client: ClientSecurity,
+    /// `[orchestrator.clients.<service>]`: one service's own TLS identity and token, instead
+    /// of `[orchestrator.client]`'s.
+    pub clients: UpstreamClients,
+    /// `[orchestrator.external_environments]`: which environments a request may name by
+    /// address, and how they are reached (never with the services' credentials).
+    pub external_environments: ExternalEnvironments,
     /// `[orchestrator.episode]`: the loop's parameters (paper defaults).
     pub episode: LoopConfig,
     /// `[orchestrator.deadlines]`: every RPC has one, so a stuck stage fails instead of hanging.
@@ -68,6 +74,30 @@ pub struct ServiceUrls {
     pub mapping: String,
     pub memory: String,
     pub planner: String,
+}
+
+/// Per-service client settings; a service left unset uses `[orchestrator.client]`.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct UpstreamClients {
+    pub mapping: Option<ClientSecurity>,
+    pub memory: Option<ClientSecurity>,
+    pub planner: Option<ClientSecurity>,
+    /// The configured default environment (`[orchestrator.services] environment`).
+    pub environment: Option<ClientSecurity>,
+}
+
+/// Environments a `RunEpisode` request names by address (a robot, a Habitat bridge). They
+/// are the client's choice, so they never receive the credentials of the configured services:
+/// only `client`'s own settings, which send no token unless one is set here.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExternalEnvironments {
+    /// Addresses a request may name. Empty allows any address while the orchestrator's own
+    /// server is open, and none when it requires a token (`[orchestrator.server.auth]`).
+    pub allowed_addresses: Vec<String>,
+    /// TLS roots, certificate and token for them; default plaintext without a token.
+    pub client: ClientSecurity,
 }
 
 /// The episode loop's parameters.
@@ -129,6 +159,8 @@ impl Default for OrchestratorConfig {
                 planner_s: 300.0,
             },
             client: ClientSecurity::default(),
+            clients: UpstreamClients::default(),
+            external_environments: ExternalEnvironments::default(),
             record_dir: PathBuf::from("episodes"),
             record_retention: RecordRetention::default(),
             max_running_episodes: 16,

@@ -122,12 +122,7 @@ fn scored(mut result: EpisodeResult, finished: bool) -> EpisodeResult {
 
 impl Orchestrator {
     pub fn new(config: OrchestratorConfig) -> Result<Self, UrlError> {
-        let upstream = Upstream::connect_lazy(
-            &config.services,
-            &config.client,
-            &config.deadlines,
-            config.server.max_message_bytes,
-        )?;
+        let upstream = Upstream::connect_lazy(&config)?;
         Ok(Self::on(config, upstream))
     }
 

@@ -14,7 +14,7 @@ use grapheqa_runtime::{
 };
 use tonic::transport::Channel;
 
-use crate::{Deadlines, ServiceUrls, episode::Services};
+use crate::{OrchestratorConfig, episode::Services};
 
 /// A service URL that cannot be used.
 #[derive(Debug, thiserror::Error)]
@@ -36,11 +36,14 @@ pub(crate) struct Upstream {
     dialer: Option<Dialer>,
 }
 
-/// What dialling a request's environment address needs.
+/// What dialling a request's environment address needs: its own security settings, never the
+/// configured services' credentials, and which addresses may be dialled.
 #[derive(Clone)]
 struct Dialer {
     security: ClientSecurity,
     credentials: CallCredentials,
+    /// `None`: any address; otherwise only these.
+    allowed: Option<Arc<[String]>>,
     deadlines: CallDeadlines,
     max_message_bytes: usize,
 }
@@ -78,57 +81,87 @@ fn lazy_channel(field: &str, url: &str, security: &ClientSecurity) -> Result<Cha
         .connect_lazy())
 }
 
+/// The bearer token of `security` as call credentials; `field` names the settings.
+fn credentials(field: &str, security: &ClientSecurity) -> Result<CallCredentials, UrlError> {
+    let bearer = security.bearer().map_err(|error| UrlError {
+        field: field.into(),
+        url: String::new(),
+        reason: error.to_string(),
+    })?;
+    Ok(CallCredentials::new(bearer))
+}
+
+/// How a request's address is written for comparison with `allowed_addresses`.
+fn normalized(address: &str) -> &str {
+    address.trim().trim_end_matches('/')
+}
+
 impl Upstream {
-    /// Clients for `urls` with `security` (TLS roots, client certificate, token) and
-    /// `deadlines`; nothing is dialled until the first call.
-    pub(crate) fn connect_lazy(
-        urls: &ServiceUrls,
-        security: &ClientSecurity,
-        deadlines: &Deadlines,
-        max_message_bytes: usize,
-    ) -> Result<Self, UrlError> {
-        let bearer = security.bearer().map_err(|error| UrlError {
-            field: "orchestrator.client".into(),
-            url: String::new(),
-            reason: error.to_string(),
-        })?;
-        let credentials = CallCredentials::new(bearer);
-        let connect = |field: &str, url: &str| {
-            let channel = lazy_channel(field, url, security)?;
+    /// Clients of `config`'s services, each with its own security settings (its
+    /// `[orchestrator.clients.<service>]` table, else `[orchestrator.client]`) and the
+    /// configured deadlines; nothing is dialled until the first call.
+    pub(crate) fn connect_lazy(config: &OrchestratorConfig) -> Result<Self, UrlError> {
+        let (urls, clients) = (&config.services, &config.clients);
+        let max_message_bytes = config.server.max_message_bytes;
+        let connect = |name: &str, url: &str, own: Option<&ClientSecurity>| {
+            let (key, security) = match own {
+                Some(security) => (format!("orchestrator.clients.{name}"), security),
+                None => ("orchestrator.client".to_owned(), &config.client),
+            };
+            let channel = lazy_channel(&format!("orchestrator.services.{name}"), url, security)?;
             Ok::<_, UrlError>(Connection::new(
                 channel,
-                credentials.clone(),
+                credentials(&key, security)?,
                 max_message_bytes,
             ))
         };
         let seconds = Duration::from_secs_f64;
+        let deadlines = &config.deadlines;
         let deadlines_of = CallDeadlines {
             unary: seconds(deadlines.rpc_s),
             stream: seconds(deadlines.frames_s),
         };
         let services = Services {
             mapping: Arc::new(MappingClient::new(
-                &connect("orchestrator.services.mapping", &urls.mapping)?,
+                &connect("mapping", &urls.mapping, clients.mapping.as_ref())?,
                 deadlines_of.unary,
             )),
             memory: Arc::new(MemoryClient::new(
-                &connect("orchestrator.services.memory", &urls.memory)?,
+                &connect("memory", &urls.memory, clients.memory.as_ref())?,
                 deadlines_of.unary,
             )),
             planner: Arc::new(PlannerClient::new(
-                &connect("orchestrator.services.planner", &urls.planner)?,
+                &connect("planner", &urls.planner, clients.planner.as_ref())?,
                 seconds(deadlines.planner_s),
             )),
             environment: Arc::new(EnvironmentClient::new(
-                &connect("orchestrator.services.environment", &urls.environment)?,
+                &connect(
+                    "environment",
+                    &urls.environment,
+                    clients.environment.as_ref(),
+                )?,
                 deadlines_of,
             )),
         };
+        let external = &config.external_environments;
+        // Client-named environments are off by default on an orchestrator that requires a token.
+        let allowed = (config.server.auth.is_some() || !external.allowed_addresses.is_empty())
+            .then(|| {
+                external
+                    .allowed_addresses
+                    .iter()
+                    .map(|a| normalized(a).to_owned())
+                    .collect()
+            });
         Ok(Self {
             services,
             dialer: Some(Dialer {
-                security: security.clone(),
-                credentials,
+                credentials: credentials(
+                    "orchestrator.external_environments.client",
+                    &external.client,
+                )?,
+                security: external.client.clone(),
+                allowed,
                 deadlines: deadlines_of,
                 max_message_bytes,
             }),
@@ -157,6 +190,21 @@ impl Upstream {
                 reason: "this orchestrator runs on the services it was given and dials none".into(),
             });
         };
+        if let Some(allowed) = &dialer.allowed
+            && !allowed.iter().any(|a| a == normalized(address))
+        {
+            return Err(UrlError {
+                field: "environment.address".into(),
+                url: address.into(),
+                reason: if allowed.is_empty() {
+                    "this orchestrator requires a token, so it dials no client-named environment \
+                     unless orchestrator.external_environments.allowed_addresses lists it"
+                        .into()
+                } else {
+                    "not in orchestrator.external_environments.allowed_addresses".into()
+                },
+            });
+        }
         let channel = lazy_channel("environment.address", address, &dialer.security)?;
         let connection = Connection::new(
             channel,
@@ -170,26 +218,57 @@ impl Upstream {
 
 #[cfg(test)]
 mod tests {
+    use grapheqa_runtime::security::ServerAuth;
+
     use super::*;
 
     #[tokio::test]
     async fn bad_urls_name_their_field() {
-        let mut urls = crate::OrchestratorConfig::default().services;
-        urls.planner = "not a url".into();
-        let deadlines = crate::OrchestratorConfig::default().deadlines;
-        let error = Upstream::connect_lazy(&urls, &ClientSecurity::default(), &deadlines, 1 << 24)
-            .unwrap_err();
+        let mut config = OrchestratorConfig::default();
+        config.services.planner = "not a url".into();
+        let error = Upstream::connect_lazy(&config).unwrap_err();
         assert_eq!(error.field, "orchestrator.services.planner");
 
-        let upstream = Upstream::connect_lazy(
-            &crate::OrchestratorConfig::default().services,
-            &ClientSecurity::default(),
-            &deadlines,
-            1 << 24,
-        )
-        .unwrap();
+        let upstream = Upstream::connect_lazy(&OrchestratorConfig::default()).unwrap();
         let error = upstream.services("::::").unwrap_err();
         assert_eq!(error.field, "environment.address");
         assert!(upstream.services("http://10.0.0.7:50054").is_ok());
+    }
+
+    #[tokio::test]
+    async fn a_service_token_that_cannot_be_read_names_its_own_table() {
+        let mut config = OrchestratorConfig::default();
+        config.clients.memory = Some(ClientSecurity {
+            token_env: Some("GRAPHEQA_TEST_UNSET_MEMORY_TOKEN".into()),
+            ..ClientSecurity::default()
+        });
+        let error = Upstream::connect_lazy(&config).unwrap_err();
+        assert_eq!(error.field, "orchestrator.clients.memory");
+    }
+
+    #[tokio::test]
+    async fn client_named_environments_are_dialled_only_where_allowed() {
+        let robot = "http://10.0.0.7:50054";
+        // An orchestrator that requires a token dials none by default...
+        let mut config = OrchestratorConfig::default();
+        config.server.auth = Some(ServerAuth {
+            tokens_file: None,
+            token_env: Some("GRAPHEQA_TOKEN".into()),
+        });
+        let error = Upstream::connect_lazy(&config)
+            .unwrap()
+            .services(robot)
+            .unwrap_err();
+        assert_eq!(error.field, "environment.address");
+        assert!(error.reason.contains("allowed_addresses"), "{error}");
+        // ...and only the listed ones once a list is set, open or not.
+        config.external_environments.allowed_addresses = vec![format!("{robot}/")];
+        let upstream = Upstream::connect_lazy(&config).unwrap();
+        assert!(upstream.services(robot).is_ok());
+        let error = upstream.services("http://10.0.0.8:50054").unwrap_err();
+        assert!(error.reason.starts_with("not in"), "{error}");
+        config.server.auth = None;
+        let upstream = Upstream::connect_lazy(&config).unwrap();
+        assert!(upstream.services("http://10.0.0.8:50054").is_err());
     }
 }
