@@ -238,32 +238,39 @@ def make_certificates(out: pathlib.Path) -> dict[str, pathlib.Path]:
 def test_mutual_tls_and_a_bearer_token_reach_the_orchestrator(tmp_path):
     pki = make_certificates(tmp_path)
     port = free_port()
-    (tmp_path / "grapheqa.toml").write_text(
-        "[orchestrator.server.tls]\n"
-        f'cert_path = "{pki["server"]}"\nkey_path = "{pki["server_key"]}"\nclient_ca_path = "{pki["ca"]}"\n'
-        '[orchestrator.server.auth]\ntoken_env = "GRAPHEQA_TEST_TOKEN"\n'
-    )
-    env = dict(os.environ, GRAPHEQA_TEST_TOKEN="s3cret", GRAPHEQA_ORCHESTRATOR__RECORD_DIR=str(tmp_path / "ep"))
-    proc = subprocess.Popen(
-        [BIN, "serve", "orchestrator", "--config", str(tmp_path / "grapheqa.toml"), "--addr", f"127.0.0.1:{port}"],
-        env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-    )
     tls = Security(ca=pki["ca"], cert=pki["client"], key=pki["client_key"])
     url = f"https://127.0.0.1:{port}"
-    try:
-        with serve(Refusing(), "127.0.0.1:0") as environment:
+    with serve(Refusing(), "127.0.0.1:0") as environment:
+        # An orchestrator that requires a token dials only the environments it lists.
+        (tmp_path / "grapheqa.toml").write_text(
+            "[orchestrator.server.tls]\n"
+            f'cert_path = "{pki["server"]}"\nkey_path = "{pki["server_key"]}"\nclient_ca_path = "{pki["ca"]}"\n'
+            '[orchestrator.server.auth]\ntoken_env = "GRAPHEQA_TEST_TOKEN"\n'
+            f'[orchestrator.external_environments]\nallowed_addresses = ["{environment.address}"]\n'
+        )
+        env = dict(os.environ, GRAPHEQA_TEST_TOKEN="s3cret", GRAPHEQA_ORCHESTRATOR__RECORD_DIR=str(tmp_path / "ep"))
+        proc = subprocess.Popen(
+            [BIN, "serve", "orchestrator", "--config", str(tmp_path / "grapheqa.toml"), "--addr", f"127.0.0.1:{port}"],
+            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+        )
+        try:
             with Client(url, tls=tls, token="s3cret", timeout=60, connect_timeout=30) as client:
                 with pytest.raises(EpisodeError) as failed:
                     client.ask(QUESTION, scene_id="nowhere", environment=environment.address)
             # Through TLS and the token check into the episode, which the environment refused.
             assert failed.value.failed.stage == "environment"
+            with Client(url, tls=tls, token="s3cret", timeout=60, connect_timeout=30) as client:
+                with pytest.raises(grpc.RpcError) as unlisted:
+                    client.ask(QUESTION, scene_id="nowhere", environment="http://127.0.0.1:9")
+            assert unlisted.value.code() == grpc.StatusCode.INVALID_ARGUMENT
+            assert "allowed_addresses" in unlisted.value.details()
             with Client(url, tls=tls, token="wrong", timeout=60, connect_timeout=30) as client:
                 with pytest.raises(grpc.RpcError) as refused:
                     client.ask(QUESTION, scene_id="nowhere", environment=environment.address)
             assert refused.value.code() == grpc.StatusCode.UNAUTHENTICATED
-    finally:
-        proc.terminate()
-        assert proc.wait(timeout=20) == 0, proc.stderr.read().decode()[-4000:]
+        finally:
+            proc.terminate()
+            assert proc.wait(timeout=20) == 0, proc.stderr.read().decode()[-4000:]
 
 
 def test_mapping_integrates_every_frame_python_replays(stack, recording):

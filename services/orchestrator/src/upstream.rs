@@ -16,9 +16,9 @@ use tonic::transport::Channel;
 
 use crate::{OrchestratorConfig, episode::Services};
 
-/// A service URL that cannot be used.
+/// A service URL that cannot be used (malformed, or an environment not allowed).
 #[derive(Debug, thiserror::Error)]
-#[error("{field}: invalid service URL {url:?}: {reason}")]
+#[error("{field}: {url:?}: {reason}")]
 pub struct UrlError {
     pub field: String,
     pub url: String,
@@ -66,13 +66,13 @@ fn lazy_channel(field: &str, url: &str, security: &ClientSecurity) -> Result<Cha
     let endpoint = security.endpoint(url).map_err(|error| UrlError {
         field: field.into(),
         url: url.into(),
-        reason: error.to_string(),
+        reason: format!("not a usable service URL: {error}"),
     })?;
     if endpoint.uri().host().is_none() {
         return Err(UrlError {
             field: field.into(),
             url: url.into(),
-            reason: "no host".into(),
+            reason: "not a usable service URL: no host".into(),
         });
     }
     Ok(endpoint
@@ -85,8 +85,13 @@ fn lazy_channel(field: &str, url: &str, security: &ClientSecurity) -> Result<Cha
 fn credentials(field: &str, security: &ClientSecurity) -> Result<CallCredentials, UrlError> {
     let bearer = security.bearer().map_err(|error| UrlError {
         field: field.into(),
-        url: String::new(),
-        reason: error.to_string(),
+        // Where the token was to come from (never the token).
+        url: match (&security.token_env, &security.token_file) {
+            (Some(name), _) => format!("${name}"),
+            (None, Some(path)) => path.display().to_string(),
+            (None, None) => String::new(),
+        },
+        reason: format!("no bearer token: {error}"),
     })?;
     Ok(CallCredentials::new(bearer))
 }
