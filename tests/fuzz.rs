@@ -203,6 +203,7 @@ async fn random_mutations_of_valid_requests_leave_every_service_up_and_other_ses
         let request = IntegrateRequest {
             session_id: "bystander".into(),
             frame: Some(frame.clone()),
+            floor_z_m: None,
         };
         integrate(&mut mapping, request)
             .await
@@ -226,6 +227,7 @@ async fn random_mutations_of_valid_requests_leave_every_service_up_and_other_ses
         let request = IntegrateRequest {
             session_id: format!("fuzz-{map}"),
             frame: Some(valid[0].clone()),
+            floor_z_m: None,
         };
         integrate(&mut mapping, request).await.unwrap();
     }
@@ -246,6 +248,7 @@ async fn random_mutations_of_valid_requests_leave_every_service_up_and_other_ses
         let request = IntegrateRequest {
             session_id: session_id.clone(),
             frame: Some(hostile.clone()),
+            floor_z_m: None,
         };
         let request = if rng.random_range(0..4) == 0 {
             mutate_bytes(&request, &mut rng).unwrap_or(request)

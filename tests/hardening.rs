@@ -128,6 +128,7 @@ async fn integrate_one(
     let request = IntegrateRequest {
         session_id: session_id.into(),
         frame: Some(frame),
+        floor_z_m: None,
     };
     requests::integrate(client, vec![request])
         .await

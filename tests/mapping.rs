@@ -32,6 +32,7 @@ fn requests(session_id: &str, frames: &[SensorFrame]) -> Vec<IntegrateRequest> {
         .map(|frame| IntegrateRequest {
             session_id: session_id.into(),
             frame: Some(frame.clone()),
+            floor_z_m: None,
         })
         .collect()
 }
@@ -229,6 +230,7 @@ async fn bad_frames_are_refused_naming_the_field_and_no_map_changes() {
         let request = IntegrateRequest {
             session_id: session_id.into(),
             frame: Some(frame),
+            floor_z_m: None,
         };
         let (acks, status) = integrate(&mut client, vec![request]).await;
         let status = status.expect("refused");

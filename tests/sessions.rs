@@ -90,6 +90,7 @@ async fn a_full_server_and_an_unknown_session_have_one_code_each_on_every_servic
     let integrate = |session_id: &str| IntegrateRequest {
         session_id: session_id.into(),
         frame: Some(frame.clone()),
+        floor_z_m: None,
     };
     assert_eq!(
         drain(mapping.integrate(one(integrate("a"))).await).await,

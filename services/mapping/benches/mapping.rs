@@ -87,6 +87,7 @@ fn bench_mapping(c: &mut Criterion) {
                 session.tsdf(),
                 &bands[index].blocks,
                 agent_m,
+                session.floor().z_m,
                 &config.occupancy,
             );
             let changes = frontiers.update_frontiers(&grid, agent_m, &config.frontiers);

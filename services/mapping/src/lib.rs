@@ -6,7 +6,8 @@
 //! [`MapSession::integrate_frame`]:
 //!
 //! 1. `frame`: validates a wire `SensorFrame` into a [`Frame`] (the only place bad input is
-//!    caught).
+//!    caught); `floor`: the session's [`Floor`], given by the request that creates the session
+//!    or estimated from its first frame. Every height band below is relative to it.
 //! 2. `tsdf`: [`TsdfLayer::integrate_frame`] fuses depth, colour and semantic label votes into
 //!    block-hashed voxels.
 //! 3. `occupancy`: [`OccupancyGrid::update_occupancy`] derives free / occupied / unexplored
@@ -22,6 +23,7 @@
 //! the examples and the simulator tests.
 
 mod error;
+mod floor;
 mod frame;
 mod frontiers;
 mod labels;
@@ -37,6 +39,7 @@ mod tsdf;
 mod test_scene;
 
 pub use error::MapError;
+pub use floor::{Floor, FloorSource};
 pub use frame::Frame;
 pub use frontiers::FrontierLayer;
 pub use occupancy::{CellState, OccupancyGrid};
@@ -95,8 +98,6 @@ pub struct TsdfConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct OccupancyConfig {
-    /// Height of the floor in the world frame, metres. Default 0.
-    pub floor_z_m: f32,
     /// Surfaces below this height above the floor are floor, not obstacles, metres. Default 0.2
     /// (rugs, thresholds, one TSDF voxel of floor noise).
     pub obstacle_min_height_m: f32,
@@ -191,7 +192,6 @@ impl Default for TsdfConfig {
 impl Default for OccupancyConfig {
     fn default() -> Self {
         Self {
-            floor_z_m: 0.0,
             obstacle_min_height_m: 0.2,
             obstacle_max_height_m: 1.6,
             robot_radius_m: 0.25,

@@ -123,13 +123,15 @@ impl OccupancyGrid {
     }
 
     /// Re-derives the cells over the TSDF block columns in `blocks` (the blocks the last frame
-    /// touched), marks the robot's footprint at `agent_m` as traversed, and recomputes the
+    /// touched) with the height bands over the floor at `floor_z_m`, marks the robot's
+    /// footprint at `agent_m` as traversed, and recomputes the
     /// navigable island around the agent.
     pub fn update_occupancy(
         &mut self,
         tsdf: &TsdfLayer,
         blocks: &[BlockIndex],
         agent_m: Vec2,
+        floor_z_m: f32,
         config: &OccupancyConfig,
     ) -> OccupancyUpdate {
         let side = BLOCK_SIDE as i32;
@@ -152,7 +154,7 @@ impl OccupancyGrid {
             }
         }
 
-        let band = HeightBand::new(tsdf, config);
+        let band = HeightBand::new(tsdf, floor_z_m, config);
         for column in columns {
             let states = band.classify_block_column(tsdf, column);
             for y in 0..side {
@@ -386,7 +388,7 @@ pub(crate) fn line_cells(from: IVec2, to: IVec2) -> impl Iterator<Item = IVec2> 
     })
 }
 
-/// The voxel rows of the floor and of the obstacle band.
+/// The voxel rows of the floor and of the obstacle band, relative to the session's floor.
 struct HeightBand {
     floor_z: std::ops::RangeInclusive<i32>,
     obstacle_z: std::ops::RangeInclusive<i32>,
@@ -394,14 +396,17 @@ struct HeightBand {
 }
 
 impl HeightBand {
-    fn new(tsdf: &TsdfLayer, config: &OccupancyConfig) -> Self {
+    fn new(tsdf: &TsdfLayer, floor_z_m: f32, config: &OccupancyConfig) -> Self {
         let voxel = tsdf.voxel_size_m();
         let row = |z_m: f32| (z_m / voxel).floor() as i32;
-        let floor = row(config.floor_z_m);
+        // The floor's row is rounded, not floored, so a floor at 1.3 m (12.99999 voxels in f32)
+        // gets the bands of a floor at 0 shifted by 13 rows, and a floor within half a voxel of
+        // a row boundary still lies inside its two-row band.
+        let floor = (floor_z_m / voxel).round() as i32;
         Self {
             floor_z: (floor - 1)..=floor,
-            obstacle_z: row(config.floor_z_m + config.obstacle_min_height_m)
-                ..=row(config.floor_z_m + config.obstacle_max_height_m),
+            obstacle_z: floor + row(config.obstacle_min_height_m)
+                ..=floor + row(config.obstacle_max_height_m),
             // Clearly on a surface whichever side of it the voxel centre is.
             on_surface_m: voxel * 0.25,
         }
@@ -479,6 +484,7 @@ impl HeightBand {
 mod tests {
     use super::*;
     use crate::MappingConfig;
+    use crate::frame::Frame;
     use crate::session::MapSession;
     use crate::test_scene::{occupied_at, spin, two_rooms};
 
@@ -521,6 +527,62 @@ mod tests {
         );
         let open = grid.cell_at(Vec2::new(1.5, 1.0)).unwrap();
         assert!(grid.is_navigable(open));
+    }
+
+    /// The occupancy of `two_rooms` with its floor at `floor_z_m`, after two spins, through
+    /// the session store: the floor given by the first request, or estimated from its frame.
+    fn two_rooms_on_floor(floor_z_m: f32, given: bool) -> (OccupancyGrid, crate::Floor) {
+        let scene = two_rooms().raised(floor_z_m);
+        let store =
+            crate::session::SessionStore::new(std::sync::Arc::new(MappingConfig::default()));
+        let mut index = 0;
+        for (x, y) in [(1.5, 2.0), (7.5, 2.0)] {
+            for view in 0..8 {
+                let yaw = view as f32 * std::f32::consts::TAU / 8.0;
+                let wire = scene.render(index, scene.robot_camera(x, y, yaw));
+                let frame =
+                    Frame::from_proto(Some(&wire), &grapheqa_core::WorldExtent::default()).unwrap();
+                let floor = (given && index == 0).then_some(floor_z_m);
+                store
+                    .integrate_frame("s", &frame, floor, std::time::Instant::now())
+                    .unwrap();
+                index += 1;
+            }
+        }
+        store
+            .with_session("s", |s, _| Ok((s.occupancy().clone(), s.floor())))
+            .unwrap()
+    }
+
+    /// Issue 18: every height band is relative to the session's floor, so a storey at 1.3 m
+    /// or -0.6 m (given, or estimated from the first frame) maps exactly as the same storey
+    /// at 0. With the bands fixed at z = 0 the 1.3 m floor read as obstacles everywhere.
+    #[test]
+    fn a_raised_or_lowered_floor_maps_as_the_floor_at_zero() {
+        let (reference, _) = two_rooms_on_floor(0.0, true);
+        assert!(reference.navigable().iter().filter(|n| **n).count() > 1000);
+        for floor_z_m in [1.3, -0.6] {
+            for given in [true, false] {
+                let (grid, floor) = two_rooms_on_floor(floor_z_m, given);
+                let case = format!("floor {floor_z_m}, given {given}");
+                let source = if given {
+                    crate::FloorSource::Request
+                } else {
+                    crate::FloorSource::Estimated
+                };
+                assert_eq!(floor.source, source, "{case}");
+                assert!((floor.z_m - floor_z_m).abs() < 0.03, "{case}: {floor:?}");
+                assert_eq!(grid.origin_m(), reference.origin_m(), "{case}");
+                let differ = grid
+                    .cells()
+                    .iter()
+                    .zip(reference.cells())
+                    .filter(|(a, b)| a != b)
+                    .count();
+                assert_eq!(differ, 0, "{case}: {differ} cells differ");
+                assert_eq!(grid.navigable(), reference.navigable(), "{case}");
+            }
+        }
     }
 
     /// Regression: a simulator base (0.18 m) may stand closer to furniture than the 0.25 m
@@ -583,7 +645,7 @@ mod tests {
                     blocks.into_iter().map(|(a, b, c)| IVec3::new(a, b, c)).collect();
                 let agent_m = Vec2::new(x, y);
                 let predicted = grid.cells_after_update(&blocks, agent_m, &config.occupancy);
-                grid.update_occupancy(&tsdf, &blocks, agent_m, &config.occupancy);
+                grid.update_occupancy(&tsdf, &blocks, agent_m, 0.0, &config.occupancy);
                 proptest::prop_assert_eq!(predicted, grid.cells().len());
             }
         }

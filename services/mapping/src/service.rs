@@ -26,6 +26,7 @@ use tokio::sync::mpsc;
 use tokio_stream::StreamExt as _;
 use tokio_stream::wrappers::ReceiverStream;
 
+use crate::floor;
 use crate::frame::Frame;
 use crate::paths::PathOutcome;
 use crate::render::{self, render_top_down};
@@ -57,8 +58,8 @@ impl LocalMapping {
         &self,
         request: GetOccupancyRequest,
     ) -> Result<GetOccupancyResponse, ServiceError> {
-        self.with_session(request.session_id, |session, config| {
-            Ok(occupancy_response(session, config))
+        self.with_session(request.session_id, |session, _| {
+            Ok(occupancy_response(session))
         })
         .await
     }
@@ -101,7 +102,8 @@ fn integrate_one(
         });
     }
     let frame = Frame::from_proto(request.frame.as_ref(), &store.config().world)?;
-    let report = store.integrate_frame(&request.session_id, &frame, requested_at)?;
+    let floor_z_m = floor::requested_floor(request.floor_z_m, store.config())?;
+    let report = store.integrate_frame(&request.session_id, &frame, floor_z_m, requested_at)?;
     Ok(IntegrateResponse {
         frame_index: report.frame_index,
         integrate_ms: report.integrate_ms,
@@ -122,10 +124,10 @@ fn pose2d(pose: BasePose) -> v1::Pose2D {
     }
 }
 
-fn occupancy_response(session: &MapSession, config: &MappingConfig) -> GetOccupancyResponse {
+fn occupancy_response(session: &MapSession) -> GetOccupancyResponse {
     let grid = session.occupancy();
     let origin = grid.origin_m();
-    let floor_z = f64::from(config.occupancy.floor_z_m);
+    let floor_z = f64::from(session.floor().z_m);
     GetOccupancyResponse {
         grid: Some(v1::OccupancyGrid {
             cell_size_m: f64::from(grid.cell_size_m()),
@@ -164,6 +166,7 @@ fn occupancy_response(session: &MapSession, config: &MappingConfig) -> GetOccupa
             })
             .collect(),
         agent_pose: session.agent_pose().map(pose2d),
+        floor: Some(session.floor().to_proto()),
     }
 }
 
@@ -368,6 +371,7 @@ mod tests {
                 IntegrateRequest {
                     session_id: session_id.into(),
                     frame: Some(scene.render(index, robot_camera(1.5, 2.0, yaw))),
+                    floor_z_m: None,
                 }
             })
             .collect()

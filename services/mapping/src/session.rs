@@ -13,6 +13,7 @@ use crate::MappingConfig;
 use crate::error::MapError;
 use grapheqa_core::BasePose;
 
+use crate::floor::{self, Floor};
 use crate::frame::Frame;
 use crate::frontiers::{FrontierChanges, FrontierLayer};
 use crate::labels::LabelVocabulary;
@@ -61,6 +62,8 @@ pub struct MapSession {
     labels: LabelVocabulary,
     trajectory: Vec<BasePose>,
     frames: u64,
+    /// The floor every height band is relative to.
+    floor: Floor,
     /// The index of the last integrated frame: indices strictly increase within a map.
     last_frame_index: Option<u64>,
     /// The hierarchical scene graph on top of this map (objects every frame, layout stages
@@ -69,7 +72,17 @@ pub struct MapSession {
 }
 
 impl MapSession {
+    /// A map whose floor is at world z = 0.
     pub fn new(id: impl Into<String>, config: &MappingConfig) -> Result<Self, MapError> {
+        Self::on_floor(id, config, Floor::default())
+    }
+
+    /// A map of the storey whose floor is `floor`.
+    pub fn on_floor(
+        id: impl Into<String>,
+        config: &MappingConfig,
+        floor: Floor,
+    ) -> Result<Self, MapError> {
         Ok(Self {
             id: id.into(),
             tsdf: TsdfLayer::new(config.tsdf.voxel_size_m, config.tsdf.truncation_m),
@@ -78,9 +91,15 @@ impl MapSession {
             labels: LabelVocabulary::default(),
             trajectory: Vec::new(),
             frames: 0,
+            floor,
             last_frame_index: None,
-            scene: SceneGraphBuilder::new(config.scene_graph.clone(), config.occupancy.floor_z_m)?,
+            scene: SceneGraphBuilder::new(config.scene_graph.clone(), floor.z_m)?,
         })
+    }
+
+    /// The floor the height bands are relative to.
+    pub fn floor(&self) -> Floor {
+        self.floor
     }
 
     pub fn id(&self) -> &str {
@@ -176,9 +195,13 @@ impl MapSession {
         self.trajectory.push(frame.agent_pose);
         self.frames += 1;
         self.last_frame_index = Some(frame.index);
-        let occupancy =
-            self.occupancy
-                .update_occupancy(&self.tsdf, &band.blocks, agent_m, &config.occupancy);
+        let occupancy = self.occupancy.update_occupancy(
+            &self.tsdf,
+            &band.blocks,
+            agent_m,
+            self.floor.z_m,
+            &config.occupancy,
+        );
         let frontiers =
             self.frontiers
                 .update_frontiers(&self.occupancy, agent_m, &config.frontiers);
@@ -422,37 +445,58 @@ impl SessionStore {
     /// Integrates a validated frame, whose request began at `requested_at`, into its session;
     /// a frame refused on a session it would have opened leaves no session behind, and a
     /// session deleted since `requested_at` is not reopened.
+    /// `floor_z_m` (validated) is the floor of a session this frame creates; on an existing
+    /// session it must be absent or that session's floor.
     pub(crate) fn integrate_frame(
         &self,
         session_id: &str,
         frame: &Frame,
+        floor_z_m: Option<f32>,
         requested_at: Instant,
     ) -> Result<FrameReport, MapError> {
-        let (session, created) = self.session_for_frame(session_id, frame.index, requested_at)?;
+        let (session, created) =
+            self.session_for_frame(session_id, frame, floor_z_m, requested_at)?;
         let report = self
             .sessions
             .lock(session_id, &session)
             .map_err(MapError::from)
-            .and_then(|mut map| map.integrate_frame(frame, &self.config));
+            .and_then(|mut map| {
+                let floor = map.floor();
+                if let Some(z) = floor_z_m
+                    && z != floor.z_m
+                {
+                    return Err(MapError::InvalidRequest {
+                        field: "floor_z_m".into(),
+                        reason: format!(
+                            "{z} differs from this map's floor at {} m, which its first frame set",
+                            floor.z_m
+                        ),
+                    });
+                }
+                map.integrate_frame(frame, &self.config)
+            });
         if report.is_err() && created {
             self.sessions.discard(session_id, &session);
         }
         report
     }
 
-    /// The session for a frame: existing, or new when `frame_index` is 0 (the start of an
-    /// environment session), and whether it is new. A later frame of an unknown session is
-    /// refused: it means the map was deleted or expired mid-episode, and a silently fresh map
-    /// would mislead the planner.
+    /// The session for a frame: existing, or new when the frame's index is 0 (the start of an
+    /// environment session) on the requested floor or the one its frame shows, and whether it
+    /// is new. A later frame of an unknown session is refused: it means the map was deleted or
+    /// expired mid-episode, and a silently fresh map would mislead the planner.
     fn session_for_frame(
         &self,
         session_id: &str,
-        frame_index: u64,
+        frame: &Frame,
+        floor_z_m: Option<f32>,
         requested_at: Instant,
     ) -> Result<(Arc<Mutex<MapSession>>, bool), MapError> {
+        let frame_index = frame.index;
         if frame_index == 0 {
             return self.sessions.get_or_create(session_id, requested_at, || {
-                MapSession::new(session_id, &self.config)
+                let floor = floor::resolve_floor(floor_z_m, frame, &self.config);
+                MapSession::on_floor(session_id, &self.config, floor)
             });
         }
         let session = self.sessions.get(session_id).map_err(|error| match error {
@@ -525,7 +569,7 @@ mod tests {
         let store = SessionStore::new(Arc::new(config.clone()));
         assert_eq!(
             store
-                .integrate_frame("late", &frame(5, 1.5), Instant::now())
+                .integrate_frame("late", &frame(5, 1.5), None, Instant::now())
                 .unwrap_err(),
             MapError::UnknownSessionForFrame {
                 session_id: "late".into(),
@@ -533,14 +577,14 @@ mod tests {
             }
         );
         store
-            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .integrate_frame("a", &frame(0, 1.5), None, Instant::now())
             .unwrap();
         store
-            .integrate_frame("b", &frame(0, 1.5), Instant::now())
+            .integrate_frame("b", &frame(0, 1.5), None, Instant::now())
             .unwrap();
         assert_eq!(
             store
-                .integrate_frame("c", &frame(0, 1.5), Instant::now())
+                .integrate_frame("c", &frame(0, 1.5), None, Instant::now())
                 .unwrap_err(),
             MapError::Session(SessionError::TooMany {
                 kind: "map",
@@ -550,7 +594,7 @@ mod tests {
         assert_eq!(store.list(), ["a", "b"]);
         // The same id continues the same map.
         store
-            .integrate_frame("a", &frame(1, 2.0), Instant::now())
+            .integrate_frame("a", &frame(1, 2.0), None, Instant::now())
             .unwrap();
         let frames = |id: &str| store.with_session(id, |map, _| Ok(map.frames_integrated()));
         assert_eq!(frames("a"), Ok(2));
@@ -568,7 +612,7 @@ mod tests {
         config.sessions.idle_expiry_s = 0;
         let expiring = SessionStore::new(Arc::new(config));
         expiring
-            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .integrate_frame("a", &frame(0, 1.5), None, Instant::now())
             .unwrap();
         assert!(expiring.list().is_empty());
         assert_eq!(
@@ -601,7 +645,7 @@ mod tests {
         config.sessions.max_memory_mib = 1;
         let store = SessionStore::new(Arc::new(config));
         let error = store
-            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .integrate_frame("a", &frame(0, 1.5), None, Instant::now())
             .unwrap_err();
         assert!(matches!(error, MapError::MemoryBound { .. }), "{error}");
         assert!(store.list().is_empty());
@@ -613,7 +657,7 @@ mod tests {
     fn a_session_whose_update_panicked_is_refused_until_deleted() {
         let store = SessionStore::new(Arc::new(MappingConfig::default()));
         store
-            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .integrate_frame("a", &frame(0, 1.5), None, Instant::now())
             .unwrap();
         let session = store.sessions.get("a").unwrap();
         let panicked = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -626,13 +670,13 @@ mod tests {
             session_id: "a".into(),
         });
         assert_eq!(
-            store.integrate_frame("a", &frame(1, 2.0), Instant::now()),
+            store.integrate_frame("a", &frame(1, 2.0), None, Instant::now()),
             Err(broken.clone())
         );
         assert_eq!(store.with_session("a", |_, _| Ok(())), Err(broken));
         store.delete("a").unwrap();
         store
-            .integrate_frame("a", &frame(0, 1.5), Instant::now())
+            .integrate_frame("a", &frame(0, 1.5), None, Instant::now())
             .unwrap();
     }
 

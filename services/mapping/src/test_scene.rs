@@ -13,10 +13,11 @@ pub(crate) struct SceneBox {
     pub(crate) label: &'static str,
 }
 
-/// A floor at z = 0 (if `floor`) and boxes.
+/// A floor at z = `floor_z_m` (if `floor`) and boxes.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Scene {
     pub(crate) floor: bool,
+    pub(crate) floor_z_m: f32,
     pub(crate) boxes: Vec<SceneBox>,
 }
 
@@ -81,14 +82,33 @@ impl Scene {
                 ));
             }
         }
-        Self { floor: true, boxes }
+        Self {
+            floor: true,
+            floor_z_m: 0.0,
+            boxes,
+        }
+    }
+
+    /// The same scene with everything `dz_m` higher (a storey whose floor is not at z = 0).
+    pub(crate) fn raised(mut self, dz_m: f32) -> Self {
+        self.floor_z_m += dz_m;
+        for b in &mut self.boxes {
+            b.min.z += dz_m;
+            b.max.z += dz_m;
+        }
+        self
+    }
+
+    /// [`robot_camera`] on this scene's floor.
+    pub(crate) fn robot_camera(&self, x: f32, y: f32, yaw_rad: f32) -> Affine3A {
+        camera(x, y, self.floor_z_m + 1.5, yaw_rad, -30f32.to_radians())
     }
 
     /// Distance along `direction` to the first hit, and the instance hit (0 = floor).
     pub(crate) fn cast_ray(&self, origin: Vec3, direction: Vec3) -> Option<(f32, u32)> {
         let mut best: Option<(f32, u32)> = None;
         if self.floor && direction.z < 0.0 {
-            best = Some((-origin.z / direction.z, 0));
+            best = Some(((self.floor_z_m - origin.z) / direction.z, 0));
         }
         for b in &self.boxes {
             let inv = direction.recip();
@@ -190,6 +210,7 @@ pub(crate) fn two_rooms() -> Scene {
     let h = 2.5;
     Scene {
         floor: true,
+        floor_z_m: 0.0,
         boxes: vec![
             wall(Vec3::new(-0.1, -0.1, 0.0), Vec3::new(10.1, 0.0, h)),
             wall(Vec3::new(-0.1, 4.0, 0.0), Vec3::new(10.1, 4.1, h)),
@@ -221,7 +242,7 @@ pub(crate) fn spin(
         let yaw = view as f32 * std::f32::consts::TAU / views as f32;
         let index = first_index + view as u64;
         let frame = crate::frame::Frame::from_proto(
-            Some(&scene.render(index, robot_camera(x, y, yaw))),
+            Some(&scene.render(index, scene.robot_camera(x, y, yaw))),
             &grapheqa_core::WorldExtent::default(),
         )
         .unwrap_or_else(|e| panic!("test frame invalid: {e}"));
@@ -235,6 +256,10 @@ pub(crate) fn spin(
 /// Whether the scene has an obstacle in the robot's height band over the cell centred at `p`.
 pub(crate) fn occupied_at(scene: &Scene, p: Vec2) -> bool {
     scene.boxes.iter().any(|b| {
-        p.x >= b.min.x && p.x <= b.max.x && p.y >= b.min.y && p.y <= b.max.y && b.max.z > 0.2
+        p.x >= b.min.x
+            && p.x <= b.max.x
+            && p.y >= b.min.y
+            && p.y <= b.max.y
+            && b.max.z > scene.floor_z_m + 0.2
     })
 }

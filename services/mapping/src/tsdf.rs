@@ -465,7 +465,7 @@ mod tests {
         let config = TsdfConfig::default();
         let scene = Scene {
             floor: true,
-            boxes: vec![],
+            ..Scene::default()
         };
         let mut layer = TsdfLayer::new(config.voxel_size_m, config.truncation_m);
         let mut labels = LabelVocabulary::default();
@@ -506,6 +506,7 @@ mod tests {
                 instance_id: 7,
                 label: "cabinet",
             }],
+            ..Scene::default()
         };
         let mut layer = TsdfLayer::new(config.voxel_size_m, config.truncation_m);
         let mut labels = LabelVocabulary::default();

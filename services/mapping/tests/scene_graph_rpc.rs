@@ -89,6 +89,7 @@ async fn omit_frontier_object_edges_strips_them_from_every_form_and_only_them() 
         .map(|(index, pose)| IntegrateRequest {
             session_id: "episode".into(),
             frame: Some(renderer.render(pose).to_proto(index as u64, 0)),
+            floor_z_m: None,
         })
         .collect();
     let mut acks = client

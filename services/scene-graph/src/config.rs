@@ -33,6 +33,12 @@ pub struct SceneGraphConfig {
     pub object_min_observations: u32,
     /// Labels that are structure, not objects.
     pub object_ignored_labels: Vec<String>,
+    /// Points lower than this relative to the session's floor are the storey below (seen down
+    /// a stairwell) and are ignored, metres. Default -0.3 (the floor band, one voxel of noise).
+    pub object_min_height_m: f32,
+    /// Points higher than this above the session's floor are the storey above and are ignored,
+    /// metres. Default 2.9 (above a 2.6 m ceiling, below the next storey's floor).
+    pub object_max_height_m: f32,
     /// A segment whose voxels lie this much (fraction within one voxel) on voxels seen as
     /// structure is a wall, floor or ceiling the segmenter mislabelled, and is no object.
     pub object_structure_overlap: f32,
@@ -71,6 +77,8 @@ impl Default for SceneGraphConfig {
             object_min_voxels: 8,
             object_min_observations: 2,
             object_ignored_labels: ["wall", "floor", "ceiling"].map(String::from).to_vec(),
+            object_min_height_m: -0.3,
+            object_max_height_m: 2.9,
             object_structure_overlap: 0.8,
             region_spacing_m: 1.5,
             region_min_clearance_m: 0.2,
@@ -119,6 +127,15 @@ impl SceneGraphConfig {
                     format!("must be in 0..=1, got {value}"),
                 ));
             }
+        }
+        if !(self.object_min_height_m.is_finite()
+            && self.object_max_height_m.is_finite()
+            && self.object_min_height_m < self.object_max_height_m)
+        {
+            return Err(SceneGraphError::invalid(
+                "object_max_height_m",
+                "must be finite and above object_min_height_m",
+            ));
         }
         if self.room_clearance_max_m < self.room_clearance_min_m {
             return Err(SceneGraphError::invalid(

@@ -143,12 +143,14 @@ pub(crate) struct ObjectMap {
 
 impl ObjectMap {
     /// Associates the frame's segments to objects (creating new ones), then merges duplicates.
+    /// Points outside `config.object_{min,max}_height_m` over `floor_z_m` are another storey's.
     pub(crate) fn integrate(
         &mut self,
         frame: &FrameView<'_>,
+        floor_z_m: f32,
         config: &SceneGraphConfig,
     ) -> ObjectsUpdate {
-        let (segments, structure) = extract_segments(frame, config);
+        let (segments, structure) = extract_segments(frame, floor_z_m, config);
         self.structure.extend(structure);
         let mut update = ObjectsUpdate {
             segments: segments.len(),
@@ -320,11 +322,14 @@ fn voxel_bounds(voxels: &HashSet<IVec3>, voxel_size_m: f32) -> Aabb {
 
 /// Groups the frame's pixels by instance id, keeping only pixels whose four neighbours share
 /// the id (depth at segment borders often belongs to the background), and back-projects them.
-/// Pixels with a structure label are returned apart, as voxels.
+/// Pixels with a structure label are returned apart, as voxels. Points outside the storey
+/// over `floor_z_m` are dropped.
 fn extract_segments(
     frame: &FrameView<'_>,
+    floor_z_m: f32,
     config: &SceneGraphConfig,
 ) -> (Vec<Segment>, HashSet<IVec3>) {
+    let storey_z = floor_z_m + config.object_min_height_m..=floor_z_m + config.object_max_height_m;
     let mut structure = HashSet::new();
     let k = frame.intrinsics;
     let (width, height) = (k.width, k.height);
@@ -353,6 +358,9 @@ fn extract_segments(
             let point_m = frame
                 .world_from_camera
                 .transform_point3(k.unproject(u, v, depth_m));
+            if !storey_z.contains(&point_m.z) {
+                continue;
+            }
             if config.object_ignored_labels.iter().any(|l| l == label) {
                 structure.insert((point_m / config.object_voxel_size_m).floor().as_ivec3());
                 continue;
@@ -424,12 +432,52 @@ mod tests {
 
     /// Integrates the scene from each eye, with instance ids reshuffled every frame.
     fn observe(boxes: &[BoxObject], eyes: &[Vec3], target: Vec3, map: &mut ObjectMap) {
+        observe_on_floor(boxes, eyes, target, 0.0, map);
+    }
+
+    /// [`observe`] by a session whose floor is at `floor_z_m`.
+    fn observe_on_floor(
+        boxes: &[BoxObject],
+        eyes: &[Vec3],
+        target: Vec3,
+        floor_z_m: f32,
+        map: &mut ObjectMap,
+    ) {
         let k = intrinsics(120, 90);
         for (frame, eye) in eyes.iter().enumerate() {
             let shuffle = |i: usize| ((i as u32 + 7 * frame as u32 + 3) % 13) * 17 + 1;
             let decoded = render(boxes, look_at(*eye, target), k, shuffle);
-            map.integrate(&decoded.view(), &config());
+            map.integrate(&decoded.view(), floor_z_m, &config());
         }
+    }
+
+    /// Issue 18: a session maps the storey it starts on; an object one storey up (seen past
+    /// the ceiling band) or down (seen through a stairwell) is not in its graph.
+    #[test]
+    fn objects_of_other_storeys_stay_out_of_the_map() {
+        let floor_z_m = 1.3;
+        let chair_at = |z: f32| {
+            BoxObject::new(
+                Vec3::new(0.75, 0.75, z),
+                Vec3::new(1.25, 1.25, z + 0.9),
+                "chair",
+                [186, 40, 40],
+            )
+        };
+        let mut map = ObjectMap::default();
+        for storey_z in [floor_z_m, floor_z_m + 3.0, floor_z_m - 3.0] {
+            let center = Vec3::new(1.0, 1.0, storey_z);
+            observe_on_floor(
+                &[chair_at(storey_z)],
+                &ring(center, 2.5, 4),
+                center + Vec3::Z * 0.4,
+                floor_z_m,
+                &mut map,
+            );
+        }
+        let objects: Vec<_> = map.visible(&config()).collect();
+        assert_eq!(objects.len(), 1, "{objects:#?}");
+        assert!((objects[0].centroid().z - (floor_z_m + 0.45)).abs() < 0.08);
     }
 
     #[test]
@@ -528,7 +576,7 @@ mod tests {
                 if lap == 1 {
                     decoded.instance_labels.insert(id(1), "bed".into());
                 }
-                let update = map.integrate(&decoded.view(), &config());
+                let update = map.integrate(&decoded.view(), 0.0, &config());
                 assert_eq!(update.structure, lap, "frame {frame}");
             }
         }

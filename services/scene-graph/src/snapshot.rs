@@ -46,7 +46,8 @@ pub struct SceneGraphBuilder {
     layout: Option<Layout>,
     /// A grid newer than `layout`'s, waiting for the layout stages.
     pending_grid: Option<FreeSpaceGrid>,
-    /// The floor's height in the world, metres: where frontiers and the agent stand.
+    /// The floor's height in the world, metres: where frontiers and the agent stand, and what
+    /// the objects stage's height band is relative to.
     floor_z_m: f32,
     frontiers: Vec<Frontier>,
     agent: Option<BasePose>,
@@ -90,7 +91,7 @@ impl SceneGraphBuilder {
         frame: &FrameView<'_>,
     ) -> Result<ObjectsUpdate, SceneGraphError> {
         frame.validate()?;
-        let update = self.objects.integrate(frame, &self.config);
+        let update = self.objects.integrate(frame, self.floor_z_m, &self.config);
         self.cached = None;
         Ok(update)
     }
