@@ -14,7 +14,10 @@ use grapheqa_proto::{
 };
 use tokio_stream::StreamExt as _;
 
-use super::{Episode, EpisodeError, Stage, sense::FanoutSummary};
+use super::{
+    Episode, EpisodeError, Stage,
+    sense::{EnvironmentFrame, FanoutSummary},
+};
 
 /// A step to a frontier the loop chose itself (not the planner), with why.
 pub(super) fn frontier_step(frontier_id: &str, why: &str) -> PlannerStep {
@@ -210,7 +213,11 @@ impl Episode {
             }
         };
         let frames = stream.map(|item| {
-            item.map(|response| (response.frame.unwrap_or_default(), response.distance_m))
+            item.map(|response| EnvironmentFrame {
+                frame: response.frame.unwrap_or_default(),
+                distance_m: response.distance_m,
+                floor_z_m: None,
+            })
         });
         self.take_frames(frames, latency, started).await
     }

@@ -33,8 +33,17 @@ pub(super) struct FanoutSummary {
     pub(super) memory: AddFramesResponse,
 }
 
-/// One environment item: a frame and the distance travelled so far in this stream.
-pub(super) type EnvironmentItem = Result<(SensorFrame, f64), ServiceError>;
+/// One environment frame: the frame, the distance travelled so far in this stream, and the
+/// start floor's height when the environment reports it (`Reset`), which mapping's session
+/// takes as its floor.
+pub(super) struct EnvironmentFrame {
+    pub(super) frame: SensorFrame,
+    pub(super) distance_m: f64,
+    pub(super) floor_z_m: Option<f64>,
+}
+
+/// One environment item.
+pub(super) type EnvironmentItem = Result<EnvironmentFrame, ServiceError>;
 
 /// Streams every frame of `frames` into the `session_id` sessions of mapping and memory and
 /// waits until both have taken all of them.
@@ -51,13 +60,18 @@ async fn fan_out(
         let mut frames = pin!(frames);
         let mut summary = FanoutSummary::default();
         while let Some(item) = frames.next().await {
-            let (frame, distance_m) = item.map_err(|e| EpisodeError::new(Stage::Environment, e))?;
+            let EnvironmentFrame {
+                frame,
+                distance_m,
+                floor_z_m,
+            } = item.map_err(|e| EpisodeError::new(Stage::Environment, e))?;
             summary.frames += 1;
             summary.distance_m = distance_m;
             let to_mapping_ok = to_mapping
                 .send(IntegrateRequest {
                     session_id: session_id.to_owned(),
                     frame: Some(frame.clone()),
+                    floor_z_m,
                 })
                 .await
                 .is_ok();
@@ -135,7 +149,11 @@ impl Episode {
                 if !response.session_id.is_empty() {
                     reported_session = Some(response.session_id);
                 }
-                (response.frame.unwrap_or_default(), 0.0)
+                EnvironmentFrame {
+                    frame: response.frame.unwrap_or_default(),
+                    distance_m: 0.0,
+                    floor_z_m: response.floor_z_m,
+                }
             })
         });
         let taken = self.take_frames(frames, "reset", started).await;

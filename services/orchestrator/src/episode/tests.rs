@@ -174,6 +174,8 @@ pub(crate) mod fakes {
     #[derive(Debug, Default)]
     pub(crate) struct Log {
         pub(crate) frames_integrated: usize,
+        /// `floor_z_m` of every integrated frame's request.
+        pub(crate) floors_integrated: Vec<Option<f64>>,
         pub(crate) frames_remembered: usize,
         pub(crate) graph_requests: Vec<GetSceneGraphRequest>,
         pub(crate) labelled: Vec<Vec<String>>,
@@ -204,7 +206,9 @@ pub(crate) mod fakes {
         ) -> Result<ServiceStream<IntegrateResponse>, ServiceError> {
             let shared = Arc::clone(&self.log);
             Ok(Box::pin(frames.map(move |request| {
-                log(&shared).frames_integrated += 1;
+                let mut log = log(&shared);
+                log.frames_integrated += 1;
+                log.floors_integrated.push(request.floor_z_m);
                 Ok(IntegrateResponse {
                     frame_index: request.frame.map_or(0, |f| f.index),
                     ..Default::default()
@@ -371,6 +375,9 @@ pub(crate) mod fakes {
         pub(crate) refuse_at: Option<usize>,
     }
 
+    /// The height of the fake environment's floor.
+    pub(crate) const FAKE_FLOOR_Z_M: f64 = 1.3;
+
     fn frame(index: u64) -> SensorFrame {
         SensorFrame {
             index,
@@ -389,6 +396,7 @@ pub(crate) mod fakes {
                     Ok(ResetResponse {
                         session_id: request.session_id.clone(),
                         frame: Some(frame(i)),
+                        floor_z_m: Some(FAKE_FLOOR_Z_M),
                     })
                 })
                 .collect();
@@ -616,6 +624,10 @@ mod episode_loop {
         assert_eq!(history, [0, 1, 2]);
         // 2 reset frames and 2 walks of 5 poses, into mapping and memory alike.
         assert_eq!((log.frames_integrated, log.frames_remembered), (12, 12));
+        // The environment's floor goes to mapping with the reset frames that open its session.
+        let mut floors = vec![None; 12];
+        floors[..2].fill(Some(fakes::FAKE_FLOOR_Z_M));
+        assert_eq!(log.floors_integrated, floors);
         // The trajectory is the two planned walks of 1 m each, nothing after.
         assert!((run.result.trajectory_length_m - 2.0).abs() < 1e-9);
     }
