@@ -14,11 +14,12 @@ use crate::house::House;
 use crate::render::Renderer;
 use crate::{SimConfig, SimError};
 
-/// Which house a session explores.
+/// Which house a session explores: a storey of a seed's building, or a saved house (whose
+/// storey must be the one asked for).
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Scene {
-    Seed(u64),
-    Json(String),
+    Seed { seed: u64, floor: u32 },
+    Json { json: String, floor: u32 },
 }
 
 /// Everything the environment service answers with an error, naming the field or id at fault.
@@ -127,8 +128,28 @@ impl Sessions {
         requested_at: Instant,
     ) -> Result<RenderJob, EnvironmentError> {
         let house = match scene {
-            Scene::Seed(seed) => House::generate_with(seed, &self.config.house),
-            Scene::Json(json) => House::from_json(&json)?,
+            Scene::Seed { seed, floor } => {
+                if floor >= self.config.house.floors {
+                    return Err(EnvironmentError::request(
+                        "scene.floor",
+                        format!(
+                            "is {floor}: this simulator's houses have {} floor(s) (sim.house.floors)",
+                            self.config.house.floors
+                        ),
+                    ));
+                }
+                House::generate_storey(seed, floor, &self.config.house)
+            }
+            Scene::Json { json, floor } => {
+                let house = House::from_json(&json)?;
+                if house.floor != floor {
+                    return Err(EnvironmentError::request(
+                        "scene.floor",
+                        format!("is {floor}, but house_json is floor {}", house.floor),
+                    ));
+                }
+                house
+            }
         };
         let start = match start {
             Some(pose) => {

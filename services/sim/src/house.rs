@@ -1,6 +1,7 @@
 //! The house model: rooms, walls, door openings and objects made of axis-aligned boxes, with the
 //! ground-truth queries every evaluation is measured against. World frame: z-up, metres, the
-//! floor at z = 0.
+//! floor at z = [`House::floor_z_m`] (0 unless the house was raised, as the storeys of a
+//! multi-storey house are).
 
 use glam::{Vec2, Vec3};
 use serde::{Deserialize, Serialize};
@@ -197,11 +198,17 @@ pub struct StructurePart {
     pub part: Part,
 }
 
-/// A procedural single-floor house and its ground truth.
+/// A procedural single-floor house (or one storey of a taller one) and its ground truth.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct House {
     /// The seed it was generated from.
     pub seed: u64,
+    /// Which storey of the seed's building this is (0 = the ground floor).
+    #[serde(default, skip_serializing_if = "is_zero_u32")]
+    pub floor: u32,
+    /// Height of its floor in the world, metres.
+    #[serde(default, skip_serializing_if = "is_zero_f32")]
+    pub floor_z_m: f32,
     pub wall_height_m: f32,
     pub rooms: Vec<Room>,
     pub openings: Vec<Opening>,
@@ -209,7 +216,34 @@ pub struct House {
     pub objects: Vec<Object>,
 }
 
+fn is_zero_u32(v: &u32) -> bool {
+    *v == 0
+}
+
+fn is_zero_f32(v: &f32) -> bool {
+    *v == 0.0
+}
+
 impl House {
+    /// The same house `dz_m` higher: every box and the floor height.
+    pub fn raised(mut self, dz_m: f32) -> Self {
+        if dz_m == 0.0 {
+            return self;
+        }
+        let raise = |b: &mut Box3| {
+            b.min.z += dz_m;
+            b.max.z += dz_m;
+        };
+        self.floor_z_m += dz_m;
+        for s in &mut self.structure {
+            raise(&mut s.part.bounds);
+        }
+        for o in &mut self.objects {
+            o.parts.iter_mut().for_each(|p| raise(&mut p.bounds));
+        }
+        self
+    }
+
     /// The scene name used in question files (`sim-00042`).
     pub fn scene_name(&self) -> String {
         format!("sim-{:05}", self.seed)
@@ -324,7 +358,7 @@ impl House {
             .flat_map(|o| o.parts.iter().map(|p| &p.bounds));
         walls
             .chain(objects)
-            .filter(|b| b.overlaps_z(BODY_MIN_Z_M, BODY_MAX_Z_M))
+            .filter(|b| b.overlaps_z(self.floor_z_m + BODY_MIN_Z_M, self.floor_z_m + BODY_MAX_Z_M))
     }
 }
 

@@ -122,7 +122,7 @@ pub fn topdown_png(house: &House, px_per_m: f32) -> Result<Vec<u8>, SimError> {
         .iter()
         .filter(|s| s.kind == StructureKind::Wall)
     {
-        if s.part.bounds.min.z < BODY_MAX_Z_M {
+        if s.part.bounds.min.z < house.floor_z_m + BODY_MAX_Z_M {
             fill(
                 s.part.bounds.min.truncate(),
                 s.part.bounds.max.truncate(),

@@ -4,7 +4,8 @@
 //! The embedded default world and the ground truth every accuracy figure is measured against.
 //!
 //! * Houses: [`House::generate`]`(seed)` (or [`House::generate_with`] and a [`HouseConfig`])
-//!   builds a seeded single-floor house; [`House::to_json`] / [`House::from_json`] save and load
+//!   builds a seeded single-floor house; [`House::generate_storey`] builds one storey of a
+//!   taller one (`HouseConfig::floors`, its ground floor at `HouseConfig::floor_z_m`); [`House::to_json`] / [`House::from_json`] save and load
 //!   it. Ground truth: [`House::objects`] (each [`Object`] has `category`, `colour`, `state`,
 //!   `room`, `support`, `bounds()`), [`House::rooms`] ([`Room::room_type`], [`Room::polygon`]),
 //!   [`House::is_free`]`(x, y)`, [`House::clearance_m`], [`House::coverage_route`] (a
@@ -153,6 +154,7 @@ impl ServiceConfig for SimConfig {
                 "must satisfy min <= max <= 16",
             ));
         }
+        self.house.validate().map_err(invalid)?;
         if !(self.agent_radius_m > 0.0 && self.agent_radius_m < 0.44) {
             return Err(bad(
                 "agent_radius_m",

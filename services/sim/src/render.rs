@@ -108,8 +108,8 @@ struct Prim {
 
 /// Renders frames of one house. Cheap to share across threads (`&self` rendering).
 ///
-/// Floors and ceilings are flat at z = 0 and z = wall height, so they are intersected as
-/// planes (then looked up by room) and bound the BVH query; walls and objects are in the BVH.
+/// Floors and ceilings are flat at the house's floor height and a wall height above it, so they
+/// are intersected as planes (then looked up by room) and bound the BVH query; walls and objects are in the BVH.
 #[derive(Debug)]
 pub struct Renderer {
     camera: CameraConfig,
@@ -118,6 +118,7 @@ pub struct Renderer {
     bvh: Bvh,
     floors: Vec<Prim>,
     ceilings: Vec<Prim>,
+    floor_z_m: f32,
     ceiling_z_m: f32,
     labels: BTreeMap<u32, String>,
 }
@@ -179,7 +180,8 @@ impl Renderer {
             bvh,
             floors,
             ceilings,
-            ceiling_z_m: house.wall_height_m,
+            floor_z_m: house.floor_z_m,
+            ceiling_z_m: house.floor_z_m + house.wall_height_m,
             labels,
         })
     }
@@ -199,7 +201,7 @@ impl Renderer {
     fn cast(&self, origin: Vec3, dir: Vec3, hint: Option<usize>) -> Option<(f32, Hit<'_>)> {
         let mut best: Option<(f32, Hit<'_>)> = None;
         let plane = if dir.z < 0.0 {
-            Some((-origin.z / dir.z, &self.floors))
+            Some(((self.floor_z_m - origin.z) / dir.z, &self.floors))
         } else if dir.z > 0.0 {
             Some(((self.ceiling_z_m - origin.z) / dir.z, &self.ceilings))
         } else {
@@ -263,7 +265,8 @@ impl Renderer {
     /// Renders the view from base pose `pose`.
     pub fn render(&self, pose: BasePose) -> Frame {
         let k = self.camera.intrinsics();
-        let world_from_camera = self.camera.world_from_camera(pose);
+        let mut world_from_camera = self.camera.world_from_camera(pose);
+        world_from_camera.translation.z += self.floor_z_m;
         let (w, h) = (k.width, k.height);
         let mut rgb = vec![0u8; w * h * 3];
         let mut depth_m = vec![0f32; w * h];
@@ -359,6 +362,8 @@ mod tests {
         };
         House {
             seed: 0,
+            floor: 0,
+            floor_z_m: 0.0,
             wall_height_m: 2.6,
             rooms: vec![Room {
                 id: 0,

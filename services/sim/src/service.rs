@@ -59,15 +59,10 @@ impl From<EnvironmentError> for ServiceError {
 /// The house a `Reset` asks for.
 fn scene(spec: Option<SceneSpec>) -> Result<Scene, EnvironmentError> {
     let spec = spec.ok_or_else(|| EnvironmentError::request("scene", "is missing"))?;
-    if spec.floor != 0 {
-        return Err(EnvironmentError::request(
-            "scene.floor",
-            format!("is {}: simulator houses have one floor (0)", spec.floor),
-        ));
-    }
+    let floor = spec.floor;
     match spec.scene {
-        Some(scene_spec::Scene::HouseSeed(seed)) => Ok(Scene::Seed(seed)),
-        Some(scene_spec::Scene::HouseJson(json)) => Ok(Scene::Json(json)),
+        Some(scene_spec::Scene::HouseSeed(seed)) => Ok(Scene::Seed { seed, floor }),
+        Some(scene_spec::Scene::HouseJson(json)) => Ok(Scene::Json { json, floor }),
         Some(scene_spec::Scene::SceneId(id)) => Err(EnvironmentError::request(
             "scene.scene_id",
             format!("{id:?}: the simulator has no named scenes; use house_seed or house_json"),
@@ -164,10 +159,12 @@ impl Environment for Environments {
         request: ResetRequest,
     ) -> Result<ServiceStream<ResetResponse>, ServiceError> {
         let job = self.reset_job(request).await?;
-        Ok(stream(job, self.sessions.config(), |id, frame, _| {
+        let floor_z_m = job.world.house.floor_z_m;
+        Ok(stream(job, self.sessions.config(), move |id, frame, _| {
             ResetResponse {
                 session_id: id.to_owned(),
                 frame: Some(frame),
+                floor_z_m: Some(f64::from(floor_z_m)),
             }
         }))
     }
@@ -325,5 +322,56 @@ mod tests {
             .await
             .unwrap_err();
         assert_eq!(closed.code(), ErrorCode::NotFound);
+    }
+
+    /// Issue 18: `scene.floor` opens that storey of a taller house; the start is on its floor,
+    /// the frames' camera stands above it, and `Reset` reports the floor's height for mapping.
+    #[tokio::test]
+    async fn a_reset_opens_the_storey_asked_for_and_reports_its_floor() {
+        let mut config = config();
+        config.house.floors = 2;
+        config.house.floor_z_m = 1.3;
+        let environments = Environments::new(config.clone());
+        let environment: &dyn Environment = &environments;
+        let reset = |floor| ResetRequest {
+            scene: Some(SceneSpec {
+                scene: Some(scene_spec::Scene::HouseSeed(3)),
+                floor,
+            }),
+            look_around_frames: 2,
+            ..ResetRequest::default()
+        };
+        for floor in 0..2u32 {
+            let storey = House::generate_storey(3, floor, &config.house);
+            let frames = collect(environment.reset(reset(floor)).await.unwrap()).await;
+            let floor_z = 1.3 + 3.0 * f64::from(floor);
+            for message in &frames {
+                assert!((message.floor_z_m.unwrap() - floor_z).abs() < 1e-5);
+                let frame = message.frame.as_ref().unwrap();
+                let camera_z = frame
+                    .world_from_camera
+                    .as_ref()
+                    .unwrap()
+                    .translation
+                    .unwrap()
+                    .z;
+                assert!((camera_z - (floor_z + 1.5)).abs() < 1e-5, "{camera_z}");
+                let at = frame.agent_pose.unwrap();
+                assert!(
+                    storey.is_free(at.x as f32, at.y as f32),
+                    "floor {floor}: {at:?}"
+                );
+            }
+        }
+        let error = collect_error(environment.reset(reset(2)).await);
+        assert_eq!(error.code(), ErrorCode::InvalidArgument);
+        assert!(error.message().starts_with("scene.floor is 2"), "{error}");
+    }
+
+    fn collect_error<T>(result: Result<T, ServiceError>) -> ServiceError {
+        match result {
+            Ok(_) => panic!("the request was not refused"),
+            Err(error) => error,
+        }
     }
 }

@@ -34,6 +34,14 @@ pub struct HouseConfig {
     pub max_rooms: usize,
     /// Floor-to-ceiling height, metres.
     pub wall_height_m: f32,
+    /// Height of the ground floor in the world, metres (Habitat scenes rarely have it at 0).
+    /// Default 0.
+    pub floor_z_m: f32,
+    /// Storeys stacked from the ground floor up, 1-3; each is its own house plan. Default 1.
+    pub floors: u32,
+    /// Floor-to-floor height of stacked storeys, metres: the wall height plus the slab between
+    /// storeys. Default 3.0.
+    pub storey_height_m: f32,
 }
 
 impl Default for HouseConfig {
@@ -42,11 +50,51 @@ impl Default for HouseConfig {
             min_rooms: 4,
             max_rooms: 10,
             wall_height_m: 2.6,
+            floor_z_m: 0.0,
+            floors: 1,
+            storey_height_m: 3.0,
         }
     }
 }
 
 impl HouseConfig {
+    /// Refuses storeys that cannot be built, naming the `house.` key.
+    pub fn validate(&self) -> Result<(), crate::SimError> {
+        let bad = |field: &str, reason: String| {
+            Err(crate::SimError::Config {
+                field: format!("house.{field}"),
+                reason,
+            })
+        };
+        if !(self.floor_z_m.is_finite() && self.floor_z_m.abs() <= MAX_FLOOR_Z_M) {
+            return bad(
+                "floor_z_m",
+                format!("is {}, not within ±{MAX_FLOOR_Z_M} m", self.floor_z_m),
+            );
+        }
+        if !(1..=MAX_FLOORS).contains(&self.floors) {
+            return bad(
+                "floors",
+                format!("is {}, not 1..={MAX_FLOORS}", self.floors),
+            );
+        }
+        // The storey's floor slab is 0.1 m below its floor and its ceiling slab 0.1 m above
+        // its walls: both must fit between two floors.
+        if !(self.wall_height_m.is_finite()
+            && self.wall_height_m >= 2.0
+            && self.storey_height_m >= self.wall_height_m + 0.2)
+        {
+            return bad(
+                "storey_height_m",
+                format!(
+                    "is {}, not at least house.wall_height_m ({}, itself at least 2 m) + 0.2 m of slabs",
+                    self.storey_height_m, self.wall_height_m
+                ),
+            );
+        }
+        Ok(())
+    }
+
     /// Houses with exactly `rooms` rooms (as long as the plan can be split that far).
     pub fn with_rooms(rooms: usize) -> Self {
         Self {
@@ -56,6 +104,11 @@ impl HouseConfig {
         }
     }
 }
+
+/// Most storeys a building has.
+pub(crate) const MAX_FLOORS: u32 = 3;
+/// The ground floor is at most this far from world z = 0, metres.
+const MAX_FLOOR_Z_M: f32 = 100.0;
 
 /// Decimetres of the plan grid to metres.
 fn dm(v: i32) -> f32 {
@@ -68,8 +121,29 @@ impl House {
         Self::generate_with(seed, &HouseConfig::default())
     }
 
-    /// The house for `seed` with `config`.
+    /// The house for `seed` with `config`: its ground floor.
     pub fn generate_with(seed: u64, config: &HouseConfig) -> House {
+        Self::generate_storey(seed, 0, config)
+    }
+
+    /// Storey `floor` of the building for `seed`, at `config.floor_z_m` plus `floor` storey
+    /// heights. The ground floor is the house of the seed itself (so a one-storey building is
+    /// the house it always was); each storey above has its own plan from a seed mixed with
+    /// its index.
+    pub fn generate_storey(seed: u64, floor: u32, config: &HouseConfig) -> House {
+        let plan_seed = if floor == 0 {
+            seed
+        } else {
+            seed ^ u64::from(floor).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        };
+        let mut house = Self::generate_plan(plan_seed, config);
+        house.seed = seed;
+        house.floor = floor;
+        house.raised(config.floor_z_m + floor as f32 * config.storey_height_m)
+    }
+
+    /// The house plan for `seed` with its floor at z = 0.
+    fn generate_plan(seed: u64, config: &HouseConfig) -> House {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         let min_rooms = config.min_rooms.max(4);
         let room_count = rng.random_range(min_rooms..=config.max_rooms.max(min_rooms));
@@ -86,6 +160,8 @@ impl House {
         let structure = plan::structure(&rooms, &floor_plan.walls, wall_rgb, config.wall_height_m);
         let mut house = House {
             seed,
+            floor: 0,
+            floor_z_m: 0.0,
             wall_height_m: config.wall_height_m,
             rooms,
             openings: Vec::new(),

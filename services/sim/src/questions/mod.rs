@@ -583,7 +583,7 @@ impl Asker<'_> {
         let index = choices.iter().position(|c| *c == draft.answer)?;
         Some(EqaQuestion {
             scene: self.house.scene_name(),
-            floor: 0,
+            floor: self.house.floor,
             question_formatted: format_question(&draft.question, &choices),
             question: draft.question,
             choices,
@@ -611,7 +611,8 @@ pub fn generate_questions(
         house,
         census,
         visible,
-        rng: ChaCha8Rng::seed_from_u64(house.seed ^ 0x5EED),
+        // Each storey draws its own questions (the ground floor's are those of the house).
+        rng: ChaCha8Rng::seed_from_u64(house.seed ^ 0x5EED ^ (u64::from(house.floor) << 32)),
     };
     let share = config.per_house.div_ceil(5);
     let mut pools = [
@@ -649,13 +650,13 @@ pub fn generate_questions(
         .copied()
         .unwrap_or(BasePose::new(0.0, 0.0, 0.0));
     let yaw = asker.rng.random_range(0..4) as f32 * std::f32::consts::FRAC_PI_2;
-    HouseQuestions {
-        questions,
-        start: StartPose::from_base_pose(
-            format!("{}_0", house.scene_name()),
-            BasePose::new(start.x, start.y, crate::freespace::wrap_angle(yaw)),
-        ),
-    }
+    let mut start = StartPose::from_base_pose(
+        format!("{}_{}", house.scene_name(), house.floor),
+        BasePose::new(start.x, start.y, crate::freespace::wrap_angle(yaw)),
+    );
+    // Habitat's y is up: the start stands on this storey's floor.
+    start.init_y = f64::from(house.floor_z_m);
+    HouseQuestions { questions, start }
 }
 
 #[cfg(test)]

@@ -380,3 +380,46 @@ fn colour_options_are_colours_the_object_comes_in_near_ones_included(houses: &Ge
         questions.len()
     );
 }
+
+/// Issue 18: each storey of a taller house has its own questions, tagged with its floor like
+/// HM-EQA's `floor` column, and a start pose on that floor (its height in `init_y`); a ground
+/// floor raised to 1.3 m asks what it asked at 0.
+#[test]
+fn each_storey_asks_about_itself_from_its_own_floor() {
+    let config = HouseConfig {
+        floors: 2,
+        floor_z_m: 1.3,
+        ..HouseConfig::default()
+    };
+    let ground = generate_questions(&House::generate(4), census(), &QuestionConfig::default());
+    let mut texts = Vec::new();
+    for floor in 0..2 {
+        let storey = House::generate_storey(4, floor, &config);
+        assert_eq!(storey.floor, floor);
+        assert!((storey.floor_z_m - (1.3 + 3.0 * floor as f32)).abs() < 1e-5);
+        let asked = generate_questions(&storey, census(), &QuestionConfig::default());
+        assert!(!asked.questions.is_empty());
+        assert!(asked.questions.iter().all(|q| q.floor == floor));
+        assert_eq!(asked.start.scene_floor, format!("sim-00004_{floor}"));
+        assert_eq!(asked.questions[0].scene_floor(), asked.start.scene_floor);
+        assert!((asked.start.init_y - f64::from(storey.floor_z_m)).abs() < 1e-5);
+        let start = asked.start.base_pose();
+        assert!(storey.is_free(start.x, start.y), "floor {floor}: {start:?}");
+        // Objects a question names are objects of this storey.
+        for q in asked.questions.iter().filter(|q| q.label == "location") {
+            let name = q
+                .question
+                .trim_start_matches("Where is ")
+                .trim_end_matches('?');
+            resolve(&storey, name);
+        }
+        texts.push(write_questions(&asked.questions));
+        if floor == 0 {
+            assert_eq!(asked.questions, ground.questions);
+        }
+    }
+    assert_ne!(
+        texts[0], texts[1],
+        "the upper storey repeats the ground floor's questions"
+    );
+}
