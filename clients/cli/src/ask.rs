@@ -20,6 +20,7 @@ use grapheqa_proto::{
 use grapheqa_runtime::security::{ClientSecurity, authorize};
 use indicatif::{ProgressBar, ProgressStyle};
 
+use crate::house::HouseArgs;
 use crate::variant::{self, VariantArg};
 
 /// Ask a question about a simulator house and watch the agent explore to answer it.
@@ -37,6 +38,11 @@ pub(crate) struct AskArgs {
     /// Simulator house seed.
     #[arg(long, default_value_t = 0)]
     pub(crate) seed: u64,
+    /// The storey of the house to start on (0 = ground floor; see --floors).
+    #[arg(long, default_value_t = 0)]
+    pub(crate) floor: u32,
+    #[command(flatten)]
+    pub(crate) house: HouseArgs,
     /// The correct answer letter, when known, so the result reports success.
     #[arg(long)]
     pub(crate) answer_key: Option<String>,
@@ -73,6 +79,7 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
         Some(url) => (None, url.clone()),
         None => {
             let mut config = StackConfig::load(args.config.as_deref())?;
+            args.house.apply(&mut config.sim.house)?;
             if let Some(dir) = &args.record_dir {
                 config.orchestrator.record_dir = dir.clone();
             }
@@ -110,7 +117,7 @@ fn episode_request(args: &AskArgs) -> RunEpisodeRequest {
         environment: Some(EnvironmentTarget {
             scene: Some(SceneSpec {
                 scene: Some(scene_spec::Scene::HouseSeed(args.seed)),
-                floor: 0,
+                floor: args.floor,
             }),
             ..Default::default()
         }),

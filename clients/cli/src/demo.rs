@@ -5,10 +5,12 @@ use std::{io::Write as _, path::PathBuf, process::ExitCode};
 
 use anyhow::Context as _;
 use clap::Args;
-use grapheqa_sim::{Census, House, HouseConfig, QuestionConfig, generate_questions};
+use grapheqa_cli::stack::StackConfig;
+use grapheqa_sim::{Census, House, QuestionConfig, generate_questions};
 
 use crate::{
     ask::{self, AskArgs},
+    house::HouseArgs,
     variant::VariantArg,
 };
 
@@ -21,9 +23,12 @@ pub(crate) struct DemoArgs {
     /// Simulator house seed.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Which of the house's generated questions (see `grapheqa sim questions`).
+    /// Which of the house's generated questions (see `grapheqa sim questions`); with
+    /// --floors, the ground floor's come first, then each storey's above.
     #[arg(long, default_value_t = 0)]
     question: usize,
+    #[command(flatten)]
+    house: HouseArgs,
     /// Planning step budget (T_max); default from the config (20).
     #[arg(long)]
     max_steps: Option<u32>,
@@ -39,15 +44,24 @@ pub(crate) struct DemoArgs {
 }
 
 pub(crate) async fn run(args: DemoArgs) -> anyhow::Result<ExitCode> {
-    let house = House::generate(args.seed);
-    let generated = generate_questions(
-        &house,
-        &Census::of(&HouseConfig::default()),
-        &QuestionConfig::default(),
-    );
-    let count = generated.questions.len();
-    let question = generated
-        .questions
+    // The houses the in-process simulator serves: `[sim.house]` with the flags applied.
+    let mut house_config = StackConfig::load(args.config.as_deref())?.sim.house;
+    args.house.apply(&mut house_config)?;
+    let census = Census::of(&house_config);
+    let storeys: Vec<House> = (0..house_config.floors)
+        .map(|floor| House::generate_storey(args.seed, floor, &house_config))
+        .collect();
+    let questions: Vec<_> = storeys
+        .iter()
+        .flat_map(|storey| {
+            generate_questions(storey, &census, &QuestionConfig::default())
+                .questions
+                .into_iter()
+                .map(move |q| (storey, q))
+        })
+        .collect();
+    let count = questions.len();
+    let (house, question) = questions
         .get(args.question)
         .with_context(|| {
             format!(
@@ -57,8 +71,9 @@ pub(crate) async fn run(args: DemoArgs) -> anyhow::Result<ExitCode> {
         })?
         .clone();
     eprintln!(
-        "house {} ({} rooms), {} question: {}",
+        "house {} floor {} ({} rooms), {} question: {}",
         args.seed,
+        house.floor,
         house.rooms.len(),
         question.label,
         question.question
@@ -70,6 +85,8 @@ pub(crate) async fn run(args: DemoArgs) -> anyhow::Result<ExitCode> {
         question: question.question.clone(),
         choices: question.choices.clone(),
         seed: args.seed,
+        floor: house.floor,
+        house: args.house.clone(),
         answer_key: Some(question.answer.clone()),
         max_steps: args.max_steps,
         variant: args.variant,

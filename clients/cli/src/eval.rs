@@ -25,6 +25,7 @@ use grapheqa_planner::BackendKind;
 use grapheqa_runtime::security::ClientSecurity;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use crate::house::HouseArgs;
 use crate::variant::VariantArg;
 
 /// Run a benchmark of many episodes, concurrently and resumably; or merge shards; or report.
@@ -116,6 +117,8 @@ struct RunArgs {
     /// TOML config file with a table per service.
     #[arg(long, env = "GRAPHEQA_CONFIG")]
     config: Option<PathBuf>,
+    #[command(flatten)]
+    house: HouseArgs,
     #[command(flatten)]
     client: ClientArgs,
 }
@@ -230,6 +233,7 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
     };
     let mut config = StackConfig::load(args.config.as_deref())?;
     config.planner.backend = backend;
+    args.house.apply(&mut config.sim.house)?;
     // Synthetic questions come from the house configuration the in-process simulator serves
     // (with --orchestrator: the local [sim.house], which must match the deployed one).
     let mut specs = datasets::load(&dataset, &config.sim.house)?;

@@ -4,6 +4,7 @@ mod ask;
 mod demo;
 mod eval;
 mod health;
+mod house;
 mod map;
 mod serve;
 mod sim;

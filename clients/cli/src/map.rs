@@ -26,6 +26,8 @@ use tokio::task::JoinHandle;
 use tokio_stream::wrappers::ReceiverStream;
 use tonic::transport::Channel;
 
+use crate::house::HouseArgs;
+
 #[derive(Debug, Args)]
 pub(crate) struct MapArgs {
     #[command(subcommand)]
@@ -89,6 +91,12 @@ struct EvalArgs {
     /// Config file for the in-process service (`[mapping]` table).
     #[arg(long)]
     config: Option<PathBuf>,
+    #[command(flatten)]
+    house: HouseArgs,
+    /// Leave the floor height out of the first frame's request, so mapping estimates it from
+    /// the frame (as with an environment that does not report it).
+    #[arg(long)]
+    estimate_floor: bool,
 }
 
 pub(crate) async fn run(args: MapArgs) -> anyhow::Result<ExitCode> {
@@ -155,12 +163,14 @@ async fn connect(
 
 /// Renders `route` (with `noise` applied to every frame) and streams it through `Integrate`
 /// as session `session_id`; returns the service's acks, one per frame.
+/// The first frame carries `floor_z_m`, as the orchestrator passes the environment's on.
 async fn integrate_route(
     client: &mut MappingServiceClient<Channel>,
     session_id: &str,
     renderer: Renderer,
     route: Vec<BasePose>,
     noise: SensorNoiseConfig,
+    floor_z_m: Option<f64>,
 ) -> anyhow::Result<Vec<IntegrateResponse>> {
     let (frames, outbound) = mpsc::channel(FRAMES_IN_FLIGHT);
     let producer_session = session_id.to_owned();
@@ -171,6 +181,7 @@ async fn integrate_route(
             let request = IntegrateRequest {
                 session_id: producer_session.clone(),
                 frame: Some(frame.to_proto(index as u64, index as i64 * 100_000_000)),
+                floor_z_m: floor_z_m.filter(|_| index == 0),
             };
             if frames.blocking_send(request).is_err() {
                 break;
@@ -219,6 +230,7 @@ async fn build(args: BuildArgs) -> anyhow::Result<ExitCode> {
         renderer,
         route,
         SensorNoiseConfig::default(),
+        Some(f64::from(house.floor_z_m)),
     )
     .await?;
     let integrate_ms: Vec<f64> = acks.iter().map(|a| a.integrate_ms).collect();
@@ -278,6 +290,8 @@ struct HouseScores {
     rooms_true: usize,
     room_iou: Vec<f64>,
     frontiers: usize,
+    /// How far the map's floor is from the storey's, metres.
+    floor_error_m: f64,
 }
 
 async fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
@@ -304,14 +318,23 @@ async fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
         height: args.width * 3 / 4,
         ..CameraConfig::default()
     };
+    let mut house_config = args
+        .rooms
+        .map_or_else(HouseConfig::default, HouseConfig::with_rooms);
+    args.house.apply(&mut house_config)?;
     let (mut client, local) = connect(args.mapping.as_deref(), args.config.as_deref()).await?;
     let mut all = Vec::new();
     for seed in seeds {
-        let house = generate_house(seed, args.rooms);
-        let scores = eval_house(&mut client, &house, &camera, &noise, args.every).await?;
-        all.push(scores);
+        // Each storey is its own episode, scored against that storey's truth.
+        for floor in 0..house_config.floors {
+            let house = House::generate_storey(seed, floor, &house_config);
+            let floor_z_m = (!args.estimate_floor).then_some(f64::from(house.floor_z_m));
+            let scores =
+                eval_house(&mut client, &house, &camera, &noise, args.every, floor_z_m).await?;
+            all.push(scores);
+        }
     }
-    print_aggregate(&all, args.noise);
+    print_aggregate(&all, args.noise, &house_config, args.estimate_floor);
     if let Some(local) = local {
         local.stop().await?;
     }
@@ -325,11 +348,20 @@ async fn eval_house(
     camera: &CameraConfig,
     noise: &SensorNoiseConfig,
     every: usize,
+    floor_z_m: Option<f64>,
 ) -> anyhow::Result<HouseScores> {
     let route: Vec<_> = house.coverage_route().into_iter().step_by(every).collect();
-    let session_id = format!("map-eval-{}", house.scene_name());
+    let session_id = format!("map-eval-{}-{}", house.scene_name(), house.floor);
     let renderer = Renderer::new(house, camera.clone())?;
-    let acks = integrate_route(client, &session_id, renderer, route, noise.clone()).await?;
+    let acks = integrate_route(
+        client,
+        &session_id,
+        renderer,
+        route,
+        noise.clone(),
+        floor_z_m,
+    )
+    .await?;
     let started = std::time::Instant::now();
     let graph = client
         .get_scene_graph(GetSceneGraphRequest {
@@ -349,6 +381,7 @@ async fn eval_house(
         .await
         .context("GetOccupancy")?
         .into_inner();
+    let mapped_floor_z_m = occupancy.floor.map_or(0.0, |f| f.z_m);
     let grid = FreeSpaceGrid::from_proto(
         occupancy
             .grid
@@ -399,6 +432,7 @@ async fn eval_house(
         rooms_true: house.rooms.len(),
         room_iou: rooms.iou,
         frontiers: graph.frontiers.len(),
+        floor_error_m: (mapped_floor_z_m - f64::from(house.floor_z_m)).abs(),
     };
     print_house(house, acks.len(), &objects, &scores, scene_graph_ms);
     Ok(scores)
@@ -421,7 +455,11 @@ fn print_house(
     scores: &HouseScores,
     scene_graph_ms: f64,
 ) {
-    let seed = house.seed;
+    // Upper storeys are named with their floor; ground floors as single-storey houses were.
+    let seed = match house.floor {
+        0 => house.seed.to_string(),
+        floor => format!("{} floor {floor}", house.seed),
+    };
     println!(
         "seed {seed}: {} ({} rooms, {frames} frames), objects {} matched of {} mapped and {} true, GetSceneGraph {scene_graph_ms:.1} ms",
         house.scene_name(),
@@ -439,11 +477,17 @@ fn print_house(
     );
     println!("seed {seed}: room iou {}", join(&scores.room_iou));
     println!("seed {seed}: frontiers {}", scores.frontiers);
+    if house.floor_z_m != 0.0 || scores.floor_error_m != 0.0 {
+        println!(
+            "seed {seed}: floor at {:.2} m, map's floor off by {:.3} m",
+            house.floor_z_m, scores.floor_error_m
+        );
+    }
 }
 
 /// Means over houses (room count summed), in the same line forms without the seed prefix.
 #[allow(clippy::print_stdout, reason = "the command's report")]
-fn print_aggregate(all: &[HouseScores], noisy: bool) {
+fn print_aggregate(all: &[HouseScores], noisy: bool, house: &HouseConfig, estimated: bool) {
     let n = all.len().max(1) as f64;
     let mean = |f: fn(&HouseScores) -> f64| all.iter().map(f).sum::<f64>() / n;
     let ious: Vec<f64> = all
@@ -472,6 +516,15 @@ fn print_aggregate(all: &[HouseScores], noisy: bool) {
         ious.iter().sum::<f64>() / ious.len().max(1) as f64
     );
     println!("frontiers {:.1}", mean(|s| s.frontiers as f64));
+    if house.floors > 1 || house.floor_z_m != 0.0 || estimated {
+        println!(
+            "storeys {} per house, ground floor at {} m, floor {} (worst error {:.3} m)",
+            house.floors,
+            house.floor_z_m,
+            if estimated { "estimated" } else { "given" },
+            all.iter().map(|s| s.floor_error_m).fold(0.0, f64::max)
+        );
+    }
 }
 
 /// Mean, median, 95th percentile and maximum of `values`.

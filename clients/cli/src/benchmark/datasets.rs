@@ -95,21 +95,29 @@ fn specs_from_rows(
         .collect()
 }
 
-/// The simulator's questions for each seed's house (the generator is deterministic per seed).
+/// The simulator's questions for each storey of each seed's house (the generator is
+/// deterministic per seed and storey), each tagged with its floor and starting on it. Ids of
+/// ground-floor questions are `synth-SEED-I`, of upper storeys `synth-SEED-fFLOOR-I`.
 pub fn synthetic(seeds: RangeInclusive<u64>, house: &HouseConfig) -> Vec<EpisodeSpec> {
     let config = QuestionConfig::default();
     let census = Census::of(house);
+    let floors = house.floors;
     seeds
-        .flat_map(|seed| {
-            let house = House::generate_with(seed, house);
-            let generated = generate_questions(&house, &census, &config);
+        .flat_map(|seed| (0..floors).map(move |floor| (seed, floor)))
+        .flat_map(|(seed, floor)| {
+            let storey = House::generate_storey(seed, floor, house);
+            let generated = generate_questions(&storey, &census, &config);
             let poses = HashMap::from([(generated.start.scene_floor.clone(), generated.start)]);
+            let prefix = match floor {
+                0 => format!("synth-{seed}"),
+                _ => format!("synth-{seed}-f{floor}"),
+            };
             specs_from_rows(
                 "synth",
                 &generated.questions,
                 &poses,
                 move |_| Scene::HouseSeed(seed),
-                move |i, _| format!("synth-{seed}-{i}"),
+                move |i, _| format!("{prefix}-{i}"),
             )
         })
         .collect()
