@@ -15,6 +15,7 @@ use std::{
 };
 
 use serde::{Deserialize, Serialize};
+use subtle::{Choice, ConstantTimeEq as _};
 use tonic::{
     Status,
     codegen::{Service, http},
@@ -152,15 +153,15 @@ impl Tokens {
         else {
             return false;
         };
-        // Look at every token, and every byte of each, whatever matches: no timing signal.
-        self.0.iter().fold(false, |accepted, token| {
-            let same_length = token.len() == presented.len();
-            let difference = token
-                .iter()
-                .zip(presented)
-                .fold(0u8, |acc, (a, b)| acc | (a ^ b));
-            accepted | (same_length & (difference == 0))
-        })
+        // Every token is compared, in constant time, whatever matched: no timing signal
+        // beyond the presented token's length.
+        let accepted = self
+            .0
+            .iter()
+            .fold(Choice::from(0), |accepted, token| {
+                accepted | token.as_slice().ct_eq(presented)
+            });
+        accepted.into()
     }
 }
 
