@@ -158,6 +158,10 @@ impl Environment for Environments {
         &self,
         request: ResetRequest,
     ) -> Result<ServiceStream<ResetResponse>, ServiceError> {
+        let start_source = match request.start_pose {
+            Some(_) => "simulator: the request's start pose",
+            None => "simulator: the house's start pose",
+        };
         let job = self.reset_job(request).await?;
         let floor_z_m = job.world.house.floor_z_m;
         Ok(stream(job, self.sessions.config(), move |id, frame, _| {
@@ -165,6 +169,7 @@ impl Environment for Environments {
                 session_id: id.to_owned(),
                 frame: Some(frame),
                 floor_z_m: Some(f64::from(floor_z_m)),
+                start_source: start_source.into(),
             }
         }))
     }

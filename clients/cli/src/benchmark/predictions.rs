@@ -141,6 +141,7 @@ mod tests {
             latency_ms: Default::default(),
             wall_ms: 0.0,
             failure: None,
+            start_source: None,
         }
     }
 

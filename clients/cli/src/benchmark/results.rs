@@ -50,6 +50,10 @@ pub struct EpisodeLine {
     pub wall_ms: f64,
     /// Set when the episode failed: the stage and why.
     pub failure: Option<String>,
+    /// Where the environment says the start pose came from (the dataset's start, an OpenEQA
+    /// episode history's first pose, a seeded navigable point); `None` when it did not say.
+    #[serde(default)]
+    pub start_source: Option<String>,
 }
 
 /// An append-only results file.
@@ -276,6 +280,7 @@ pub(crate) mod tests {
             latency_ms: BTreeMap::new(),
             wall_ms: 5.0,
             failure: None,
+            start_source: None,
         }
     }
 

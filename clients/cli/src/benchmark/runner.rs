@@ -158,6 +158,7 @@ async fn run_one(
             .collect(),
         wall_ms: started.elapsed().as_secs_f64() * 1e3,
         failure,
+        start_source: Some(result.start_source).filter(|s| !s.is_empty()),
     })
 }
 

@@ -47,6 +47,7 @@ impl Episode {
                 })
                 .collect(),
             success,
+            start_source: self.state.start_source.clone(),
         }
     }
 

@@ -190,6 +190,8 @@ impl std::fmt::Debug for Episode {
 #[derive(Debug, Default)]
 struct EpisodeState {
     environment_session: Option<String>,
+    /// Where the environment says the start came from.
+    start_source: String,
     planning_steps: u32,
     trajectory_length_m: f64,
     answer: String,

@@ -144,10 +144,14 @@ impl Episode {
             .await
             .map_err(|e| EpisodeError::new(Stage::Environment, e))?;
         let mut reported_session = None;
+        let mut start_source = String::new();
         let frames = frames.map(|item| {
             item.map(|response| {
                 if !response.session_id.is_empty() {
                     reported_session = Some(response.session_id);
+                }
+                if !response.start_source.is_empty() {
+                    start_source = response.start_source;
                 }
                 EnvironmentFrame {
                     frame: response.frame.unwrap_or_default(),
@@ -160,6 +164,7 @@ impl Episode {
         if reported_session.is_some() {
             self.state.environment_session = reported_session;
         }
+        self.state.start_source = start_source;
         taken.map(|_| ())
     }
 

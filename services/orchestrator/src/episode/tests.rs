@@ -377,6 +377,8 @@ pub(crate) mod fakes {
 
     /// The height of the fake environment's floor.
     pub(crate) const FAKE_FLOOR_Z_M: f64 = 1.3;
+    /// Where the fake environment says its start came from.
+    pub(crate) const FAKE_START_SOURCE: &str = "the fake's start pose";
 
     fn frame(index: u64) -> SensorFrame {
         SensorFrame {
@@ -397,6 +399,7 @@ pub(crate) mod fakes {
                         session_id: request.session_id.clone(),
                         frame: Some(frame(i)),
                         floor_z_m: Some(FAKE_FLOOR_Z_M),
+                        start_source: FAKE_START_SOURCE.into(),
                     })
                 })
                 .collect();
@@ -628,6 +631,8 @@ mod episode_loop {
         let mut floors = vec![None; 12];
         floors[..2].fill(Some(fakes::FAKE_FLOOR_Z_M));
         assert_eq!(log.floors_integrated, floors);
+        // The result says where the environment's start came from.
+        assert_eq!(run.result.start_source, fakes::FAKE_START_SOURCE);
         // The trajectory is the two planned walks of 1 m each, nothing after.
         assert!((run.result.trajectory_length_m - 2.0).abs() < 1e-9);
     }

@@ -26,7 +26,7 @@ from grapheqa._proto.grapheqa.v1 import geometry_pb2 as grapheqa_dot_v1_dot_geom
 from grapheqa._proto.grapheqa.v1 import sensor_pb2 as grapheqa_dot_v1_dot_sensor__pb2
 
 
-DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1dgrapheqa/v1/environment.proto\x12\x0bgrapheqa.v1\x1a\x1agrapheqa/v1/geometry.proto\x1a\x18grapheqa/v1/sensor.proto\"c\n\tSceneSpec\x12\x14\n\nhouse_seed\x18\x01 \x01(\x04H\x00\x12\x14\n\nhouse_json\x18\x02 \x01(\tH\x00\x12\x12\n\x08scene_id\x18\x03 \x01(\tH\x00\x12\r\n\x05\x66loor\x18\x04 \x01(\rB\x07\n\x05scene\"\x8e\x01\n\x0cResetRequest\x12%\n\x05scene\x18\x01 \x01(\x0b\x32\x16.grapheqa.v1.SceneSpec\x12\'\n\nstart_pose\x18\x02 \x01(\x0b\x32\x13.grapheqa.v1.Pose2D\x12\x1a\n\x12look_around_frames\x18\x03 \x01(\r\x12\x12\n\nsession_id\x18\x04 \x01(\t\"L\n\rResetResponse\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\'\n\x05\x66rame\x18\x02 \x01(\x0b\x32\x18.grapheqa.v1.SensorFrame\"H\n\x0e\x45xecuteRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\"\n\x05poses\x18\x02 \x03(\x0b\x32\x13.grapheqa.v1.Pose2D\"N\n\x0f\x45xecuteResponse\x12\'\n\x05\x66rame\x18\x01 \x01(\x0b\x32\x18.grapheqa.v1.SensorFrame\x12\x12\n\ndistance_m\x18\x02 \x01(\x01\"4\n\x1e\x43loseEnvironmentSessionRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\"!\n\x1f\x43loseEnvironmentSessionResponse2\x94\x02\n\x12\x45nvironmentService\x12@\n\x05Reset\x12\x19.grapheqa.v1.ResetRequest\x1a\x1a.grapheqa.v1.ResetResponse0\x01\x12\x46\n\x07\x45xecute\x12\x1b.grapheqa.v1.ExecuteRequest\x1a\x1c.grapheqa.v1.ExecuteResponse0\x01\x12t\n\x17\x43loseEnvironmentSession\x12+.grapheqa.v1.CloseEnvironmentSessionRequest\x1a,.grapheqa.v1.CloseEnvironmentSessionResponseb\x06proto3')
+DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1dgrapheqa/v1/environment.proto\x12\x0bgrapheqa.v1\x1a\x1agrapheqa/v1/geometry.proto\x1a\x18grapheqa/v1/sensor.proto\"c\n\tSceneSpec\x12\x14\n\nhouse_seed\x18\x01 \x01(\x04H\x00\x12\x14\n\nhouse_json\x18\x02 \x01(\tH\x00\x12\x12\n\x08scene_id\x18\x03 \x01(\tH\x00\x12\r\n\x05\x66loor\x18\x04 \x01(\rB\x07\n\x05scene\"\x8e\x01\n\x0cResetRequest\x12%\n\x05scene\x18\x01 \x01(\x0b\x32\x16.grapheqa.v1.SceneSpec\x12\'\n\nstart_pose\x18\x02 \x01(\x0b\x32\x13.grapheqa.v1.Pose2D\x12\x1a\n\x12look_around_frames\x18\x03 \x01(\r\x12\x12\n\nsession_id\x18\x04 \x01(\t\"\x88\x01\n\rResetResponse\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\'\n\x05\x66rame\x18\x02 \x01(\x0b\x32\x18.grapheqa.v1.SensorFrame\x12\x16\n\tfloor_z_m\x18\x03 \x01(\x01H\x00\x88\x01\x01\x12\x14\n\x0cstart_source\x18\x04 \x01(\tB\x0c\n\n_floor_z_m\"H\n\x0e\x45xecuteRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\x12\"\n\x05poses\x18\x02 \x03(\x0b\x32\x13.grapheqa.v1.Pose2D\"N\n\x0f\x45xecuteResponse\x12\'\n\x05\x66rame\x18\x01 \x01(\x0b\x32\x18.grapheqa.v1.SensorFrame\x12\x12\n\ndistance_m\x18\x02 \x01(\x01\"4\n\x1e\x43loseEnvironmentSessionRequest\x12\x12\n\nsession_id\x18\x01 \x01(\t\"!\n\x1f\x43loseEnvironmentSessionResponse2\x94\x02\n\x12\x45nvironmentService\x12@\n\x05Reset\x12\x19.grapheqa.v1.ResetRequest\x1a\x1a.grapheqa.v1.ResetResponse0\x01\x12\x46\n\x07\x45xecute\x12\x1b.grapheqa.v1.ExecuteRequest\x1a\x1c.grapheqa.v1.ExecuteResponse0\x01\x12t\n\x17\x43loseEnvironmentSession\x12+.grapheqa.v1.CloseEnvironmentSessionRequest\x1a,.grapheqa.v1.CloseEnvironmentSessionResponseb\x06proto3')
 
 _globals = globals()
 _builder.BuildMessageAndEnumDescriptors(DESCRIPTOR, _globals)
@@ -37,16 +37,16 @@ if not _descriptor._USE_C_DESCRIPTORS:
   _globals['_SCENESPEC']._serialized_end=199
   _globals['_RESETREQUEST']._serialized_start=202
   _globals['_RESETREQUEST']._serialized_end=344
-  _globals['_RESETRESPONSE']._serialized_start=346
-  _globals['_RESETRESPONSE']._serialized_end=422
-  _globals['_EXECUTEREQUEST']._serialized_start=424
-  _globals['_EXECUTEREQUEST']._serialized_end=496
-  _globals['_EXECUTERESPONSE']._serialized_start=498
-  _globals['_EXECUTERESPONSE']._serialized_end=576
-  _globals['_CLOSEENVIRONMENTSESSIONREQUEST']._serialized_start=578
-  _globals['_CLOSEENVIRONMENTSESSIONREQUEST']._serialized_end=630
-  _globals['_CLOSEENVIRONMENTSESSIONRESPONSE']._serialized_start=632
-  _globals['_CLOSEENVIRONMENTSESSIONRESPONSE']._serialized_end=665
-  _globals['_ENVIRONMENTSERVICE']._serialized_start=668
-  _globals['_ENVIRONMENTSERVICE']._serialized_end=944
+  _globals['_RESETRESPONSE']._serialized_start=347
+  _globals['_RESETRESPONSE']._serialized_end=483
+  _globals['_EXECUTEREQUEST']._serialized_start=485
+  _globals['_EXECUTEREQUEST']._serialized_end=557
+  _globals['_EXECUTERESPONSE']._serialized_start=559
+  _globals['_EXECUTERESPONSE']._serialized_end=637
+  _globals['_CLOSEENVIRONMENTSESSIONREQUEST']._serialized_start=639
+  _globals['_CLOSEENVIRONMENTSESSIONREQUEST']._serialized_end=691
+  _globals['_CLOSEENVIRONMENTSESSIONRESPONSE']._serialized_start=693
+  _globals['_CLOSEENVIRONMENTSESSIONRESPONSE']._serialized_end=726
+  _globals['_ENVIRONMENTSERVICE']._serialized_start=729
+  _globals['_ENVIRONMENTSERVICE']._serialized_end=1005
 # @@protoc_insertion_point(module_scope)

@@ -33,12 +33,16 @@ class ResetRequest(_message.Message):
     def __init__(self, scene: _Optional[_Union[SceneSpec, _Mapping]] = ..., start_pose: _Optional[_Union[_geometry_pb2.Pose2D, _Mapping]] = ..., look_around_frames: _Optional[int] = ..., session_id: _Optional[str] = ...) -> None: ...
 
 class ResetResponse(_message.Message):
-    __slots__ = ("session_id", "frame")
+    __slots__ = ("session_id", "frame", "floor_z_m", "start_source")
     SESSION_ID_FIELD_NUMBER: _ClassVar[int]
     FRAME_FIELD_NUMBER: _ClassVar[int]
+    FLOOR_Z_M_FIELD_NUMBER: _ClassVar[int]
+    START_SOURCE_FIELD_NUMBER: _ClassVar[int]
     session_id: str
     frame: _sensor_pb2.SensorFrame
-    def __init__(self, session_id: _Optional[str] = ..., frame: _Optional[_Union[_sensor_pb2.SensorFrame, _Mapping]] = ...) -> None: ...
+    floor_z_m: float
+    start_source: str
+    def __init__(self, session_id: _Optional[str] = ..., frame: _Optional[_Union[_sensor_pb2.SensorFrame, _Mapping]] = ..., floor_z_m: _Optional[float] = ..., start_source: _Optional[str] = ...) -> None: ...
 
 class ExecuteRequest(_message.Message):
     __slots__ = ("session_id", "poses")

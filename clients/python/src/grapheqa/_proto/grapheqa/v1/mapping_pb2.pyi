@@ -17,6 +17,13 @@ class CellState(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
     CELL_STATE_FREE: _ClassVar[CellState]
     CELL_STATE_OCCUPIED: _ClassVar[CellState]
 
+class FloorSource(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
+    __slots__ = ()
+    FLOOR_SOURCE_UNSPECIFIED: _ClassVar[FloorSource]
+    FLOOR_SOURCE_REQUEST: _ClassVar[FloorSource]
+    FLOOR_SOURCE_ESTIMATED: _ClassVar[FloorSource]
+    FLOOR_SOURCE_DEFAULT: _ClassVar[FloorSource]
+
 class PathStatus(int, metaclass=_enum_type_wrapper.EnumTypeWrapper):
     __slots__ = ()
     PATH_STATUS_UNSPECIFIED: _ClassVar[PathStatus]
@@ -27,18 +34,24 @@ CELL_STATE_UNSPECIFIED: CellState
 CELL_STATE_UNEXPLORED: CellState
 CELL_STATE_FREE: CellState
 CELL_STATE_OCCUPIED: CellState
+FLOOR_SOURCE_UNSPECIFIED: FloorSource
+FLOOR_SOURCE_REQUEST: FloorSource
+FLOOR_SOURCE_ESTIMATED: FloorSource
+FLOOR_SOURCE_DEFAULT: FloorSource
 PATH_STATUS_UNSPECIFIED: PathStatus
 PATH_STATUS_FOUND: PathStatus
 PATH_STATUS_UNREACHABLE: PathStatus
 PATH_STATUS_IN_VIEW: PathStatus
 
 class IntegrateRequest(_message.Message):
-    __slots__ = ("session_id", "frame")
+    __slots__ = ("session_id", "frame", "floor_z_m")
     SESSION_ID_FIELD_NUMBER: _ClassVar[int]
     FRAME_FIELD_NUMBER: _ClassVar[int]
+    FLOOR_Z_M_FIELD_NUMBER: _ClassVar[int]
     session_id: str
     frame: _sensor_pb2.SensorFrame
-    def __init__(self, session_id: _Optional[str] = ..., frame: _Optional[_Union[_sensor_pb2.SensorFrame, _Mapping]] = ...) -> None: ...
+    floor_z_m: float
+    def __init__(self, session_id: _Optional[str] = ..., frame: _Optional[_Union[_sensor_pb2.SensorFrame, _Mapping]] = ..., floor_z_m: _Optional[float] = ...) -> None: ...
 
 class MapCounts(_message.Message):
     __slots__ = ("blocks", "objects", "regions", "rooms", "frontiers")
@@ -82,6 +95,14 @@ class OccupancyGrid(_message.Message):
     navigable: bytes
     def __init__(self, cell_size_m: _Optional[float] = ..., origin: _Optional[_Union[_geometry_pb2.Vec2, _Mapping]] = ..., width: _Optional[int] = ..., height: _Optional[int] = ..., cells: _Optional[bytes] = ..., navigable: _Optional[bytes] = ...) -> None: ...
 
+class MapFloor(_message.Message):
+    __slots__ = ("z_m", "source")
+    Z_M_FIELD_NUMBER: _ClassVar[int]
+    SOURCE_FIELD_NUMBER: _ClassVar[int]
+    z_m: float
+    source: FloorSource
+    def __init__(self, z_m: _Optional[float] = ..., source: _Optional[_Union[FloorSource, str]] = ...) -> None: ...
+
 class GetOccupancyRequest(_message.Message):
     __slots__ = ("session_id",)
     SESSION_ID_FIELD_NUMBER: _ClassVar[int]
@@ -89,14 +110,16 @@ class GetOccupancyRequest(_message.Message):
     def __init__(self, session_id: _Optional[str] = ...) -> None: ...
 
 class GetOccupancyResponse(_message.Message):
-    __slots__ = ("grid", "frontiers", "agent_pose")
+    __slots__ = ("grid", "frontiers", "agent_pose", "floor")
     GRID_FIELD_NUMBER: _ClassVar[int]
     FRONTIERS_FIELD_NUMBER: _ClassVar[int]
     AGENT_POSE_FIELD_NUMBER: _ClassVar[int]
+    FLOOR_FIELD_NUMBER: _ClassVar[int]
     grid: OccupancyGrid
     frontiers: _containers.RepeatedCompositeFieldContainer[_scene_graph_pb2.FrontierNode]
     agent_pose: _geometry_pb2.Pose2D
-    def __init__(self, grid: _Optional[_Union[OccupancyGrid, _Mapping]] = ..., frontiers: _Optional[_Iterable[_Union[_scene_graph_pb2.FrontierNode, _Mapping]]] = ..., agent_pose: _Optional[_Union[_geometry_pb2.Pose2D, _Mapping]] = ...) -> None: ...
+    floor: MapFloor
+    def __init__(self, grid: _Optional[_Union[OccupancyGrid, _Mapping]] = ..., frontiers: _Optional[_Iterable[_Union[_scene_graph_pb2.FrontierNode, _Mapping]]] = ..., agent_pose: _Optional[_Union[_geometry_pb2.Pose2D, _Mapping]] = ..., floor: _Optional[_Union[MapFloor, _Mapping]] = ...) -> None: ...
 
 class GetSceneGraphRequest(_message.Message):
     __slots__ = ("session_id", "include_prompt_form", "include_spark_dsg", "omit_frontier_object_edges")

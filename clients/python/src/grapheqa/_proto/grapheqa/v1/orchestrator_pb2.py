@@ -28,17 +28,17 @@ from grapheqa._proto.grapheqa.v1 import mapping_pb2 as grapheqa_dot_v1_dot_mappi
 from grapheqa._proto.grapheqa.v1 import planner_pb2 as grapheqa_dot_v1_dot_planner__pb2
 
 
-DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1egrapheqa/v1/orchestrator.proto\x12\x0bgrapheqa.v1\x1a\x1dgrapheqa/v1/environment.proto\x1a\x1agrapheqa/v1/geometry.proto\x1a\x19grapheqa/v1/mapping.proto\x1a\x19grapheqa/v1/planner.proto\"t\n\x11\x45nvironmentTarget\x12%\n\x05scene\x18\x01 \x01(\x0b\x32\x16.grapheqa.v1.SceneSpec\x12\'\n\nstart_pose\x18\x02 \x01(\x0b\x32\x13.grapheqa.v1.Pose2D\x12\x0f\n\x07\x61\x64\x64ress\x18\x03 \x01(\t\"\xc7\x01\n\rLoopOverrides\x12\x16\n\tmax_steps\x18\x01 \x01(\rH\x00\x88\x01\x01\x12!\n\x14\x63onfidence_threshold\x18\x02 \x01(\x01H\x01\x88\x01\x01\x12\x12\n\x05top_k\x18\x03 \x01(\rH\x02\x88\x01\x01\x12*\n\x07variant\x18\x04 \x01(\x0e\x32\x14.grapheqa.v1.VariantH\x03\x88\x01\x01\x42\x0c\n\n_max_stepsB\x17\n\x15_confidence_thresholdB\x08\n\x06_top_kB\n\n\x08_variant\"\xc2\x01\n\x11RunEpisodeRequest\x12\x10\n\x08question\x18\x01 \x01(\t\x12\x0f\n\x07\x63hoices\x18\x02 \x03(\t\x12\x33\n\x0b\x65nvironment\x18\x03 \x01(\x0b\x32\x1e.grapheqa.v1.EnvironmentTarget\x12-\n\toverrides\x18\x04 \x01(\x0b\x32\x1a.grapheqa.v1.LoopOverrides\x12\x12\n\nanswer_key\x18\x05 \x01(\t\x12\x12\n\nepisode_id\x18\x06 \x01(\t\"\x1b\n\x0bStepStarted\x12\x0c\n\x04step\x18\x01 \x01(\r\"B\n\nMapUpdated\x12\x0c\n\x04step\x18\x01 \x01(\r\x12&\n\x06\x63ounts\x18\x02 \x01(\x0b\x32\x16.grapheqa.v1.MapCounts\"\x88\x01\n\x0ePlannerDecided\x12\x0c\n\x04step\x18\x01 \x01(\r\x12.\n\x08\x64\x65\x63ision\x18\x02 \x01(\x0b\x32\x1c.grapheqa.v1.PlannerDecision\x12!\n\x05usage\x18\x03 \x01(\x0b\x32\x12.grapheqa.v1.Usage\x12\x15\n\ragent_room_id\x18\x04 \x01(\t\"W\n\x12TrajectoryExecuted\x12\x0c\n\x04step\x18\x01 \x01(\r\x12\x11\n\ttarget_id\x18\x02 \x01(\t\x12\x0e\n\x06\x66rames\x18\x03 \x01(\r\x12\x10\n\x08length_m\x18\x04 \x01(\x01\">\n\x0cStageLatency\x12\r\n\x05stage\x18\x01 \x01(\t\x12\x10\n\x08total_ms\x18\x02 \x01(\x01\x12\r\n\x05\x63\x61lls\x18\x03 \x01(\r\"\xe9\x01\n\rEpisodeResult\x12\x0e\n\x06\x61nswer\x18\x01 \x01(\t\x12\x11\n\tconfident\x18\x02 \x01(\x08\x12\x16\n\x0eplanning_steps\x18\x03 \x01(\r\x12\x1b\n\x13trajectory_length_m\x18\x04 \x01(\x01\x12\x15\n\rprompt_tokens\x18\x05 \x01(\x04\x12\x19\n\x11\x63ompletion_tokens\x18\x06 \x01(\x04\x12,\n\tlatencies\x18\x07 \x03(\x0b\x32\x19.grapheqa.v1.StageLatency\x12\x14\n\x07success\x18\x08 \x01(\x08H\x00\x88\x01\x01\x42\n\n\x08_success\"=\n\x0f\x45pisodeFinished\x12*\n\x06result\x18\x01 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeResult\"\\\n\rEpisodeFailed\x12\r\n\x05stage\x18\x01 \x01(\t\x12\x0f\n\x07message\x18\x02 \x01(\t\x12+\n\x07partial\x18\x03 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeResult\"\x81\x03\n\x12RunEpisodeResponse\x12\x12\n\nepisode_id\x18\x01 \x01(\t\x12\x14\n\x0ctimestamp_ns\x18\x02 \x01(\x03\x12\x30\n\x0cstep_started\x18\x03 \x01(\x0b\x32\x18.grapheqa.v1.StepStartedH\x00\x12.\n\x0bmap_updated\x18\x04 \x01(\x0b\x32\x17.grapheqa.v1.MapUpdatedH\x00\x12\x36\n\x0fplanner_decided\x18\x05 \x01(\x0b\x32\x1b.grapheqa.v1.PlannerDecidedH\x00\x12>\n\x13trajectory_executed\x18\x06 \x01(\x0b\x32\x1f.grapheqa.v1.TrajectoryExecutedH\x00\x12\x30\n\x08\x66inished\x18\x07 \x01(\x0b\x32\x1c.grapheqa.v1.EpisodeFinishedH\x00\x12,\n\x06\x66\x61iled\x18\x08 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeFailedH\x00\x42\x07\n\x05\x65vent\"\xef\x01\n\rEpisodeRecord\x12\x12\n\nepisode_id\x18\x01 \x01(\t\x12(\n\x05state\x18\x02 \x01(\x0e\x32\x19.grapheqa.v1.EpisodeState\x12/\n\x07request\x18\x03 \x01(\x0b\x32\x1e.grapheqa.v1.RunEpisodeRequest\x12/\n\x06\x65vents\x18\x04 \x03(\x0b\x32\x1f.grapheqa.v1.RunEpisodeResponse\x12*\n\x06result\x18\x05 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeResult\x12\x12\n\nstarted_ns\x18\x06 \x01(\x03\"\'\n\x11GetEpisodeRequest\x12\x12\n\nepisode_id\x18\x01 \x01(\t\"@\n\x12GetEpisodeResponse\x12*\n\x06record\x18\x01 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeRecord\"\x15\n\x13ListEpisodesRequest\"C\n\x14ListEpisodesResponse\x12+\n\x07records\x18\x01 \x03(\x0b\x32\x1a.grapheqa.v1.EpisodeRecord*\xb7\x01\n\x07Variant\x12\x17\n\x13VARIANT_UNSPECIFIED\x10\x00\x12\x10\n\x0cVARIANT_FULL\x10\x01\x12\x1c\n\x18VARIANT_SCENE_GRAPH_ONLY\x10\x02\x12\x17\n\x13VARIANT_VISION_ONLY\x10\x03\x12\x19\n\x15VARIANT_NO_ENRICHMENT\x10\x04\x12\x18\n\x14VARIANT_CURRENT_VIEW\x10\x05\x12\x15\n\x11VARIANT_MAP_FIRST\x10\x06*\x9b\x01\n\x0c\x45pisodeState\x12\x1d\n\x19\x45PISODE_STATE_UNSPECIFIED\x10\x00\x12\x19\n\x15\x45PISODE_STATE_RUNNING\x10\x01\x12\x1a\n\x16\x45PISODE_STATE_FINISHED\x10\x02\x12\x18\n\x14\x45PISODE_STATE_FAILED\x10\x03\x12\x1b\n\x17\x45PISODE_STATE_CANCELLED\x10\x04\x32\x8a\x02\n\x13OrchestratorService\x12O\n\nRunEpisode\x12\x1e.grapheqa.v1.RunEpisodeRequest\x1a\x1f.grapheqa.v1.RunEpisodeResponse0\x01\x12M\n\nGetEpisode\x12\x1e.grapheqa.v1.GetEpisodeRequest\x1a\x1f.grapheqa.v1.GetEpisodeResponse\x12S\n\x0cListEpisodes\x12 .grapheqa.v1.ListEpisodesRequest\x1a!.grapheqa.v1.ListEpisodesResponseb\x06proto3')
+DESCRIPTOR = _descriptor_pool.Default().AddSerializedFile(b'\n\x1egrapheqa/v1/orchestrator.proto\x12\x0bgrapheqa.v1\x1a\x1dgrapheqa/v1/environment.proto\x1a\x1agrapheqa/v1/geometry.proto\x1a\x19grapheqa/v1/mapping.proto\x1a\x19grapheqa/v1/planner.proto\"t\n\x11\x45nvironmentTarget\x12%\n\x05scene\x18\x01 \x01(\x0b\x32\x16.grapheqa.v1.SceneSpec\x12\'\n\nstart_pose\x18\x02 \x01(\x0b\x32\x13.grapheqa.v1.Pose2D\x12\x0f\n\x07\x61\x64\x64ress\x18\x03 \x01(\t\"\xc7\x01\n\rLoopOverrides\x12\x16\n\tmax_steps\x18\x01 \x01(\rH\x00\x88\x01\x01\x12!\n\x14\x63onfidence_threshold\x18\x02 \x01(\x01H\x01\x88\x01\x01\x12\x12\n\x05top_k\x18\x03 \x01(\rH\x02\x88\x01\x01\x12*\n\x07variant\x18\x04 \x01(\x0e\x32\x14.grapheqa.v1.VariantH\x03\x88\x01\x01\x42\x0c\n\n_max_stepsB\x17\n\x15_confidence_thresholdB\x08\n\x06_top_kB\n\n\x08_variant\"\xc2\x01\n\x11RunEpisodeRequest\x12\x10\n\x08question\x18\x01 \x01(\t\x12\x0f\n\x07\x63hoices\x18\x02 \x03(\t\x12\x33\n\x0b\x65nvironment\x18\x03 \x01(\x0b\x32\x1e.grapheqa.v1.EnvironmentTarget\x12-\n\toverrides\x18\x04 \x01(\x0b\x32\x1a.grapheqa.v1.LoopOverrides\x12\x12\n\nanswer_key\x18\x05 \x01(\t\x12\x12\n\nepisode_id\x18\x06 \x01(\t\"\x1b\n\x0bStepStarted\x12\x0c\n\x04step\x18\x01 \x01(\r\"B\n\nMapUpdated\x12\x0c\n\x04step\x18\x01 \x01(\r\x12&\n\x06\x63ounts\x18\x02 \x01(\x0b\x32\x16.grapheqa.v1.MapCounts\"\x88\x01\n\x0ePlannerDecided\x12\x0c\n\x04step\x18\x01 \x01(\r\x12.\n\x08\x64\x65\x63ision\x18\x02 \x01(\x0b\x32\x1c.grapheqa.v1.PlannerDecision\x12!\n\x05usage\x18\x03 \x01(\x0b\x32\x12.grapheqa.v1.Usage\x12\x15\n\ragent_room_id\x18\x04 \x01(\t\"W\n\x12TrajectoryExecuted\x12\x0c\n\x04step\x18\x01 \x01(\r\x12\x11\n\ttarget_id\x18\x02 \x01(\t\x12\x0e\n\x06\x66rames\x18\x03 \x01(\r\x12\x10\n\x08length_m\x18\x04 \x01(\x01\">\n\x0cStageLatency\x12\r\n\x05stage\x18\x01 \x01(\t\x12\x10\n\x08total_ms\x18\x02 \x01(\x01\x12\r\n\x05\x63\x61lls\x18\x03 \x01(\r\"\xff\x01\n\rEpisodeResult\x12\x0e\n\x06\x61nswer\x18\x01 \x01(\t\x12\x11\n\tconfident\x18\x02 \x01(\x08\x12\x16\n\x0eplanning_steps\x18\x03 \x01(\r\x12\x1b\n\x13trajectory_length_m\x18\x04 \x01(\x01\x12\x15\n\rprompt_tokens\x18\x05 \x01(\x04\x12\x19\n\x11\x63ompletion_tokens\x18\x06 \x01(\x04\x12,\n\tlatencies\x18\x07 \x03(\x0b\x32\x19.grapheqa.v1.StageLatency\x12\x14\n\x07success\x18\x08 \x01(\x08H\x00\x88\x01\x01\x12\x14\n\x0cstart_source\x18\t \x01(\tB\n\n\x08_success\"=\n\x0f\x45pisodeFinished\x12*\n\x06result\x18\x01 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeResult\"\\\n\rEpisodeFailed\x12\r\n\x05stage\x18\x01 \x01(\t\x12\x0f\n\x07message\x18\x02 \x01(\t\x12+\n\x07partial\x18\x03 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeResult\"\x81\x03\n\x12RunEpisodeResponse\x12\x12\n\nepisode_id\x18\x01 \x01(\t\x12\x14\n\x0ctimestamp_ns\x18\x02 \x01(\x03\x12\x30\n\x0cstep_started\x18\x03 \x01(\x0b\x32\x18.grapheqa.v1.StepStartedH\x00\x12.\n\x0bmap_updated\x18\x04 \x01(\x0b\x32\x17.grapheqa.v1.MapUpdatedH\x00\x12\x36\n\x0fplanner_decided\x18\x05 \x01(\x0b\x32\x1b.grapheqa.v1.PlannerDecidedH\x00\x12>\n\x13trajectory_executed\x18\x06 \x01(\x0b\x32\x1f.grapheqa.v1.TrajectoryExecutedH\x00\x12\x30\n\x08\x66inished\x18\x07 \x01(\x0b\x32\x1c.grapheqa.v1.EpisodeFinishedH\x00\x12,\n\x06\x66\x61iled\x18\x08 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeFailedH\x00\x42\x07\n\x05\x65vent\"\xef\x01\n\rEpisodeRecord\x12\x12\n\nepisode_id\x18\x01 \x01(\t\x12(\n\x05state\x18\x02 \x01(\x0e\x32\x19.grapheqa.v1.EpisodeState\x12/\n\x07request\x18\x03 \x01(\x0b\x32\x1e.grapheqa.v1.RunEpisodeRequest\x12/\n\x06\x65vents\x18\x04 \x03(\x0b\x32\x1f.grapheqa.v1.RunEpisodeResponse\x12*\n\x06result\x18\x05 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeResult\x12\x12\n\nstarted_ns\x18\x06 \x01(\x03\"\'\n\x11GetEpisodeRequest\x12\x12\n\nepisode_id\x18\x01 \x01(\t\"@\n\x12GetEpisodeResponse\x12*\n\x06record\x18\x01 \x01(\x0b\x32\x1a.grapheqa.v1.EpisodeRecord\"\x15\n\x13ListEpisodesRequest\"C\n\x14ListEpisodesResponse\x12+\n\x07records\x18\x01 \x03(\x0b\x32\x1a.grapheqa.v1.EpisodeRecord*\xb7\x01\n\x07Variant\x12\x17\n\x13VARIANT_UNSPECIFIED\x10\x00\x12\x10\n\x0cVARIANT_FULL\x10\x01\x12\x1c\n\x18VARIANT_SCENE_GRAPH_ONLY\x10\x02\x12\x17\n\x13VARIANT_VISION_ONLY\x10\x03\x12\x19\n\x15VARIANT_NO_ENRICHMENT\x10\x04\x12\x18\n\x14VARIANT_CURRENT_VIEW\x10\x05\x12\x15\n\x11VARIANT_MAP_FIRST\x10\x06*\x9b\x01\n\x0c\x45pisodeState\x12\x1d\n\x19\x45PISODE_STATE_UNSPECIFIED\x10\x00\x12\x19\n\x15\x45PISODE_STATE_RUNNING\x10\x01\x12\x1a\n\x16\x45PISODE_STATE_FINISHED\x10\x02\x12\x18\n\x14\x45PISODE_STATE_FAILED\x10\x03\x12\x1b\n\x17\x45PISODE_STATE_CANCELLED\x10\x04\x32\x8a\x02\n\x13OrchestratorService\x12O\n\nRunEpisode\x12\x1e.grapheqa.v1.RunEpisodeRequest\x1a\x1f.grapheqa.v1.RunEpisodeResponse0\x01\x12M\n\nGetEpisode\x12\x1e.grapheqa.v1.GetEpisodeRequest\x1a\x1f.grapheqa.v1.GetEpisodeResponse\x12S\n\x0cListEpisodes\x12 .grapheqa.v1.ListEpisodesRequest\x1a!.grapheqa.v1.ListEpisodesResponseb\x06proto3')
 
 _globals = globals()
 _builder.BuildMessageAndEnumDescriptors(DESCRIPTOR, _globals)
 _builder.BuildTopDescriptorsAndMessages(DESCRIPTOR, 'grapheqa.v1.orchestrator_pb2', _globals)
 if not _descriptor._USE_C_DESCRIPTORS:
   DESCRIPTOR._loaded_options = None
-  _globals['_VARIANT']._serialized_start=2289
-  _globals['_VARIANT']._serialized_end=2472
-  _globals['_EPISODESTATE']._serialized_start=2475
-  _globals['_EPISODESTATE']._serialized_end=2630
+  _globals['_VARIANT']._serialized_start=2311
+  _globals['_VARIANT']._serialized_end=2494
+  _globals['_EPISODESTATE']._serialized_start=2497
+  _globals['_EPISODESTATE']._serialized_end=2652
   _globals['_ENVIRONMENTTARGET']._serialized_start=160
   _globals['_ENVIRONMENTTARGET']._serialized_end=276
   _globals['_LOOPOVERRIDES']._serialized_start=279
@@ -56,23 +56,23 @@ if not _descriptor._USE_C_DESCRIPTORS:
   _globals['_STAGELATENCY']._serialized_start=1002
   _globals['_STAGELATENCY']._serialized_end=1064
   _globals['_EPISODERESULT']._serialized_start=1067
-  _globals['_EPISODERESULT']._serialized_end=1300
-  _globals['_EPISODEFINISHED']._serialized_start=1302
-  _globals['_EPISODEFINISHED']._serialized_end=1363
-  _globals['_EPISODEFAILED']._serialized_start=1365
-  _globals['_EPISODEFAILED']._serialized_end=1457
-  _globals['_RUNEPISODERESPONSE']._serialized_start=1460
-  _globals['_RUNEPISODERESPONSE']._serialized_end=1845
-  _globals['_EPISODERECORD']._serialized_start=1848
-  _globals['_EPISODERECORD']._serialized_end=2087
-  _globals['_GETEPISODEREQUEST']._serialized_start=2089
-  _globals['_GETEPISODEREQUEST']._serialized_end=2128
-  _globals['_GETEPISODERESPONSE']._serialized_start=2130
-  _globals['_GETEPISODERESPONSE']._serialized_end=2194
-  _globals['_LISTEPISODESREQUEST']._serialized_start=2196
-  _globals['_LISTEPISODESREQUEST']._serialized_end=2217
-  _globals['_LISTEPISODESRESPONSE']._serialized_start=2219
-  _globals['_LISTEPISODESRESPONSE']._serialized_end=2286
-  _globals['_ORCHESTRATORSERVICE']._serialized_start=2633
-  _globals['_ORCHESTRATORSERVICE']._serialized_end=2899
+  _globals['_EPISODERESULT']._serialized_end=1322
+  _globals['_EPISODEFINISHED']._serialized_start=1324
+  _globals['_EPISODEFINISHED']._serialized_end=1385
+  _globals['_EPISODEFAILED']._serialized_start=1387
+  _globals['_EPISODEFAILED']._serialized_end=1479
+  _globals['_RUNEPISODERESPONSE']._serialized_start=1482
+  _globals['_RUNEPISODERESPONSE']._serialized_end=1867
+  _globals['_EPISODERECORD']._serialized_start=1870
+  _globals['_EPISODERECORD']._serialized_end=2109
+  _globals['_GETEPISODEREQUEST']._serialized_start=2111
+  _globals['_GETEPISODEREQUEST']._serialized_end=2150
+  _globals['_GETEPISODERESPONSE']._serialized_start=2152
+  _globals['_GETEPISODERESPONSE']._serialized_end=2216
+  _globals['_LISTEPISODESREQUEST']._serialized_start=2218
+  _globals['_LISTEPISODESREQUEST']._serialized_end=2239
+  _globals['_LISTEPISODESRESPONSE']._serialized_start=2241
+  _globals['_LISTEPISODESRESPONSE']._serialized_end=2308
+  _globals['_ORCHESTRATORSERVICE']._serialized_start=2655
+  _globals['_ORCHESTRATORSERVICE']._serialized_end=2921
 # @@protoc_insertion_point(module_scope)

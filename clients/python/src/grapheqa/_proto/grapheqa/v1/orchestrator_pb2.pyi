@@ -128,7 +128,7 @@ class StageLatency(_message.Message):
     def __init__(self, stage: _Optional[str] = ..., total_ms: _Optional[float] = ..., calls: _Optional[int] = ...) -> None: ...
 
 class EpisodeResult(_message.Message):
-    __slots__ = ("answer", "confident", "planning_steps", "trajectory_length_m", "prompt_tokens", "completion_tokens", "latencies", "success")
+    __slots__ = ("answer", "confident", "planning_steps", "trajectory_length_m", "prompt_tokens", "completion_tokens", "latencies", "success", "start_source")
     ANSWER_FIELD_NUMBER: _ClassVar[int]
     CONFIDENT_FIELD_NUMBER: _ClassVar[int]
     PLANNING_STEPS_FIELD_NUMBER: _ClassVar[int]
@@ -137,6 +137,7 @@ class EpisodeResult(_message.Message):
     COMPLETION_TOKENS_FIELD_NUMBER: _ClassVar[int]
     LATENCIES_FIELD_NUMBER: _ClassVar[int]
     SUCCESS_FIELD_NUMBER: _ClassVar[int]
+    START_SOURCE_FIELD_NUMBER: _ClassVar[int]
     answer: str
     confident: bool
     planning_steps: int
@@ -145,7 +146,8 @@ class EpisodeResult(_message.Message):
     completion_tokens: int
     latencies: _containers.RepeatedCompositeFieldContainer[StageLatency]
     success: bool
-    def __init__(self, answer: _Optional[str] = ..., confident: _Optional[bool] = ..., planning_steps: _Optional[int] = ..., trajectory_length_m: _Optional[float] = ..., prompt_tokens: _Optional[int] = ..., completion_tokens: _Optional[int] = ..., latencies: _Optional[_Iterable[_Union[StageLatency, _Mapping]]] = ..., success: _Optional[bool] = ...) -> None: ...
+    start_source: str
+    def __init__(self, answer: _Optional[str] = ..., confident: _Optional[bool] = ..., planning_steps: _Optional[int] = ..., trajectory_length_m: _Optional[float] = ..., prompt_tokens: _Optional[int] = ..., completion_tokens: _Optional[int] = ..., latencies: _Optional[_Iterable[_Union[StageLatency, _Mapping]]] = ..., success: _Optional[bool] = ..., start_source: _Optional[str] = ...) -> None: ...
 
 class EpisodeFinished(_message.Message):
     __slots__ = ("result",)
