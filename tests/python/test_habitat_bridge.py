@@ -1,8 +1,9 @@
 """The Habitat bridge against a stand-in habitat-sim (tests/python/stub_habitat, see its
 README: the real habitat-sim cannot be installed here) on a two-storey scene: HM-EQA starts
 keep their height, frames stream at the start storey's height, steps are checked as straight
-segments, OpenEQA episode names resolve to HM3D scenes, and OpenEQA starts come from the
-episode history or a seeded navigable point."""
+segments, OpenEQA episode names resolve to HM3D scenes, OpenEQA starts come from the episode
+history or a seeded navigable point, and `grapheqa eval --environment` runs a floor-1 HM-EQA
+question through the served bridge and the real services."""
 
 import json
 import math
@@ -162,6 +163,9 @@ def test_served_frames_carry_the_start_floor_height(tmp_path):
         reset = list(stub.Reset(request, timeout=30))
         assert len(reset) == 4
         assert all(r.frame.world_from_camera.translation.z == pytest.approx(4.4) for r in reset)
+        # Every response tells mapping the start floor's height, and whence the start.
+        assert all(r.HasField("floor_z_m") and r.floor_z_m == pytest.approx(2.9) for r in reset)
+        assert {r.start_source for r in reset} == {f"HM-EQA start pose {SCENE}_1"}
         moved = list(
             stub.Execute(
                 environment_pb2.ExecuteRequest(session_id="s", poses=[geometry_pb2.Pose2D(x=-2.0, y=0.0)]),
@@ -254,19 +258,19 @@ def test_without_episode_data_an_open_eqa_start_is_a_seeded_navigable_point(tmp_
     assert moved.agent_pose != first.agent_pose
 
 
-def test_eval_runs_an_hm_eqa_question_through_the_bridge(tmp_path, monkeypatch):
+def test_eval_runs_an_hm_eqa_question_on_floor_1_through_the_bridge(tmp_path, monkeypatch):
     # Small frames keep a debug build's episode short; the sensor is otherwise the paper's.
     monkeypatch.setattr(habitat, "WIDTH_PX", 160)
     monkeypatch.setattr(habitat, "HEIGHT_PX", 120)
-    row = f"{SCENE}_0,-2.0,0.1,1.0,0.3\n"
+    row = f"{SCENE}_1,-2.0,2.9,1.0,0.3\n"
     env = bridge(tmp_path, row)
     data = tmp_path / "hm-eqa"
     data.mkdir()
     (data / "scene_init_poses.csv").write_text("scene_floor,init_x,init_y,init_z,init_angle\n" + row)
     (data / "questions.csv").write_text(
         "scene,floor,question,choices,question_formatted,answer,label\n"
-        f"{SCENE},0,Is there a sofa?,\"['Yes', 'No']\","
-        "Is there a sofa? A) Yes B) No. Answer:,B,existence\n"
+        f"{SCENE},1,Is there a sofa upstairs?,\"['Yes', 'No']\","
+        "Is there a sofa upstairs? A) Yes B) No. Answer:,B,existence\n"
     )
     results = tmp_path / "results"
     with serve(env, "127.0.0.1:0") as server:
@@ -278,5 +282,7 @@ def test_eval_runs_an_hm_eqa_question_through_the_bridge(tmp_path, monkeypatch):
     assert run.returncode == 0, run.stderr[-4000:]
     (line,) = [json.loads(l) for l in (results / "episodes.jsonl").read_text().splitlines()]
     assert line["id"] == "hm-eqa-000" and line["failure"] is None, line
-    assert env.floor_z_m == pytest.approx(0.1)
-    assert line["trajectory_length_m"] > 0, "the agent walked"
+    assert env.floor_z_m == pytest.approx(2.9)
+    # Mapping mapped floor 1 (its floor from the bridge), so the agent found somewhere to walk.
+    assert line["trajectory_length_m"] > 0, "the agent walked on floor 1"
+    assert line["start_source"] == f"HM-EQA start pose {SCENE}_1"

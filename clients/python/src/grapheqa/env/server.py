@@ -70,6 +70,11 @@ class ResetSpec:
 
 
 class Environment(Protocol):
+    """`reset` may set `floor_z_m` (world z of the start floor, metres) and `start_source`
+    (where the start came from) on the environment before its first frame: the service sends
+    them with every `ResetResponse`, so mapping maps that floor and the result says whence the
+    start."""
+
     def reset(self, spec: ResetSpec) -> Iterable[Frame]: ...
 
     def execute(self, poses: list[Pose2D]) -> Iterable[Frame]: ...
@@ -132,7 +137,13 @@ class EnvironmentService(environment_pb2_grpc.EnvironmentServiceServicer):
             session = self._open(session_id)
             with session.lock:
                 for frame, _ in self._frames(session, session.env.reset(spec), context):
-                    yield environment_pb2.ResetResponse(session_id=session_id, frame=frame)
+                    # Read per frame: the environment knows its start once it yields.
+                    yield environment_pb2.ResetResponse(
+                        session_id=session_id,
+                        frame=frame,
+                        floor_z_m=getattr(session.env, "floor_z_m", None),
+                        start_source=getattr(session.env, "start_source", None) or "",
+                    )
 
     def Execute(self, request, context) -> Iterator[environment_pb2.ExecuteResponse]:  # noqa: N802
         with _status(context):
