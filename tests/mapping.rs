@@ -276,3 +276,72 @@ async fn a_frame_over_the_message_limit_ends_the_acks_after_the_frames_before_it
     assert_eq!(status.code(), Code::OutOfRange, "{status:?}");
     server.stop().await.expect("server stops");
 }
+
+/// Issue 18: the floor a session maps comes from its first request, or is estimated from its
+/// first frame, and `GetOccupancy` says which; a bad or changed `floor_z_m` is refused naming
+/// the field, and a refused first frame opens no session.
+#[tokio::test]
+async fn a_session_records_where_its_floor_came_from_and_refuses_a_bad_one() {
+    use grapheqa_proto::v1::FloorSource;
+    let (_server, mut client) = start().await;
+    let frames = frames::simulated(7, 2);
+    let with_floor = |session_id: &str, frame: &SensorFrame, floor_z_m| IntegrateRequest {
+        session_id: session_id.into(),
+        frame: Some(frame.clone()),
+        floor_z_m,
+    };
+
+    for bad in [f64::NAN, f64::INFINITY, 1e9] {
+        let (acks, status) =
+            integrate(&mut client, vec![with_floor("bad", &frames[0], Some(bad))]).await;
+        let status = status.expect("refused");
+        assert!(acks.is_empty());
+        assert_eq!(status.code(), Code::InvalidArgument, "{bad}: {status:?}");
+        assert!(
+            status.message().starts_with("floor_z_m"),
+            "{}",
+            status.message()
+        );
+    }
+
+    let given = vec![
+        with_floor("given", &frames[0], Some(0.0)),
+        with_floor("given", &frames[1], None),
+    ];
+    let (_, status) = integrate(&mut client, given).await;
+    assert!(status.is_none(), "{status:?}");
+    let floor = occupancy(&mut client, "given").await.floor.expect("floor");
+    assert_eq!((floor.z_m, floor.source()), (0.0, FloorSource::Request));
+    let (_, status) = integrate(
+        &mut client,
+        vec![with_floor("given", &frames[1], Some(1.0))],
+    )
+    .await;
+    let status = status.expect("a changed floor is refused");
+    assert_eq!(status.code(), Code::InvalidArgument);
+    assert!(
+        status.message().starts_with("floor_z_m"),
+        "{}",
+        status.message()
+    );
+
+    let (_, status) = integrate(&mut client, requests("estimated", &frames)).await;
+    assert!(status.is_none(), "{status:?}");
+    let floor = occupancy(&mut client, "estimated")
+        .await
+        .floor
+        .expect("floor");
+    assert_eq!(floor.source(), FloorSource::Estimated);
+    assert!(
+        floor.z_m.abs() < 0.03,
+        "the simulator's floor is at 0: {}",
+        floor.z_m
+    );
+
+    let sessions = client
+        .list_map_sessions(ListMapSessionsRequest {})
+        .await
+        .expect("list")
+        .into_inner();
+    assert_eq!(sessions.session_ids, ["estimated", "given"]);
+}
