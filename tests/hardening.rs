@@ -288,14 +288,8 @@ async fn memory_and_the_simulator_refuse_values_beyond_f32_and_the_world() {
     server.stop().await.unwrap();
 }
 
-/// The episodes the cancel test starts and abandons; `GRAPHEQA_CANCELLED_EPISODES=200` runs the
-/// issue's full count.
-fn cancelled_episodes() -> u64 {
-    std::env::var("GRAPHEQA_CANCELLED_EPISODES")
-        .ok()
-        .and_then(|n| n.parse().ok())
-        .unwrap_or(60)
-}
+/// The episodes the cancel test starts and abandons: the issue's count (about 16 s here).
+const CANCELLED_EPISODES: u64 = 200;
 
 fn short_episode(seed: u64) -> RunEpisodeRequest {
     RunEpisodeRequest {
@@ -307,7 +301,7 @@ fn short_episode(seed: u64) -> RunEpisodeRequest {
     }
 }
 
-/// Issue 17: `RunEpisode` calls abandoned 0-50 ms in (during the reset, the first frames, the
+/// Issue 17: 200 `RunEpisode` calls abandoned 0-50 ms in (during the reset, the first frames, the
 /// first plan) leave no session behind in mapping, memory or the simulator, and a normal
 /// episode still runs to the end.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -324,8 +318,7 @@ async fn episodes_cancelled_at_any_instant_leave_no_session() {
     let stack = Stack::start(config, None).await;
     let mut client = stack.client().await;
 
-    let count = cancelled_episodes();
-    for i in 0..count {
+    for i in 0..CANCELLED_EPISODES {
         // Spread over 0..=50 ms, a few milliseconds in included.
         let after = Duration::from_millis(i * 37 % 51);
         let mut client = client.clone();
@@ -338,15 +331,9 @@ async fn episodes_cancelled_at_any_instant_leave_no_session() {
         let _ = tokio::time::timeout(after, run).await;
     }
 
-    let mut events = client
-        .run_episode(short_episode(1))
+    let last = requests::last_event(&mut client, short_episode(1))
         .await
-        .unwrap()
-        .into_inner();
-    let mut last = None;
-    while let Some(event) = events.message().await.unwrap() {
-        last = event.event;
-    }
+        .unwrap();
     assert!(matches!(last, Some(Event::Finished(_))), "{last:?}");
     stack.assert_sessions_freed().await;
 

@@ -175,28 +175,32 @@ async fn tls_and_token_gate_every_rpc_but_health() {
     server.stop().await.unwrap();
 }
 
+/// A stack whose mapping, memory, planner and simulator require the token `stack-token`
+/// (written under `dir`), which the orchestrator sends them; records go under `dir` too.
+fn tokens_everywhere(dir: &Path) -> StackConfig {
+    let tokens = dir.join("tokens");
+    std::fs::write(&tokens, "stack-token\n").unwrap();
+    let auth = Some(ServerAuth {
+        tokens_file: Some(tokens.clone()),
+        token_env: None,
+    });
+    let mut config = StackConfig::default();
+    config.mapping.server.auth = auth.clone();
+    config.memory.server.auth = auth.clone();
+    config.planner.server.auth = auth.clone();
+    config.sim.server.auth = auth;
+    config.orchestrator.client.token_file = Some(tokens);
+    config.orchestrator.record_dir = dir.join("episodes");
+    config
+}
+
 /// Issue 17: mapping, memory, planner and the simulator all require a token; the episode runs
 /// to the end (the frame streams into mapping and memory carry it too), a caller without the
 /// token cannot list the sessions, and the episode frees them.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_episode_runs_with_a_token_required_by_every_service() {
     let dir = tempfile::tempdir().unwrap();
-    let tokens = dir.path().join("tokens");
-    std::fs::write(&tokens, "stack-token\n").unwrap();
-    let auth = || {
-        Some(ServerAuth {
-            tokens_file: Some(tokens.clone()),
-            token_env: None,
-        })
-    };
-    let mut config = StackConfig::default();
-    config.mapping.server.auth = auth();
-    config.memory.server.auth = auth();
-    config.planner.server.auth = auth();
-    config.sim.server.auth = auth();
-    config.orchestrator.client.token_file = Some(tokens.clone());
-    config.orchestrator.record_dir = dir.path().join("episodes");
-    let stack = Stack::start(config, None).await;
+    let stack = Stack::start(tokens_everywhere(dir.path()), None).await;
 
     let request = RunEpisodeRequest {
         choices: vec!["yes".into(), "no".into()],
@@ -206,17 +210,9 @@ async fn an_episode_runs_with_a_token_required_by_every_service() {
         }),
         ..episode_request()
     };
-    let mut events = stack
-        .client()
+    let last = requests::last_event(&mut stack.client().await, request)
         .await
-        .run_episode(request)
-        .await
-        .unwrap()
-        .into_inner();
-    let mut last = None;
-    while let Some(event) = events.message().await.unwrap() {
-        last = event.event;
-    }
+        .unwrap();
     assert!(
         matches!(last, Some(Event::Finished(_))),
         "the episode ends: {last:?}"
@@ -249,14 +245,6 @@ async fn an_episode_runs_with_a_token_required_by_every_service() {
 #[tokio::test]
 async fn a_client_named_environment_gets_no_token_and_must_be_allowed() {
     let dir = tempfile::tempdir().unwrap();
-    let tokens = dir.path().join("tokens");
-    std::fs::write(&tokens, "stack-token\n").unwrap();
-    let auth = || {
-        Some(ServerAuth {
-            tokens_file: Some(tokens.clone()),
-            token_env: None,
-        })
-    };
 
     // The client's environment: a plain simulator that notes each request's authorization.
     let seen: Arc<Mutex<Vec<Option<String>>>> = Arc::default();
@@ -283,14 +271,8 @@ async fn a_client_named_environment_gets_no_token_and_must_be_allowed() {
             .serve_with_incoming(tonic::transport::server::TcpIncoming::from(listener)),
     );
 
-    let mut config = StackConfig::default();
-    config.mapping.server.auth = auth();
-    config.memory.server.auth = auth();
-    config.planner.server.auth = auth();
-    config.sim.server.auth = auth();
-    config.orchestrator.client.token_file = Some(tokens.clone());
+    let mut config = tokens_everywhere(dir.path());
     config.orchestrator.external_environments.allowed_addresses = vec![robot.clone()];
-    config.orchestrator.record_dir = dir.path().join("episodes");
     let stack = Stack::start(config, None).await;
 
     let at = |address: &str| {
@@ -316,11 +298,7 @@ async fn a_client_named_environment_gets_no_token_and_must_be_allowed() {
         "{status:?}"
     );
 
-    let mut events = client.run_episode(at(&robot)).await.unwrap().into_inner();
-    let mut last = None;
-    while let Some(event) = events.message().await.unwrap() {
-        last = event.event;
-    }
+    let last = requests::last_event(&mut client, at(&robot)).await.unwrap();
     assert!(
         matches!(last, Some(Event::Finished(_))),
         "the episode ends: {last:?}"

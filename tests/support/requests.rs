@@ -1,9 +1,11 @@
-//! The requests tests send most: an episode in a simulator house, and a stream of frames into
-//! mapping read to its end.
+//! The requests tests send most: an episode in a simulator house, an episode run to its last
+//! event, and a stream of frames into mapping read to its end.
 
 use grapheqa_proto::v1::{
     EnvironmentTarget, IntegrateRequest, IntegrateResponse, RunEpisodeRequest, SceneSpec,
-    mapping_service_client::MappingServiceClient, scene_spec,
+    mapping_service_client::MappingServiceClient,
+    orchestrator_service_client::OrchestratorServiceClient, run_episode_response::Event,
+    scene_spec,
 };
 use tonic::transport::Channel;
 
@@ -22,6 +24,19 @@ pub fn episode_in_house(question: &str, choices: Vec<String>, seed: u64) -> RunE
         }),
         ..Default::default()
     }
+}
+
+/// Runs `request` and reads its events to the end; the last one (finished or failed).
+pub async fn last_event(
+    client: &mut OrchestratorServiceClient<Channel>,
+    request: RunEpisodeRequest,
+) -> Result<Option<Event>, tonic::Status> {
+    let mut events = client.run_episode(request).await?.into_inner();
+    let mut last = None;
+    while let Some(event) = events.message().await? {
+        last = event.event;
+    }
+    Ok(last)
 }
 
 /// Streams `requests` into mapping and collects the acks, or the status that ended the stream.

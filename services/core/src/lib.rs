@@ -8,12 +8,14 @@
 //! * [`SessionStore`]: per-episode state, bounded and expiring, one error per condition.
 //! * [`stable_hash`]: seeds and fingerprints that are the same on every machine.
 //! * [`WorldExtent`]: the box every accepted coordinate lies in.
+//! * [`python_list`]: the Python list literals HM-EQA's and OpenEQA's files use.
 
 mod camera;
 mod frame;
 mod grid;
 mod hash;
 mod ids;
+pub mod python_list;
 mod session;
 pub mod vocabulary;
 mod world;

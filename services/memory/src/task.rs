@@ -386,7 +386,10 @@ mod tests {
             .filter(|l| !l.trim().is_empty())
             .map(|line| {
                 let fields = csv_fields(line);
-                (fields[2].clone(), python_list(&fields[3]))
+                (
+                    fields[2].clone(),
+                    grapheqa_core::python_list::parse(&fields[3]).unwrap(),
+                )
             })
             .collect()
     }
@@ -407,27 +410,6 @@ mod tests {
         }
         fields.push(field);
         fields
-    }
-
-    fn python_list(literal: &str) -> Vec<String> {
-        let (mut items, mut item, mut quote) = (Vec::new(), String::new(), None);
-        for c in literal
-            .trim()
-            .trim_start_matches('[')
-            .trim_end_matches(']')
-            .chars()
-        {
-            match quote {
-                None if c == '\'' || c == '"' => quote = Some(c),
-                None => {}
-                Some(q) if c == q => {
-                    items.push(std::mem::take(&mut item));
-                    quote = None;
-                }
-                Some(_) => item.push(c),
-            }
-        }
-        items
     }
 
     #[test]

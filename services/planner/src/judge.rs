@@ -20,7 +20,7 @@ use std::{
 use grapheqa_proto::v1::{JudgeAnswerRequest, JudgeRubric};
 use serde_json::{Value, json};
 
-use grapheqa_core::vocabulary::number_value;
+use grapheqa_core::{python_list, vocabulary::number_value};
 
 use crate::{
     error::{PlanError, SetupError},
@@ -147,42 +147,11 @@ impl OpenEqaPrompt {
             ("question", request.question.clone()),
             ("answer", request.reference_answer.clone()),
             ("prediction", candidate.to_owned()),
-            ("extra_answers", python_list(&request.extra_answers)),
+            ("extra_answers", python_list::repr(&request.extra_answers)),
         ]);
         // Both templates were filled once at load, so their fields are all known.
         template.fill(&values).unwrap_or_default()
     }
-}
-
-/// Python's `repr` of a list of strings (`['a', "it's"]`).
-fn python_list(items: &[String]) -> String {
-    let repr = |s: &String| {
-        let quote = if s.contains('\'') && !s.contains('"') {
-            '"'
-        } else {
-            '\''
-        };
-        let mut out = String::from(quote);
-        for c in s.chars() {
-            match c {
-                '\\' => out.push_str("\\\\"),
-                '\n' => out.push_str("\\n"),
-                '\r' => out.push_str("\\r"),
-                '\t' => out.push_str("\\t"),
-                c if c == quote => {
-                    out.push('\\');
-                    out.push(c);
-                }
-                c => out.push(c),
-            }
-        }
-        out.push(quote);
-        out
-    };
-    format!(
-        "[{}]",
-        items.iter().map(repr).collect::<Vec<_>>().join(", ")
-    )
 }
 
 /// The rubric's name in results, as the report shows it.
@@ -415,21 +384,6 @@ mod tests {
         ] {
             assert_eq!(openeqa_cut(answer), cut, "{answer:?}");
         }
-    }
-
-    #[test]
-    fn extra_answers_are_written_as_a_python_list() {
-        let items = |v: &[&str]| v.iter().map(|s| (*s).to_owned()).collect::<Vec<_>>();
-        assert_eq!(python_list(&[]), "[]");
-        assert_eq!(python_list(&items(&["a", "it's"])), "['a', \"it's\"]");
-        assert_eq!(
-            python_list(&items(&["say \"hi\"", "x\\y"])),
-            "['say \"hi\"', 'x\\\\y']"
-        );
-        assert_eq!(
-            python_list(&items(&["both ' and \""])),
-            "['both \\' and \"']"
-        );
     }
 
     #[test]

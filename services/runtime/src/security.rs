@@ -155,12 +155,9 @@ impl Tokens {
         };
         // Every token is compared, in constant time, whatever matched: no timing signal
         // beyond the presented token's length.
-        let accepted = self
-            .0
-            .iter()
-            .fold(Choice::from(0), |accepted, token| {
-                accepted | token.as_slice().ct_eq(presented)
-            });
+        let accepted = self.0.iter().fold(Choice::from(0), |accepted, token| {
+            accepted | token.as_slice().ct_eq(presented)
+        });
         accepted.into()
     }
 }

@@ -8,6 +8,8 @@
 //! convention (angle 0 faces -z, so yaw = angle + pi/2); synthetic files are written through
 //! the inverse, so both benchmarks load the same way.
 
+use grapheqa_core::python_list;
+
 use crate::camera::BasePose;
 
 /// The padding HM-EQA uses to make every question four-choice.
@@ -131,7 +133,7 @@ pub fn read_questions(text: &str) -> Result<Vec<EqaQuestion>, DatasetError> {
                     .parse()
                     .map_err(|_| bad(format!("floor {floor:?} is not a number")))?,
                 question,
-                choices: parse_python_list(&choices).map_err(|m| bad(format!("choices: {m}")))?,
+                choices: python_list::parse(&choices).map_err(|m| bad(format!("choices: {m}")))?,
                 question_formatted: formatted,
                 answer,
                 label,
@@ -148,7 +150,7 @@ pub fn write_questions(questions: &[EqaQuestion]) -> String {
             q.scene.clone(),
             q.floor.to_string(),
             q.question.clone(),
-            python_list(&q.choices),
+            python_list::repr(&q.choices),
             q.question_formatted.clone(),
             q.answer.clone(),
             q.label.clone(),
@@ -252,80 +254,6 @@ fn write_csv<const N: usize>(rows: impl IntoIterator<Item = [String; N]>) -> Str
     String::from_utf8(bytes).unwrap_or_default()
 }
 
-/// Parses a Python list of string literals (`['a', "b's"]`).
-pub(crate) fn parse_python_list(text: &str) -> Result<Vec<String>, String> {
-    let inner = text
-        .trim()
-        .strip_prefix('[')
-        .and_then(|t| t.strip_suffix(']'))
-        .ok_or_else(|| format!("{text:?} is not a [...] list"))?;
-    let mut items = Vec::new();
-    let mut chars = inner.chars().peekable();
-    loop {
-        while chars.peek().is_some_and(|c| c.is_whitespace()) {
-            chars.next();
-        }
-        let Some(quote) = chars.next() else { break };
-        if quote != '\'' && quote != '"' {
-            return Err(format!("expected a quoted string, found {quote:?}"));
-        }
-        let mut item = String::new();
-        loop {
-            match chars.next() {
-                None => return Err("unterminated string".into()),
-                Some('\\') => match chars.next() {
-                    Some('n') => item.push('\n'),
-                    Some('t') => item.push('\t'),
-                    Some(c) => item.push(c),
-                    None => return Err("dangling backslash".into()),
-                },
-                Some(c) if c == quote => break,
-                Some(c) => item.push(c),
-            }
-        }
-        items.push(item);
-        while chars.peek().is_some_and(|c| c.is_whitespace()) {
-            chars.next();
-        }
-        match chars.next() {
-            None => break,
-            Some(',') => {}
-            Some(c) => return Err(format!("expected ',' between items, found {c:?}")),
-        }
-    }
-    Ok(items)
-}
-
-/// Python's `repr` of a list of strings.
-pub(crate) fn python_list(items: &[String]) -> String {
-    let repr = |s: &String| {
-        let quote = if s.contains('\'') && !s.contains('"') {
-            '"'
-        } else {
-            '\''
-        };
-        let mut out = String::from(quote);
-        for c in s.chars() {
-            match c {
-                '\\' => out.push_str("\\\\"),
-                '\n' => out.push_str("\\n"),
-                '\t' => out.push_str("\\t"),
-                c if c == quote => {
-                    out.push('\\');
-                    out.push(c);
-                }
-                c => out.push(c),
-            }
-        }
-        out.push(quote);
-        out
-    };
-    format!(
-        "[{}]",
-        items.iter().map(repr).collect::<Vec<_>>().join(", ")
-    )
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -394,10 +322,5 @@ mod tests {
             }
         );
         assert!(read_questions("nope\r\n").is_err());
-        assert_eq!(
-            parse_python_list("['a', \"it's\", 'b\\'c']").unwrap(),
-            ["a", "it's", "b'c"]
-        );
-        assert_eq!(python_list(&["it's".into(), "x".into()]), "[\"it's\", 'x']");
     }
 }
