@@ -66,9 +66,15 @@ pub(crate) fn prune(
         let Ok(result) = fs::metadata(path.join("result.json")) else {
             continue;
         };
+        // Sizes are walked only when a byte budget needs them: a count bound reads no tree.
+        let bytes = if retention.max_bytes > 0 {
+            tree_bytes(&path)?
+        } else {
+            0
+        };
         records.push(Record {
             finished: result.modified()?,
-            bytes: tree_bytes(&path)?,
+            bytes,
             path,
         });
     }
