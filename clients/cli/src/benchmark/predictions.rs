@@ -124,6 +124,7 @@ mod tests {
             id: spec.id.clone(),
             dataset: spec.dataset.clone(),
             category: spec.category.clone(),
+            floor: Some(spec.floor),
             planner: "heuristic".into(),
             shard: None,
             question: spec.question.clone(),

@@ -298,16 +298,42 @@ fn write_failures(out: &mut String, summaries: &[Summary]) {
 #[derive(Debug, Clone, PartialEq)]
 pub struct PriorGain {
     pub planner: String,
-    /// A category, or `all`.
-    pub category: String,
+    /// `all`, a category, or `floor N` when the questions are on more than one storey.
+    pub group: String,
     /// Scored questions of the planner that the prior answered too.
     pub questions: usize,
     pub success_pct: f64,
     pub prior_pct: f64,
 }
 
-/// Every planner but the prior against the prior, overall (`all`) and per category, over the
-/// scored questions both ran (matched by episode id).
+/// The questions one row of the prior table is over.
+enum Group<'a> {
+    All,
+    Category(&'a str),
+    Floor(u32),
+}
+
+impl Group<'_> {
+    fn holds(&self, line: &EpisodeLine) -> bool {
+        match self {
+            Group::All => true,
+            Group::Category(category) => line.category == *category,
+            Group::Floor(floor) => line.floor == Some(*floor),
+        }
+    }
+
+    fn name(&self) -> String {
+        match self {
+            Group::All => "all".into(),
+            Group::Category(category) => (*category).into(),
+            Group::Floor(floor) => format!("floor {floor}"),
+        }
+    }
+}
+
+/// Every planner but the prior against the prior, overall (`all`), per category and, when the
+/// questions are on several storeys, per floor, over the scored questions both ran (matched by
+/// episode id).
 pub fn prior_gains(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> Vec<PriorGain> {
     let prior: BTreeMap<&str, &EpisodeLine> = prior
         .iter()
@@ -324,25 +350,27 @@ pub fn prior_gains(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> Vec<PriorGai
             .filter(|l| l.success.is_some())
             .filter_map(|l| prior.get(l.id.as_str()).map(|p| (*l, *p)))
             .collect();
-        let mut categories: Vec<&str> = vec!["all"];
-        categories.extend(CATEGORIES);
+        let mut categories: Vec<&str> = CATEGORIES.to_vec();
         for (l, _) in &both {
             if !categories.contains(&l.category.as_str()) {
                 categories.push(&l.category);
             }
         }
-        for category in categories {
-            let pairs: Vec<_> = both
-                .iter()
-                .filter(|(l, _)| category == "all" || l.category == category)
-                .collect();
+        let mut groups = vec![Group::All];
+        groups.extend(categories.into_iter().map(Group::Category));
+        let floors: BTreeSet<u32> = both.iter().filter_map(|(l, _)| l.floor).collect();
+        if floors.len() > 1 {
+            groups.extend(floors.into_iter().map(Group::Floor));
+        }
+        for group in groups {
+            let pairs: Vec<_> = both.iter().filter(|(l, _)| group.holds(l)).collect();
             if pairs.is_empty() {
                 continue;
             }
             let pct = |wins: usize| 100.0 * mean(wins as f64, pairs.len());
             out.push(PriorGain {
                 planner: planner.to_owned(),
-                category: category.to_owned(),
+                group: group.name(),
                 questions: pairs.len(),
                 success_pct: pct(pairs.iter().filter(|(l, _)| succeeded(l)).count()),
                 prior_pct: pct(pairs.iter().filter(|(_, p)| succeeded(p)).count()),
@@ -380,7 +408,7 @@ fn write_prior(out: &mut String, lines: &[EpisodeLine], prior: &[EpisodeLine]) {
     );
     let _ = writeln!(
         out,
-        "| planner | category | questions | success % | prior success % | gain (points) |"
+        "| planner | category or floor | questions | success % | prior success % | gain (points) |"
     );
     let _ = writeln!(out, "|---|---|---:|---:|---:|---:|");
     for g in gains {
@@ -388,7 +416,7 @@ fn write_prior(out: &mut String, lines: &[EpisodeLine], prior: &[EpisodeLine]) {
             out,
             "| {} | {} | {} | {:.1} | {:.1} | {:+.1} |",
             g.planner,
-            g.category,
+            g.group,
             g.questions,
             g.success_pct,
             g.prior_pct,
@@ -760,7 +788,7 @@ mod tests {
         }
         // d has no prior answer: it is left out of both columns.
         let gains = prior_gains(&lines, &prior);
-        let row = |c: &str| gains.iter().find(|g| g.category == c).unwrap().clone();
+        let row = |c: &str| gains.iter().find(|g| g.group == c).unwrap().clone();
         assert_eq!(
             (
                 row("all").questions,
@@ -777,6 +805,29 @@ mod tests {
             (row("state").success_pct, row("state").prior_pct),
             (0.0, 100.0)
         );
+        // One storey: no floor rows.
+        assert!(!gains.iter().any(|g| g.group.starts_with("floor")));
+        // Questions on two storeys: a row per floor, over the questions both ran there.
+        lines[1].floor = Some(1);
+        lines[2].floor = Some(1);
+        let gains = prior_gains(&lines, &prior);
+        let row = |c: &str| gains.iter().find(|g| g.group == c).unwrap().clone();
+        assert_eq!(
+            (
+                row("floor 0").questions,
+                row("floor 0").success_pct,
+                row("floor 0").prior_pct
+            ),
+            (1, 100.0, 0.0)
+        );
+        assert_eq!(
+            (
+                row("floor 1").questions,
+                row("floor 1").success_pct,
+                row("floor 1").prior_pct
+            ),
+            (2, 50.0, 100.0)
+        );
         // The prior's own lines in the same file are used and not compared with themselves.
         lines.extend(prior.clone());
         let text = markdown(&lines, &prior);
@@ -785,5 +836,9 @@ mod tests {
             "{text}"
         );
         assert!(!text.contains("| prior | all"), "{text}");
+        assert!(
+            text.contains("| heuristic | floor 1 | 2 | 50.0 | 100.0 | -50.0 |"),
+            "{text}"
+        );
     }
 }

@@ -19,6 +19,10 @@ pub struct EpisodeLine {
     pub id: String,
     pub dataset: String,
     pub category: String,
+    /// The storey the question is about and the episode starts on (HM-EQA's `floor`, the
+    /// simulator's storey); `None` on lines written before it was recorded.
+    #[serde(default)]
+    pub floor: Option<u32>,
     /// The planner configuration's name (`heuristic`, `gpt-4o`, ...), for comparing runs.
     pub planner: String,
     /// `i/n` when the run was sharded.
@@ -263,6 +267,7 @@ pub(crate) mod tests {
             id: id.into(),
             dataset: "synth".into(),
             category: category.into(),
+            floor: Some(0),
             planner: "heuristic".into(),
             shard: None,
             question: "q".into(),

@@ -137,6 +137,7 @@ async fn run_one(
         id: spec.id,
         dataset: spec.dataset,
         category: spec.category,
+        floor: Some(spec.floor),
         planner: options.planner.clone(),
         shard: options.shard.map(|s| s.to_string()),
         question: spec.question,
