@@ -149,8 +149,14 @@ impl Episode {
                 mapping.get_occupancy(request),
             )
             .await;
+        // PNG encoding is CPU work: off the async threads, as the frames' is.
         let encoded = match response {
-            Ok(response) => frames::encode_occupancy(&response).map_err(|e| e.to_string()),
+            Ok(response) => {
+                tokio::task::spawn_blocking(move || frames::encode_occupancy(&response))
+                    .await
+                    .map_err(|e| format!("occupancy encoder failed: {e}"))
+                    .and_then(|encoded| encoded.map_err(|e| e.to_string()))
+            }
             Err(error) => Err(error.message()),
         };
         match encoded {

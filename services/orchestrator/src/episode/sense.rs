@@ -36,7 +36,7 @@ pub(super) struct FanoutSummary {
     pub(super) integrate_ms: f64,
     pub(super) update_ms: f64,
     pub(super) memory: AddFramesResponse,
-    /// The frames the record kept.
+    /// The frames the record kept (moved into the episode's list by `take_frames`).
     pub(super) kept: Vec<KeptFrame>,
     /// Frames the perception service segmented, and the time its calls took, milliseconds.
     pub(super) segmented: u32,
@@ -218,7 +218,7 @@ impl Episode {
         latency: &'static str,
         started: Instant,
     ) -> Result<FanoutSummary, EpisodeError> {
-        let summary = fan_out(
+        let mut summary = fan_out(
             frames,
             self.services.perception.as_ref(),
             self.services.mapping.as_ref(),
@@ -232,7 +232,7 @@ impl Episode {
         )
         .await?;
         self.state.frames_delivered += u64::from(summary.frames);
-        self.state.frames_kept.extend(summary.kept.iter().cloned());
+        self.state.frames_kept.append(&mut summary.kept);
         if summary.counts.is_some() {
             self.state.last_counts = summary.counts;
         }
