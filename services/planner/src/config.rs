@@ -491,20 +491,13 @@ mod tests {
 
     use super::*;
 
-    /// The ```toml blocks of the README's planner section.
-    fn readme_blocks() -> Vec<String> {
-        let readme =
-            std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md"))
-                .unwrap();
-        let start = readme
-            .find("## Planner: heuristic baseline")
-            .expect("planner section");
-        let section = &readme[start..];
-        let section = &section[..section[3..]
-            .find("\n## ")
-            .map_or(section.len(), |end| end + 3)];
-        section
-            .split("```toml\n")
+    /// The ```toml blocks of the planner's documentation page, `docs/planner.md`.
+    fn documented_blocks() -> Vec<String> {
+        let page = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/planner.md"),
+        )
+        .unwrap();
+        page.split("```toml\n")
             .skip(1)
             .map(|block| block.split("```").next().unwrap().to_owned())
             .collect()
@@ -519,8 +512,8 @@ mod tests {
     }
 
     #[test]
-    fn the_readme_config_blocks_load_and_build() {
-        let blocks = readme_blocks();
+    fn the_documented_config_blocks_load_and_build() {
+        let blocks = documented_blocks();
         assert_eq!(blocks.len(), 6, "{blocks:?}");
         for block in &blocks[..5] {
             let config = load(block);
