@@ -5,7 +5,7 @@
 #   docker compose -f deploy/compose.yaml up --build
 #   grapheqa health http://127.0.0.1:50050
 #
-# "My robot is the environment": add deploy/compose.robot.yaml (see the README's Deploy section).
+# "My robot is the environment": add deploy/compose.robot.yaml (see docs/deployment.md).
 # A camera without a semantic sensor: put a YOLO-seg model and its [perception] table in
 # deploy/perception/ (see perception.example.toml), then
 #   GRAPHEQA_PERCEPTION_URL=http://perception:50055 docker compose -f deploy/compose.yaml \

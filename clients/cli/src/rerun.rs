@@ -1,6 +1,6 @@
 //! `--rerun`: Rerun recordings of episode records, made by the Python package's converter
 //! (`python -m grapheqa rerun EPISODE_DIR -o FILE.rrd`) once the record is written. The Rust
-//! `rerun` crate is not built in: see the README for why.
+//! `rerun` crate is not built in: see docs/rerun.md for why.
 
 use std::{
     path::{Path, PathBuf},

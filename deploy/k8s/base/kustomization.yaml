@@ -1,6 +1,6 @@
 # GraphEQA-rs on Kubernetes: one Deployment + Service per service, gRPC health probes,
 # HPAs for mapping/memory (CPU-bound) and the planner (API-bound), config in a ConfigMap,
-# API keys from the Secret grapheqa-api-keys (created out of band, see the README).
+# API keys from the Secret grapheqa-api-keys (created out of band, see docs/deployment.md).
 apiVersion: kustomize.config.k8s.io/v1beta1
 kind: Kustomization
 labels:

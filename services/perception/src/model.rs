@@ -99,8 +99,8 @@ impl Segmenter {
         let path = &config.model_path;
         if !path.is_file() {
             return Err(model_error(format!(
-                "perception.model_path {} does not exist (see the README's perception section \
-                 for exporting one)",
+                "perception.model_path {} does not exist (see docs/perception.md for exporting \
+                 one)",
                 path.display()
             )));
         }

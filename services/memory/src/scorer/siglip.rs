@@ -103,7 +103,7 @@ impl SigLip {
                 Ok(path)
             } else {
                 Err(model_error(format!(
-                    "{} is missing (model_dir = {}; see the README's SigLIP section)",
+                    "{} is missing (model_dir = {}; see docs/memory.md for exporting SigLIP)",
                     path.display(),
                     dir.display()
                 )))
