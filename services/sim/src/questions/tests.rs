@@ -2,7 +2,7 @@ use super::*;
 use crate::dataset::{read_questions, read_start_poses, write_questions, write_start_poses};
 use crate::generate::HouseConfig;
 
-/// The census of default houses, counted once for all tests.
+/// The census of default houses (the committed one), read once for all tests.
 fn census() -> &'static Census {
     static CENSUS: std::sync::OnceLock<Census> = std::sync::OnceLock::new();
     CENSUS.get_or_init(|| Census::of(&HouseConfig::default()))
