@@ -15,7 +15,7 @@ use grapheqa_mapping::{
     BlockBand, DepthView, Frame, FrontierLayer, MapSession, MappingConfig, OccupancyGrid, TsdfLayer,
 };
 use grapheqa_scene_graph::prompt_form;
-use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer};
+use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer, route_frames};
 
 /// Seed of the benchmark house.
 const SEED: u64 = 3;
@@ -23,14 +23,9 @@ const SEED: u64 = 3;
 fn simulator_frames() -> Vec<Frame> {
     let house = House::generate_with(SEED, &HouseConfig::with_rooms(10));
     let renderer = Renderer::new(&house, CameraConfig::default()).expect("renderer");
-    house
-        .coverage_route()
-        .into_iter()
-        .step_by(4)
-        .take(120)
-        .enumerate()
-        .map(|(index, pose)| {
-            let proto = renderer.render(pose).to_proto(index as u64, 0);
+    let poses = house.coverage_route().into_iter().step_by(4).take(120);
+    route_frames(&renderer, poses, 0)
+        .map(|proto| {
             Frame::from_proto(Some(&proto), &grapheqa_core::WorldExtent::default())
                 .expect("simulator frames are valid")
         })

@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use grapheqa_mapping::{DepthView, Frame, MappingConfig, TsdfLayer};
-use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer};
+use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer, route_frames};
 
 /// Writes a C-order `.npy` array (format 1.0).
 fn write_npy(path: &Path, descr: &str, shape: &[usize], data: &[u8]) {
@@ -51,18 +51,15 @@ fn main() {
     let config = MappingConfig::default();
     let house = House::generate_with(seed, &HouseConfig::with_rooms(rooms));
     let renderer = Renderer::new(&house, CameraConfig::default()).expect("renderer");
-    let frames: Vec<Frame> = house
+    let poses = house
         .coverage_route()
         .into_iter()
         .step_by(every)
-        .take(count)
-        .enumerate()
-        .map(|(index, pose)| {
-            Frame::from_proto(
-                Some(&renderer.render(pose).to_proto(index as u64, 0)),
-                &grapheqa_core::WorldExtent::default(),
-            )
-            .expect("valid frame")
+        .take(count);
+    let frames: Vec<Frame> = route_frames(&renderer, poses, 0)
+        .map(|proto| {
+            Frame::from_proto(Some(&proto), &grapheqa_core::WorldExtent::default())
+                .expect("valid frame")
         })
         .collect();
 

@@ -16,7 +16,7 @@ use grapheqa_proto::v1::{
     mapping_service_client::MappingServiceClient,
 };
 use grapheqa_runtime::ServiceSet;
-use grapheqa_sim::{CameraConfig, House, Renderer};
+use grapheqa_sim::{CameraConfig, House, Renderer, route_frames};
 use tokio::sync::oneshot;
 use tonic::transport::Channel;
 
@@ -81,14 +81,11 @@ async fn omit_frontier_object_edges_strips_them_from_every_form_and_only_them() 
         ..CameraConfig::default()
     };
     let renderer = Renderer::new(&house, camera).unwrap();
-    let requests: Vec<IntegrateRequest> = house
-        .coverage_route()
-        .into_iter()
-        .take(30)
-        .enumerate()
-        .map(|(index, pose)| IntegrateRequest {
+    let poses = house.coverage_route().into_iter().take(30);
+    let requests: Vec<IntegrateRequest> = route_frames(&renderer, poses, 0)
+        .map(|frame| IntegrateRequest {
             session_id: "episode".into(),
-            frame: Some(renderer.render(pose).to_proto(index as u64, 0)),
+            frame: Some(frame),
             floor_z_m: None,
         })
         .collect();

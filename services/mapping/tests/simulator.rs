@@ -6,14 +6,11 @@
 
 use glam::{IVec2, Vec2};
 use grapheqa_mapping::{CellState, Frame, MapSession, MappingConfig};
-use grapheqa_sim::{BasePose, CameraConfig, House, Renderer};
+use grapheqa_sim::{BasePose, CameraConfig, House, Renderer, route_frames};
 
 fn integrate(session: &mut MapSession, renderer: &Renderer, poses: &[BasePose], first_index: u64) {
     let config = MappingConfig::default();
-    for (offset, pose) in poses.iter().enumerate() {
-        let proto = renderer
-            .render(*pose)
-            .to_proto(first_index + offset as u64, 0);
+    for proto in route_frames(renderer, poses.iter().copied(), first_index) {
         let frame = Frame::from_proto(Some(&proto), &grapheqa_core::WorldExtent::default())
             .expect("simulator frames are valid");
         session

@@ -15,7 +15,7 @@ use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use grapheqa_memory::{ImageFormat, MemoryConfig, MemoryStore, composite};
 use grapheqa_proto::Caller;
 use grapheqa_proto::v1::{AddFramesResponse, ImageLayout, SensorFrame, Task, TopKRequest};
-use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer};
+use grapheqa_sim::{CameraConfig, House, HouseConfig, Renderer, route_frames};
 
 const SEED: u64 = 1;
 const SESSION: &str = "bench";
@@ -25,14 +25,8 @@ const TRAJECTORY_FRAMES: usize = 4;
 fn simulator_frames() -> Vec<SensorFrame> {
     let house = House::generate_with(SEED, &HouseConfig::with_rooms(10));
     let renderer = Renderer::new(&house, CameraConfig::default()).expect("renderer");
-    house
-        .coverage_route()
-        .into_iter()
-        .step_by(4)
-        .take(160)
-        .enumerate()
-        .map(|(index, pose)| renderer.render(pose).to_proto(index as u64, 0))
-        .collect()
+    let poses = house.coverage_route().into_iter().step_by(4).take(160);
+    route_frames(&renderer, poses, 0).collect()
 }
 
 fn request() -> TopKRequest {

@@ -15,7 +15,8 @@
 //!   x right, y down, z forward; world z-up), [`CameraConfig::intrinsics`].
 //! * Rendering: [`Renderer::new`]`(&house, camera)`, [`Renderer::render`]`(pose) -> `[`Frame`]
 //!   (RGB8, z-depth in f32 metres, u32 instance ids with an id -> label table);
-//!   [`Frame::to_proto`] gives a `grapheqa_proto::v1::SensorFrame`. Object ids are
+//!   [`Frame::to_proto`] gives a `grapheqa_proto::v1::SensorFrame`, and [`route_frames`] a
+//!   pose list's wire frames on the simulator's clock (index × 0.1 s). Object ids are
 //!   [`Object::id`]; walls, floors, ceilings and stairs are [`WALL_ID`], [`FLOOR_ID`],
 //!   [`CEILING_ID`], [`STAIRS_ID`].
 //!
@@ -61,7 +62,9 @@ pub use house::{
 pub use images::{frame_files, topdown_png};
 pub use noise::SensorNoiseConfig;
 pub use questions::{Census, HouseQuestions, QuestionConfig, generate_questions};
-pub use render::{CEILING_ID, FLOOR_ID, Frame, Renderer, STAIRS_ID, WALL_ID};
+pub use render::{
+    CEILING_ID, FLOOR_ID, FRAME_PERIOD_MS, Frame, Renderer, STAIRS_ID, WALL_ID, route_frames,
+};
 pub use server::SimGrpc;
 pub use service::Environments;
 
@@ -128,7 +131,7 @@ impl Default for SimConfig {
             max_sessions_per_client: None,
             idle_expiry_s: 1800,
             max_poses_per_execute: 2000,
-            frame_period_ms: 100,
+            frame_period_ms: FRAME_PERIOD_MS,
             segmentation: true,
         }
     }

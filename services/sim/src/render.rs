@@ -24,6 +24,40 @@ pub const CEILING_ID: u32 = 1_000_002;
 /// Segmentation id of every part of the stairs (flights and stairwell railings).
 pub const STAIRS_ID: u32 = 1_000_003;
 
+/// Simulated time between frames, milliseconds: [`route_frames`]' clock, and the simulator's
+/// `frame_period_ms` unless configured (10 Hz).
+pub const FRAME_PERIOD_MS: u64 = 100;
+
+/// The timestamp of frame `index` on a clock of one frame every `period_ms`: index × period,
+/// so a run's frames are stamped the same every time (saturating, never wrapping).
+pub(crate) fn frame_timestamp_ns(index: u64, period_ms: u64) -> i64 {
+    let period_ns = i64::try_from(period_ms)
+        .unwrap_or(i64::MAX)
+        .saturating_mul(1_000_000);
+    i64::try_from(index)
+        .unwrap_or(i64::MAX)
+        .saturating_mul(period_ns)
+}
+
+/// The wire frames of `poses` seen by `renderer`, rendered one at a time as the iterator is
+/// read: the k-th has index `first_index + k` and, whatever `first_index`, timestamp index ×
+/// [`FRAME_PERIOD_MS`] (0.1 s), as the simulator's environment stamps its frames by default,
+/// so a route continued from `first_index` keeps its clock. Noise-free, segmentation included.
+pub fn route_frames(
+    renderer: &Renderer,
+    poses: impl IntoIterator<Item = BasePose>,
+    first_index: u64,
+) -> impl Iterator<Item = v1::SensorFrame> {
+    poses
+        .into_iter()
+        .zip(first_index..)
+        .map(move |(pose, index)| {
+            renderer
+                .render(pose)
+                .to_proto(index, frame_timestamp_ns(index, FRAME_PERIOD_MS))
+        })
+}
+
 /// One rendered observation.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Frame {
@@ -482,5 +516,28 @@ mod tests {
         assert_eq!(wire.depth.map(|i| i.data.len()), Some(160 * 120 * 4));
         let seg = wire.segmentation.unwrap();
         assert_eq!(seg.labels.len(), a.labels.len());
+    }
+
+    #[test]
+    fn route_frames_are_numbered_from_the_first_index_on_a_tenth_of_a_second_clock() {
+        let house = House::generate(11);
+        let camera = CameraConfig {
+            width: 32,
+            height: 24,
+            ..CameraConfig::default()
+        };
+        let renderer = Renderer::new(&house, camera).unwrap();
+        let poses: Vec<BasePose> = house.coverage_route().into_iter().take(3).collect();
+        let frames: Vec<v1::SensorFrame> = route_frames(&renderer, poses.clone(), 7).collect();
+        let stamps: Vec<(u64, i64)> = frames.iter().map(|f| (f.index, f.timestamp_ns)).collect();
+        assert_eq!(
+            stamps,
+            [(7, 700_000_000), (8, 800_000_000), (9, 900_000_000)]
+        );
+        assert_eq!(
+            frames[1],
+            renderer.render(poses[1]).to_proto(8, 800_000_000)
+        );
+        assert_eq!(frame_timestamp_ns(u64::MAX, FRAME_PERIOD_MS), i64::MAX);
     }
 }

@@ -19,6 +19,7 @@ use tokio_stream::{StreamExt as _, wrappers::ReceiverStream};
 
 use crate::camera::BasePose;
 use crate::environment::{EnvironmentError, RenderJob, Scene, Sessions};
+use crate::render::frame_timestamp_ns;
 use crate::{SimConfig, SimError};
 
 /// Every environment session of one simulator, in-process, seen as one caller's (anonymous
@@ -107,18 +108,13 @@ fn stream<T: Send + 'static>(
     let (sender, receiver) = mpsc::channel::<T>(FRAMES_IN_FLIGHT);
     let noise = config.noise.clone();
     let segmentation = config.segmentation;
-    let period_ns = i64::try_from(config.frame_period_ms)
-        .unwrap_or(i64::MAX / 1_000_000)
-        .saturating_mul(1_000_000);
+    let period_ms = config.frame_period_ms;
     tokio::task::spawn_blocking(move || {
         for (k, (pose, distance)) in job.poses.iter().zip(&job.distance_m).enumerate() {
             let index = job.first_frame + k as u64;
             let mut frame = job.world.renderer.render(*pose);
             noise.apply(&mut frame, index);
-            let timestamp = i64::try_from(index)
-                .unwrap_or(i64::MAX)
-                .saturating_mul(period_ns);
-            let mut wire = frame.to_proto(index, timestamp);
+            let mut wire = frame.to_proto(index, frame_timestamp_ns(index, period_ms));
             if !segmentation {
                 wire.segmentation = None;
             }
