@@ -3,6 +3,10 @@
 //! planner down mid-episode and an environment refusing a path — each ending the episode
 //! cleanly with its sessions freed. The loop's own cases (termination, cancellation, typed pose
 //! refusals, variants) are unit tests on fakes in the orchestrator crate.
+//!
+//! The simulator renders at the tests' small camera and the records keep no frames, except in
+//! the test of the record itself: these tests check what the loop does, not how well it maps.
+//! How often the baseline answers right is a benchmark (`grapheqa eval`), not a test.
 
 #![allow(
     clippy::unwrap_used,
@@ -13,6 +17,7 @@
 use std::path::Path;
 
 use grapheqa_cli::stack::StackConfig;
+use grapheqa_orchestrator::FrameRecordConfig;
 use grapheqa_planner::PlannerConfig;
 use grapheqa_proto::v1::{
     ExecuteRequest, LoopOverrides, Pose2D, RunEpisodeRequest, RunEpisodeResponse,
@@ -23,27 +28,32 @@ use grapheqa_sim::{Census, House, HouseConfig, QuestionConfig, generate_question
 use grapheqa_tests::{
     MockVlm, Stack, TestServer,
     environment::{HookFuture, SimProxy},
-    requests,
+    frames, requests,
     vlm::Canned,
 };
 use tonic::{Status, transport::Channel};
 
-/// Every service on its own port; the orchestrator records under `record_dir`.
-async fn start_stack(record_dir: &Path, environment: Option<String>) -> Stack {
-    start_stack_with(record_dir, environment, PlannerConfig::default()).await
-}
-
-async fn start_stack_with(
-    record_dir: &Path,
-    environment: Option<String>,
-    planner: PlannerConfig,
-) -> Stack {
+/// Every service of the tests: the small camera, `planner`, records under `record_dir`
+/// without frames.
+fn stack_config(record_dir: &Path, planner: PlannerConfig) -> StackConfig {
     let mut config = StackConfig {
         planner,
         ..StackConfig::default()
     };
+    config.sim.camera = frames::small_camera();
     config.orchestrator.record_dir = record_dir.to_owned();
-    Stack::start(config, environment).await
+    config.orchestrator.record_frames.every_n = 0;
+    config
+}
+
+/// Every service on its own port, the heuristic planner; the orchestrator records under
+/// `record_dir`.
+async fn start_stack(record_dir: &Path, environment: Option<String>) -> Stack {
+    Stack::start(
+        stack_config(record_dir, PlannerConfig::default()),
+        environment,
+    )
+    .await
 }
 
 fn episode(question: &str, choices: &[String], seed: u64, answer: &str) -> RunEpisodeRequest {
@@ -103,7 +113,9 @@ fn assert_ordered(events: &[RunEpisodeResponse]) {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
     let records = tempfile::tempdir().unwrap();
-    let stack = start_stack(records.path(), None).await;
+    let mut config = stack_config(records.path(), PlannerConfig::default());
+    config.orchestrator.record_frames = FrameRecordConfig::default();
+    let stack = Stack::start(config, None).await;
     let mut client = stack.client().await;
     let seed = 3;
     let house = House::generate(seed);
@@ -170,7 +182,7 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
         history.as_array().unwrap().len() as u32,
         result.planning_steps
     );
-    // Every frame the simulator delivered is kept, at half its 640x480 resolution, with the
+    // Every frame the simulator delivered is kept, at half its 160x120 resolution, with the
     // intrinsics halved; every planning step has its occupancy map.
     let read_json = |path: &Path| -> serde_json::Value {
         serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
@@ -182,11 +194,11 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
     for entry in kept {
         let frame_dir = dir.join(entry["dir"].as_str().unwrap());
         let meta = read_json(&frame_dir.join("frame.json"));
-        assert_eq!(meta["intrinsics"]["width"], 320);
-        assert_eq!(meta["intrinsics"]["cx"], 160.0);
+        assert_eq!(meta["intrinsics"]["width"], 80);
+        assert_eq!(meta["intrinsics"]["cx"], 40.0);
         for image in ["rgb.png", "depth.png", "segmentation.png"] {
             let decoded = image::open(frame_dir.join(image)).unwrap();
-            assert_eq!((decoded.width(), decoded.height()), (320, 240), "{image}");
+            assert_eq!((decoded.width(), decoded.height()), (80, 60), "{image}");
         }
     }
     for step in 0..result.planning_steps {
@@ -196,58 +208,58 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
     stack.assert_sessions_freed().await;
 }
 
-/// Generated questions the heuristic baseline answers right and confidently within a few
-/// steps, one per category it reads from the graph with a close view: (house seed, index
-/// among the house's generated questions, what it asks). Counts are left out: they offer
-/// "None", so the baseline must see the whole room, and it mostly reaches T_max first. The
-/// question is regenerated and its own answer key checked, so a change to the generator shows
-/// up as a mismatch of the named question.
-const EASY_QUESTIONS: [(u64, usize, &str); 3] = [
-    (2, 9, "What color is the office chair in the office?"),
-    (2, 5, "Is there a monitor in the office?"),
-    (0, 3, "Where is the bottle?"),
-];
+/// A generated question the heuristic baseline answers right and confidently within a few
+/// steps on the small camera: (house seed, index among the house's generated questions, what
+/// it asks). The question is regenerated and its own answer key checked, so a change to the
+/// generator shows up as a mismatch of the named question. How often the baseline answers the
+/// generated questions right is measured by `grapheqa eval`, not here.
+const EASY_QUESTION: (u64, usize, &str) = (2, 5, "Is there a monitor in the office?");
 
+/// End to end, a generated question is answered right: the simulator's frames through
+/// mapping and memory to the graph the heuristic reads its answer from, scored against the
+/// key by the orchestrator.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_heuristic_baseline_answers_easy_generated_questions_right() {
+async fn the_heuristic_baseline_answers_an_easy_generated_question_right() {
     let records = tempfile::tempdir().unwrap();
     let stack = start_stack(records.path(), None).await;
     let mut client = stack.client().await;
-    let census = Census::of(&HouseConfig::default());
-    for (seed, index, asked) in EASY_QUESTIONS {
-        let house = House::generate(seed);
-        let generated = generate_questions(&house, &census, &QuestionConfig::default());
-        let question = &generated.questions[index];
-        assert_eq!(question.question, asked, "house {seed} question {index}");
-        let start = generated.start.base_pose();
-        let mut request = episode(
-            &question.question,
-            &question.choices,
-            seed,
-            &question.answer,
-        );
-        // Where the generated question starts the agent, as `grapheqa eval` does.
-        request.environment.as_mut().unwrap().start_pose = Some(Pose2D {
-            x: f64::from(start.x),
-            y: f64::from(start.y),
-            yaw_rad: f64::from(start.yaw_rad),
-        });
-        let events = collect(&mut client, request).await;
-        assert_ordered(&events);
-        let Some(Event::Finished(finished)) = events.last().unwrap().event.clone() else {
-            panic!("house {seed}: {asked} failed: {:?}", events.last());
-        };
-        let result = finished.result.unwrap();
-        assert_eq!(
-            result.success,
-            Some(true),
-            "house {seed}: {asked} answered {:?}, the key is {} ({:?})",
-            result.answer,
-            question.answer,
-            question.answer_text()
-        );
-        assert!(result.confident, "house {seed}: {asked}: {result:?}");
-    }
+    let (seed, index, asked) = EASY_QUESTION;
+    let house = House::generate(seed);
+    let generated = generate_questions(
+        &house,
+        &Census::of(&HouseConfig::default()),
+        &QuestionConfig::default(),
+    );
+    let question = &generated.questions[index];
+    assert_eq!(question.question, asked, "house {seed} question {index}");
+    let start = generated.start.base_pose();
+    let mut request = episode(
+        &question.question,
+        &question.choices,
+        seed,
+        &question.answer,
+    );
+    // Where the generated question starts the agent, as `grapheqa eval` does.
+    request.environment.as_mut().unwrap().start_pose = Some(Pose2D {
+        x: f64::from(start.x),
+        y: f64::from(start.y),
+        yaw_rad: f64::from(start.yaw_rad),
+    });
+    let events = collect(&mut client, request).await;
+    assert_ordered(&events);
+    let Some(Event::Finished(finished)) = events.last().unwrap().event.clone() else {
+        panic!("house {seed}: {asked} failed: {:?}", events.last());
+    };
+    let result = finished.result.unwrap();
+    assert_eq!(
+        result.success,
+        Some(true),
+        "house {seed}: {asked} answered {:?}, the key is {} ({:?})",
+        result.answer,
+        question.answer,
+        question.answer_text()
+    );
+    assert!(result.confident, "house {seed}: {asked}: {result:?}");
     stack.assert_sessions_freed().await;
 }
 
@@ -286,9 +298,12 @@ async fn planner_down_mid_episode_fails_the_episode_and_frees_its_sessions() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn an_environment_refusing_a_path_fails_the_episode_cleanly() {
-    let sim = TestServer::start(
-        ServiceSet::new().add_service(grapheqa_sim::SimGrpc::server(&Default::default())),
-    )
+    let sim = TestServer::start(ServiceSet::new().add_service(grapheqa_sim::SimGrpc::server(
+        &grapheqa_sim::SimConfig {
+            camera: frames::small_camera(),
+            ..Default::default()
+        },
+    )))
     .await;
     // The simulator, except that every walk is refused with an untyped error, as a robot's
     // own environment might refuse one.
@@ -402,7 +417,7 @@ async fn scripted_vlm() -> (MockVlm, std::sync::Arc<std::sync::atomic::AtomicU32
 async fn a_vlm_walks_to_a_frontier_then_an_object_then_answers_confidently() {
     let (vlm, plans) = scripted_vlm().await;
     let records = tempfile::tempdir().unwrap();
-    let stack = start_stack_with(records.path(), None, vlm.planner_config()).await;
+    let stack = Stack::start(stack_config(records.path(), vlm.planner_config()), None).await;
     let mut client = stack.client().await;
     let events = collect(
         &mut client,

@@ -314,6 +314,7 @@ async fn episodes_cancelled_at_any_instant_leave_no_session() {
     config.sim.max_sessions = 8;
     config.sim.camera.width = 96;
     config.sim.camera.height = 72;
+    config.orchestrator.record_frames.every_n = 0;
     let slots = config.sim.max_sessions;
     let stack = Stack::start(config, None).await;
     let mut client = stack.client().await;
@@ -439,7 +440,7 @@ async fn oversize_and_undecodable_requests_have_the_callers_codes() {
         oversize.message().contains("max_message_bytes"),
         "{oversize:?}"
     );
-    // A full-size frame (about 3 MB) is over this server's 64 KiB.
+    // A 160×120 frame (about 210 KB) is over this server's 64 KiB.
     let streamed = integrate_one(&mut typed, "big", frames::simulated(1, 1).remove(0))
         .await
         .unwrap_err();

@@ -28,6 +28,7 @@ fn stack_config(records: &std::path::Path) -> StackConfig {
         ..CameraConfig::default()
     };
     config.orchestrator.record_dir = records.to_owned();
+    config.orchestrator.record_frames.every_n = 0;
     config
 }
 

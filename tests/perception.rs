@@ -46,6 +46,7 @@ async fn episode(
     config.sim.camera.height = 120;
     config.sim.look_around_frames = 8;
     config.orchestrator.record_dir = records.to_owned();
+    config.orchestrator.record_frames.every_n = 0;
     config.orchestrator.services.perception = perception;
     let stack = Stack::start(config, None).await;
     let mut client = stack.client().await;

@@ -133,6 +133,7 @@ async fn episodes_spread_over_replicas_and_a_dead_replica_fails_only_its_own() {
     config.sim.camera.width = 96;
     config.sim.camera.height = 72;
     config.orchestrator.episode.look_around_frames = 4;
+    config.orchestrator.record_frames.every_n = 0;
 
     let sim = TestServer::start(services::sim(&config.sim).unwrap()).await;
     let gate = Arc::new(Semaphore::new(0));

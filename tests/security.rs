@@ -192,6 +192,9 @@ fn tokens_everywhere(dir: &Path) -> StackConfig {
     config.sim.server.auth = auth;
     config.orchestrator.client.token_file = Some(tokens);
     config.orchestrator.record_dir = dir.join("episodes");
+    // What these tests check is who may call whom, not the frames.
+    config.sim.camera = grapheqa_tests::frames::small_camera();
+    config.orchestrator.record_frames.every_n = 0;
     config
 }
 

@@ -143,6 +143,7 @@ async fn a_full_server_and_an_unknown_session_have_one_code_each_on_every_servic
     // Simulator: a reset opens a session.
     let config = grapheqa_sim::SimConfig {
         max_sessions: 1,
+        camera: frames::small_camera(),
         ..Default::default()
     };
     let server =

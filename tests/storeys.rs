@@ -1,8 +1,11 @@
-//! Issue 18: episodes in simulator houses whose floors are not at world z = 0 — a ground floor
-//! at 1.3 m and the storey above it at 4.3 m — through every service on its own loopback port.
-//! The simulator reports each storey's floor height in `Reset`, the orchestrator hands it to
-//! mapping, and mapping's height bands follow it: with the bands fixed at z = 0 the whole
-//! floor read as obstacles and the agent could not move.
+//! Issue 18: an episode on a simulator storey whose floor is not at world z = 0 — the upper
+//! storey, at 4.3 m, of a building whose ground floor is at 1.3 m — through every service on
+//! its own loopback port. The simulator reports the storey's floor height in `Reset`, the
+//! orchestrator hands it to mapping, and mapping's height bands follow it: with the bands
+//! fixed at z = 0 the whole floor read as obstacles and the agent could not move.
+//!
+//! On the tests' small camera, with two planning steps: whether the baseline answers right on
+//! raised storeys is measured by `grapheqa eval --floor-z 1.3 --floors 2`, not here.
 
 #![allow(
     clippy::unwrap_used,
@@ -11,11 +14,11 @@
 )]
 
 use grapheqa_cli::stack::StackConfig;
-use grapheqa_proto::v1::{LoopOverrides, Pose2D, RunEpisodeRequest, run_episode_response::Event};
-use grapheqa_sim::{Census, EqaQuestion, House, HouseConfig, QuestionConfig, generate_questions};
-use grapheqa_tests::{Stack, requests};
+use grapheqa_proto::v1::{LoopOverrides, RunEpisodeRequest, run_episode_response::Event};
+use grapheqa_sim::HouseConfig;
+use grapheqa_tests::{Stack, frames, requests};
 
-/// The `[sim.house]` of these tests: two storeys, the ground floor at 1.3 m.
+/// The `[sim.house]` of this test: two storeys, the ground floor at 1.3 m.
 fn raised_house() -> HouseConfig {
     HouseConfig {
         floor_z_m: 1.3,
@@ -24,76 +27,63 @@ fn raised_house() -> HouseConfig {
     }
 }
 
-/// The episode asking `question` on storey `floor` of house `seed`, from its start pose.
-fn episode(seed: u64, floor: u32, question: &EqaQuestion, start: Pose2D) -> RunEpisodeRequest {
-    let mut request =
-        requests::episode_in_house(&question.question, question.choices.clone(), seed);
-    let environment = request.environment.as_mut().unwrap();
-    environment.scene.as_mut().unwrap().floor = floor;
-    environment.start_pose = Some(start);
-    RunEpisodeRequest {
-        overrides: Some(LoopOverrides {
-            max_steps: Some(8),
-            ..Default::default()
-        }),
-        answer_key: question.answer.clone(),
-        ..request
-    }
-}
-
-async fn result_of(stack: &Stack, request: RunEpisodeRequest) -> grapheqa_proto::v1::EpisodeResult {
-    let mut client = stack.client().await;
-    let mut stream = client.run_episode(request).await.unwrap().into_inner();
-    let mut last = None;
-    while let Some(event) = stream.message().await.unwrap() {
-        last = event.event;
-    }
-    match last {
-        Some(Event::Finished(finished)) => finished.result.unwrap(),
-        other => panic!("the episode did not finish: {other:?}"),
-    }
-}
-
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn episodes_on_storeys_above_world_zero_explore_and_answer() {
+async fn an_episode_on_a_storey_above_world_zero_maps_that_floor_and_walks() {
     let mut config = StackConfig::default();
     config.sim.house = raised_house();
+    config.sim.camera = frames::small_camera();
     let records = tempfile::tempdir().unwrap();
     config.orchestrator.record_dir = records.path().to_owned();
+    config.orchestrator.record_frames.every_n = 0;
     let stack = Stack::start(config, None).await;
-    let census = Census::of(&raised_house());
 
-    // An existence question of the raised ground floor (of the two-storey building, stairs
-    // included), answered as at z = 0.
-    let seed = 2;
-    for floor in 0..2 {
-        let storey = House::generate_storey(seed, floor, &raised_house());
-        let generated = generate_questions(&storey, &census, &QuestionConfig::default());
-        let start = generated.start.base_pose();
-        let start = Pose2D {
-            x: f64::from(start.x),
-            y: f64::from(start.y),
-            yaw_rad: f64::from(start.yaw_rad),
-        };
-        let question = match floor {
-            0 => generated
-                .questions
-                .iter()
-                .find(|q| q.question == "Is there a trash can in the office?")
-                .expect("the ground floor asks about the office"),
-            _ => &generated.questions[0],
-        };
-        assert_eq!(question.floor, floor);
-        let result = result_of(&stack, episode(seed, floor, question, start)).await;
-        // The map of the storey is navigable: the agent walks.
-        assert!(
-            result.trajectory_length_m > 1.0,
-            "floor {floor}: the agent walked {} m",
-            result.trajectory_length_m
-        );
-        if floor == 0 {
-            assert_eq!(result.success, Some(true), "{result:?}");
-        }
+    let (seed, floor) = (2, 1);
+    let mut request = RunEpisodeRequest {
+        overrides: Some(LoopOverrides {
+            max_steps: Some(2),
+            ..Default::default()
+        }),
+        ..requests::episode_in_house(
+            "Is there a bed on this floor?",
+            vec!["Yes".into(), "No".into()],
+            seed,
+        )
+    };
+    let environment = request.environment.as_mut().unwrap();
+    environment.scene.as_mut().unwrap().floor = floor;
+    let mut stream = stack
+        .client()
+        .await
+        .run_episode(request)
+        .await
+        .unwrap()
+        .into_inner();
+    let (mut id, mut last) = (String::new(), None);
+    while let Some(event) = stream.message().await.unwrap() {
+        id = event.episode_id;
+        last = event.event;
     }
+    let Some(Event::Finished(finished)) = last else {
+        panic!("the episode did not finish: {last:?}");
+    };
+    let result = finished.result.unwrap();
+
+    // Mapping's floor is the storey's: 1.3 m + one 3 m storey.
+    let storey_z_m = 1.3 + 3.0;
+    let occupancy: serde_json::Value = serde_json::from_slice(
+        &std::fs::read(records.path().join(&id).join("steps/00/occupancy.json")).unwrap(),
+    )
+    .unwrap();
+    let floor_z_m = occupancy["floorZM"].as_f64().expect("the map has a floor");
+    assert!(
+        (floor_z_m - storey_z_m).abs() < 1e-3,
+        "mapped at z = {floor_z_m} m, the storey is at {storey_z_m} m"
+    );
+    // And on that floor the map is navigable: the agent walks.
+    assert!(
+        result.trajectory_length_m > 1.0,
+        "the agent walked {} m",
+        result.trajectory_length_m
+    );
     stack.assert_sessions_freed().await;
 }

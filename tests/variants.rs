@@ -117,6 +117,8 @@ async fn start_stack(record_dir: &Path, episode: LoopConfig) -> Setup {
     config.sim.camera.height = 120;
     config.orchestrator.episode = episode;
     config.orchestrator.record_dir = record_dir.to_owned();
+    // The records are read for the planner's steps, not the frames.
+    config.orchestrator.record_frames.every_n = 0;
     Setup {
         stack: Stack::start(config, None).await,
         vlm,

@@ -4,35 +4,37 @@
 use grapheqa_proto::v1::{
     InstanceLabel, Pose, Quaternion, RgbImage, SegmentationImage, SensorFrame, Vec3,
 };
-use grapheqa_sim::{CameraConfig, House, Renderer};
+use grapheqa_sim::{CameraConfig, House, Renderer, route_frames};
 
 /// Width of [`flat`] frames, pixels.
 pub const FLAT_WIDTH: u32 = 64;
 /// Height of [`flat`] frames, pixels.
 pub const FLAT_HEIGHT: u32 = 48;
 
-/// The first `count` frames of the simulator's coverage route through house `seed`, 0.1 s
-/// apart.
-pub fn simulated(seed: u64, count: usize) -> Vec<SensorFrame> {
-    simulated_with(seed, count, CameraConfig::default())
+/// The camera of tests that check what a service does with frames rather than how well it
+/// maps them: the paper's camera (its field of view, height and tilt) at 160×120, a
+/// sixteenth of the pixels of 640×480 to render, send and integrate.
+pub fn small_camera() -> CameraConfig {
+    CameraConfig {
+        width: 160,
+        height: 120,
+        ..CameraConfig::default()
+    }
 }
 
-/// [`simulated`] through `camera` (small frames keep debug-build tests quick).
+/// The first `count` frames of the simulator's coverage route through house `seed` at the
+/// [`small_camera`], 0.1 s apart ([`grapheqa_sim::route_frames`]).
+pub fn simulated(seed: u64, count: usize) -> Vec<SensorFrame> {
+    simulated_with(seed, count, small_camera())
+}
+
+/// [`simulated`] through `camera`.
 #[allow(clippy::expect_used, reason = "a valid camera always renders")]
 pub fn simulated_with(seed: u64, count: usize, camera: CameraConfig) -> Vec<SensorFrame> {
     let house = House::generate(seed);
     let renderer = Renderer::new(&house, camera).expect("renderer");
-    house
-        .coverage_route()
-        .into_iter()
-        .take(count)
-        .enumerate()
-        .map(|(index, pose)| {
-            renderer
-                .render(pose)
-                .to_proto(index as u64, index as i64 * 100_000_000)
-        })
-        .collect()
+    let poses = house.coverage_route().into_iter().take(count);
+    route_frames(&renderer, poses, 0).collect()
 }
 
 /// A frame `x_m` metres along a corridor, 1.5 m up with the identity rotation, showing `rgb`
