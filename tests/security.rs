@@ -190,7 +190,9 @@ fn tokens_everywhere(dir: &Path) -> StackConfig {
     config.memory.server.auth = auth.clone();
     config.planner.server.auth = auth.clone();
     config.sim.server.auth = auth;
-    config.orchestrator.client.token_file = Some(tokens);
+    for client in config.orchestrator.clients.all_mut() {
+        client.token_file = Some(tokens.clone());
+    }
     config.orchestrator.record_dir = dir.join("episodes");
     // What these tests check is who may call whom, not the frames.
     config.sim.camera = grapheqa_tests::frames::small_camera();

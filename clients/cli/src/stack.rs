@@ -76,10 +76,12 @@ impl LocalStack {
             server.auth = None;
         }
         // On loopback gzip only costs CPU (see `grapheqa map wire`).
-        config.orchestrator.client = ClientSecurity {
-            compression: Compression::None,
-            ..ClientSecurity::default()
-        };
+        for client in config.orchestrator.clients.all_mut() {
+            *client = ClientSecurity {
+                compression: Compression::None,
+                ..ClientSecurity::default()
+            };
+        }
         let (shutdown, stopped) = watch::channel(false);
         let mut servers = Vec::new();
         let mut start = async |set: ServiceSet| -> anyhow::Result<String> {

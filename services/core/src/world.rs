@@ -13,7 +13,7 @@ pub(crate) const MAX_HALF_EXTENT_M: f32 = 10_000.0;
 
 /// `[<service>.world]`: coordinates are accepted in `[-half_extent_m, half_extent_m]` on every
 /// axis.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct WorldExtent {
     /// Half the side of the world box centred on the origin, metres. Default 500.

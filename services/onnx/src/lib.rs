@@ -18,7 +18,7 @@ use serde::{Deserialize, Serialize};
 pub const ORT_DYLIB_ENV: &str = "ORT_DYLIB_PATH";
 
 /// An ONNX Runtime execution provider a model can run on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum ExecutionProviderKind {
     Cpu,

@@ -36,7 +36,7 @@ use crate::{EpisodeError, Stage, upstream::UrlError};
 const RESOLVE_TIMEOUT: Duration = Duration::from_secs(5);
 
 /// `[orchestrator.placement]`: how replicas of mapping and memory are found and avoided.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct PlacementConfig {
     /// A service URL with a DNS name is resolved again when its last answer is this old,

@@ -17,7 +17,9 @@ use serde::{Deserialize, Serialize};
 /// `[orchestrator.record_retention]`: how much of `record_dir` finished records may fill.
 /// 0 means no bound; both 0 (the default) keeps every record, since records are the data of
 /// an evaluation.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema,
+)]
 #[serde(default, deny_unknown_fields)]
 pub struct RecordRetention {
     /// Most finished records kept.

@@ -126,18 +126,17 @@ fn normalized(address: &str) -> &str {
 
 impl Upstream {
     /// Clients of `config`'s services, each with its own security settings (its
-    /// `[orchestrator.clients.<service>]` table, else `[orchestrator.client]`) and the
+    /// `[orchestrator.clients.<service>]` table over the shared `[client]`) and the
     /// configured deadlines; nothing is dialled until the first call.
     pub(crate) fn connect_lazy(config: &OrchestratorConfig) -> Result<Self, UrlError> {
         let (urls, clients) = (&config.services, &config.clients);
         let max_message_bytes = config.server.max_message_bytes;
-        // Each service's settings: its own table, else `[orchestrator.client]`, and the key
-        // that names them in errors.
-        let settings = |name: &str, own: Option<&ClientSecurity>| match own {
-            Some(security) => (format!("orchestrator.clients.{name}"), security.clone()),
-            None => ("orchestrator.client".to_owned(), config.client.clone()),
+        // Each service's settings (its table, already over `[client]`) and the key that names
+        // them in errors.
+        let settings = |name: &str, own: &ClientSecurity| {
+            (format!("orchestrator.clients.{name}"), own.clone())
         };
-        let connect = |name: &str, url: &str, own: Option<&ClientSecurity>| {
+        let connect = |name: &str, url: &str, own: &ClientSecurity| {
             let (key, security) = settings(name, own);
             let channel = lazy_channel(&format!("orchestrator.services.{name}"), url, &security)?;
             Ok::<_, UrlError>(
@@ -154,7 +153,7 @@ impl Upstream {
         // One pool per stateful service: a channel per replica, each client made the same way.
         macro_rules! pool {
             ($name:ident, $client:ident, $trait:ident) => {{
-                let (key, security) = settings(stringify!($name), clients.$name.as_ref());
+                let (key, security) = settings(stringify!($name), &clients.$name);
                 let credentials = credentials(&key, &security)?;
                 let compression = security.compression;
                 let field = concat!("orchestrator.services.", stringify!($name));
@@ -178,21 +177,17 @@ impl Upstream {
             memory: Box::new(pool!(memory, MemoryClient, Memory)),
         };
         let planner = Arc::new(PlannerClient::new(
-            &connect("planner", &urls.planner, clients.planner.as_ref())?,
+            &connect("planner", &urls.planner, &clients.planner)?,
             seconds(deadlines.planner_s),
         ));
         let environment = Arc::new(EnvironmentClient::new(
-            &connect(
-                "environment",
-                &urls.environment,
-                clients.environment.as_ref(),
-            )?,
+            &connect("environment", &urls.environment, &clients.environment)?,
             deadlines_of,
         ));
         let perception = match (config.perception_url(), config.effective_perception_mode()) {
             (Some(url), mode) if mode != PerceptionMode::Never => Some(PerceptionRoute {
                 service: Arc::new(PerceptionClient::new(
-                    &connect("perception", url, clients.perception.as_ref())?,
+                    &connect("perception", url, &clients.perception)?,
                     seconds(deadlines.rpc_s),
                 )),
                 mode,
@@ -334,10 +329,10 @@ mod tests {
     #[tokio::test]
     async fn a_service_token_that_cannot_be_read_names_its_own_table() {
         let mut config = OrchestratorConfig::default();
-        config.clients.memory = Some(ClientSecurity {
+        config.clients.memory = ClientSecurity {
             token_env: Some("GRAPHEQA_TEST_UNSET_MEMORY_TOKEN".into()),
             ..ClientSecurity::default()
-        });
+        };
         let error = Upstream::connect_lazy(&config).unwrap_err();
         assert_eq!(error.field, "orchestrator.clients.memory");
     }

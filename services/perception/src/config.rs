@@ -7,10 +7,11 @@ use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
 /// Configuration of the perception service.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PerceptionConfig {
-    /// `[perception.server]`: listen address (default `0.0.0.0:50055`) and message limit.
+    /// `[perception.server]`: listen address (default `0.0.0.0:50055`), over `[server]`.
+    #[schemars(extend("x-inherits" = "server"))]
     pub server: ServerConfig,
     /// The ONNX instance-segmentation model in the ultralytics YOLO-seg export layout
     /// (`output0` `[1, 4 + classes + coefficients, anchors]`, `output1` prototypes).

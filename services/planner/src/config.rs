@@ -8,10 +8,11 @@ use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
 /// Configuration of the planner service.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PlannerConfig {
-    /// `[planner.server]`: listen address (default `0.0.0.0:50053`) and message limit.
+    /// `[planner.server]`: listen address (default `0.0.0.0:50053`), over `[server]`.
+    #[schemars(extend("x-inherits" = "server"))]
     pub server: ServerConfig,
     /// Which backend plans: `heuristic` (offline default), `prior` (question only), `openai` (any OpenAI-compatible chat
     /// completions server) or `anthropic`.
@@ -43,7 +44,7 @@ pub struct PlannerConfig {
 
 /// Who grades open-vocabulary answers: a model configured apart from the planner's, so the
 /// model that answered does not mark its own answers.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct JudgeConfig {
     /// `planner` (default): the planning backend's model (warned at startup: a model grading
@@ -65,7 +66,7 @@ pub struct JudgeConfig {
 }
 
 /// The judge's backend.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum JudgeBackend {
     /// The planning backend's model (or the string-match baseline without one).
@@ -124,7 +125,7 @@ impl PlannerConfig {
 }
 
 /// The planning backend.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum BackendKind {
     /// The rule-based baseline: no network, no model.
@@ -139,7 +140,7 @@ pub enum BackendKind {
 
 /// How the reply's schema reaches the server: the constrained-decoding parameter each server
 /// family takes. Whatever the mode, our validation checks every reply.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ResponseFormat {
     /// `response_format: {type: "json_schema", json_schema: {name, strict, schema}}`: OpenAI,
@@ -178,7 +179,7 @@ impl ResponseFormat {
 
 /// The OpenAI-compatible backend (OpenAI, Gemini's `/v1beta/openai`, vLLM, Ollama's `/v1`,
 /// llama.cpp's server, Together).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct OpenAiConfig {
     /// API root without the `/chat/completions` suffix.
@@ -208,7 +209,7 @@ pub struct OpenAiConfig {
 }
 
 /// The Anthropic messages backend.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct AnthropicConfig {
     /// API root without the `/messages` suffix.
@@ -224,7 +225,7 @@ pub struct AnthropicConfig {
 }
 
 /// Timeouts and retries of the HTTP backends.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct HttpConfig {
     /// TCP + TLS connect timeout, seconds.
@@ -256,7 +257,7 @@ pub struct HttpConfig {
 }
 
 /// The rule-based baseline's thresholds.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct HeuristicConfig {
     /// An object counts as verified once the camera stood at most this far from it (floor

@@ -25,7 +25,7 @@ use tonic::{
 };
 
 /// `[<service>.server.tls]`: serve over TLS.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ServerTls {
     /// PEM certificate chain of this server.
@@ -37,7 +37,7 @@ pub struct ServerTls {
 }
 
 /// `[<service>.server.auth]`: accepted bearer tokens. At least one source must be set.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ServerAuth {
     /// A file with one accepted token per line (blank lines and `#` comments ignored).
@@ -47,7 +47,7 @@ pub struct ServerAuth {
 }
 
 /// How a client reaches a server: TLS roots, its own certificate for mutual TLS, a token.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ClientSecurity {
     /// PEM CA that signed the servers' certificates; set it to use TLS (`https://` URLs).
@@ -69,7 +69,9 @@ pub struct ClientSecurity {
 }
 
 /// How a client compresses what it sends and asks servers to compress.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(
+    Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Compression {
     #[default]

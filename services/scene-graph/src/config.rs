@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use crate::SceneGraphError;
 
 /// Scene-graph parameters.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct SceneGraphConfig {
     /// Voxel edge of an object's point set, metres.

@@ -60,7 +60,7 @@ impl From<BasePose> for v1::Pose2D {
 }
 
 /// The camera and its mount. Defaults are the paper's Habitat setup.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct CameraConfig {
     /// Image width, pixels.

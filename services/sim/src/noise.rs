@@ -11,7 +11,7 @@ use crate::SimError;
 use crate::render::Frame;
 
 /// Noise parameters; every default is "off".
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct SensorNoiseConfig {
     /// Standard deviation of depth noise per metre of depth (0.01 = 1 cm at 1 m, 4 cm at 4 m,

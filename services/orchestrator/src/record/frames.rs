@@ -24,7 +24,7 @@ pub(crate) const DEPTH_M_PER_UNIT: f64 = 1e-3;
 /// `[orchestrator.record_frames]`: which environment frames the episode record keeps, and at
 /// what resolution. The occupancy map and the planned path of every planning step are always
 /// kept (a few kilobytes each).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct FrameRecordConfig {
     /// Keeps every Nth frame the environment delivers, counted over the episode from its

@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 use crate::house::{Box3, House, Part};
 
 /// Parameters of house generation.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct HouseConfig {
     /// Fewest rooms (at least 4).

@@ -1,0 +1,112 @@
+//! The `[sim]` table of the config file.
+
+use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
+use serde::{Deserialize, Serialize};
+
+use crate::{
+    AGENT_RADIUS_M, CameraConfig, FRAME_PERIOD_MS, HouseConfig, SensorNoiseConfig, SimError,
+};
+
+/// Configuration of the sim service (the `[sim]` table).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields, default)]
+pub struct SimConfig {
+    /// `[sim.server]`: listen address (default `0.0.0.0:50054`), over `[server]`.
+    #[schemars(extend("x-inherits" = "server"))]
+    pub server: ServerConfig,
+    /// `[sim.camera]`: image size, field of view, mount height and tilt.
+    pub camera: CameraConfig,
+    /// `[sim.house]`: how houses are generated from a seed.
+    pub house: HouseConfig,
+    /// `[sim.noise]`: optional sensor realism (off by default).
+    pub noise: SensorNoiseConfig,
+    /// Frames of the in-place turn streamed by `Reset` when the request asks for 0.
+    pub look_around_frames: u32,
+    /// Radius of the agent's base for collision checks, metres.
+    pub agent_radius_m: f32,
+    /// Most sessions open at once.
+    pub max_sessions: usize,
+    /// Most sessions one client (bearer token) may have open, so one cannot lock the others
+    /// out; unset, all of `max_sessions`. Without auth every caller is the same client.
+    pub max_sessions_per_client: Option<usize>,
+    /// A session untouched this long is closed, seconds. Default 1800 (as mapping's and
+    /// memory's: an agent that died without closing its session frees it in 30 min).
+    pub idle_expiry_s: u64,
+    /// Most poses one `Execute` may ask for.
+    pub max_poses_per_execute: usize,
+    /// Simulated time between frames, milliseconds (frame timestamps are index x period, so
+    /// runs are reproducible).
+    pub frame_period_ms: u64,
+    /// Frames carry the rendered instance segmentation (default); `false` sends colour and
+    /// depth only, as a camera without a semantic sensor does (for the perception service).
+    pub segmentation: bool,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self {
+            server: ServerConfig::on_port(50054),
+            camera: CameraConfig::default(),
+            house: HouseConfig::default(),
+            noise: SensorNoiseConfig::default(),
+            look_around_frames: 8,
+            agent_radius_m: AGENT_RADIUS_M,
+            max_sessions: 64,
+            max_sessions_per_client: None,
+            idle_expiry_s: 1800,
+            max_poses_per_execute: 2000,
+            frame_period_ms: FRAME_PERIOD_MS,
+            segmentation: true,
+        }
+    }
+}
+
+impl ServiceConfig for SimConfig {
+    const SECTION: &'static str = "sim";
+
+    fn validate(&self) -> Result<(), ConfigError> {
+        self.server.validate(Self::SECTION)?;
+        let invalid = |e: SimError| match e {
+            SimError::Config { field, reason } => ConfigError::Invalid {
+                key: format!("{}.{field}", Self::SECTION),
+                message: reason,
+            },
+            other => ConfigError::Invalid {
+                key: Self::SECTION.into(),
+                message: other.to_string(),
+            },
+        };
+        self.camera.validate().map_err(invalid)?;
+        self.noise.validate().map_err(invalid)?;
+        let bad = |field: &str, reason: &str| {
+            invalid(SimError::Config {
+                field: field.into(),
+                reason: reason.into(),
+            })
+        };
+        if self.house.min_rooms > self.house.max_rooms || self.house.max_rooms > 16 {
+            return Err(bad(
+                "house.min_rooms/max_rooms",
+                "must satisfy min <= max <= 16",
+            ));
+        }
+        self.house.validate().map_err(invalid)?;
+        if !(self.agent_radius_m > 0.0 && self.agent_radius_m < 0.44) {
+            return Err(bad(
+                "agent_radius_m",
+                "must be in (0, 0.44) so doors stay passable",
+            ));
+        }
+        if self.look_around_frames == 0
+            || self.max_sessions == 0
+            || self.max_sessions_per_client == Some(0)
+            || self.max_poses_per_execute == 0
+        {
+            return Err(bad(
+                "look_around_frames/max_sessions/max_sessions_per_client/max_poses_per_execute",
+                "must be at least 1",
+            ));
+        }
+        Ok(())
+    }
+}
