@@ -690,7 +690,7 @@ mod tests {
         assert!(keys.contains(&"demo.server.*"), "{keys:?}");
         assert!(!keys.contains(&"demo.server.max_message_bytes"), "{keys:?}");
         assert!(
-            !keys.iter().any(|k| k.starts_with("demo.upstream.a.")),
+            keys.contains(&"demo.upstream.a.*") && !keys.contains(&"demo.upstream.a.token_env"),
             "{keys:?}"
         );
         let voxel = rows.iter().find(|r| r.key == "demo.voxel_size_m").unwrap();
