@@ -4,5 +4,6 @@
 
 pub mod benchmark;
 pub mod client;
+pub mod reference;
 pub mod services;
 pub mod stack;

@@ -1,0 +1,93 @@
+//! `docs/configuration.md`: every key of the one config file with its default and doc line,
+//! generated from the config types (their JSON Schema and their `Default`), never by hand.
+
+use grapheqa_mapping::MappingConfig;
+use grapheqa_memory::MemoryConfig;
+use grapheqa_orchestrator::OrchestratorConfig;
+use grapheqa_perception::PerceptionConfig;
+use grapheqa_planner::PlannerConfig;
+use grapheqa_runtime::{
+    ServiceConfig,
+    config::{
+        MOVED_KEYS, SharedTables,
+        reference::{KeyDoc, keys},
+    },
+};
+use grapheqa_sim::SimConfig;
+
+/// The command that regenerates `docs/configuration.md`.
+pub const REGENERATE: &str =
+    "GRAPHEQA_UPDATE_REFERENCE=1 cargo test -p grapheqa-cli --test configuration";
+
+fn section<C: ServiceConfig>() -> (&'static str, Vec<KeyDoc>) {
+    (C::SECTION, keys(C::SECTION, &C::default()))
+}
+
+/// Every table's rows: the shared `[server]` and `[client]` first, then each service's.
+pub fn tables() -> Vec<(&'static str, Vec<KeyDoc>)> {
+    vec![
+        (
+            "server and client",
+            keys("", &SharedTables::reference_defaults()),
+        ),
+        section::<MappingConfig>(),
+        section::<MemoryConfig>(),
+        section::<PlannerConfig>(),
+        section::<OrchestratorConfig>(),
+        section::<SimConfig>(),
+        section::<PerceptionConfig>(),
+    ]
+}
+
+/// The number of keys one can set, per table (rows that stand for an inherited table are not
+/// keys).
+pub fn key_counts() -> Vec<(&'static str, usize)> {
+    tables()
+        .into_iter()
+        .map(|(name, rows)| (name, rows.iter().filter(|r| r.is_key()).count()))
+        .collect()
+}
+
+fn cell(text: &str) -> String {
+    text.replace('|', "\\|")
+}
+
+/// The reference as Markdown.
+pub fn markdown() -> String {
+    let counts = key_counts();
+    let total: usize = counts.iter().map(|(_, n)| n).sum();
+    let mut out = format!(
+        "<!-- Generated from the config types; do not edit. Regenerate with:\n     {REGENERATE} -->\n\n\
+         # Configuration reference\n\n\
+         One TOML file (`--config FILE` or `GRAPHEQA_CONFIG`) configures every service, each from \
+         its own table; environment variables `GRAPHEQA_<TABLE>__<KEY>` (`__` between nested \
+         keys) override the file. Every server's `[<service>.server]` inherits the top-level \
+         `[server]` key by key, and every `[orchestrator.clients.<service>]` the top-level \
+         `[client]`; a service's own table overrides the shared one (`GRAPHEQA_SERVER__...` and \
+         `GRAPHEQA_CLIENT__...` set the shared tables). Unknown keys are errors.\n\n\
+         {total} keys. An empty default is unset.\n\n"
+    );
+    for (name, rows) in tables() {
+        out.push_str(&format!(
+            "## `[{name}]`\n\n| key | default | |\n|---|---|---|\n"
+        ));
+        for row in rows {
+            let default = row.default.as_deref().map(|d| format!("`{}`", cell(d)));
+            out.push_str(&format!(
+                "| `{}` | {} | {} |\n",
+                row.key,
+                default.unwrap_or_default(),
+                cell(&row.doc)
+            ));
+        }
+        out.push('\n');
+    }
+    out.push_str(
+        "## Deprecated keys\n\nThese still work for one release, with a warning naming the new \
+         key; a file that sets both is an error.\n\n| old | new |\n|---|---|\n",
+    );
+    for (old, new) in MOVED_KEYS {
+        out.push_str(&format!("| `{old}` | `{new}` |\n"));
+    }
+    out
+}

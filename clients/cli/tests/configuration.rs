@@ -1,0 +1,127 @@
+//! `docs/configuration.md` is the reference generated from the config types: this fails when
+//! it is stale, naming the command that regenerates it.
+
+#![allow(clippy::unwrap_used, reason = "test")]
+
+use grapheqa_cli::reference;
+
+#[test]
+fn docs_configuration_md_is_generated_and_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/configuration.md");
+    let generated = reference::markdown();
+    if std::env::var_os("GRAPHEQA_UPDATE_REFERENCE").is_some() {
+        std::fs::write(path, &generated).unwrap();
+    }
+    let committed = std::fs::read_to_string(path).unwrap_or_default();
+    assert!(
+        committed == generated,
+        "docs/configuration.md is stale: regenerate it with `{}`",
+        reference::REGENERATE
+    );
+}
+
+#[test]
+fn the_reference_holds_every_service_and_the_shared_tables_once() {
+    let text = reference::markdown();
+    for key in [
+        "`server.max_message_bytes`",
+        "`client.token_env`",
+        "`mapping.server.addr`",
+        "`mapping.server.*`",
+        "`orchestrator.clients.mapping.*`",
+        "`planner.openai.model`",
+    ] {
+        assert!(text.contains(key), "{key} missing");
+    }
+    assert!(!text.contains("`mapping.server.max_message_bytes`"));
+    assert!(!text.contains("`orchestrator.clients.mapping.token_env`"));
+}
+
+fn fixture(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures")
+        .join(name)
+}
+
+/// Issue 29: an old-style file (the README's examples at d562f49) loads in every service, with
+/// one warning per moved key naming the new key, and keeps its meaning.
+#[test]
+fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() {
+    use grapheqa_runtime::config::{Deprecation, load_reporting};
+    use std::path::PathBuf;
+
+    let old = fixture("grapheqa-d562f49.toml");
+    let orchestrator =
+        load_reporting::<grapheqa_orchestrator::OrchestratorConfig>(Some(&old)).unwrap();
+    assert_eq!(
+        orchestrator.deprecations,
+        vec![Deprecation {
+            old: "orchestrator.client".into(),
+            new: "client".into()
+        }]
+    );
+    let clients = &orchestrator.config.clients;
+    // What `[orchestrator.client]` meant: every service without its own table.
+    for own in [&clients.memory, &clients.planner, &clients.environment] {
+        assert_eq!(own.ca_path, Some(PathBuf::from("certs/ca.pem")));
+        assert_eq!(own.token_env.as_deref(), Some("GRAPHEQA_TOKEN"));
+    }
+    // `[orchestrator.clients.mapping]` replaced it whole, and still does.
+    assert_eq!(clients.mapping.ca_path, None);
+    assert_eq!(
+        clients.mapping.token_env.as_deref(),
+        Some("GRAPHEQA_MAPPING_TOKEN")
+    );
+    assert_eq!(orchestrator.config.record_retention.max_episodes, 5000);
+
+    let mapping = load_reporting::<grapheqa_mapping::MappingConfig>(Some(&old)).unwrap();
+    assert!(mapping.deprecations.is_empty());
+    assert_eq!(mapping.config.server.max_message_bytes, 16 * 1024 * 1024);
+    let memory = load_reporting::<grapheqa_memory::MemoryConfig>(Some(&old)).unwrap();
+    assert_eq!(memory.config.scorer, grapheqa_memory::ScorerKind::Siglip);
+    let planner = load_reporting::<grapheqa_planner::PlannerConfig>(Some(&old)).unwrap();
+    assert_eq!(planner.config.openai.model, "gpt-4o");
+    let perception = load_reporting::<grapheqa_perception::PerceptionConfig>(Some(&old)).unwrap();
+    assert_eq!(perception.config.classes.len(), 4);
+    load_reporting::<grapheqa_sim::SimConfig>(Some(&old)).unwrap();
+}
+
+/// The new shape: `[server]` and `[client]` once, each service's table over them.
+#[test]
+fn a_new_style_file_gives_each_service_the_shared_tables_under_its_own() {
+    use grapheqa_runtime::config::load_reporting;
+    use std::path::PathBuf;
+
+    let new = fixture("grapheqa-shared.toml");
+    let mapping = load_reporting::<grapheqa_mapping::MappingConfig>(Some(&new))
+        .unwrap()
+        .config;
+    let planner = load_reporting::<grapheqa_planner::PlannerConfig>(Some(&new))
+        .unwrap()
+        .config;
+    assert_eq!(mapping.server.addr, "0.0.0.0:50051".parse().unwrap());
+    assert_eq!(planner.server.addr, "0.0.0.0:50053".parse().unwrap());
+    let tokens = |c: &grapheqa_runtime::ServerConfig| c.auth.clone().unwrap().tokens_file;
+    assert_eq!(
+        tokens(&mapping.server),
+        Some(PathBuf::from("/etc/grapheqa/tokens"))
+    );
+    assert_eq!(
+        tokens(&planner.server),
+        Some(PathBuf::from("/etc/grapheqa/planner-tokens"))
+    );
+    assert_eq!(
+        mapping.server.tls.unwrap().cert_path,
+        PathBuf::from("certs/server.pem")
+    );
+    let orchestrator =
+        load_reporting::<grapheqa_orchestrator::OrchestratorConfig>(Some(&new)).unwrap();
+    assert!(orchestrator.deprecations.is_empty());
+    let clients = &orchestrator.config.clients;
+    assert_eq!(clients.memory.token_env.as_deref(), Some("GRAPHEQA_TOKEN"));
+    assert_eq!(
+        clients.planner.token_env.as_deref(),
+        Some("GRAPHEQA_PLANNER_TOKEN")
+    );
+    assert_eq!(clients.planner.ca_path, Some(PathBuf::from("certs/ca.pem")));
+}
