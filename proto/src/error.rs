@@ -5,13 +5,16 @@
 //! a caller in any language reads the refused pose or the missing session as a value, never by
 //! parsing the message.
 //!
-//! The two conversions to and from [`tonic::Status`] below are the only place codes and
-//! details are translated.
+//! The conversions below, to and from [`tonic::Status`] and to and from the
+//! [`v1::ErrorStatus`] message a failed episode reports its stage's error in, are the only
+//! place codes and details are translated.
 
 use std::collections::HashMap;
 
 use tonic::{Code, Status};
 use tonic_types::{ErrorDetails, StatusExt as _};
+
+use crate::v1;
 
 /// The `ErrorInfo.domain` of every detail this project sends.
 pub const ERROR_DOMAIN: &str = "grapheqa.v1";
@@ -283,6 +286,42 @@ impl From<Status> for ServiceError {
     }
 }
 
+/// The error as a message (`EpisodeFailed.error`): the same code, message and `ErrorInfo`
+/// fields as [`Status`] carries, so the orchestrator hands an upstream error on unchanged.
+impl From<&ServiceError> for v1::ErrorStatus {
+    fn from(error: &ServiceError) -> Self {
+        let (reason, domain, metadata) = match &error.detail {
+            Some(detail) => {
+                let (reason, metadata) = detail.to_error_info();
+                (reason.to_owned(), ERROR_DOMAIN.to_owned(), metadata)
+            }
+            None => Default::default(),
+        };
+        Self {
+            code: error.code.grpc() as i32,
+            message: error.message.clone(),
+            reason,
+            domain,
+            metadata,
+        }
+    }
+}
+
+/// Read as [`From<Status>`] reads a status: another domain, an unknown reason or missing
+/// metadata is no detail, and an unset code (a server older than the field) is `Unknown`.
+impl From<v1::ErrorStatus> for ServiceError {
+    fn from(status: v1::ErrorStatus) -> Self {
+        let detail = (status.domain == ERROR_DOMAIN)
+            .then(|| ErrorDetail::from_error_info(&status.reason, &status.metadata))
+            .flatten();
+        Self {
+            code: ErrorCode::from_grpc(Code::from_i32(status.code)),
+            message: status.message,
+            detail,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -306,6 +345,45 @@ mod tests {
         }
         assert_eq!(round_trip(&errors[4]).refused_pose(), Some(35));
         assert_eq!(round_trip(&errors[0]).refused_pose(), None);
+    }
+
+    #[test]
+    fn every_error_survives_the_error_status_message() {
+        let errors = [
+            ServiceError::invalid_field("overrides.top_k", "overrides.top_k must be at most 16"),
+            ServiceError::session_not_found("ep-1", "no map session \"ep-1\""),
+            ServiceError::node_not_found("object_9", "no node"),
+            ServiceError::too_many_sessions(64, "already 64 sessions"),
+            ServiceError::pose_refused(0, "poses[0]: collides with a wall"),
+            ServiceError::new(ErrorCode::DeadlineExceeded, "deadline exceeded"),
+        ];
+        for error in &errors {
+            assert_eq!(&ServiceError::from(v1::ErrorStatus::from(error)), error);
+        }
+        // The fields are the wire's: the gRPC code's number and the ErrorInfo's.
+        let refused = v1::ErrorStatus::from(&errors[4]);
+        assert_eq!(refused.code, Code::InvalidArgument as i32);
+        assert_eq!(
+            (refused.reason.as_str(), refused.domain.as_str()),
+            ("POSE_REFUSED", ERROR_DOMAIN)
+        );
+        assert_eq!(
+            refused.metadata,
+            HashMap::from([("index".to_owned(), "0".to_owned())])
+        );
+        let plain = v1::ErrorStatus::from(&errors[5]);
+        assert_eq!(plain.code, Code::DeadlineExceeded as i32);
+        assert!(plain.reason.is_empty() && plain.domain.is_empty() && plain.metadata.is_empty());
+        // A message from a server older than the field, or another domain's detail.
+        assert_eq!(
+            ServiceError::from(v1::ErrorStatus::default()).code(),
+            ErrorCode::Unknown
+        );
+        let foreign = v1::ErrorStatus {
+            domain: "example.com".into(),
+            ..refused
+        };
+        assert_eq!(ServiceError::from(foreign).detail(), None);
     }
 
     #[test]
