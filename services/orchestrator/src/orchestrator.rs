@@ -11,7 +11,7 @@ use std::{
 };
 
 use grapheqa_proto::v1::{
-    EpisodeFailed, EpisodeFinished, EpisodeResult, EpisodeState, RunEpisodeRequest,
+    EpisodeFinished, EpisodeResult, EpisodeState, ErrorStatus, RunEpisodeRequest,
     RunEpisodeResponse, run_episode_response::Event,
 };
 use tokio::sync::{Semaphore, mpsc};
@@ -30,17 +30,29 @@ use crate::{
 /// Events buffered per client before the episode waits for it to read.
 const EVENT_BUFFER: usize = 64;
 
-/// Why an episode could not start.
+/// Why an episode could not start. `From<RunError> for ServiceError` (in `server.rs`) is the
+/// one mapping of each variant to its code and detail; callers match variants, never messages.
 #[derive(Debug, thiserror::Error)]
 pub enum RunError {
-    #[error("{0}")]
-    InvalidArgument(String),
+    /// The request field `field` (`question`, `choices[1]`, `overrides.top_k`,
+    /// `environment.address`...) is unusable; `message` says why, starting with the field.
+    #[error("{message}")]
+    InvalidArgument { field: String, message: String },
     #[error("episode {0} already exists")]
     AlreadyExists(String),
     #[error("{0} episodes are running, the configured maximum (orchestrator.max_running_episodes)")]
     Busy(usize),
     #[error("cannot create the episode record: {0}")]
     Record(std::io::Error),
+}
+
+impl RunError {
+    fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Self::InvalidArgument {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
 }
 
 /// Runs episodes and keeps their records.
@@ -74,27 +86,31 @@ fn loop_params(config: &LoopConfig, request: &RunEpisodeRequest) -> Result<LoopC
         }
     }
     params.check().map_err(|(key, message)| {
-        RunError::InvalidArgument(format!("overrides.{key} {message}"))
+        let field = format!("overrides.{key}");
+        RunError::invalid(&field, format!("{field} {message}"))
     })?;
     Ok(params)
 }
 
 fn check_request(request: &RunEpisodeRequest) -> Result<(), RunError> {
-    let invalid = |message: String| Err(RunError::InvalidArgument(message));
+    let invalid = |field: &str, message: String| Err(RunError::invalid(field, message));
     if request.question.trim().is_empty() {
-        return invalid("question is empty".into());
+        return invalid("question", "question is empty".into());
     }
     if request.choices.len() > 26 {
-        return invalid(format!(
-            "choices has {} entries; at most 26 (A-Z)",
-            request.choices.len()
-        ));
+        return invalid(
+            "choices",
+            format!(
+                "choices has {} entries; at most 26 (A-Z)",
+                request.choices.len()
+            ),
+        );
     }
     if let Some(i) = request.choices.iter().position(|c| c.trim().is_empty()) {
-        return invalid(format!("choices[{i}] is empty"));
+        return invalid(&format!("choices[{i}]"), format!("choices[{i}] is empty"));
     }
     let Some(environment) = &request.environment else {
-        return invalid("environment is missing: give a scene (house seed, house JSON or scene id) or an address".into());
+        return invalid("environment", "environment is missing: give a scene (house seed, house JSON or scene id) or an address".into());
     };
     let has_scene = environment
         .scene
@@ -102,11 +118,13 @@ fn check_request(request: &RunEpisodeRequest) -> Result<(), RunError> {
         .is_some_and(|s| s.scene.is_some());
     if !has_scene && environment.address.is_empty() {
         return invalid(
+            "environment.scene",
             "environment.scene is missing: give a house seed, house JSON or scene id".into(),
         );
     }
     if !request.episode_id.is_empty() {
-        check_episode_id(&request.episode_id).map_err(RunError::InvalidArgument)?;
+        check_episode_id(&request.episode_id)
+            .map_err(|message| RunError::invalid("episode_id", message))?;
     }
     Ok(())
 }
@@ -154,7 +172,8 @@ impl Orchestrator {
     ) -> Result<(String, mpsc::Receiver<RunEpisodeResponse>), RunError> {
         check_request(&request)?;
         let params = loop_params(&self.config.episode, &request)?;
-        let variant = requested_variant(&request).map_err(RunError::InvalidArgument)?;
+        let variant = requested_variant(&request)
+            .map_err(|message| RunError::invalid("overrides.variant", message))?;
         let address = request
             .environment
             .as_ref()
@@ -164,7 +183,7 @@ impl Orchestrator {
             .upstream
             .services(&address)
             .await
-            .map_err(|e| RunError::InvalidArgument(e.to_string()))?;
+            .map_err(|e| RunError::invalid(&e.field, e.to_string()))?;
         let permit = Arc::clone(&self.running)
             .try_acquire_owned()
             .map_err(|_| RunError::Busy(self.config.max_running_episodes))?;
@@ -241,11 +260,7 @@ impl Orchestrator {
                     }
                     (
                         EpisodeState::Failed,
-                        Some(Event::Failed(EpisodeFailed {
-                            stage: error.stage.as_str().into(),
-                            message: error.message(),
-                            partial: Some(result.clone()),
-                        })),
+                        Some(Event::Failed(error.event(result.clone()))),
                         Some(error),
                     )
                 }
@@ -262,6 +277,7 @@ impl Orchestrator {
                 "failure": failure.map(|e| serde_json::json!({
                     "stage": e.stage.as_str(),
                     "message": e.message(),
+                    "error": ErrorStatus::from(&e.error),
                 })),
             });
             // Which replica served each stateful service (none for handed-in services).
@@ -313,7 +329,7 @@ mod tests {
         EnvironmentTarget, GotoFrontierStep, LoopOverrides, PlannerDecision, PlannerStep,
         SceneSpec, planner_step, scene_spec,
     };
-    use grapheqa_proto::{ErrorCode, ServiceError};
+    use grapheqa_proto::{ErrorCode, ErrorDetail, ServiceError};
 
     use super::*;
     use crate::episode::tests::fakes;
@@ -337,24 +353,42 @@ mod tests {
         result.unwrap_err().to_string()
     }
 
+    /// The field the error names, as a client reads it: the `INVALID_FIELD` detail.
+    fn field(result: Result<(), RunError>) -> String {
+        let error = ServiceError::from(result.unwrap_err());
+        assert_eq!(error.code(), ErrorCode::InvalidArgument);
+        match error.detail() {
+            Some(ErrorDetail::Field { field }) => field.clone(),
+            other => panic!("no field detail: {other:?}"),
+        }
+    }
+
     #[test]
     fn requests_are_checked_field_by_field() {
         assert!(check_request(&valid()).is_ok());
         let mut request = valid();
         request.question = "  ".into();
         assert_eq!(message(check_request(&request)), "question is empty");
+        assert_eq!(field(check_request(&request)), "question");
         let mut request = valid();
         request.choices[1] = String::new();
         assert_eq!(message(check_request(&request)), "choices[1] is empty");
+        assert_eq!(field(check_request(&request)), "choices[1]");
+        let mut request = valid();
+        request.choices = vec!["x".into(); 27];
+        assert_eq!(field(check_request(&request)), "choices");
         let mut request = valid();
         request.environment = None;
         assert!(message(check_request(&request)).starts_with("environment is missing"));
+        assert_eq!(field(check_request(&request)), "environment");
         let mut request = valid();
         request.environment = Some(EnvironmentTarget::default());
         assert!(message(check_request(&request)).starts_with("environment.scene is missing"));
+        assert_eq!(field(check_request(&request)), "environment.scene");
         let mut request = valid();
         request.episode_id = "../../etc".into();
         assert!(message(check_request(&request)).starts_with("episode_id"));
+        assert_eq!(field(check_request(&request)), "episode_id");
         // An external environment may pick its own scene.
         let mut request = valid();
         request.environment = Some(EnvironmentTarget {
@@ -379,7 +413,8 @@ mod tests {
         });
         let error = orchestrator.run_episode(request).await.unwrap_err();
         assert!(
-            matches!(&error, RunError::InvalidArgument(m) if m.starts_with("overrides.variant")),
+            matches!(&error, RunError::InvalidArgument { field, message }
+                if field == "overrides.variant" && message.starts_with("overrides.variant")),
             "{error}"
         );
         // Nothing was started or recorded.
@@ -459,7 +494,25 @@ mod tests {
         let mut request = valid();
         request.answer_key = "A".into();
         let (id, mut events) = orchestrator.run_episode(request).await.unwrap();
-        while events.recv().await.is_some() {}
+        let mut last = None;
+        while let Some(event) = events.recv().await {
+            last = event.event;
+        }
+        // The client hears the planner's code as a value, not only in the message.
+        let Some(Event::Failed(failed)) = last else {
+            panic!("expected a failure, got {last:?}");
+        };
+        assert_eq!(failed.stage, "planner");
+        let error = failed.error.unwrap();
+        assert_eq!(error.code, tonic::Code::Unavailable as i32);
+        assert_eq!(error.message, "planner down");
+        assert!(error.reason.is_empty() && error.metadata.is_empty());
+        // So does result.json.
+        let summary: serde_json::Value = serde_json::from_slice(
+            &std::fs::read(records.path().join(&id).join("result.json")).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(summary["failure"]["error"]["code"], 14, "{summary}");
 
         let record = orchestrator.registry().get(&id).unwrap();
         assert_eq!(record.state(), EpisodeState::Failed);
@@ -510,7 +563,8 @@ mod tests {
         });
         let error = orchestrator.run_episode(request).await.unwrap_err();
         assert!(
-            matches!(&error, RunError::InvalidArgument(m) if m.starts_with("environment.address")),
+            matches!(&error, RunError::InvalidArgument { field, message }
+                if field == "environment.address" && message.starts_with("environment.address")),
             "{error}"
         );
         assert!(orchestrator.registry().list().is_empty());
@@ -537,6 +591,10 @@ mod tests {
         assert!(
             error.starts_with("overrides.confidence_threshold"),
             "{error}"
+        );
+        assert_eq!(
+            field(loop_params(&config, &request).map(drop)),
+            "overrides.confidence_threshold"
         );
     }
 }

@@ -31,17 +31,17 @@ impl OrchestratorGrpc {
     }
 }
 
-/// The one mapping from orchestrator errors to the service error model.
+/// The one mapping from orchestrator errors to the service error model: each variant's code,
+/// and for an invalid argument the field as an `INVALID_FIELD` detail.
 impl From<RunError> for ServiceError {
     fn from(error: RunError) -> Self {
         let message = error.to_string();
-        let code = match error {
-            RunError::InvalidArgument(_) => ErrorCode::InvalidArgument,
-            RunError::AlreadyExists(_) => ErrorCode::AlreadyExists,
-            RunError::Busy(_) => ErrorCode::ResourceExhausted,
-            RunError::Record(_) => ErrorCode::Internal,
-        };
-        ServiceError::new(code, message)
+        match error {
+            RunError::InvalidArgument { field, .. } => ServiceError::invalid_field(field, message),
+            RunError::AlreadyExists(_) => ServiceError::new(ErrorCode::AlreadyExists, message),
+            RunError::Busy(_) => ServiceError::new(ErrorCode::ResourceExhausted, message),
+            RunError::Record(_) => ServiceError::internal(message),
+        }
     }
 }
 

@@ -31,8 +31,9 @@ use grapheqa_proto::{
     ServiceError,
     service::{Environment, Mapping, Memory, Perception, Planner},
     v1::{
-        HistoryEntry, MapCounts, PlannerDecided, PlannerStep, RunEpisodeRequest,
-        RunEpisodeResponse, StepStarted, Variant, run_episode_response::Event,
+        EpisodeFailed, EpisodeResult, ErrorStatus, HistoryEntry, MapCounts, PlannerDecided,
+        PlannerStep, RunEpisodeRequest, RunEpisodeResponse, StepStarted, Variant,
+        run_episode_response::Event,
     },
 };
 use rand::{SeedableRng as _, seq::SliceRandom as _};
@@ -134,9 +135,20 @@ impl EpisodeError {
         Self::new(Stage::Record, ServiceError::internal(message))
     }
 
-    /// The code and the server's message, as the episode's failure event reports them.
+    /// The code and the server's message, for people (`EpisodeFailed.message`).
     pub fn message(&self) -> String {
         format!("{:?}: {}", self.error.code(), self.error.message())
+    }
+
+    /// The failure event of an episode that reached `partial`: the stage, the message, and
+    /// the upstream error as a value (code and `ErrorInfo` detail), so no client parses text.
+    pub fn event(&self, partial: EpisodeResult) -> EpisodeFailed {
+        EpisodeFailed {
+            stage: self.stage.as_str().into(),
+            message: self.message(),
+            partial: Some(partial),
+            error: Some(ErrorStatus::from(&self.error)),
+        }
     }
 }
 

@@ -304,6 +304,9 @@ pub(crate) mod fakes {
 
     pub(crate) struct FakeMemory {
         pub(crate) log: Shared,
+        /// Refuse queries with `SESSION_NOT_FOUND`, as a memory whose session expired or was
+        /// deleted behind the episode's back.
+        pub(crate) lost_session: bool,
     }
 
     fn ranked(name: &str) -> ScoredFrame {
@@ -330,6 +333,12 @@ pub(crate) mod fakes {
         }
 
         async fn top_k(&self, request: TopKRequest) -> Result<TopKResponse, ServiceError> {
+            if self.lost_session {
+                return Err(ServiceError::session_not_found(
+                    &request.session_id,
+                    format!("no memory session {:?}", request.session_id),
+                ));
+            }
             let k = request.k as usize;
             log(&self.log).top_k_requests.push(request);
             Ok(TopKResponse {
@@ -550,6 +559,7 @@ pub(crate) mod fakes {
             }),
             memory: Arc::new(FakeMemory {
                 log: Arc::clone(&log),
+                lost_session: false,
             }),
             planner: Arc::new(FakePlanner {
                 log: Arc::clone(&log),
@@ -570,20 +580,21 @@ mod episode_loop {
     use std::sync::Arc;
 
     use grapheqa_proto::{
-        ErrorCode, ErrorDetail, ServiceError,
+        ERROR_DOMAIN, ErrorCode, ErrorDetail, ServiceError,
         v1::{
             EpisodeResult, GotoFrontierStep, PlannerDecision, PlannerStep, RunEpisodeRequest,
             Variant, planner_step,
         },
     };
     use std::path::{Path, PathBuf};
+    use tonic::Code;
 
     use tokio::sync::mpsc;
 
     use super::fakes::{self, Shared};
     use crate::{
         Episode, EpisodeError, EventSink, FrameRecordConfig, LoopConfig, OrchestratorConfig,
-        RecordWriter, Registry, Stage,
+        RecordWriter, Registry, Services, Stage,
     };
 
     fn decision(confident: bool, confidence: f64, target: Option<&str>) -> PlannerDecision {
@@ -641,6 +652,16 @@ mod episode_loop {
         frames: FrameRecordConfig,
     ) -> Run {
         let (services, log) = fakes::services(fakes::house(), script, refuse_at);
+        run_on(services, log, variant, params, frames).await
+    }
+
+    async fn run_on(
+        services: Services,
+        log: Shared,
+        variant: Variant,
+        params: LoopConfig,
+        frames: FrameRecordConfig,
+    ) -> Run {
         let records = tempfile::tempdir().unwrap();
         let record = RecordWriter::create(records.path(), "ep-fake")
             .await
@@ -771,6 +792,45 @@ mod episode_loop {
             error.error.detail(),
             Some(&ErrorDetail::PoseRefused { index: 0 })
         );
+    }
+
+    #[tokio::test]
+    async fn a_refused_first_pose_fails_the_episode_with_the_environments_code_and_detail() {
+        let run = run_with(vec![explore()], Some(0), Variant::Full, params(20)).await;
+        let failed = run.outcome.unwrap_err().event(run.result.clone());
+        assert_eq!(failed.stage, "environment");
+        assert_eq!(failed.partial, Some(run.result));
+        let error = failed.error.unwrap();
+        assert_eq!(error.code, Code::InvalidArgument as i32);
+        assert_eq!(
+            (error.reason.as_str(), error.domain.as_str()),
+            ("POSE_REFUSED", ERROR_DOMAIN)
+        );
+        assert_eq!(error.metadata["index"], "0");
+        assert_eq!(error.message, "poses[0]: collides with a wall");
+        // The event's error reads back as the environment sent it.
+        assert_eq!(ServiceError::from(error).refused_pose(), Some(0));
+    }
+
+    #[tokio::test]
+    async fn a_lost_memory_session_fails_the_episode_with_session_not_found() {
+        let (mut services, log) = fakes::services(fakes::house(), vec![explore()], None);
+        services.memory = Arc::new(fakes::FakeMemory {
+            log: Arc::clone(&log),
+            lost_session: true,
+        });
+        let run = run_on(services, log, Variant::Full, params(20), Default::default()).await;
+        let error = run.outcome.unwrap_err();
+        assert_eq!(error.stage, Stage::Memory);
+        let failed = error.event(run.result.clone());
+        assert_eq!(failed.stage, "memory");
+        let error = failed.error.unwrap();
+        assert_eq!(error.code, Code::NotFound as i32);
+        assert_eq!(error.reason, "SESSION_NOT_FOUND");
+        assert_eq!(error.metadata["session_id"], "ep-fake");
+        // Nothing was planned on; the sessions are still freed.
+        assert_eq!(run.result.planning_steps, 0);
+        assert_eq!(run.log.lock().unwrap().freed.len(), 3);
     }
 
     /// What the first plan of `variant` was sent: graph shown, prompt form, images, and the
