@@ -233,6 +233,27 @@ def test_the_orchestrator_walks_up_to_a_pose_python_refuses(stack, recording):
     assert sum(w.frames for w in walks) == replay.served_execute
 
 
+class RefusesEveryWalk(CountingReplay):
+    """Refuses the first pose of every walk: nothing can be walked."""
+
+    def execute(self, poses):
+        raise PoseRefused(0, "the robot's bumper is pressed")
+
+
+def test_a_refused_first_pose_fails_the_episode_with_the_typed_refusal(stack, recording):
+    with serve(RefusesEveryWalk(recording), "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
+        with pytest.raises(EpisodeError) as raised:
+            client.ask(QUESTION, choices=CHOICES, scene_id="recording", environment=server.address, max_steps=3)
+    assert_episode_grammar(list(raised.value.events), last=Failed)
+    failed = raised.value.failed
+    # The environment's code and detail as values: nothing here reads the message.
+    assert (failed.stage, failed.code, failed.reason) == ("environment", grpc.StatusCode.INVALID_ARGUMENT, "POSE_REFUSED")
+    assert failed.metadata == {"index": "0"}
+    assert (raised.value.stage, raised.value.code, raised.value.reason) == (failed.stage, failed.code, failed.reason)
+    assert raised.value.metadata == {"index": "0"}
+    assert failed.partial.planning_steps >= 1
+
+
 def make_certificates(out: pathlib.Path) -> dict[str, pathlib.Path]:
     """A CA, a server certificate for 127.0.0.1/localhost and a client certificate (openssl)."""
 

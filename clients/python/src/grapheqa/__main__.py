@@ -184,9 +184,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                         flush=True,
                     )
                 elif isinstance(event, Failed):
-                    raise EpisodeError(
-                        f"the episode failed in {event.stage}: {event.message}", [], event
-                    )
+                    raise EpisodeError.of(event, [])
                 elif isinstance(event, Finished):
                     result = event.result
         except EpisodeError as e:

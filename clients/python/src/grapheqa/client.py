@@ -1,14 +1,16 @@
 """The orchestrator from Python: `Client.ask` runs one episode, `Client.episodes` streams it.
 
 Events are typed dataclasses made from `RunEpisodeResponse`; every event carries the episode id
-and the server's timestamp. A stream ends with exactly one `Finished` or `Failed`.
+and the server's timestamp. A stream ends with exactly one `Finished` or `Failed`. A `Failed`
+carries the failed stage's gRPC code and typed detail (`reason`, `metadata`) as values, so a
+caller tells a refused pose from a lost session without reading the message.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from typing import Union
 
 import grpc
@@ -111,14 +113,48 @@ class Finished:
     result: EpisodeResult
 
 
+#: The `ErrorInfo.domain` of the details grapheqa services send.
+ERROR_DOMAIN = "grapheqa.v1"
+
+_STATUS_CODES = {code.value[0]: code for code in grpc.StatusCode}
+
+
 @dataclasses.dataclass(frozen=True)
 class Failed:
     episode_id: str
     timestamp_ns: int
-    #: "environment", "mapping", "memory", "planner" or "path".
+    #: "environment", "perception", "mapping", "memory", "planner", "path" or "record".
     stage: str
+    #: For people: the code and the failed service's message. Programs read `code`/`reason`.
     message: str
     partial: EpisodeResult
+    #: The gRPC code the failed stage's service returned (`grpc.StatusCode.INVALID_ARGUMENT`,
+    #: `NOT_FOUND`, `UNAVAILABLE`, `DEADLINE_EXCEEDED`...); None from an orchestrator that
+    #: predates `EpisodeFailed.error`.
+    code: grpc.StatusCode | None = None
+    #: Its typed detail, the `google.rpc.ErrorInfo` reason: "POSE_REFUSED", "SESSION_NOT_FOUND",
+    #: "INVALID_FIELD", "NODE_NOT_FOUND" or "TOO_MANY_SESSIONS"; "" when the error has none.
+    reason: str = ""
+    #: The detail's fields, values as text: {"index": "0"} for a refused pose,
+    #: {"session_id": ...} for a missing session, {"field": ...} for an invalid field.
+    metadata: Mapping[str, str] = dataclasses.field(default_factory=dict)
+
+    @classmethod
+    def from_proto(
+        cls, m: orchestrator_pb2.EpisodeFailed, episode_id: str, timestamp_ns: int
+    ) -> Failed:
+        e = m.error
+        ours = m.HasField("error") and e.domain == ERROR_DOMAIN
+        return cls(
+            episode_id=episode_id,
+            timestamp_ns=timestamp_ns,
+            stage=m.stage,
+            message=m.message,
+            partial=EpisodeResult.from_proto(m.partial),
+            code=_STATUS_CODES.get(e.code) if m.HasField("error") else None,
+            reason=e.reason if ours else "",
+            metadata=dict(e.metadata) if ours else {},
+        )
 
 
 Event = Union[StepStarted, MapUpdated, PlannerDecided, TrajectoryExecuted, Finished, Failed]
@@ -172,13 +208,7 @@ def event_from_proto(m: orchestrator_pb2.RunEpisodeResponse) -> Event:
     if kind == "finished":
         return Finished(result=EpisodeResult.from_proto(m.finished.result), **common)
     if kind == "failed":
-        f = m.failed
-        return Failed(
-            stage=f.stage,
-            message=f.message,
-            partial=EpisodeResult.from_proto(f.partial),
-            **common,
-        )
+        return Failed.from_proto(m.failed, **common)
     raise ValueError(f"RunEpisodeResponse.event: unknown or unset ({kind!r})")
 
 
@@ -199,12 +229,37 @@ class Result:
 
 
 class EpisodeError(RuntimeError):
-    """The episode failed (a `Failed` event) or the stream ended without an outcome."""
+    """The episode failed (a `Failed` event) or the stream ended without an outcome.
+
+    For a failed episode `failed` is its event and `stage`, `code`, `reason` and `metadata` are
+    the event's (see `Failed`); without one they are "", None, "" and {}.
+    """
 
     def __init__(self, message: str, events: Sequence[Event], failed: Failed | None = None):
         super().__init__(message)
         self.events = tuple(events)
         self.failed = failed
+
+    @classmethod
+    def of(cls, failed: Failed, events: Sequence[Event]) -> EpisodeError:
+        """The error for a `Failed` event."""
+        return cls(f"the episode failed in {failed.stage}: {failed.message}", events, failed)
+
+    @property
+    def stage(self) -> str:
+        return self.failed.stage if self.failed else ""
+
+    @property
+    def code(self) -> grpc.StatusCode | None:
+        return self.failed.code if self.failed else None
+
+    @property
+    def reason(self) -> str:
+        return self.failed.reason if self.failed else ""
+
+    @property
+    def metadata(self) -> Mapping[str, str]:
+        return self.failed.metadata if self.failed else {}
 
 
 class Client:
@@ -320,9 +375,7 @@ class Client:
         ):
             events.append(event)
             if isinstance(event, Failed):
-                raise EpisodeError(
-                    f"the episode failed in {event.stage}: {event.message}", events, event
-                )
+                raise EpisodeError.of(event, events)
             if isinstance(event, Finished):
                 r = event.result
                 return Result(

@@ -156,14 +156,37 @@ class EpisodeFinished(_message.Message):
     def __init__(self, result: _Optional[_Union[EpisodeResult, _Mapping]] = ...) -> None: ...
 
 class EpisodeFailed(_message.Message):
-    __slots__ = ("stage", "message", "partial")
+    __slots__ = ("stage", "message", "partial", "error")
     STAGE_FIELD_NUMBER: _ClassVar[int]
     MESSAGE_FIELD_NUMBER: _ClassVar[int]
     PARTIAL_FIELD_NUMBER: _ClassVar[int]
+    ERROR_FIELD_NUMBER: _ClassVar[int]
     stage: str
     message: str
     partial: EpisodeResult
-    def __init__(self, stage: _Optional[str] = ..., message: _Optional[str] = ..., partial: _Optional[_Union[EpisodeResult, _Mapping]] = ...) -> None: ...
+    error: ErrorStatus
+    def __init__(self, stage: _Optional[str] = ..., message: _Optional[str] = ..., partial: _Optional[_Union[EpisodeResult, _Mapping]] = ..., error: _Optional[_Union[ErrorStatus, _Mapping]] = ...) -> None: ...
+
+class ErrorStatus(_message.Message):
+    __slots__ = ("code", "message", "reason", "domain", "metadata")
+    class MetadataEntry(_message.Message):
+        __slots__ = ("key", "value")
+        KEY_FIELD_NUMBER: _ClassVar[int]
+        VALUE_FIELD_NUMBER: _ClassVar[int]
+        key: str
+        value: str
+        def __init__(self, key: _Optional[str] = ..., value: _Optional[str] = ...) -> None: ...
+    CODE_FIELD_NUMBER: _ClassVar[int]
+    MESSAGE_FIELD_NUMBER: _ClassVar[int]
+    REASON_FIELD_NUMBER: _ClassVar[int]
+    DOMAIN_FIELD_NUMBER: _ClassVar[int]
+    METADATA_FIELD_NUMBER: _ClassVar[int]
+    code: int
+    message: str
+    reason: str
+    domain: str
+    metadata: _containers.ScalarMap[str, str]
+    def __init__(self, code: _Optional[int] = ..., message: _Optional[str] = ..., reason: _Optional[str] = ..., domain: _Optional[str] = ..., metadata: _Optional[_Mapping[str, str]] = ...) -> None: ...
 
 class RunEpisodeResponse(_message.Message):
     __slots__ = ("episode_id", "timestamp_ns", "step_started", "map_updated", "planner_decided", "trajectory_executed", "finished", "failed")
