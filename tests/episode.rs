@@ -16,7 +16,7 @@
 
 use std::path::Path;
 
-use grapheqa_cli::stack::StackConfig;
+use grapheqa_stack::StackConfig;
 use grapheqa_orchestrator::FrameRecordConfig;
 use grapheqa_planner::PlannerConfig;
 use grapheqa_proto::v1::{

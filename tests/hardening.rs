@@ -12,7 +12,7 @@
 
 use std::time::Duration;
 
-use grapheqa_cli::stack::StackConfig;
+use grapheqa_stack::StackConfig;
 use grapheqa_mapping::{MappingConfig, MappingGrpc};
 use grapheqa_memory::{MemoryConfig, MemoryGrpc};
 use grapheqa_proto::v1::{

@@ -10,7 +10,7 @@
 
 use std::sync::Arc;
 
-use grapheqa_cli::stack::StackConfig;
+use grapheqa_stack::StackConfig;
 use grapheqa_orchestrator::{Orchestrator, Services};
 use grapheqa_proto::v1::{
     EnvironmentTarget, EpisodeResult, LoopOverrides, RunEpisodeRequest, SceneSpec,

@@ -2,6 +2,7 @@
 //! (the list in README.md), one binary.
 
 mod episode;
+mod eval;
 mod foundation;
 mod fuzz;
 mod hardening;

@@ -13,7 +13,7 @@
 
 use std::{collections::BTreeMap, path::Path};
 
-use grapheqa_cli::{services, stack::StackConfig};
+use grapheqa_stack::{StackConfig, wiring};
 use grapheqa_perception::PerceptionConfig;
 use grapheqa_proto::v1::{
     EpisodeResult, LoopOverrides, RunEpisodeRequest, run_episode_response::Event,
@@ -96,7 +96,7 @@ fn object_names(value: &serde_json::Value) -> Vec<String> {
 async fn frames_without_segmentation_are_segmented_by_perception_before_mapping() {
     let records = tempfile::tempdir().unwrap();
     let perception =
-        TestServer::start(services::perception(&fixture()).expect("the fixture model")).await;
+        TestServer::start(wiring::perception(&fixture()).expect("the fixture model")).await;
 
     let (result, objects, graph) = episode(&records.path().join("routed"), Some(perception.url()))
         .await

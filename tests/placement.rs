@@ -23,7 +23,7 @@ use std::{
     time::Duration,
 };
 
-use grapheqa_cli::{services, stack::StackConfig};
+use grapheqa_stack::{StackConfig, wiring};
 use grapheqa_orchestrator::ServiceUrls;
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
@@ -135,7 +135,7 @@ async fn episodes_spread_over_replicas_and_a_dead_replica_fails_only_its_own() {
     config.orchestrator.episode.look_around_frames = 4;
     config.orchestrator.record_frames.every_n = 0;
 
-    let sim = TestServer::start(services::sim(&config.sim).unwrap()).await;
+    let sim = TestServer::start(wiring::sim(&config.sim).unwrap()).await;
     let gate = Arc::new(Semaphore::new(0));
     let arrived = Arc::new(AtomicUsize::new(0));
     // The simulator, except that each session's first walk waits for a permit of `gate` (a walk
@@ -162,10 +162,10 @@ async fn episodes_spread_over_replicas_and_a_dead_replica_fails_only_its_own() {
     let mut mapping = Vec::new();
     let mut memory = Vec::new();
     for _ in 0..2 {
-        mapping.push(TestServer::start(services::mapping(&config.mapping).unwrap()).await);
-        memory.push(TestServer::start(services::memory(&config.memory).unwrap()).await);
+        mapping.push(TestServer::start(wiring::mapping(&config.mapping).unwrap()).await);
+        memory.push(TestServer::start(wiring::memory(&config.memory).unwrap()).await);
     }
-    let planner = TestServer::start(services::planner(&config.planner).unwrap()).await;
+    let planner = TestServer::start(wiring::planner(&config.planner).unwrap()).await;
     let list = |servers: &[TestServer]| {
         servers
             .iter()
@@ -181,7 +181,7 @@ async fn episodes_spread_over_replicas_and_a_dead_replica_fails_only_its_own() {
         perception: None,
     };
     let orchestrator =
-        TestServer::start(services::orchestrator(&config.orchestrator).unwrap()).await;
+        TestServer::start(wiring::orchestrator(&config.orchestrator).unwrap()).await;
     let client = OrchestratorServiceClient::new(orchestrator.channel().await)
         .with_message_limits(MAX_MESSAGE_BYTES);
 

@@ -16,7 +16,7 @@ use std::{
     time::Duration,
 };
 
-use grapheqa_cli::stack::StackConfig;
+use grapheqa_stack::StackConfig;
 use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
 use grapheqa_proto::v1::{
     DeleteMapSessionRequest, GetOccupancyRequest, IntegrateRequest, ListEpisodesRequest,

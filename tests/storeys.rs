@@ -13,7 +13,7 @@
     reason = "a failed step fails the test"
 )]
 
-use grapheqa_cli::stack::StackConfig;
+use grapheqa_stack::StackConfig;
 use grapheqa_proto::v1::{LoopOverrides, RunEpisodeRequest, run_episode_response::Event};
 use grapheqa_sim::HouseConfig;
 use grapheqa_tests::{Stack, frames, requests};

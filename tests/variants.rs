@@ -11,7 +11,7 @@
 
 use std::{collections::BTreeSet, path::Path};
 
-use grapheqa_cli::stack::StackConfig;
+use grapheqa_stack::StackConfig;
 use grapheqa_orchestrator::{LoopConfig, OrchestratorConfig};
 use grapheqa_proto::v1::{
     EnvironmentTarget, LoopOverrides, MapCounts, RunEpisodeRequest, RunEpisodeResponse, SceneSpec,

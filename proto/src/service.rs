@@ -1,8 +1,8 @@
-//! One trait per service the orchestrator calls, with domain-typed methods: the `grapheqa.v1`
-//! messages are the data model, errors are [`ServiceError`], and nothing of tonic shows. Each
-//! is implemented by the service's library (in-process), by a thin gRPC client
-//! (`grapheqa_runtime::client`) and by test fakes, so the episode loop runs the same against
-//! any of them. The traits are dyn-compatible: callers hold `Arc<dyn Mapping>` and so on.
+//! One trait per service, with domain-typed methods: the `grapheqa.v1` messages are the data
+//! model, errors are [`ServiceError`], and nothing of tonic shows. Each is implemented by the
+//! service's library (in-process), by a thin gRPC client (`grapheqa_runtime::client`) and by
+//! test fakes, so the episode loop, the benchmarks and the tools run the same against any of
+//! them. The traits are dyn-compatible: callers hold `Arc<dyn Mapping>` and so on.
 
 use std::pin::Pin;
 
@@ -13,12 +13,15 @@ use tokio_stream::Stream;
 use crate::ServiceError;
 use crate::v1::{
     AddFramesRequest, AddFramesResponse, CloseEnvironmentSessionRequest, DeleteMapSessionRequest,
-    DeleteMemorySessionRequest, ExecuteRequest, ExecuteResponse, GetOccupancyRequest,
-    GetOccupancyResponse, GetSceneGraphRequest, GetSceneGraphResponse, IntegrateRequest,
-    IntegrateResponse, LabelRoomsRequest, LabelRoomsResponse, PlanPathRequest, PlanPathResponse,
-    PlanRequest, PlanResponse, RenderTopDownRequest, RenderTopDownResponse, ResetRequest,
-    ResetResponse, SegmentRequest, SegmentResponse, SegmentStreamRequest, SegmentStreamResponse,
-    SetRoomLabelsRequest, SetRoomLabelsResponse, TopKRequest, TopKResponse,
+    DeleteMemorySessionRequest, ExecuteRequest, ExecuteResponse, GetEpisodeRequest,
+    GetEpisodeResponse, GetOccupancyRequest, GetOccupancyResponse, GetSceneGraphRequest,
+    GetSceneGraphResponse, IntegrateRequest, IntegrateResponse, JudgeAnswerRequest,
+    JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse, ListEpisodesRequest,
+    ListEpisodesResponse, PlanPathRequest, PlanPathResponse, PlanRequest, PlanResponse,
+    RenderTopDownRequest, RenderTopDownResponse, ResetRequest,
+    ResetResponse, RunEpisodeRequest, RunEpisodeResponse, SegmentRequest, SegmentResponse,
+    SegmentStreamRequest, SegmentStreamResponse, SetRoomLabelsRequest, SetRoomLabelsResponse,
+    TopKRequest, TopKResponse,
 };
 
 /// Messages a caller streams to a service.
@@ -64,6 +67,9 @@ pub trait Mapping: Send + Sync {
         &self,
         request: DeleteMapSessionRequest,
     ) -> Result<(), ServiceError>;
+
+    /// The ids of the caller's open sessions.
+    async fn list_map_sessions(&self) -> Result<Vec<String>, ServiceError>;
 }
 
 /// The memory service: keeps each session's task-relevant frames.
@@ -81,9 +87,13 @@ pub trait Memory: Send + Sync {
         &self,
         request: DeleteMemorySessionRequest,
     ) -> Result<(), ServiceError>;
+
+    /// The ids of the caller's open sessions.
+    async fn list_memory_sessions(&self) -> Result<Vec<String>, ServiceError>;
 }
 
-/// The planner service: one decision per planning step, and room labels.
+/// The planner service: one decision per planning step, room labels, and grading of
+/// open-vocabulary answers for the benchmarks.
 #[async_trait]
 pub trait Planner: Send + Sync {
     async fn plan(&self, request: PlanRequest) -> Result<PlanResponse, ServiceError>;
@@ -92,6 +102,34 @@ pub trait Planner: Send + Sync {
         &self,
         request: LabelRoomsRequest,
     ) -> Result<LabelRoomsResponse, ServiceError>;
+
+    /// OpenEQA's LLM-Match mark (1–5) of a candidate answer against the reference answers.
+    async fn judge_answer(
+        &self,
+        request: JudgeAnswerRequest,
+    ) -> Result<JudgeAnswerResponse, ServiceError>;
+}
+
+/// The orchestrator: runs episodes and keeps their records. Implemented in-process by
+/// `grapheqa_orchestrator::Orchestrator` and over gRPC by `grapheqa_runtime::client`, so a
+/// benchmark runs the same against either.
+#[async_trait]
+pub trait Orchestrator: Send + Sync {
+    /// Starts an episode and streams its events; the last is `finished` or `failed`.
+    async fn run_episode(
+        &self,
+        request: RunEpisodeRequest,
+    ) -> Result<ServiceStream<RunEpisodeResponse>, ServiceError>;
+
+    async fn get_episode(
+        &self,
+        request: GetEpisodeRequest,
+    ) -> Result<GetEpisodeResponse, ServiceError>;
+
+    async fn list_episodes(
+        &self,
+        request: ListEpisodesRequest,
+    ) -> Result<ListEpisodesResponse, ServiceError>;
 }
 
 /// An environment the agent explores: the simulator, a Habitat bridge, a robot.

@@ -1,10 +1,10 @@
 //! Every service on its own loopback port, each built by the same code as `grapheqa serve`
-//! (`grapheqa_cli::services`), so a test can stop one of them or point the orchestrator at
+//! (`grapheqa_stack::wiring`), so a test can stop one of them or point the orchestrator at
 //! another environment.
 
 use std::time::Duration;
 
-use grapheqa_cli::{services, stack::StackConfig};
+use grapheqa_stack::{StackConfig, wiring};
 use grapheqa_orchestrator::ServiceUrls;
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
@@ -35,10 +35,10 @@ impl Stack {
     /// when given.
     #[allow(clippy::expect_used, reason = "a test without its stack cannot go on")]
     pub async fn start(mut config: StackConfig, environment: Option<String>) -> Self {
-        let sim = TestServer::start(services::sim(&config.sim).expect("sim")).await;
-        let mapping = TestServer::start(services::mapping(&config.mapping).expect("mapping")).await;
-        let memory = TestServer::start(services::memory(&config.memory).expect("memory")).await;
-        let planner = TestServer::start(services::planner(&config.planner).expect("planner")).await;
+        let sim = TestServer::start(wiring::sim(&config.sim).expect("sim")).await;
+        let mapping = TestServer::start(wiring::mapping(&config.mapping).expect("mapping")).await;
+        let memory = TestServer::start(wiring::memory(&config.memory).expect("memory")).await;
+        let planner = TestServer::start(wiring::planner(&config.planner).expect("planner")).await;
         config.orchestrator.services = ServiceUrls {
             environment: environment.unwrap_or_else(|| sim.url()),
             mapping: mapping.url(),
@@ -48,7 +48,7 @@ impl Stack {
             perception: config.orchestrator.services.perception.clone(),
         };
         let orchestrator =
-            TestServer::start(services::orchestrator(&config.orchestrator).expect("orchestrator"))
+            TestServer::start(wiring::orchestrator(&config.orchestrator).expect("orchestrator"))
                 .await;
         Self {
             sim,

@@ -5,22 +5,22 @@ use std::{io::Write as _, path::PathBuf, process::ExitCode, time::Duration};
 
 use anyhow::Context as _;
 use clap::Args;
-use grapheqa_cli::{
-    client::ClientArgs,
-    services,
-    stack::{LocalStack, StackConfig},
-};
 use grapheqa_proto::{
-    MAX_MESSAGE_BYTES, MessageLimits,
+    service::{Orchestrator as _, ServiceStream},
     v1::{
         EnvironmentTarget, EpisodeResult, LoopOverrides, PlannerDecided, RunEpisodeRequest,
-        RunEpisodeResponse, SceneSpec, orchestrator_service_client::OrchestratorServiceClient,
-        planner_step, run_episode_response::Event, scene_spec,
+        RunEpisodeResponse, SceneSpec, planner_step, run_episode_response::Event, scene_spec,
     },
 };
-use grapheqa_runtime::security::{ClientSecurity, authorize};
+use grapheqa_runtime::{
+    client::{Connection, OrchestratorClient},
+    security::ClientSecurity,
+};
+use grapheqa_stack::{LoopbackStack, StackConfig, wiring};
 use indicatif::{ProgressBar, ProgressStyle};
+use tokio_stream::StreamExt as _;
 
+use crate::client::ClientArgs;
 use crate::house::StoreyArgs;
 use crate::variant::{self, VariantArg};
 
@@ -91,30 +91,23 @@ pub(crate) async fn ask(args: &AskArgs) -> anyhow::Result<EpisodeResult> {
         None => {
             let mut config = StackConfig::load(args.config.as_deref())?;
             if args.perception {
-                config.perception = Some(services::load(args.config.as_deref())?);
+                config.perception = Some(wiring::load(args.config.as_deref())?);
             }
             args.house.apply(&mut config.sim.house)?;
             if let Some(dir) = &args.record_dir {
                 config.orchestrator.record_dir = dir.clone();
             }
             let records = config.orchestrator.record_dir.clone();
-            let started = LocalStack::start(config).await?;
+            let started = LoopbackStack::start(config).await?;
             let url = started.orchestrator_url.clone();
             (Some(started), url, Some(records))
         }
     };
-    let security = ClientSecurity::from(&args.client);
-    let bearer = security.bearer()?;
-    let channel = security
-        .endpoint(&url)?
-        .connect_timeout(Duration::from_secs(10))
-        .connect()
+    let connection = Connection::connect(&url, &ClientSecurity::from(&args.client))
         .await
         .with_context(|| format!("connecting to the orchestrator at {url}"))?;
-    let mut client = OrchestratorServiceClient::new(channel).with_message_limits(MAX_MESSAGE_BYTES);
-    let mut request = tonic::Request::new(episode_request(args));
-    authorize(&mut request, bearer.as_ref());
-    let events = client.run_episode(request).await?.into_inner();
+    let orchestrator = OrchestratorClient::new(&connection, Duration::from_secs(30));
+    let events = orchestrator.run_episode(episode_request(args)).await?;
     let (episode_id, outcome) = watch(events, args.max_steps.unwrap_or(20)).await?;
     if let Some(stack) = stack {
         stack.stop().await?;
@@ -152,7 +145,7 @@ fn episode_request(args: &AskArgs) -> RunEpisodeRequest {
 /// Shows the episode's events as they arrive, on a progress line of `max_steps` steps; returns
 /// the episode id and how it ended (`None` when the stream ended without an outcome).
 async fn watch(
-    mut events: tonic::Streaming<RunEpisodeResponse>,
+    mut events: ServiceStream<RunEpisodeResponse>,
     max_steps: u32,
 ) -> anyhow::Result<(String, Option<anyhow::Result<EpisodeResult>>)> {
     let progress = ProgressBar::new(u64::from(max_steps));
@@ -163,7 +156,8 @@ async fn watch(
     progress.enable_steady_tick(Duration::from_millis(120));
     let mut episode_id = String::new();
     let mut outcome = None;
-    while let Some(event) = events.message().await? {
+    while let Some(event) = events.next().await {
+        let event = event?;
         episode_id = event.episode_id;
         match event.event {
             Some(Event::StepStarted(started)) => {

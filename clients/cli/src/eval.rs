@@ -1,30 +1,32 @@
 //! `grapheqa eval`: run a benchmark (resumable, shardable), merge shards, report the tables.
 
 use std::{
-    collections::HashSet,
     io::Write as _,
     path::{Path, PathBuf},
     process::ExitCode,
+    sync::Arc,
     time::Duration,
 };
 
 use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
-use grapheqa_cli::benchmark::judge::{self, JudgeTarget, LocalJudge};
-use grapheqa_cli::{
-    benchmark::{
-        charts, datasets,
-        fingerprint::{self, RunFingerprint},
-        predictions, report, results, runner,
-        shard::Shard,
-    },
-    client::ClientArgs,
-    stack::{LocalStack, StackConfig},
+use grapheqa_eval::{
+    datasets,
+    fingerprint::{self, RunFingerprint},
+    judge::{self, Judge},
+    predictions, report, results, runner,
+    shard::Shard,
 };
 use grapheqa_planner::BackendKind;
-use grapheqa_runtime::security::ClientSecurity;
+use grapheqa_proto::service::Orchestrator;
+use grapheqa_runtime::{
+    client::{Connection, OrchestratorClient, PlannerClient},
+    security::ClientSecurity,
+};
+use grapheqa_stack::{InProcess, StackConfig};
 use indicatif::{ProgressBar, ProgressStyle};
 
+use crate::client::ClientArgs;
 use crate::house::StoreyArgs;
 use crate::variant::VariantArg;
 
@@ -99,7 +101,7 @@ struct RunArgs {
     /// Run only slice i of n (deterministic), writing episodes.shard-i-of-n.jsonl.
     #[arg(long)]
     shard: Option<Shard>,
-    /// A deployed orchestrator; default: every service in this process on loopback ports.
+    /// A deployed orchestrator; default: every service's library in this process.
     #[arg(long)]
     orchestrator: Option<String>,
     /// Also write one Rerun recording per episode record (OUT/episodes/<id>) into this
@@ -112,7 +114,7 @@ struct RunArgs {
     #[arg(long)]
     environment: Option<String>,
     /// Planner that grades open-vocabulary answers (JudgeAnswer, OpenEQA's LLM-Match); default:
-    /// the in-process planner, or with --orchestrator one started here (--planner, [planner]).
+    /// the planner in this process (--planner, [planner]).
     #[arg(long)]
     judge: Option<String>,
     /// Planning step budget per episode (T_max); default from the config (20).
@@ -144,46 +146,7 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
             prior,
             summary,
         }) => {
-            let path = dir.join("episodes.jsonl");
-            let (lines, _) = results::read_lines(&path)?;
-            anyhow::ensure!(!lines.is_empty(), "{}: no episodes", path.display());
-            let mut prior_lines: Vec<_> = lines
-                .iter()
-                .filter(|l| l.planner == report::PRIOR_PLANNER)
-                .cloned()
-                .collect();
-            // The chart sets the prior's bars beside the planners', on the same questions.
-            let mut charted = lines.clone();
-            if let Some(prior) = prior {
-                let path = prior.join("episodes.jsonl");
-                let (more, _) = results::read_lines(&path)?;
-                anyhow::ensure!(!more.is_empty(), "--prior {}: no episodes", path.display());
-                let asked: HashSet<&str> = lines.iter().map(|l| l.id.as_str()).collect();
-                charted.extend(
-                    more.iter()
-                        .filter(|p| asked.contains(p.id.as_str()))
-                        .cloned(),
-                );
-                prior_lines.extend(more);
-            }
-            let markdown = report::markdown(&lines, &prior_lines);
-            std::fs::write(dir.join("report.md"), &markdown)?;
-            if let Some(summary) = summary {
-                if let Some(parent) = summary.parent() {
-                    std::fs::create_dir_all(parent)?;
-                }
-                std::fs::write(&summary, &markdown)
-                    .with_context(|| format!("writing {}", summary.display()))?;
-            }
-            std::fs::write(dir.join("report.csv"), report::csv(&lines))?;
-            std::fs::write(
-                dir.join("success_by_category.png"),
-                charts::success_by_category(&charted)?,
-            )?;
-            std::fs::write(
-                dir.join("steps_histogram.png"),
-                charts::steps_histogram(&lines)?,
-            )?;
+            let markdown = report::write_files(&dir, prior.as_deref(), summary.as_deref())?;
             std::io::stdout().lock().write_all(markdown.as_bytes())?;
             Ok(ExitCode::SUCCESS)
         }
@@ -191,29 +154,22 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     }
 }
 
-/// For an `open-eqa:` dataset, writes OpenEQA's predictions file (and the rows it answers)
-/// next to `results`, for OpenEQA's own `evaluate-predictions.py`.
+/// For an `open-eqa:` dataset, writes OpenEQA's predictions file next to `results` and says
+/// how to score it.
 fn write_open_eqa_predictions(
     dir: &Path,
     dataset: &str,
     choices: Option<&Path>,
     results: &Path,
 ) -> anyhow::Result<()> {
-    let Some(file) = dataset.strip_prefix("open-eqa:") else {
-        return Ok(());
-    };
-    let mut specs = datasets::open_eqa(Path::new(file))?;
-    if let Some(choices) = choices {
-        specs = datasets::with_choices(specs, choices)?;
+    if let Some(n) = predictions::write_for_dataset(dir, dataset, choices, results)? {
+        eprintln!(
+            "{n} OpenEQA predictions in {} (score: python evaluate-predictions.py {} --dataset {})",
+            dir.join(predictions::FILE).display(),
+            dir.join(predictions::FILE).display(),
+            dir.join(predictions::QUESTIONS_FILE).display(),
+        );
     }
-    let (lines, _) = results::read_lines(results)?;
-    let n = predictions::write(dir, Path::new(file), &specs, &lines)?;
-    eprintln!(
-        "{n} OpenEQA predictions in {} (score: python evaluate-predictions.py {} --dataset {})",
-        dir.join(predictions::FILE).display(),
-        dir.join(predictions::FILE).display(),
-        dir.join(predictions::QUESTIONS_FILE).display(),
-    );
     Ok(())
 }
 
@@ -277,39 +233,39 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
     let mut results_file =
         results::ResultsFile::open(&file).with_context(|| format!("opening {}", file.display()))?;
 
-    let mut stack = None;
-    let url = match &args.orchestrator {
-        Some(url) => url.clone(),
+    let security = ClientSecurity::from(&args.client);
+    let (orchestrator, local_planner): (Arc<dyn Orchestrator>, _) = match &args.orchestrator {
+        Some(url) => {
+            let connection = Connection::connect(url, &security)
+                .await
+                .with_context(|| format!("connecting to the orchestrator at {url}"))?;
+            let deadline = Duration::from_secs_f64(config.orchestrator.deadlines.rpc_s);
+            (
+                Arc::new(OrchestratorClient::new(&connection, deadline)),
+                None,
+            )
+        }
         None => {
             let mut config = config.clone();
             config.orchestrator.record_dir = args.out.join("episodes");
             config.orchestrator.max_running_episodes = args.workers.max(1);
-            let started = LocalStack::start(config).await?;
-            let url = started.orchestrator_url.clone();
-            stack = Some(started);
-            url
+            let stack = InProcess::build(&config)?;
+            (stack.orchestrator, Some(stack.planner))
         }
     };
-    let mut local_judge = None;
-    let judge = match (args.judge.clone(), &stack) {
-        (Some(url), _) => Some(JudgeTarget {
-            url,
-            security: ClientSecurity::from(&args.client),
-        }),
-        (None, Some(stack)) => Some(JudgeTarget {
-            url: stack.urls.planner.clone(),
-            security: ClientSecurity::default(),
-        }),
-        (None, None) if specs.iter().any(judge::is_open_vocabulary) => {
-            let started = LocalJudge::start(&config.planner).await?;
-            let url = started.url.clone();
-            local_judge = Some(started);
-            Some(JudgeTarget {
-                url,
-                security: ClientSecurity::default(),
-            })
+    let judge = match (&args.judge, local_planner) {
+        _ if !specs.iter().any(judge::is_open_vocabulary) => None,
+        (Some(url), _) => {
+            let connection = Connection::connect(url, &security)
+                .await
+                .with_context(|| format!("connecting to the judge (a planner) at {url}"))?;
+            let deadline = Duration::from_secs_f64(config.orchestrator.deadlines.planner_s);
+            Some(Judge::new(Arc::new(PlannerClient::new(&connection, deadline))))
         }
-        (None, None) => None,
+        (None, Some(planner)) => Some(Judge::new(planner)),
+        (None, None) => Some(Judge::new(grapheqa_stack::in_process::planner(
+            &config.planner,
+        )?)),
     };
     let progress = ProgressBar::new(0);
     progress.set_style(
@@ -318,24 +274,23 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
     );
     progress.enable_steady_tick(Duration::from_millis(200));
     let options = runner::RunOptions {
-        orchestrator_url: url,
-        security: ClientSecurity::from(&args.client),
         workers: args.workers,
         planner: label,
         shard: args.shard,
         max_steps: args.max_steps,
         variant: Some(args.variant.proto()),
-        judge,
         environment: args.environment.clone(),
     };
-    let outcome = runner::run(specs, &mut results_file, options, &progress).await;
+    let outcome = runner::run(
+        specs,
+        &mut results_file,
+        orchestrator,
+        judge,
+        options,
+        &progress,
+    )
+    .await;
     progress.finish_and_clear();
-    if let Some(stack) = stack {
-        stack.stop().await?;
-    }
-    if let Some(local_judge) = local_judge {
-        local_judge.stop().await?;
-    }
     let stats = outcome?;
     if let Some(dir) = &args.rerun {
         let n = crate::rerun::record_all(&args.out.join("episodes"), dir)?;

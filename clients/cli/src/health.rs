@@ -4,11 +4,12 @@ use std::{process::ExitCode, time::Duration};
 
 use anyhow::Context as _;
 use clap::Args;
-use grapheqa_cli::client::ClientArgs;
-use grapheqa_runtime::security::ClientSecurity;
-use tonic_health::pb::{
-    HealthCheckRequest, health_check_response::ServingStatus, health_client::HealthClient,
+use grapheqa_runtime::{
+    client::{HealthError, ServingStatus, check_health},
+    security::ClientSecurity,
 };
+
+use crate::client::ClientArgs;
 
 /// Ask a server's grpc.health.v1.Health whether it is serving. Exits 0 when it is, 1 otherwise.
 #[derive(Debug, Args)]
@@ -29,40 +30,24 @@ pub(crate) struct HealthArgs {
 
 pub(crate) async fn run(args: HealthArgs) -> anyhow::Result<ExitCode> {
     let timeout = Duration::try_from_secs_f64(args.timeout_s).context("--timeout-s")?;
-    let endpoint = ClientSecurity::from(&args.client)
-        .endpoint(&args.url)?
-        .connect_timeout(timeout)
-        .timeout(timeout);
     let target = if args.service.is_empty() {
         args.url.clone()
     } else {
         format!("{} at {}", args.service, args.url)
     };
-    let channel = match endpoint.connect().await {
-        Ok(channel) => channel,
-        Err(error) => {
-            eprintln!("{target}: not reachable: {error}");
-            return Ok(ExitCode::FAILURE);
-        }
-    };
-    let request = HealthCheckRequest {
-        service: args.service.clone(),
-    };
-    match HealthClient::new(channel).check(request).await {
-        Ok(response) if response.get_ref().status() == ServingStatus::Serving => {
+    let security = ClientSecurity::from(&args.client);
+    match check_health(&args.url, &security, &args.service, timeout).await {
+        Ok(ServingStatus::Serving) => {
             eprintln!("{target}: SERVING");
             Ok(ExitCode::SUCCESS)
         }
-        Ok(response) => {
-            eprintln!("{target}: {}", response.get_ref().status().as_str_name());
+        Ok(status) => {
+            eprintln!("{target}: {}", status.as_str_name());
             Ok(ExitCode::FAILURE)
         }
-        Err(status) => {
-            eprintln!(
-                "{target}: health check failed: {:?}: {}",
-                status.code(),
-                status.message()
-            );
+        Err(HealthError::Security(error)) => Err(error.into()),
+        Err(error) => {
+            eprintln!("{target}: {error}");
             Ok(ExitCode::FAILURE)
         }
     }

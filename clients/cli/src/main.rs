@@ -1,6 +1,8 @@
 //! `grapheqa`: one binary for every GraphEQA-rs service and tool.
 
 mod ask;
+mod bench;
+mod client;
 mod demo;
 mod eval;
 mod health;
@@ -10,7 +12,6 @@ mod rerun;
 mod serve;
 mod sim;
 mod variant;
-mod wire;
 
 use std::process::ExitCode;
 
@@ -30,13 +31,15 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     Ask(ask::AskArgs),
+    /// Developer benchmarks: the renderer, frames on the wire.
+    Bench(bench::BenchArgs),
     Demo(demo::DemoArgs),
     Eval(eval::EvalArgs),
     Serve(serve::ServeArgs),
     Health(health::HealthArgs),
     /// Mapping tools: build a map of a simulator house through the mapping service.
     Map(map::MapArgs),
-    /// Simulator tools: floor plans, frames, question sets, the renderer benchmark.
+    /// Simulator tools: floor plans, frames, camera recordings, question sets.
     Sim(sim::SimArgs),
 }
 
@@ -45,6 +48,7 @@ async fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Ask(args) => ask::run(args).await,
+        Command::Bench(args) => bench::run(args).await,
         Command::Demo(args) => demo::run(args).await,
         // The eval future holds every worker's in-process services: on the heap, not the stack.
         Command::Eval(args) => Box::pin(eval::run(args)).await,

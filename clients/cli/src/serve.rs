@@ -2,9 +2,12 @@
 
 use std::{net::SocketAddr, path::PathBuf, process::ExitCode};
 
-use clap::{Args, ValueEnum};
-use grapheqa_cli::services::{Service, load_service};
+use clap::{
+    Args, ValueEnum,
+    builder::{PossibleValue, PossibleValuesParser, TypedValueParser as _},
+};
 use grapheqa_runtime::LogFormat;
+use grapheqa_stack::{Service, wiring::load_service};
 
 /// Serve one service with gRPC health and reflection until Ctrl-C or SIGTERM.
 ///
@@ -12,6 +15,7 @@ use grapheqa_runtime::LogFormat;
 #[derive(Debug, Args)]
 pub(crate) struct ServeArgs {
     /// The service to serve.
+    #[arg(value_parser = service_parser())]
     service: Service,
     /// Listen address; overrides `[<service>.server] addr` of the config file.
     #[arg(long)]
@@ -23,6 +27,14 @@ pub(crate) struct ServeArgs {
     /// Log line format on stderr.
     #[arg(long, value_enum, default_value_t = LogFormatArg::Text)]
     log_format: LogFormatArg,
+}
+
+/// The services by name, each with its description in `--help`.
+fn service_parser() -> impl clap::builder::TypedValueParser<Value = Service> {
+    PossibleValuesParser::new(
+        Service::ALL.map(|service| PossibleValue::new(service.name()).help(service.description())),
+    )
+    .try_map(|name| name.parse::<Service>())
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]

@@ -1,5 +1,5 @@
-//! `grapheqa sim`: simulator tools (floor plans, single frames, question sets, the renderer
-//! benchmark). All logic lives in `grapheqa-sim`; this module parses arguments and writes files.
+//! `grapheqa sim`: simulator tools (floor plans, single frames, camera recordings, question
+//! sets). All logic lives in `grapheqa-sim`; this module parses arguments and writes files.
 
 use std::ops::RangeInclusive;
 use std::path::{Path, PathBuf};
@@ -10,8 +10,7 @@ use clap::{Args, Subcommand};
 
 use crate::house::StoreyArgs;
 use grapheqa_sim::{
-    BasePose, CameraConfig, Census, House, HouseConfig, QuestionConfig, Renderer, bench_renderer,
-    frame_files, generate_questions, topdown_png, write_questions, write_start_poses,
+    BasePose, CameraConfig, Census, House, HouseConfig, QuestionConfig, Renderer, frame_files, generate_questions, topdown_png, write_questions, write_start_poses,
 };
 
 #[derive(Debug, Args)]
@@ -118,19 +117,6 @@ enum SimCommand {
         #[command(flatten)]
         storeys: StoreyArgs,
     },
-    /// Frames per second of 640x480 RGB-D-semantic rendering along a coverage route.
-    Bench {
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        #[arg(long, default_value_t = 10)]
-        rooms: usize,
-        #[arg(long, default_value_t = 100)]
-        frames: usize,
-        #[arg(long, default_value_t = 640)]
-        width: u32,
-        #[arg(long, default_value_t = 480)]
-        height: u32,
-    },
 }
 
 fn parse_pose(text: &str) -> anyhow::Result<BasePose> {
@@ -147,7 +133,7 @@ fn parse_pose(text: &str) -> anyhow::Result<BasePose> {
 
 /// `--seeds A..B`, both ends included.
 pub(crate) fn parse_seeds(text: &str) -> anyhow::Result<RangeInclusive<u64>> {
-    grapheqa_cli::benchmark::datasets::seed_range(text)
+    grapheqa_eval::datasets::seed_range(text)
         .with_context(|| format!("--seeds {text:?}: expected A..B with A <= B (both included)"))
 }
 
@@ -185,13 +171,6 @@ pub(crate) fn run(args: SimArgs) -> anyhow::Result<ExitCode> {
             save_houses,
             storeys,
         } => questions(&seeds, &out, per_house, save_houses, &storeys)?,
-        SimCommand::Bench {
-            seed,
-            rooms,
-            frames,
-            width,
-            height,
-        } => bench(seed, rooms, frames, width, height)?,
     }
     Ok(ExitCode::SUCCESS)
 }
@@ -404,39 +383,6 @@ fn questions(
         house_config.floors,
         out.display()
     );
-    Ok(())
-}
-
-#[allow(clippy::print_stdout, reason = "a command-line tool reports on stdout")]
-fn bench(seed: u64, rooms: usize, frames: usize, width: u32, height: u32) -> anyhow::Result<()> {
-    let house = House::generate_with(seed, &HouseConfig::with_rooms(rooms));
-    let camera = CameraConfig {
-        width,
-        height,
-        ..CameraConfig::default()
-    };
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let threads: Vec<usize> = if cores > 1 { vec![1, cores] } else { vec![1] };
-    let rows = bench_renderer(&house, &camera, frames, &threads)?;
-    println!(
-        "{}: {} rooms, {} objects; {width}x{height} RGB + depth + instance ids",
-        house.scene_name(),
-        house.rooms.len(),
-        house.objects.len()
-    );
-    println!("| threads | frames | seconds | frames/s | vs 1 thread |");
-    println!("|--------:|-------:|--------:|---------:|------------:|");
-    let base = rows.first().map_or(1.0, |r| r.frames_per_s);
-    for r in &rows {
-        println!(
-            "| {} | {} | {:.2} | {:.1} | {:.2}x |",
-            r.threads,
-            r.frames,
-            r.seconds,
-            r.frames_per_s,
-            r.frames_per_s / base
-        );
-    }
     Ok(())
 }
 

@@ -9,6 +9,8 @@
 //! * [`stable_hash`]: seeds and fingerprints that are the same on every machine.
 //! * [`WorldExtent`]: the box every accepted coordinate lies in.
 //! * [`python_list`]: the Python list literals HM-EQA's and OpenEQA's files use.
+//!
+//! The `testsuite` feature adds `testsuite`: frames whose content a test controls.
 
 mod camera;
 mod frame;
@@ -17,6 +19,8 @@ mod hash;
 mod ids;
 pub mod python_list;
 mod session;
+#[cfg(feature = "testsuite")]
+pub mod testsuite;
 pub mod vocabulary;
 mod world;
 

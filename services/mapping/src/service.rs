@@ -364,6 +364,10 @@ impl Mapping for LocalMapping {
     ) -> Result<(), ServiceError> {
         Ok(self.store.delete(&self.caller, &request.session_id)?)
     }
+
+    async fn list_map_sessions(&self) -> Result<Vec<String>, ServiceError> {
+        Ok(self.list_sessions())
+    }
 }
 
 #[cfg(test)]

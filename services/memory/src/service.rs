@@ -145,6 +145,10 @@ impl Memory for LocalMemory {
     ) -> Result<(), ServiceError> {
         Ok(self.store.delete(&self.caller, &request.session_id)?)
     }
+
+    async fn list_memory_sessions(&self) -> Result<Vec<String>, ServiceError> {
+        Ok(self.list_sessions())
+    }
 }
 
 #[cfg(test)]

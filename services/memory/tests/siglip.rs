@@ -208,7 +208,7 @@ fn rgb_frame(index: u64, x_m: f64, image: &image::RgbImage) -> SensorFrame {
         height: image.height(),
         data: image.as_raw().clone().into(),
     };
-    grapheqa_tests::frames::along_corridor(index, x_m, rgb)
+    grapheqa_core::testsuite::along_corridor(index, x_m, rgb)
 }
 
 #[test]

@@ -10,11 +10,17 @@ use std::{
     time::{SystemTime, UNIX_EPOCH},
 };
 
-use grapheqa_proto::v1::{
-    EpisodeFinished, EpisodeResult, EpisodeState, ErrorStatus, RunEpisodeRequest,
-    RunEpisodeResponse, run_episode_response::Event,
+use grapheqa_proto::{
+    ErrorCode, ServiceError,
+    service::{self, ServiceStream},
+    v1::{
+        EpisodeFinished, EpisodeResult, EpisodeState, ErrorStatus, GetEpisodeRequest,
+        GetEpisodeResponse, ListEpisodesRequest, ListEpisodesResponse, RunEpisodeRequest,
+        RunEpisodeResponse, run_episode_response::Event,
+    },
 };
 use tokio::sync::{Semaphore, mpsc};
+use tokio_stream::{StreamExt as _, wrappers::ReceiverStream};
 use tracing::Instrument as _;
 
 use crate::{
@@ -320,6 +326,48 @@ async fn prune_records(root: PathBuf, retention: RecordRetention, finished: Path
         }
         Ok(Err(error)) => tracing::warn!(%error, "cannot apply record_retention"),
         Err(error) => tracing::warn!(%error, "record_retention worker failed"),
+    }
+}
+
+/// The orchestrator in-process, as `grapheqa eval` and tests call it: the same logic as the
+/// gRPC edge ([`crate::server`]), errors in the service model.
+#[service::async_trait]
+impl service::Orchestrator for Orchestrator {
+    async fn run_episode(
+        &self,
+        request: RunEpisodeRequest,
+    ) -> Result<ServiceStream<RunEpisodeResponse>, ServiceError> {
+        let (id, events) = Orchestrator::run_episode(self, request).await?;
+        tracing::info!(episode = %id, "episode started");
+        Ok(Box::pin(ReceiverStream::new(events).map(Ok)))
+    }
+
+    async fn get_episode(
+        &self,
+        request: GetEpisodeRequest,
+    ) -> Result<GetEpisodeResponse, ServiceError> {
+        let id = request.episode_id;
+        let record = self.registry.get(&id).ok_or_else(|| {
+            ServiceError::new(
+                ErrorCode::NotFound,
+                format!(
+                    "episode_id {}: no such episode",
+                    grapheqa_proto::quoted(&id)
+                ),
+            )
+        })?;
+        Ok(GetEpisodeResponse {
+            record: Some(record),
+        })
+    }
+
+    async fn list_episodes(
+        &self,
+        _request: ListEpisodesRequest,
+    ) -> Result<ListEpisodesResponse, ServiceError> {
+        Ok(ListEpisodesResponse {
+            records: self.registry.list(),
+        })
     }
 }
 

@@ -7,8 +7,8 @@ use grapheqa_proto::v1::{
     RunEpisodeRequest, RunEpisodeResponse,
     orchestrator_service_server::{OrchestratorService, OrchestratorServiceServer},
 };
-use grapheqa_proto::{ErrorCode, ServiceError};
-use tokio_stream::{StreamExt as _, wrappers::ReceiverStream};
+use grapheqa_proto::{ErrorCode, ServiceError, service};
+use tokio_stream::StreamExt as _;
 use tonic::{Request, Response, Status, codegen::BoxStream};
 
 use crate::{Orchestrator, OrchestratorConfig, RunError, upstream::UrlError};
@@ -53,40 +53,28 @@ impl OrchestratorService for OrchestratorGrpc {
         &self,
         request: Request<RunEpisodeRequest>,
     ) -> Result<Response<Self::RunEpisodeStream>, Status> {
-        let (id, events) = self
-            .orchestrator
-            .run_episode(request.into_inner())
-            .await
-            .map_err(ServiceError::from)?;
-        tracing::info!(episode = %id, "episode started");
-        Ok(Response::new(Box::pin(ReceiverStream::new(events).map(Ok))))
+        let events = service::Orchestrator::run_episode(&*self.orchestrator, request.into_inner())
+            .await?
+            .map(|event| event.map_err(Status::from));
+        Ok(Response::new(Box::pin(events)))
     }
 
     async fn get_episode(
         &self,
         request: Request<GetEpisodeRequest>,
     ) -> Result<Response<GetEpisodeResponse>, Status> {
-        let id = request.into_inner().episode_id;
-        let record = self.orchestrator.registry().get(&id).ok_or_else(|| {
-            ServiceError::new(
-                ErrorCode::NotFound,
-                format!(
-                    "episode_id {}: no such episode",
-                    grapheqa_proto::quoted(&id)
-                ),
-            )
-        })?;
-        Ok(Response::new(GetEpisodeResponse {
-            record: Some(record),
-        }))
+        let response =
+            service::Orchestrator::get_episode(&*self.orchestrator, request.into_inner()).await?;
+        Ok(Response::new(response))
     }
 
     async fn list_episodes(
         &self,
-        _request: Request<ListEpisodesRequest>,
+        request: Request<ListEpisodesRequest>,
     ) -> Result<Response<ListEpisodesResponse>, Status> {
-        Ok(Response::new(ListEpisodesResponse {
-            records: self.orchestrator.registry().list(),
-        }))
+        let response =
+            service::Orchestrator::list_episodes(&*self.orchestrator, request.into_inner())
+                .await?;
+        Ok(Response::new(response))
     }
 }

@@ -8,14 +8,18 @@
 //! `http`'s timeouts and retries); `validate` checks the reply and [`Planner`] retries
 //! with the error fed back. [`judge`] grades open-vocabulary answers (OpenEQA's LLM-Match).
 //! Entry types: [`PlannerConfig`] (the `[planner]` table), [`Planner`] (the logic, also the
-//! in-process [`grapheqa_proto::service::Planner`]) and [`PlannerGrpc`] (the gRPC edge); [`prompt`], [`schema`] and [`judge`] are public for tools
-//! that measure or reuse one stage. Test fixtures ([`fixture`]) need the `testsuite` feature.
+//! in-process [`grapheqa_proto::service::Planner`]) and [`PlannerGrpc`] (the gRPC edge);
+//! [`prompt`], [`schema`] and [`judge`] are public for tools that measure or reuse one stage.
+//! Test fixtures ([`fixture`]) and the mock model API (`mock_vlm`) need the `testsuite`
+//! feature.
 
 mod anthropic;
 mod config;
 mod error;
 #[cfg(any(test, feature = "testsuite"))]
 pub mod fixture;
+#[cfg(feature = "testsuite")]
+pub mod mock_vlm;
 mod heuristic;
 mod http;
 pub mod judge;

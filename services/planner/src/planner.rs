@@ -574,6 +574,13 @@ impl service::Planner for Planner {
     ) -> Result<LabelRoomsResponse, ServiceError> {
         Ok(Planner::label_rooms(self, &request).await?)
     }
+
+    async fn judge_answer(
+        &self,
+        request: JudgeAnswerRequest,
+    ) -> Result<JudgeAnswerResponse, ServiceError> {
+        Ok(Planner::judge_answer(self, &request).await?)
+    }
 }
 
 #[cfg(test)]

@@ -14,7 +14,7 @@ use grapheqa_planner::{
     schema::{ActionSpace, plan_schema},
 };
 use grapheqa_proto::v1::{EncodedImage, PlanRequest, SceneGraph};
-use grapheqa_tests::vlm::{Canned, MockVlm};
+use grapheqa_planner::mock_vlm::{Canned, MockVlm};
 use serde_json::{Value, json};
 
 const KEY: &str = "sk-ant-test-never-log-me";

@@ -1,8 +1,9 @@
 //! `JudgeAnswer` (OpenEQA's LLM-Match) against mock model APIs on a loopback port: the judge
 //! prompt and schema are sent (OpenEQA's prompt in free text, called as OpenEQA calls it), the
 //! mark is parsed, unusable marks are fed back and retried,
-//! bad requests never reach the model; and over a real gRPC server, the heuristic backend's
-//! string-match baseline and the InvalidArgument mapping.
+//! bad requests never reach the model; and over a real gRPC server through the gRPC client of
+//! the `Planner` trait, the heuristic backend's string-match baseline and the InvalidArgument
+//! mapping.
 
 #![allow(
     clippy::unwrap_used,
@@ -14,14 +15,16 @@ use grapheqa_planner::{
     BackendKind, JudgeBackend, PlanError, Planner, PlannerConfig, PlannerGrpc, ReplyError,
     SetupError, judge,
 };
-use grapheqa_proto::v1::{
-    JudgeAnswerRequest, JudgeRubric, planner_service_client::PlannerServiceClient,
+use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
+use grapheqa_proto::{
+    ErrorCode,
+    service::Planner as _,
+    v1::{JudgeAnswerRequest, JudgeRubric},
 };
-use grapheqa_runtime::ServiceConfig as _;
-use grapheqa_runtime::ServiceSet;
-use grapheqa_tests::{
-    TestServer,
-    vlm::{Canned, MockVlm, chat},
+use grapheqa_runtime::{
+    LoopbackServer, ServiceConfig as _, ServiceSet,
+    client::{Connection, PlannerClient},
+    security::ClientSecurity,
 };
 use serde_json::{Value, json};
 
@@ -386,13 +389,18 @@ async fn anthropic_judges_with_openeqas_prompt_in_free_text_without_a_tool() {
 /// The heuristic planner's `JudgeAnswer` over a real gRPC server on loopback.
 #[tokio::test]
 async fn the_heuristic_backend_judges_by_string_match_over_grpc() {
-    let server = TestServer::start(
+    let server = LoopbackServer::spawn(
         ServiceSet::new().add_service(PlannerGrpc::server(&PlannerConfig::default()).unwrap()),
+        std::future::pending(),
     )
-    .await;
-    let mut client = PlannerServiceClient::new(server.channel().await);
+    .await
+    .unwrap();
+    let connection = Connection::connect(&server.url(), &ClientSecurity::default())
+        .await
+        .unwrap();
+    let client = PlannerClient::new(&connection, std::time::Duration::from_secs(10));
 
-    let response = client.judge_answer(request()).await.unwrap().into_inner();
+    let response = client.judge_answer(request()).await.unwrap();
     assert_eq!(
         response.score, 5,
         "the extra answer `kettle` is in the candidate"
@@ -407,7 +415,7 @@ async fn the_heuristic_backend_judges_by_string_match_over_grpc() {
         candidate_answer: "unknown".into(),
         ..request()
     };
-    let response = client.judge_answer(wrong).await.unwrap().into_inner();
+    let response = client.judge_answer(wrong).await.unwrap();
     assert_eq!(response.score, 1);
     // Judged as OpenEQA's scorer cuts the answer: the remark after the full stop is dropped.
     let remark = JudgeAnswerRequest {
@@ -416,18 +424,16 @@ async fn the_heuristic_backend_judges_by_string_match_over_grpc() {
         candidate_answer: "A kettle. Or maybe a toaster".into(),
         ..request()
     };
-    let response = client.judge_answer(remark).await.unwrap().into_inner();
+    let response = client.judge_answer(remark).await.unwrap();
     assert_eq!(response.score, 1, "{}", response.raw_response);
 
-    let status = client
+    let error = client
         .judge_answer(JudgeAnswerRequest {
             candidate_answer: String::new(),
             ..request()
         })
         .await
         .unwrap_err();
-    assert_eq!(status.code(), tonic::Code::InvalidArgument);
-    assert_eq!(status.message(), "candidate_answer: empty");
-
-    server.stop().await.unwrap();
+    assert_eq!(error.code(), ErrorCode::InvalidArgument);
+    assert_eq!(error.message(), "candidate_answer: empty");
 }

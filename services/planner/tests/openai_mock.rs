@@ -25,7 +25,7 @@ use grapheqa_planner::{
 use grapheqa_proto::v1::{
     EncodedImage, LabelRoomsRequest, PlanRequest, RoomObjects, planner_step::Step,
 };
-use grapheqa_tests::vlm::{Canned, MockVlm, chat};
+use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
 use serde_json::{Value, json};
 
 const KEY: &str = "sk-test-never-log-me-0123456789";

@@ -16,7 +16,7 @@ use grapheqa_planner::{
 };
 use grapheqa_proto::v1::{EncodedImage, PlanRequest};
 use grapheqa_runtime::ServiceConfig as _;
-use grapheqa_tests::vlm::{Canned, MockVlm, chat};
+use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
 use serde_json::{Value, json};
 
 fn image() -> EncodedImage {

@@ -12,22 +12,30 @@ use std::{
 
 use grapheqa_proto::{
     ServiceError,
-    service::{Environment, Mapping, Memory, MessageStream, Perception, Planner, ServiceStream},
+    service::{
+        Environment, Mapping, Memory, MessageStream, Orchestrator, Perception, Planner,
+        ServiceStream,
+    },
     v1::{
         AddFramesRequest, AddFramesResponse, CloseEnvironmentSessionRequest,
         DeleteMapSessionRequest, DeleteMemorySessionRequest, ExecuteRequest, ExecuteResponse,
-        GetOccupancyRequest, GetOccupancyResponse, GetSceneGraphRequest, GetSceneGraphResponse,
-        IntegrateRequest, IntegrateResponse, LabelRoomsRequest, LabelRoomsResponse,
-        PlanPathRequest, PlanPathResponse, PlanRequest, PlanResponse, RenderTopDownRequest,
-        RenderTopDownResponse, ResetRequest, ResetResponse, SegmentRequest, SegmentResponse,
+        GetEpisodeRequest, GetEpisodeResponse, GetOccupancyRequest, GetOccupancyResponse,
+        GetSceneGraphRequest, GetSceneGraphResponse, IntegrateRequest, IntegrateResponse,
+        JudgeAnswerRequest, JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse,
+        ListEpisodesRequest, ListEpisodesResponse, ListMapSessionsRequest,
+        ListMemorySessionsRequest, PlanPathRequest, PlanPathResponse, PlanRequest, PlanResponse,
+        RenderTopDownRequest, RenderTopDownResponse, ResetRequest, ResetResponse,
+        RunEpisodeRequest, RunEpisodeResponse, SegmentRequest, SegmentResponse,
         SegmentStreamRequest, SegmentStreamResponse, SetRoomLabelsRequest, SetRoomLabelsResponse,
         TopKRequest, TopKResponse, environment_service_client::EnvironmentServiceClient,
         mapping_service_client::MappingServiceClient, memory_service_client::MemoryServiceClient,
+        orchestrator_service_client::OrchestratorServiceClient,
         perception_service_client::PerceptionServiceClient,
         planner_service_client::PlannerServiceClient,
     },
 };
 use tokio_stream::{Stream, StreamExt as _};
+pub use tonic_health::pb::health_check_response::ServingStatus;
 use tonic::{
     Request, Status,
     codec::CompressionEncoding,
@@ -38,7 +46,7 @@ use tonic::{
 
 use crate::{
     inject_trace_metadata,
-    security::{Compression, authorize},
+    security::{ClientSecurity, Compression, SecurityError, authorize},
 };
 
 /// Adds the bearer token (when one is configured) and the caller's trace context to every
@@ -82,6 +90,18 @@ pub struct Connection {
     compression: Option<CompressionEncoding>,
 }
 
+/// Why [`Connection::connect`] failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ConnectError {
+    #[error(transparent)]
+    Security(#[from] SecurityError),
+    #[error("cannot connect to {url}: {source}")]
+    Unreachable {
+        url: String,
+        source: tonic::transport::Error,
+    },
+}
+
 /// How long a call may take: unary calls, and whole streams (every frame rendered, sent and
 /// taken).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -122,6 +142,26 @@ impl Connection {
             max_message_bytes,
             compression: Some(CompressionEncoding::Gzip),
         }
+    }
+
+    /// Dials `url` now with `security`'s TLS settings, token and compression, and the
+    /// project's message limit: how a tool reaches one deployed service.
+    pub async fn connect(url: &str, security: &ClientSecurity) -> Result<Self, ConnectError> {
+        let channel = security
+            .endpoint(url)?
+            .connect_timeout(Duration::from_secs(10))
+            .tcp_nodelay(true)
+            .connect()
+            .await
+            .map_err(|source| ConnectError::Unreachable {
+                url: url.to_owned(),
+                source,
+            })?;
+        let credentials = CallCredentials::new(security.bearer()?);
+        Ok(
+            Self::new(channel, credentials, grapheqa_proto::MAX_MESSAGE_BYTES)
+                .with_compression(security.compression),
+        )
     }
 
     /// The same connection with `compression` on what it sends and asks for.
@@ -258,6 +298,15 @@ impl Mapping for MappingClient {
             .await?;
         Ok(())
     }
+
+    async fn list_map_sessions(&self) -> Result<Vec<String>, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .list_map_sessions(within(ListMapSessionsRequest {}, self.deadline))
+            .await?;
+        Ok(response.into_inner().session_ids)
+    }
 }
 
 /// [`Memory`] over gRPC.
@@ -310,6 +359,15 @@ impl Memory for MemoryClient {
             .await?;
         Ok(())
     }
+
+    async fn list_memory_sessions(&self) -> Result<Vec<String>, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .list_memory_sessions(within(ListMemorySessionsRequest {}, self.deadline))
+            .await?;
+        Ok(response.into_inner().session_ids)
+    }
 }
 
 /// [`Planner`] over gRPC; `deadline` covers one call with the model's retries.
@@ -347,6 +405,18 @@ impl Planner for PlannerClient {
             .client
             .clone()
             .label_rooms(within(request, self.deadline))
+            .await?;
+        Ok(response.into_inner())
+    }
+
+    async fn judge_answer(
+        &self,
+        request: JudgeAnswerRequest,
+    ) -> Result<JudgeAnswerResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .judge_answer(within(request, self.deadline))
             .await?;
         Ok(response.into_inner())
     }
@@ -445,4 +515,93 @@ impl Environment for EnvironmentClient {
             .await?;
         Ok(())
     }
+}
+
+/// [`Orchestrator`] over gRPC: a deployed orchestrator, as `grapheqa ask` and `grapheqa eval`
+/// reach one. An episode's event stream has no deadline (it ends when the episode does: the
+/// orchestrator bounds every stage); `deadline` bounds the record queries.
+#[derive(Debug, Clone)]
+pub struct OrchestratorClient {
+    client: OrchestratorServiceClient<Authed>,
+    deadline: Duration,
+}
+
+impl OrchestratorClient {
+    pub fn new(connection: &Connection, deadline: Duration) -> Self {
+        Self {
+            client: client!(connection, OrchestratorServiceClient, sends: false),
+            deadline,
+        }
+    }
+}
+
+#[grapheqa_proto::service::async_trait]
+impl Orchestrator for OrchestratorClient {
+    async fn run_episode(
+        &self,
+        request: RunEpisodeRequest,
+    ) -> Result<ServiceStream<RunEpisodeResponse>, ServiceError> {
+        let response = self.client.clone().run_episode(request).await?;
+        Ok(service_stream(response.into_inner()))
+    }
+
+    async fn get_episode(
+        &self,
+        request: GetEpisodeRequest,
+    ) -> Result<GetEpisodeResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .get_episode(within(request, self.deadline))
+            .await?;
+        Ok(response.into_inner())
+    }
+
+    async fn list_episodes(
+        &self,
+        request: ListEpisodesRequest,
+    ) -> Result<ListEpisodesResponse, ServiceError> {
+        let response = self
+            .client
+            .clone()
+            .list_episodes(within(request, self.deadline))
+            .await?;
+        Ok(response.into_inner())
+    }
+}
+
+/// Why [`check_health`] got no status.
+#[derive(Debug, thiserror::Error)]
+pub enum HealthError {
+    #[error(transparent)]
+    Security(#[from] SecurityError),
+    #[error("not reachable: {0}")]
+    Unreachable(tonic::transport::Error),
+    #[error("health check failed: {:?}: {}", .0.code(), .0.message())]
+    Failed(Status),
+}
+
+/// What `url`'s `grpc.health.v1.Health` says of `service` (empty: the whole server), within
+/// `timeout`: the check probes and `grapheqa health` make.
+pub async fn check_health(
+    url: &str,
+    security: &ClientSecurity,
+    service: &str,
+    timeout: Duration,
+) -> Result<ServingStatus, HealthError> {
+    let channel = security
+        .endpoint(url)?
+        .connect_timeout(timeout)
+        .timeout(timeout)
+        .connect()
+        .await
+        .map_err(HealthError::Unreachable)?;
+    let request = tonic_health::pb::HealthCheckRequest {
+        service: service.to_owned(),
+    };
+    let response = tonic_health::pb::health_client::HealthClient::new(channel)
+        .check(request)
+        .await
+        .map_err(HealthError::Failed)?;
+    Ok(response.into_inner().status())
 }

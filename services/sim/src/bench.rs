@@ -1,4 +1,4 @@
-//! The renderer benchmark behind `grapheqa sim bench`: frames per second along a house's
+//! The renderer benchmark behind `grapheqa bench render`: frames per second along a house's
 //! coverage route, on thread pools of different sizes so the table carries its own peer.
 
 use std::time::Instant;

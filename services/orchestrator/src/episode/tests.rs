@@ -160,8 +160,8 @@ pub(crate) mod fakes {
             DeleteMapSessionRequest, DeleteMemorySessionRequest, DepthEncoding, DepthImage,
             EncodedImage, ExecuteRequest, ExecuteResponse, FrontierNode, GetOccupancyRequest,
             GetOccupancyResponse, GetSceneGraphRequest, GetSceneGraphResponse, InstanceLabel,
-            IntegrateRequest, IntegrateResponse, LabelRoomsRequest, LabelRoomsResponse,
-            OccupancyGrid, PathStatus, PlanPathRequest, PlanPathResponse, PlanRequest,
+            IntegrateRequest, IntegrateResponse, JudgeAnswerRequest, JudgeAnswerResponse,
+            LabelRoomsRequest, LabelRoomsResponse, OccupancyGrid, PathStatus, PlanPathRequest, PlanPathResponse, PlanRequest,
             PlanResponse, PlannerDecision, Pose, Pose2D, Quaternion, RenderTopDownRequest,
             RenderTopDownResponse, ResetRequest, ResetResponse, RgbImage, RoomLabel, SceneGraph,
             ScoredFrame, SegmentationImage, SensorFrame, SetRoomLabelsRequest,
@@ -300,6 +300,18 @@ pub(crate) mod fakes {
             log(&self.log).freed.push("mapping");
             Ok(())
         }
+
+        async fn list_map_sessions(&self) -> Result<Vec<String>, ServiceError> {
+            Err(unused("ListMapSessions"))
+        }
+    }
+
+    /// A call the episode loop never makes.
+    fn unused(rpc: &str) -> ServiceError {
+        ServiceError::new(
+            ErrorCode::Unimplemented,
+            format!("the loop does not call {rpc}"),
+        )
     }
 
     pub(crate) struct FakeMemory {
@@ -355,6 +367,10 @@ pub(crate) mod fakes {
             log(&self.log).freed.push("memory");
             Ok(())
         }
+
+        async fn list_memory_sessions(&self) -> Result<Vec<String>, ServiceError> {
+            Err(unused("ListMemorySessions"))
+        }
     }
 
     /// Answers with its script, one decision per `Plan`; past the script it never answers, as
@@ -395,6 +411,13 @@ pub(crate) mod fakes {
                     .collect(),
                 ..Default::default()
             })
+        }
+
+        async fn judge_answer(
+            &self,
+            _: JudgeAnswerRequest,
+        ) -> Result<JudgeAnswerResponse, ServiceError> {
+            Err(unused("JudgeAnswer"))
         }
     }
 

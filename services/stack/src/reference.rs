@@ -17,7 +17,7 @@ use grapheqa_sim::SimConfig;
 
 /// The command that regenerates `docs/configuration.md`.
 pub const REGENERATE: &str =
-    "GRAPHEQA_UPDATE_REFERENCE=1 cargo test -p grapheqa-cli --test configuration";
+    "GRAPHEQA_UPDATE_REFERENCE=1 cargo test -p grapheqa-stack --test configuration";
 
 fn section<C: ServiceConfig>() -> (&'static str, Vec<KeyDoc>) {
     (C::SECTION, keys(C::SECTION, &C::default()))

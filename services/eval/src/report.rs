@@ -15,14 +15,19 @@
 //! OpenEQA does: LLM-Match % is the mean of (s − 1) / 4 × 100 over the judged episodes.
 
 use std::{
-    collections::{BTreeMap, BTreeSet},
+    collections::{BTreeMap, BTreeSet, HashSet},
     fmt::Write as _,
+    path::Path,
 };
 
+use anyhow::Context as _;
 use grapheqa_planner::{STRING_MATCH_MODEL, judge};
 use grapheqa_proto::v1::JudgeRubric;
 
-use super::results::EpisodeLine;
+use crate::{
+    charts,
+    results::{self, EpisodeLine},
+};
 
 /// HM-EQA's categories in the paper's order (HM-EQA's `label` spells counting `count`).
 const CATEGORIES: [&str; 5] = ["identification", "count", "existence", "state", "location"];
@@ -560,10 +565,64 @@ pub fn csv(lines: &[EpisodeLine]) -> String {
         .unwrap_or_default()
 }
 
+/// Writes the report of the results directory `dir` (`episodes.jsonl`): `report.md`,
+/// `report.csv` and the PNG charts beside it, and the Markdown also to `summary` when given
+/// (e.g. `bench/results/NAME.md`, to commit). The blind prior's lines come from `dir` and from
+/// `prior`'s results directory. Returns the Markdown.
+pub fn write_files(
+    dir: &Path,
+    prior: Option<&Path>,
+    summary: Option<&Path>,
+) -> anyhow::Result<String> {
+    let path = dir.join("episodes.jsonl");
+    let (lines, _) = results::read_lines(&path)?;
+    anyhow::ensure!(!lines.is_empty(), "{}: no episodes", path.display());
+    let mut prior_lines: Vec<_> = lines
+        .iter()
+        .filter(|l| l.planner == PRIOR_PLANNER)
+        .cloned()
+        .collect();
+    // The chart sets the prior's bars beside the planners', on the same questions.
+    let mut charted = lines.clone();
+    if let Some(prior) = prior {
+        let path = prior.join("episodes.jsonl");
+        let (more, _) = results::read_lines(&path)?;
+        anyhow::ensure!(!more.is_empty(), "prior {}: no episodes", path.display());
+        let asked: HashSet<&str> = lines.iter().map(|l| l.id.as_str()).collect();
+        charted.extend(
+            more.iter()
+                .filter(|p| asked.contains(p.id.as_str()))
+                .cloned(),
+        );
+        prior_lines.extend(more);
+    }
+    let markdown = markdown(&lines, &prior_lines);
+    let write = |path: &Path, bytes: &[u8]| {
+        std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
+    };
+    write(&dir.join("report.md"), markdown.as_bytes())?;
+    if let Some(summary) = summary {
+        if let Some(parent) = summary.parent() {
+            std::fs::create_dir_all(parent)?;
+        }
+        write(summary, markdown.as_bytes())?;
+    }
+    write(&dir.join("report.csv"), csv(&lines).as_bytes())?;
+    write(
+        &dir.join("success_by_category.png"),
+        &charts::success_by_category(&charted)?,
+    )?;
+    write(
+        &dir.join("steps_histogram.png"),
+        &charts::steps_histogram(&lines)?,
+    )?;
+    Ok(markdown)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::benchmark::results::tests::line;
+    use crate::results::tests::line;
 
     #[test]
     fn a_comma_in_a_planner_name_stays_in_its_csv_field() {

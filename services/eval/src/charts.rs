@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 use grapheqa_draw::{BarChart, DrawError};
 
-use super::{report, results::EpisodeLine};
+use crate::{report, results::EpisodeLine};
 
 const WIDTH_PX: u32 = 1280;
 const HEIGHT_PX: u32 = 720;
@@ -78,7 +78,7 @@ fn step_counts(lines: &[EpisodeLine]) -> BTreeMap<&str, Vec<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::benchmark::results::tests::line;
+    use crate::results::tests::line;
 
     fn decoded(png: &[u8]) -> image::RgbImage {
         image::load_from_memory(png).unwrap().to_rgb8()

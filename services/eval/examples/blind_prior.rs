@@ -2,14 +2,14 @@
 //! without running episodes (the prior reads only the question and its options):
 //!
 //!     grapheqa sim questions --seeds 0..49 --out q
-//!     cargo run -p grapheqa-cli --example blind_prior -- q/questions.csv
+//!     cargo run -p grapheqa-eval --example blind_prior -- q/questions.csv
 //!
 //! It measures how far a question set lets a guess from the text alone beat chance.
 
 use std::io::Write as _;
 
 use anyhow::Context as _;
-use grapheqa_cli::benchmark::blind;
+use grapheqa_eval::blind;
 
 #[tokio::main(flavor = "current_thread")]
 async fn main() -> anyhow::Result<()> {

@@ -3,7 +3,7 @@
 
 #![allow(clippy::unwrap_used, reason = "test")]
 
-use grapheqa_cli::reference;
+use grapheqa_stack::reference;
 
 #[test]
 fn docs_configuration_md_is_generated_and_current() {

@@ -1,4 +1,4 @@
-//! `grapheqa map wire`: what gzip does to frames on their way into mapping. One run renders a
+//! `grapheqa bench wire`: what gzip does to frames on their way into mapping. One run renders a
 //! simulator house's coverage route once, then streams the same frames through `Integrate`
 //! with the orchestrator's own client (`grapheqa_runtime::client::MappingClient`), gzip off
 //! and on, into an in-process mapping server behind a loopback relay that counts the bytes on
@@ -6,8 +6,8 @@
 //! waiting for its ack, so a frame's latency is compress + transfer + integrate + ack.
 
 use std::{
+    fmt::Write as _,
     net::SocketAddr,
-    process::ExitCode,
     sync::{
         Arc,
         atomic::{AtomicU64, Ordering},
@@ -16,7 +16,6 @@ use std::{
 };
 
 use anyhow::{Context, bail};
-use clap::Args;
 use grapheqa_mapping::MappingConfig;
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES,
@@ -24,6 +23,7 @@ use grapheqa_proto::{
     v1::{DeleteMapSessionRequest, IntegrateRequest},
 };
 use grapheqa_runtime::{
+    LoopbackServer,
     client::{CallCredentials, Connection, MappingClient},
     security::Compression,
 };
@@ -37,17 +37,15 @@ use tokio::{
 use tokio_stream::{StreamExt as _, wrappers::ReceiverStream};
 use tonic::transport::Endpoint;
 
-#[derive(Debug, Args)]
-pub(crate) struct WireArgs {
+/// What to stream.
+#[derive(Debug, Clone)]
+pub struct WireOptions {
     /// House seed.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
+    pub seed: u64,
     /// Frames of the coverage route streamed per run (the route's first ones).
-    #[arg(long, default_value_t = 40)]
-    frames: usize,
-    /// Link rates to hold the relay to, Mbit/s, comma-separated; 0 is the bare loopback.
-    #[arg(long, value_delimiter = ',', default_value = "0,100")]
-    link_mbps: Vec<f64>,
+    pub frames: usize,
+    /// Link rates to hold the relay to, Mbit/s; 0 is the bare loopback.
+    pub link_mbps: Vec<f64>,
 }
 
 /// Bytes the relay moved each way.
@@ -193,17 +191,17 @@ fn percentile(sorted: &[f64], q: f64) -> f64 {
     sorted.get(index).copied().unwrap_or(0.0)
 }
 
-#[allow(clippy::print_stdout, reason = "the command's report")]
-pub(crate) async fn run(args: WireArgs) -> anyhow::Result<ExitCode> {
+/// Runs every link rate gzip off and on, and returns the table of wire bytes and latencies.
+pub async fn run(args: &WireOptions) -> anyhow::Result<String> {
     if args.frames == 0 {
-        bail!("--frames must be at least 1");
+        bail!("frames: at least 1");
     }
     if let Some(bad) = args
         .link_mbps
         .iter()
         .find(|m| !(m.is_finite() && **m >= 0.0))
     {
-        bail!("--link-mbps {bad}: a rate is a finite number >= 0 (0: no limit)");
+        bail!("link_mbps {bad}: a rate is a finite number >= 0 (0: no limit)");
     }
     let house = House::generate(args.seed);
     let camera = CameraConfig::default();
@@ -225,13 +223,13 @@ pub(crate) async fn run(args: WireArgs) -> anyhow::Result<ExitCode> {
         .collect();
     let raw = frames.iter().map(|f| f.encoded_len()).sum::<usize>() as f64 / frames.len() as f64;
 
-    let set = grapheqa_cli::services::mapping(&MappingConfig::default())?;
-    let listener = grapheqa_runtime::bind(SocketAddr::from(([127, 0, 0, 1], 0))).await?;
-    let mapping = listener.local_addr()?;
+    let set = grapheqa_stack::wiring::mapping(&MappingConfig::default())?;
     let (stop, stopped) = oneshot::channel::<()>();
-    let server = tokio::spawn(grapheqa_runtime::serve(listener, set, async move {
+    let server = LoopbackServer::spawn(set, async move {
         let _ = stopped.await;
-    }));
+    })
+    .await?;
+    let mapping = server.addr;
 
     let mut rows = Vec::new();
     for &mbps in &args.link_mbps {
@@ -241,17 +239,20 @@ pub(crate) async fn run(args: WireArgs) -> anyhow::Result<ExitCode> {
         }
     }
     let _ = stop.send(());
-    server.await.context("mapping server task")??;
+    server.task.await.context("mapping server task")??;
 
-    println!(
+    let mut table = String::new();
+    writeln!(
+        table,
         "{} frames of {} ({}x{}), protobuf {:.0} bytes per frame",
         frames.len(),
         house.scene_name(),
         camera.width,
         camera.height,
         raw
-    );
-    println!(
+    )?;
+    writeln!(
+        table,
         "{:<10} {:<11} {:>16} {:>7} {:>10} {:>10} {:>10} {:>12}",
         "link",
         "compression",
@@ -261,7 +262,7 @@ pub(crate) async fn run(args: WireArgs) -> anyhow::Result<ExitCode> {
         "p50 ms",
         "p95 ms",
         "server ms"
-    );
+    )?;
     for mut row in rows {
         row.latency_ms.sort_by(f64::total_cmp);
         let mean = row.latency_ms.iter().sum::<f64>() / row.latency_ms.len() as f64;
@@ -274,14 +275,15 @@ pub(crate) async fn run(args: WireArgs) -> anyhow::Result<ExitCode> {
             Compression::Gzip => "gzip",
             Compression::None => "none",
         };
-        println!(
+        writeln!(
+            table,
             "{link:<10} {compression:<11} {:>16.0} {:>7.3} {mean:>10.1} {:>10.1} {:>10.1} {:>12.1}",
             row.wire_bytes_per_frame,
             row.wire_bytes_per_frame / raw,
             percentile(&row.latency_ms, 0.5),
             percentile(&row.latency_ms, 0.95),
             row.server_ms,
-        );
+        )?;
     }
-    Ok(ExitCode::SUCCESS)
+    Ok(table)
 }

@@ -3,7 +3,7 @@
 
 use std::{fmt, str::FromStr};
 
-use super::EpisodeSpec;
+use crate::EpisodeSpec;
 
 /// Worker `index` of `count`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -66,7 +66,7 @@ mod tests {
             answer_key: Some("A".into()),
             answer_text: Some("1".into()),
             extra_answers: Vec::new(),
-            scene: crate::benchmark::Scene::HouseSeed(i as u64 / 3),
+            scene: crate::Scene::HouseSeed(i as u64 / 3),
             floor: 0,
             start_pose: None,
         }

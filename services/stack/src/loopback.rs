@@ -2,52 +2,18 @@
 //! embedded default behind `grapheqa ask`, `grapheqa demo` and the end-to-end tests. The same
 //! servers run one per container in production.
 
-use std::path::Path;
-
-use grapheqa_mapping::MappingConfig;
-use grapheqa_memory::MemoryConfig;
-use grapheqa_orchestrator::{OrchestratorConfig, ServiceUrls};
-use grapheqa_perception::PerceptionConfig;
-use grapheqa_planner::PlannerConfig;
+use grapheqa_orchestrator::ServiceUrls;
 use grapheqa_runtime::{
     LoopbackServer, ServeError, ServiceSet,
     security::{ClientSecurity, Compression},
 };
-use grapheqa_sim::SimConfig;
 use tokio::{sync::watch, task::JoinHandle};
 
-use crate::services;
-
-/// The configuration of every service, each from its own table of one file.
-#[derive(Debug, Clone, Default, serde::Serialize)]
-pub struct StackConfig {
-    pub mapping: MappingConfig,
-    pub memory: MemoryConfig,
-    pub planner: PlannerConfig,
-    pub sim: SimConfig,
-    pub orchestrator: OrchestratorConfig,
-    /// The perception service, started only when set (`grapheqa ask --perception`): its
-    /// config needs a model and a class list, which the other services' users do not have.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub perception: Option<PerceptionConfig>,
-}
-
-impl StackConfig {
-    pub fn load(file: Option<&Path>) -> anyhow::Result<Self> {
-        Ok(Self {
-            mapping: services::load(file)?,
-            memory: services::load(file)?,
-            planner: services::load(file)?,
-            sim: services::load(file)?,
-            orchestrator: services::load(file)?,
-            perception: None,
-        })
-    }
-}
+use crate::{StackConfig, wiring};
 
 /// Running services and their loopback URLs.
 #[derive(Debug)]
-pub struct LocalStack {
+pub struct LoopbackStack {
     /// Where the orchestrator is, e.g. `http://127.0.0.1:41234`.
     pub orchestrator_url: String,
     /// Where the orchestrator finds the others.
@@ -56,7 +22,7 @@ pub struct LocalStack {
     servers: Vec<JoinHandle<Result<(), ServeError>>>,
 }
 
-impl LocalStack {
+impl LoopbackStack {
     /// Starts the simulator, mapping, memory, planner (and perception, when configured) on
     /// ports the OS picks on 127.0.0.1, then the orchestrator pointed at them. Listen addresses, TLS and auth settings in
     /// `config` are ignored.
@@ -75,7 +41,7 @@ impl LocalStack {
             server.tls = None;
             server.auth = None;
         }
-        // On loopback gzip only costs CPU (see `grapheqa map wire`).
+        // On loopback gzip only costs CPU (see `grapheqa bench wire`).
         for client in config.orchestrator.clients.all_mut() {
             *client = ClientSecurity {
                 compression: Compression::None,
@@ -95,17 +61,17 @@ impl LocalStack {
             Ok(url)
         };
         let urls = ServiceUrls {
-            environment: start(services::sim(&config.sim)?).await?,
-            mapping: start(services::mapping(&config.mapping)?).await?,
-            memory: start(services::memory(&config.memory)?).await?,
-            planner: start(services::planner(&config.planner)?).await?,
+            environment: start(wiring::sim(&config.sim)?).await?,
+            mapping: start(wiring::mapping(&config.mapping)?).await?,
+            memory: start(wiring::memory(&config.memory)?).await?,
+            planner: start(wiring::planner(&config.planner)?).await?,
             perception: match &config.perception {
-                Some(perception) => Some(start(services::perception(perception)?).await?),
+                Some(perception) => Some(start(wiring::perception(perception)?).await?),
                 None => None,
             },
         };
         config.orchestrator.services = urls.clone();
-        let orchestrator_url = start(services::orchestrator(&config.orchestrator)?).await?;
+        let orchestrator_url = start(wiring::orchestrator(&config.orchestrator)?).await?;
         Ok(Self {
             orchestrator_url,
             urls,

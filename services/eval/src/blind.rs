@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use grapheqa_planner::{BackendKind, Planner, PlannerConfig};
+use grapheqa_planner::{BackendKind, PlannerConfig};
 use grapheqa_proto::v1::{PlanRequest, SceneGraph};
 use grapheqa_sim::EqaQuestion;
 
@@ -28,7 +28,7 @@ impl BlindRow {
 
 /// The prior's row per category, and `all`.
 pub async fn score(questions: &[EqaQuestion]) -> anyhow::Result<BTreeMap<String, BlindRow>> {
-    let planner = Planner::new(&PlannerConfig {
+    let planner = grapheqa_stack::in_process::planner(&PlannerConfig {
         backend: BackendKind::Prior,
         ..PlannerConfig::default()
     })?;
@@ -40,7 +40,7 @@ pub async fn score(questions: &[EqaQuestion]) -> anyhow::Result<BTreeMap<String,
             scene_graph: Some(SceneGraph::default()),
             ..PlanRequest::default()
         };
-        let answer = planner.plan(&request).await?.decision.map(|d| d.answer);
+        let answer = planner.plan(request).await?.decision.map(|d| d.answer);
         let real = q.options().count();
         for key in [q.label.clone(), "all".to_owned()] {
             let row = rows.entry(key).or_default();

@@ -1,10 +1,10 @@
-//! Building each service's gRPC server set from its configuration: the one place that knows
-//! how, used by `grapheqa serve` (one service per process) and by [`crate::stack`] (all of them).
+//! The wiring table: each service's gRPC server set built from its configuration, the one
+//! place that knows how, used by `grapheqa serve` (one service per process), by
+//! [`crate::LoopbackStack`] (all of them) and by the cross-service tests.
 
-use std::path::Path;
+use std::{path::Path, str::FromStr};
 
 use anyhow::Context as _;
-use clap::ValueEnum;
 use grapheqa_mapping::{MappingConfig, MappingGrpc};
 use grapheqa_memory::{MemoryConfig, MemoryGrpc};
 use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
@@ -14,23 +14,27 @@ use grapheqa_runtime::{ServerConfig, ServiceConfig, ServiceSet, config};
 use grapheqa_sim::{SimConfig, SimGrpc};
 
 /// A service `grapheqa serve` can run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Service {
-    /// grapheqa.v1.MappingService (default port 50051)
     Mapping,
-    /// grapheqa.v1.MemoryService (default port 50052)
     Memory,
-    /// grapheqa.v1.PlannerService (default port 50053)
     Planner,
-    /// grapheqa.v1.OrchestratorService (default port 50050)
     Orchestrator,
-    /// grapheqa.v1.EnvironmentService, the built-in simulator (default port 50054)
     Sim,
-    /// grapheqa.v1.PerceptionService, instance segmentation of RGB frames (default port 50055)
     Perception,
 }
 
 impl Service {
+    /// Every service, in the order `grapheqa serve --help` lists them.
+    pub const ALL: [Self; 6] = [
+        Self::Mapping,
+        Self::Memory,
+        Self::Planner,
+        Self::Orchestrator,
+        Self::Sim,
+        Self::Perception,
+    ];
+
     /// The lower-case name, as on the command line and in config tables.
     pub fn name(self) -> &'static str {
         match self {
@@ -41,6 +45,31 @@ impl Service {
             Self::Sim => "sim",
             Self::Perception => "perception",
         }
+    }
+
+    /// What it serves, for people.
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::Mapping => "grapheqa.v1.MappingService (default port 50051)",
+            Self::Memory => "grapheqa.v1.MemoryService (default port 50052)",
+            Self::Planner => "grapheqa.v1.PlannerService (default port 50053)",
+            Self::Orchestrator => "grapheqa.v1.OrchestratorService (default port 50050)",
+            Self::Sim => "grapheqa.v1.EnvironmentService, the built-in simulator (default port 50054)",
+            Self::Perception => {
+                "grapheqa.v1.PerceptionService, instance segmentation of RGB frames (default port 50055)"
+            }
+        }
+    }
+}
+
+impl FromStr for Service {
+    type Err = anyhow::Error;
+
+    fn from_str(name: &str) -> anyhow::Result<Self> {
+        Self::ALL
+            .into_iter()
+            .find(|service| service.name() == name)
+            .with_context(|| format!("no service named {name:?}"))
     }
 }
 

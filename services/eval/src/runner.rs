@@ -1,5 +1,6 @@
-//! Runs episode specs against an orchestrator, `workers` at a time, appending one result line
-//! per episode as it ends and skipping those already in the results file.
+//! Runs episode specs against an orchestrator (in-process or deployed: any
+//! [`Orchestrator`]), `workers` at a time, appending one result line per episode as it ends
+//! and skipping those already in the results file.
 
 use std::{
     sync::Arc,
@@ -8,21 +9,19 @@ use std::{
 
 use anyhow::Context as _;
 use grapheqa_proto::{
-    MAX_MESSAGE_BYTES, MessageLimits,
+    service::Orchestrator,
     v1::{
         EnvironmentTarget, LoopOverrides, Pose2D, RunEpisodeRequest, SceneSpec, Variant,
-        orchestrator_service_client::OrchestratorServiceClient, run_episode_response::Event,
-        scene_spec,
+        run_episode_response::Event, scene_spec,
     },
 };
-use grapheqa_runtime::security::{ClientSecurity, authorize};
 use indicatif::ProgressBar;
 use tokio::{sync::Semaphore, task::JoinSet};
-use tonic::transport::Channel;
+use tokio_stream::StreamExt as _;
 
-use super::{
+use crate::{
     EpisodeSpec, Scene,
-    judge::{self, Judge, JudgeTarget},
+    judge::{self, Judge},
     report,
     results::EpisodeLine,
     results::ResultsFile,
@@ -32,8 +31,6 @@ use super::{
 /// How to run.
 #[derive(Debug, Clone)]
 pub struct RunOptions {
-    pub orchestrator_url: String,
-    pub security: ClientSecurity,
     /// Episodes in flight at once.
     pub workers: usize,
     /// Name of the planner configuration, recorded on every line.
@@ -42,8 +39,6 @@ pub struct RunOptions {
     pub max_steps: Option<u32>,
     /// The method or a baseline/ablation for every episode; `None` keeps the server's default.
     pub variant: Option<Variant>,
-    /// Grades open-vocabulary answers; required when the specs hold any.
-    pub judge: Option<JudgeTarget>,
     /// An external environment every episode runs in (a Habitat bridge); `None`: the
     /// orchestrator's configured one.
     pub environment: Option<String>,
@@ -97,22 +92,19 @@ fn request(spec: &EpisodeSpec, options: &RunOptions) -> RunEpisodeRequest {
 /// orchestrator could not be reached or broke the stream, or the judge failed: then nothing is
 /// recorded, so a rerun tries the episode again.
 async fn run_one(
-    mut client: OrchestratorServiceClient<Channel>,
+    orchestrator: Arc<dyn Orchestrator>,
     judge: Option<Judge>,
     spec: EpisodeSpec,
     options: Arc<RunOptions>,
-    bearer: Option<tonic::metadata::AsciiMetadataValue>,
 ) -> anyhow::Result<EpisodeLine> {
     let started = Instant::now();
-    let mut call = tonic::Request::new(request(&spec, &options));
-    authorize(&mut call, bearer.as_ref());
-    let mut events = client
-        .run_episode(call)
+    let mut events = orchestrator
+        .run_episode(request(&spec, &options))
         .await
-        .with_context(|| format!("starting episode {}", spec.id))?
-        .into_inner();
+        .with_context(|| format!("starting episode {}", spec.id))?;
     let mut outcome = None;
-    while let Some(event) = events.message().await? {
+    while let Some(event) = events.next().await {
+        let event = event.with_context(|| format!("episode {}", spec.id))?;
         match event.event {
             Some(Event::Finished(finished)) => outcome = Some((finished.result, None)),
             Some(Event::Failed(failed)) => {
@@ -128,10 +120,8 @@ async fn run_one(
         outcome.with_context(|| format!("episode {}: no final event", spec.id))?;
     let result = result.unwrap_or_default();
     let grade = match &judge {
-        Some(judge) if judge::is_open_vocabulary(&spec) => {
-            Some(judge.grade(&spec, &result.answer).await?)
-        }
-        _ => None,
+        Some(judge) => Some(judge.grade(&spec, &result.answer).await?),
+        None => None,
     };
     Ok(EpisodeLine {
         id: spec.id,
@@ -163,10 +153,13 @@ async fn run_one(
     })
 }
 
-/// Runs every spec not yet in `results`.
+/// Runs every spec not yet in `results` on `orchestrator`; `judge` grades open-vocabulary
+/// answers and is required when the specs to run hold any.
 pub async fn run(
     specs: Vec<EpisodeSpec>,
     results: &mut ResultsFile,
+    orchestrator: Arc<dyn Orchestrator>,
+    judge: Option<Judge>,
     options: RunOptions,
     progress: &ProgressBar,
 ) -> anyhow::Result<RunStats> {
@@ -178,25 +171,10 @@ pub async fn run(
         .collect();
     let skipped = total - todo.len();
     progress.set_length(todo.len() as u64);
-    let channel = options
-        .security
-        .endpoint(&options.orchestrator_url)?
-        .connect_timeout(Duration::from_secs(10))
-        .connect()
-        .await
-        .with_context(|| {
-            format!(
-                "connecting to the orchestrator at {}",
-                options.orchestrator_url
-            )
-        })?;
-    let client = OrchestratorServiceClient::new(channel).with_message_limits(MAX_MESSAGE_BYTES);
-    let judge = match &options.judge {
-        _ if !todo.iter().any(judge::is_open_vocabulary) => None,
-        Some(target) => Some(Judge::connect(target).await?),
-        None => anyhow::bail!("open-vocabulary episodes need a judge (a planner address)"),
-    };
-    let bearer = options.security.bearer()?;
+    anyhow::ensure!(
+        judge.is_some() || !todo.iter().any(judge::is_open_vocabulary),
+        "open-vocabulary episodes need a judge (a planner)"
+    );
     let options = Arc::new(options);
     let slots = Arc::new(Semaphore::new(options.workers.max(1)));
     let mut running = JoinSet::new();
@@ -235,10 +213,10 @@ pub async fn run(
         };
     for spec in todo {
         let permit = Arc::clone(&slots).acquire_owned().await?;
-        let (client, judge) = (client.clone(), judge.clone());
-        let (options, bearer) = (Arc::clone(&options), bearer.clone());
+        let (orchestrator, options) = (Arc::clone(&orchestrator), Arc::clone(&options));
+        let judge = judge.clone().filter(|_| judge::is_open_vocabulary(&spec));
         running.spawn(async move {
-            let line = run_one(client, judge, spec, options, bearer).await;
+            let line = run_one(orchestrator, judge, spec, options).await;
             drop(permit);
             line
         });

@@ -14,7 +14,7 @@ use axum::{
     http::{HeaderMap, StatusCode, Uri},
     response::{IntoResponse, Response},
 };
-use grapheqa_planner::{BackendKind, PlannerConfig};
+use crate::{BackendKind, PlannerConfig};
 use serde_json::{Value, json};
 
 /// One canned response.

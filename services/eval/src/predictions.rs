@@ -11,7 +11,7 @@ use anyhow::Context as _;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
-use super::{EpisodeSpec, results::EpisodeLine};
+use crate::{EpisodeSpec, datasets, results::EpisodeLine};
 
 /// The predictions file, in the results directory.
 pub const FILE: &str = "open-eqa-predictions.json";
@@ -110,12 +110,31 @@ pub fn write(
     Ok(predictions.len())
 }
 
+/// For an `open-eqa:FILE` dataset (with `choices` when some questions were asked as multiple
+/// choice), writes the predictions of the run in `results` into `dir`; the number written, or
+/// `None` for other datasets.
+pub fn write_for_dataset(
+    dir: &Path,
+    dataset: &str,
+    choices: Option<&Path>,
+    results: &Path,
+) -> anyhow::Result<Option<usize>> {
+    let Some(file) = dataset.strip_prefix("open-eqa:") else {
+        return Ok(None);
+    };
+    let mut specs = datasets::open_eqa(Path::new(file))?;
+    if let Some(choices) = choices {
+        specs = datasets::with_choices(specs, choices)?;
+    }
+    let (lines, _) = crate::results::read_lines(results)?;
+    Ok(Some(write(dir, Path::new(file), &specs, &lines)?))
+}
+
 #[cfg(test)]
 mod tests {
     use std::collections::BTreeSet;
 
     use super::*;
-    use crate::benchmark::datasets;
 
     const OPEN_EQA: &str = "/work/shared/datasets/open-eqa/open-eqa-v0.json";
 
@@ -228,7 +247,7 @@ mod tests {
             answer_key: Some("B".into()),
             answer_text: Some("blue".into()),
             extra_answers: Vec::new(),
-            scene: super::super::Scene::SceneId("000-hm3d-BFRyYbPCCPE".into()),
+            scene: crate::Scene::SceneId("000-hm3d-BFRyYbPCCPE".into()),
             floor: 0,
             start_pose: None,
         };

@@ -1,14 +1,22 @@
-//! Benchmarks: datasets as episode specs ([`datasets`]), deterministic shards ([`shard`]),
+//! The evaluation engine: benchmarks of whole episodes, map evaluation and the developer
+//! benchmarks. It calls every service through the traits of [`grapheqa_proto::service`], so
+//! one code path runs against the libraries in-process or against a deployment.
+//!
+//! Episodes: datasets as episode specs ([`datasets`]), deterministic shards ([`shard`]),
 //! append-only result files that resume ([`results`]) only the run that started them
-//! ([`fingerprint`]), the concurrent runner ([`runner`]) with
-//! LLM-Match grading of open-vocabulary answers ([`judge`]), OpenEQA's predictions file for its
-//! own scorer ([`predictions`]), and the paper's tables ([`report`]) and charts ([`charts`]).
+//! ([`fingerprint`]), the concurrent runner over any orchestrator ([`runner`]) with LLM-Match
+//! grading of open-vocabulary answers by any planner ([`judge`]), OpenEQA's predictions file
+//! for its own scorer ([`predictions`]), the blind prior ([`blind`]), and the paper's tables
+//! ([`report`]) and charts ([`charts`]). Maps: [`map`] scores a mapping service's scene graph
+//! against a simulator house's truth. Speed: [`bench`].
 
+pub mod bench;
 pub mod blind;
 pub mod charts;
 pub mod datasets;
 pub mod fingerprint;
 pub mod judge;
+pub mod map;
 pub mod predictions;
 pub mod report;
 pub mod results;

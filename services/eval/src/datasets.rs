@@ -13,7 +13,7 @@ use grapheqa_sim::{
 };
 use serde::Deserialize;
 
-use super::{EpisodeSpec, Scene};
+use crate::{EpisodeSpec, Scene};
 
 /// A dataset that cannot be loaded, naming the spec or file.
 #[derive(Debug, thiserror::Error)]

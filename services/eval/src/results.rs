@@ -10,8 +10,8 @@ use std::{
 
 use serde::{Deserialize, Serialize};
 
-use super::fingerprint::{self, RunFingerprint};
-use super::shard::Shard;
+use crate::fingerprint::{self, RunFingerprint};
+use crate::shard::Shard;
 
 /// The record of one episode.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -254,7 +254,7 @@ fn one_run(shards: &[(Shard, PathBuf)]) -> Result<RunFingerprint, MergeError> {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::benchmark::fingerprint::tests::run;
+    use crate::fingerprint::tests::run;
 
     pub(crate) fn line(
         id: &str,

@@ -1,0 +1,77 @@
+//! `grapheqa bench`: the developer benchmarks of [`grapheqa_eval::bench`], each printing the
+//! table it returns.
+
+use std::process::ExitCode;
+
+use clap::{Args, Subcommand};
+use grapheqa_eval::bench::{render, wire};
+
+#[derive(Debug, Args)]
+pub(crate) struct BenchArgs {
+    #[command(subcommand)]
+    command: BenchCommand,
+}
+
+#[derive(Debug, Subcommand)]
+enum BenchCommand {
+    /// Frames per second of RGB-D-semantic rendering along a coverage route, on one thread and
+    /// on every core.
+    Render {
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[arg(long, default_value_t = 10)]
+        rooms: usize,
+        #[arg(long, default_value_t = 100)]
+        frames: usize,
+        #[arg(long, default_value_t = 640)]
+        width: u32,
+        #[arg(long, default_value_t = 480)]
+        height: u32,
+    },
+    /// Stream a house's frames into mapping with gzip off and on, over the loopback or a
+    /// paced link: wire bytes per frame and Integrate latency.
+    Wire {
+        /// House seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Frames of the coverage route streamed per run (the route's first ones).
+        #[arg(long, default_value_t = 40)]
+        frames: usize,
+        /// Link rates to hold the relay to, Mbit/s, comma-separated; 0 is the bare loopback.
+        #[arg(long, value_delimiter = ',', default_value = "0,100")]
+        link_mbps: Vec<f64>,
+    },
+}
+
+#[allow(clippy::print_stdout, reason = "the command's report")]
+pub(crate) async fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
+    let table = match args.command {
+        BenchCommand::Render {
+            seed,
+            rooms,
+            frames,
+            width,
+            height,
+        } => render::run(&render::RenderOptions {
+            seed,
+            rooms,
+            frames,
+            width,
+            height,
+        })?,
+        BenchCommand::Wire {
+            seed,
+            frames,
+            link_mbps,
+        } => {
+            wire::run(&wire::WireOptions {
+                seed,
+                frames,
+                link_mbps,
+            })
+            .await?
+        }
+    };
+    print!("{table}");
+    Ok(ExitCode::SUCCESS)
+}
