@@ -16,7 +16,6 @@
 
 use std::path::Path;
 
-use grapheqa_stack::StackConfig;
 use grapheqa_orchestrator::FrameRecordConfig;
 use grapheqa_planner::PlannerConfig;
 use grapheqa_proto::v1::{
@@ -25,6 +24,8 @@ use grapheqa_proto::v1::{
 };
 use grapheqa_runtime::ServiceSet;
 use grapheqa_sim::{Census, House, HouseConfig, QuestionConfig, generate_questions};
+use grapheqa_stack::StackConfig;
+use grapheqa_stack::StackConfig;
 use grapheqa_tests::{
     MockVlm, Stack, TestServer,
     environment::{HookFuture, SimProxy},

@@ -40,7 +40,11 @@ fn stack_config(records: &Path) -> StackConfig {
 }
 
 /// Runs the first questions of house 0 on `orchestrator` into `file`; returns its lines.
-async fn run(orchestrator: Arc<dyn Orchestrator>, config: &StackConfig, file: &Path) -> Vec<EpisodeLine> {
+async fn run(
+    orchestrator: Arc<dyn Orchestrator>,
+    config: &StackConfig,
+    file: &Path,
+) -> Vec<EpisodeLine> {
     let specs: Vec<_> = datasets::load("synth:0..0", &config.sim.house)
         .unwrap()
         .into_iter()
@@ -82,7 +86,10 @@ async fn eval_in_process_and_against_five_servers_writes_the_same_lines() {
     let connection = Connection::connect(&stack.orchestrator.url(), &ClientSecurity::default())
         .await
         .unwrap();
-    let remote = Arc::new(OrchestratorClient::new(&connection, Duration::from_secs(30)));
+    let remote = Arc::new(OrchestratorClient::new(
+        &connection,
+        Duration::from_secs(30),
+    ));
     let deployed = run(remote, &config, &dir.path().join("b.jsonl")).await;
 
     let outcome = |l: &EpisodeLine| {

@@ -12,7 +12,6 @@
 
 use std::time::Duration;
 
-use grapheqa_stack::StackConfig;
 use grapheqa_mapping::{MappingConfig, MappingGrpc};
 use grapheqa_memory::{MemoryConfig, MemoryGrpc};
 use grapheqa_proto::v1::{
@@ -25,6 +24,7 @@ use grapheqa_proto::v1::{
 };
 use grapheqa_runtime::ServiceSet;
 use grapheqa_sim::{CameraConfig, SimConfig, SimGrpc};
+use grapheqa_stack::StackConfig;
 use grapheqa_tests::{Stack, TestServer, frames, requests};
 use tokio_stream::StreamExt as _;
 use tonic::Code;

@@ -10,13 +10,13 @@
 
 use std::sync::Arc;
 
-use grapheqa_stack::StackConfig;
 use grapheqa_orchestrator::{Orchestrator, Services};
 use grapheqa_proto::v1::{
     EnvironmentTarget, EpisodeResult, LoopOverrides, RunEpisodeRequest, SceneSpec,
     run_episode_response::Event, scene_spec,
 };
 use grapheqa_sim::CameraConfig;
+use grapheqa_stack::StackConfig;
 use grapheqa_tests::Stack;
 
 fn stack_config(records: &std::path::Path) -> StackConfig {

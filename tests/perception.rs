@@ -13,11 +13,11 @@
 
 use std::{collections::BTreeMap, path::Path};
 
-use grapheqa_stack::{StackConfig, wiring};
 use grapheqa_perception::PerceptionConfig;
 use grapheqa_proto::v1::{
     EpisodeResult, LoopOverrides, RunEpisodeRequest, run_episode_response::Event,
 };
+use grapheqa_stack::{StackConfig, wiring};
 use grapheqa_tests::{Stack, TestServer, requests};
 
 fn fixture() -> PerceptionConfig {

@@ -23,7 +23,6 @@ use std::{
     time::Duration,
 };
 
-use grapheqa_stack::{StackConfig, wiring};
 use grapheqa_orchestrator::ServiceUrls;
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
@@ -34,6 +33,7 @@ use grapheqa_proto::{
         orchestrator_service_client::OrchestratorServiceClient, run_episode_response::Event,
     },
 };
+use grapheqa_stack::{StackConfig, wiring};
 use grapheqa_tests::{
     MockVlm, TestServer,
     environment::{HookFuture, SimProxy},
@@ -180,8 +180,7 @@ async fn episodes_spread_over_replicas_and_a_dead_replica_fails_only_its_own() {
         planner: planner.url(),
         perception: None,
     };
-    let orchestrator =
-        TestServer::start(wiring::orchestrator(&config.orchestrator).unwrap()).await;
+    let orchestrator = TestServer::start(wiring::orchestrator(&config.orchestrator).unwrap()).await;
     let client = OrchestratorServiceClient::new(orchestrator.channel().await)
         .with_message_limits(MAX_MESSAGE_BYTES);
 

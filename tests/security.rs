@@ -16,7 +16,6 @@ use std::{
     time::Duration,
 };
 
-use grapheqa_stack::StackConfig;
 use grapheqa_orchestrator::{OrchestratorConfig, server::OrchestratorGrpc};
 use grapheqa_proto::v1::{
     DeleteMapSessionRequest, GetOccupancyRequest, IntegrateRequest, ListEpisodesRequest,
@@ -28,6 +27,7 @@ use grapheqa_runtime::{
     ServerConfig, ServiceSet,
     security::{ClientSecurity, ServerAuth, ServerTls, authorize},
 };
+use grapheqa_stack::StackConfig;
 use grapheqa_tests::{Stack, TestServer, requests};
 use rcgen::{BasicConstraints, CertificateParams, CertifiedIssuer, IsCa, KeyPair};
 use tonic::Code;

@@ -13,9 +13,9 @@
     reason = "a failed step fails the test"
 )]
 
-use grapheqa_stack::StackConfig;
 use grapheqa_proto::v1::{LoopOverrides, RunEpisodeRequest, run_episode_response::Event};
 use grapheqa_sim::HouseConfig;
+use grapheqa_stack::StackConfig;
 use grapheqa_tests::{Stack, frames, requests};
 
 /// The `[sim.house]` of this test: two storeys, the ground floor at 1.3 m.

@@ -11,12 +11,12 @@
 
 use std::{collections::BTreeSet, path::Path};
 
-use grapheqa_stack::StackConfig;
 use grapheqa_orchestrator::{LoopConfig, OrchestratorConfig};
 use grapheqa_proto::v1::{
     EnvironmentTarget, LoopOverrides, MapCounts, RunEpisodeRequest, RunEpisodeResponse, SceneSpec,
     Variant, run_episode_response::Event, scene_spec,
 };
+use grapheqa_stack::StackConfig;
 use grapheqa_tests::{MockVlm, Stack};
 use serde_json::Value;
 

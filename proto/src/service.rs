@@ -18,10 +18,9 @@ use crate::v1::{
     GetSceneGraphResponse, IntegrateRequest, IntegrateResponse, JudgeAnswerRequest,
     JudgeAnswerResponse, LabelRoomsRequest, LabelRoomsResponse, ListEpisodesRequest,
     ListEpisodesResponse, PlanPathRequest, PlanPathResponse, PlanRequest, PlanResponse,
-    RenderTopDownRequest, RenderTopDownResponse, ResetRequest,
-    ResetResponse, RunEpisodeRequest, RunEpisodeResponse, SegmentRequest, SegmentResponse,
-    SegmentStreamRequest, SegmentStreamResponse, SetRoomLabelsRequest, SetRoomLabelsResponse,
-    TopKRequest, TopKResponse,
+    RenderTopDownRequest, RenderTopDownResponse, ResetRequest, ResetResponse, RunEpisodeRequest,
+    RunEpisodeResponse, SegmentRequest, SegmentResponse, SegmentStreamRequest,
+    SegmentStreamResponse, SetRoomLabelsRequest, SetRoomLabelsResponse, TopKRequest, TopKResponse,
 };
 
 /// Messages a caller streams to a service.

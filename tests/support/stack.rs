@@ -4,7 +4,6 @@
 
 use std::time::Duration;
 
-use grapheqa_stack::{StackConfig, wiring};
 use grapheqa_orchestrator::ServiceUrls;
 use grapheqa_proto::{
     MAX_MESSAGE_BYTES, MessageLimits,
@@ -14,6 +13,7 @@ use grapheqa_proto::{
         orchestrator_service_client::OrchestratorServiceClient,
     },
 };
+use grapheqa_stack::{StackConfig, wiring};
 use tonic::transport::Channel;
 
 use crate::TestServer;

@@ -5,8 +5,8 @@ use std::{io::Write as _, path::PathBuf, process::ExitCode};
 
 use anyhow::Context as _;
 use clap::Args;
-use grapheqa_stack::StackConfig;
 use grapheqa_sim::{Census, House, QuestionConfig, generate_questions};
+use grapheqa_stack::StackConfig;
 
 use crate::{
     ask::{self, AskArgs},

@@ -260,7 +260,10 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
                 .await
                 .with_context(|| format!("connecting to the judge (a planner) at {url}"))?;
             let deadline = Duration::from_secs_f64(config.orchestrator.deadlines.planner_s);
-            Some(Judge::new(Arc::new(PlannerClient::new(&connection, deadline))))
+            Some(Judge::new(Arc::new(PlannerClient::new(
+                &connection,
+                deadline,
+            ))))
         }
         (None, Some(planner)) => Some(Judge::new(planner)),
         (None, None) => Some(Judge::new(grapheqa_stack::in_process::planner(

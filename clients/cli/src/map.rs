@@ -184,7 +184,12 @@ async fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
             all.push(scores);
         }
     }
-    print_aggregate(&Aggregate::of(&all), args.noise, &house_config, args.estimate_floor);
+    print_aggregate(
+        &Aggregate::of(&all),
+        args.noise,
+        &house_config,
+        args.estimate_floor,
+    );
     Ok(ExitCode::SUCCESS)
 }
 

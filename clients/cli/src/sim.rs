@@ -10,7 +10,8 @@ use clap::{Args, Subcommand};
 
 use crate::house::StoreyArgs;
 use grapheqa_sim::{
-    BasePose, CameraConfig, Census, House, HouseConfig, QuestionConfig, Renderer, frame_files, generate_questions, topdown_png, write_questions, write_start_poses,
+    BasePose, CameraConfig, Census, House, HouseConfig, QuestionConfig, Renderer, frame_files,
+    generate_questions, topdown_png, write_questions, write_start_poses,
 };
 
 #[derive(Debug, Args)]

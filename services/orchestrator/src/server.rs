@@ -73,8 +73,7 @@ impl OrchestratorService for OrchestratorGrpc {
         request: Request<ListEpisodesRequest>,
     ) -> Result<Response<ListEpisodesResponse>, Status> {
         let response =
-            service::Orchestrator::list_episodes(&*self.orchestrator, request.into_inner())
-                .await?;
+            service::Orchestrator::list_episodes(&*self.orchestrator, request.into_inner()).await?;
         Ok(Response::new(response))
     }
 }

@@ -18,11 +18,11 @@ mod config;
 mod error;
 #[cfg(any(test, feature = "testsuite"))]
 pub mod fixture;
-#[cfg(feature = "testsuite")]
-pub mod mock_vlm;
 mod heuristic;
 mod http;
 pub mod judge;
+#[cfg(feature = "testsuite")]
+pub mod mock_vlm;
 mod model;
 mod openai;
 mod planner;

@@ -8,13 +8,13 @@ use std::{
     time::Duration,
 };
 
+use crate::{BackendKind, PlannerConfig};
 use axum::{
     Router,
     body::Bytes,
     http::{HeaderMap, StatusCode, Uri},
     response::{IntoResponse, Response},
 };
-use crate::{BackendKind, PlannerConfig};
 use serde_json::{Value, json};
 
 /// One canned response.

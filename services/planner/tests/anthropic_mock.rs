@@ -9,12 +9,12 @@
 )]
 
 use base64::Engine as _;
+use grapheqa_planner::mock_vlm::{Canned, MockVlm};
 use grapheqa_planner::{
     BackendKind, PlanError, Planner, PlannerConfig, ReplyError,
     schema::{ActionSpace, plan_schema},
 };
 use grapheqa_proto::v1::{EncodedImage, PlanRequest, SceneGraph};
-use grapheqa_planner::mock_vlm::{Canned, MockVlm};
 use serde_json::{Value, json};
 
 const KEY: &str = "sk-ant-test-never-log-me";

@@ -11,11 +11,11 @@
     reason = "a failed step fails the test"
 )]
 
+use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
 use grapheqa_planner::{
     BackendKind, JudgeBackend, PlanError, Planner, PlannerConfig, PlannerGrpc, ReplyError,
     SetupError, judge,
 };
-use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
 use grapheqa_proto::{
     ErrorCode,
     service::Planner as _,

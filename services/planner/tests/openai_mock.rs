@@ -17,6 +17,7 @@ use std::{
 };
 
 use base64::Engine as _;
+use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
 use grapheqa_planner::{
     BackendError, BackendKind, HttpConfig, PlanError, Planner, PlannerConfig, ReplyError,
     ResponseFormat, SetupError, fixture,
@@ -25,7 +26,6 @@ use grapheqa_planner::{
 use grapheqa_proto::v1::{
     EncodedImage, LabelRoomsRequest, PlanRequest, RoomObjects, planner_step::Step,
 };
-use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
 use serde_json::{Value, json};
 
 const KEY: &str = "sk-test-never-log-me-0123456789";

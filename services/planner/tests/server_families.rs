@@ -10,13 +10,13 @@
     reason = "a failed step fails the test"
 )]
 
+use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
 use grapheqa_planner::{
     BackendError, PlanError, Planner, PlannerConfig, ResponseFormat, fixture,
     schema::{ActionSpace, MAX_EXPLANATION_CHARS, plan_schema},
 };
 use grapheqa_proto::v1::{EncodedImage, PlanRequest};
 use grapheqa_runtime::ServiceConfig as _;
-use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
 use serde_json::{Value, json};
 
 fn image() -> EncodedImage {

@@ -35,7 +35,6 @@ use grapheqa_proto::{
     },
 };
 use tokio_stream::{Stream, StreamExt as _};
-pub use tonic_health::pb::health_check_response::ServingStatus;
 use tonic::{
     Request, Status,
     codec::CompressionEncoding,
@@ -43,6 +42,7 @@ use tonic::{
     service::{Interceptor, interceptor::InterceptedService},
     transport::Channel,
 };
+pub use tonic_health::pb::health_check_response::ServingStatus;
 
 use crate::{
     inject_trace_metadata,

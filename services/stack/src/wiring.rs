@@ -54,7 +54,9 @@ impl Service {
             Self::Memory => "grapheqa.v1.MemoryService (default port 50052)",
             Self::Planner => "grapheqa.v1.PlannerService (default port 50053)",
             Self::Orchestrator => "grapheqa.v1.OrchestratorService (default port 50050)",
-            Self::Sim => "grapheqa.v1.EnvironmentService, the built-in simulator (default port 50054)",
+            Self::Sim => {
+                "grapheqa.v1.EnvironmentService, the built-in simulator (default port 50054)"
+            }
             Self::Perception => {
                 "grapheqa.v1.PerceptionService, instance segmentation of RGB frames (default port 50055)"
             }

@@ -37,8 +37,14 @@ pub fn run(options: &RenderOptions) -> anyhow::Result<String> {
         options.width,
         options.height,
     )?;
-    writeln!(table, "| threads | frames | seconds | frames/s | vs 1 thread |")?;
-    writeln!(table, "|--------:|-------:|--------:|---------:|------------:|")?;
+    writeln!(
+        table,
+        "| threads | frames | seconds | frames/s | vs 1 thread |"
+    )?;
+    writeln!(
+        table,
+        "|--------:|-------:|--------:|---------:|------------:|"
+    )?;
     let base = rows.first().map_or(1.0, |r| r.frames_per_s);
     for r in &rows {
         writeln!(

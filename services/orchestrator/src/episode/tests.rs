@@ -161,11 +161,12 @@ pub(crate) mod fakes {
             EncodedImage, ExecuteRequest, ExecuteResponse, FrontierNode, GetOccupancyRequest,
             GetOccupancyResponse, GetSceneGraphRequest, GetSceneGraphResponse, InstanceLabel,
             IntegrateRequest, IntegrateResponse, JudgeAnswerRequest, JudgeAnswerResponse,
-            LabelRoomsRequest, LabelRoomsResponse, OccupancyGrid, PathStatus, PlanPathRequest, PlanPathResponse, PlanRequest,
-            PlanResponse, PlannerDecision, Pose, Pose2D, Quaternion, RenderTopDownRequest,
-            RenderTopDownResponse, ResetRequest, ResetResponse, RgbImage, RoomLabel, SceneGraph,
-            ScoredFrame, SegmentationImage, SensorFrame, SetRoomLabelsRequest,
-            SetRoomLabelsResponse, TopKRequest, TopKResponse, Vec2, Vec3, plan_path_request,
+            LabelRoomsRequest, LabelRoomsResponse, OccupancyGrid, PathStatus, PlanPathRequest,
+            PlanPathResponse, PlanRequest, PlanResponse, PlannerDecision, Pose, Pose2D, Quaternion,
+            RenderTopDownRequest, RenderTopDownResponse, ResetRequest, ResetResponse, RgbImage,
+            RoomLabel, SceneGraph, ScoredFrame, SegmentationImage, SensorFrame,
+            SetRoomLabelsRequest, SetRoomLabelsResponse, TopKRequest, TopKResponse, Vec2, Vec3,
+            plan_path_request,
         },
     };
     use tokio_stream::StreamExt as _;
