@@ -25,7 +25,6 @@ use grapheqa_proto::v1::{
 use grapheqa_runtime::ServiceSet;
 use grapheqa_sim::{Census, House, HouseConfig, QuestionConfig, generate_questions};
 use grapheqa_stack::StackConfig;
-use grapheqa_stack::StackConfig;
 use grapheqa_tests::{
     MockVlm, Stack, TestServer,
     environment::{HookFuture, SimProxy},
