@@ -289,6 +289,10 @@ async fn planner_down_mid_episode_fails_the_episode_and_frees_its_sessions() {
         panic!("expected a failure, got {last:?}");
     };
     assert_eq!(failed.stage, "planner", "{failed:?}");
+    // The planner's code as a value: a stopped server is unreachable, and there is no detail.
+    let error = failed.error.clone().unwrap();
+    assert_eq!(error.code, tonic::Code::Unavailable as i32, "{failed:?}");
+    assert!(error.reason.is_empty(), "{failed:?}");
     let partial = failed.partial.unwrap();
     assert!(partial.planning_steps >= 1);
     // A crashed episode is no success, whatever it last answered.
@@ -329,6 +333,12 @@ async fn an_environment_refusing_a_path_fails_the_episode_cleanly() {
     };
     assert_eq!(failed.stage, "environment");
     assert!(failed.message.contains("bumper"), "{failed:?}");
+    // The environment's code and message as it sent them; its untyped text is not read as a
+    // refusal, so there is no POSE_REFUSED detail.
+    let error = failed.error.clone().unwrap();
+    assert_eq!(error.code, tonic::Code::InvalidArgument as i32, "{failed:?}");
+    assert_eq!(error.message, "poses[0] collides with the robot's bumper");
+    assert!(error.reason.is_empty() && error.metadata.is_empty(), "{failed:?}");
     stack.assert_sessions_freed().await;
     drop(stack.sim);
 }

@@ -221,6 +221,8 @@ async fn episodes_spread_over_replicas_and_a_dead_replica_fails_only_its_own() {
             };
             assert_eq!(failure.stage, "mapping", "{failure:?}");
             assert!(failure.message.contains("Unavailable"), "{failure:?}");
+            let code = failure.error.as_ref().map(|e| e.code);
+            assert_eq!(code, Some(tonic::Code::Unavailable as i32), "{failure:?}");
             failed += 1;
         } else {
             assert!(matches!(last, Event::Finished(_)), "{id}: {last:?}");
