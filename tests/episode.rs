@@ -336,9 +336,16 @@ async fn an_environment_refusing_a_path_fails_the_episode_cleanly() {
     // The environment's code and message as it sent them; its untyped text is not read as a
     // refusal, so there is no POSE_REFUSED detail.
     let error = failed.error.clone().unwrap();
-    assert_eq!(error.code, tonic::Code::InvalidArgument as i32, "{failed:?}");
+    assert_eq!(
+        error.code,
+        tonic::Code::InvalidArgument as i32,
+        "{failed:?}"
+    );
     assert_eq!(error.message, "poses[0] collides with the robot's bumper");
-    assert!(error.reason.is_empty() && error.metadata.is_empty(), "{failed:?}");
+    assert!(
+        error.reason.is_empty() && error.metadata.is_empty(),
+        "{failed:?}"
+    );
     stack.assert_sessions_freed().await;
     drop(stack.sim);
 }
