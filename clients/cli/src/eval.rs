@@ -23,7 +23,7 @@ use grapheqa_runtime::{
     client::{Connection, OrchestratorClient, PlannerClient},
     security::ClientSecurity,
 };
-use grapheqa_stack::{InProcess, StackConfig};
+use grapheqa_stack::{InProcess, StackConfig, in_process};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::client::ClientArgs;
@@ -249,7 +249,14 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
             let mut config = config.clone();
             config.orchestrator.record_dir = args.out.join("episodes");
             config.orchestrator.max_running_episodes = args.workers.max(1);
-            let stack = InProcess::build(&config)?;
+            let stack = match &args.environment {
+                Some(url) => {
+                    let environment =
+                        in_process::remote_environment(url, &security, &config).await?;
+                    InProcess::with_environment(&config, environment)?
+                }
+                None => InProcess::build(&config)?,
+            };
             (stack.orchestrator, Some(stack.planner))
         }
     };
@@ -266,9 +273,7 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
             ))))
         }
         (None, Some(planner)) => Some(Judge::new(planner)),
-        (None, None) => Some(Judge::new(grapheqa_stack::in_process::planner(
-            &config.planner,
-        )?)),
+        (None, None) => Some(Judge::new(in_process::planner(&config.planner)?)),
     };
     let progress = ProgressBar::new(0);
     progress.set_style(
@@ -282,7 +287,11 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         shard: args.shard,
         max_steps: args.max_steps,
         variant: Some(args.variant.proto()),
-        environment: args.environment.clone(),
+        // In-process, the stack itself runs on the named environment.
+        environment: args
+            .environment
+            .clone()
+            .filter(|_| args.orchestrator.is_some()),
     };
     let outcome = runner::run(
         specs,

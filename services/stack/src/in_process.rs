@@ -4,6 +4,7 @@
 //! [`crate::wiring`], which builds the same services as gRPC servers.
 
 use std::sync::Arc;
+use std::time::Duration;
 
 use anyhow::Context as _;
 use grapheqa_mapping::{LocalMapping, MappingConfig};
@@ -12,6 +13,8 @@ use grapheqa_orchestrator::{Orchestrator, PerceptionMode, PerceptionRoute, Servi
 use grapheqa_perception::{LocalPerception, PerceptionConfig};
 use grapheqa_planner::PlannerConfig;
 use grapheqa_proto::service;
+use grapheqa_runtime::client::{CallDeadlines, Connection, EnvironmentClient};
+use grapheqa_runtime::security::ClientSecurity;
 use grapheqa_sim::{Environments, SimConfig};
 
 use crate::StackConfig;
@@ -42,6 +45,24 @@ pub fn perception(config: &PerceptionConfig) -> anyhow::Result<Arc<dyn service::
     ))
 }
 
+/// A client of the environment at `url` (a Habitat bridge, a robot) with the orchestrator's
+/// deadlines, for an in-process stack whose episodes run there.
+pub async fn remote_environment(
+    url: &str,
+    security: &ClientSecurity,
+    config: &StackConfig,
+) -> anyhow::Result<Arc<dyn service::Environment>> {
+    let connection = Connection::connect(url, security)
+        .await
+        .with_context(|| format!("connecting to the environment at {url}"))?;
+    let seconds = Duration::from_secs_f64;
+    let deadlines = CallDeadlines {
+        unary: seconds(config.orchestrator.deadlines.rpc_s),
+        stream: seconds(config.orchestrator.deadlines.frames_s),
+    };
+    Ok(Arc::new(EnvironmentClient::new(&connection, deadlines)))
+}
+
 /// An orchestrator whose episodes call the other services' libraries directly, and the
 /// planner it uses (so a benchmark's judge is the same model).
 #[derive(Clone)]
@@ -61,6 +82,15 @@ impl InProcess {
     /// `config.perception` is set; frames then go through it as
     /// `[orchestrator] perception_mode` says (default: those without segmentation).
     pub fn build(config: &StackConfig) -> anyhow::Result<Self> {
+        Self::with_environment(config, environment(&config.sim))
+    }
+
+    /// As [`Self::build`], with episodes run in `environment` instead of the simulator: a
+    /// Habitat bridge or a robot reached over gRPC while the rest stays in this process.
+    pub fn with_environment(
+        config: &StackConfig,
+        environment: Arc<dyn service::Environment>,
+    ) -> anyhow::Result<Self> {
         let planner = planner(&config.planner)?;
         let perception = match &config.perception {
             Some(perception_config) => Some(PerceptionRoute {
@@ -76,7 +106,7 @@ impl InProcess {
             mapping: mapping(&config.mapping),
             memory: memory(&config.memory)?,
             planner: Arc::clone(&planner),
-            environment: environment(&config.sim),
+            environment,
             perception,
         };
         let orchestrator = Orchestrator::with_services(config.orchestrator.clone(), services);
