@@ -8,6 +8,8 @@
 //! * [`SessionStore`]: per-episode state, bounded and expiring, one error per condition.
 //! * [`stable_hash`]: seeds and fingerprints that are the same on every machine.
 //! * [`WorldExtent`]: the box every accepted coordinate lies in.
+//! * [`record`]: the project's frame-record format ([`encode_frame`], [`decode_frame`]), what
+//!   episode records and `grapheqa sim render` write and every replay reads.
 //! * [`python_list`]: the Python list literals HM-EQA's and OpenEQA's files use.
 //!
 //! The `testsuite` feature adds `testsuite`: frames whose content a test controls.
@@ -18,6 +20,7 @@ mod grid;
 mod hash;
 mod ids;
 pub mod python_list;
+pub mod record;
 mod session;
 #[cfg(feature = "testsuite")]
 pub mod testsuite;
@@ -32,5 +35,6 @@ pub use frame::{
 pub use grid::{BasePose, CellState, FreeSpaceGrid, Frontier, FrontierId, GridError};
 pub use hash::stable_hash;
 pub use ids::{Assignment, StableIds};
+pub use record::{FramePlace, RecordError, RecordedFrame, decode_frame, encode_frame};
 pub use session::{MAX_SESSION_ID_BYTES, SessionError, SessionLimits, SessionStore, lock};
 pub use world::WorldExtent;
