@@ -9,8 +9,9 @@ use anyhow::{Context, bail};
 use clap::{Args, Subcommand};
 
 use crate::house::StoreyArgs;
+use grapheqa_core::{FramePlace, encode_frame};
 use grapheqa_sim::{
-    BasePose, CameraConfig, Census, House, HouseConfig, QuestionConfig, Renderer, frame_files,
+    BasePose, CameraConfig, Census, House, HouseConfig, QuestionConfig, Renderer,
     generate_questions, topdown_png, write_questions, write_start_poses,
 };
 
@@ -64,7 +65,9 @@ enum SimCommand {
         #[arg(long)]
         px_per_m: Option<f32>,
     },
-    /// Render one frame: rgb.png, depth.png (16-bit mm), segmentation.png, pose.json.
+    /// Render one frame as a one-frame record (`OUT/frames/00000/`: frame.json, rgb.png,
+    /// depth.png, segmentation.png; docs/records.md), which `grapheqa.env.ReplayEnvironment`
+    /// replays.
     Render {
         #[command(flatten)]
         house: HouseArgs,
@@ -238,8 +241,12 @@ fn render(
         ..CameraConfig::default()
     };
     let frame = Renderer::new(&house, camera)?.render(pose);
-    std::fs::create_dir_all(out)?;
-    for (name, bytes) in frame_files(&frame)? {
+    let place = FramePlace {
+        floor_z_m: Some(f64::from(house.floor_z_m)),
+        ..FramePlace::default()
+    };
+    std::fs::create_dir_all(out.join(grapheqa_core::record::frame_dir(0)))?;
+    for (name, bytes) in encode_frame(&frame.to_proto(0, 0), &place, 1)? {
         write(&out.join(name), &bytes)?;
     }
     println!(
@@ -288,12 +295,11 @@ fn capture(
     let mut intrinsics = None;
     for (index, pose) in route.iter().take(frames).enumerate() {
         let frame = renderer.render(*pose);
-        let files = frame_files(&frame)?;
-        for (name, bytes) in files {
-            if let Some(dir) = name
-                .strip_suffix(".png")
-                .filter(|n| *n == "rgb" || *n == "depth")
-            {
+        // The record's rgb.png and depth.png (u16 mm), as a camera without segmentation.
+        let mut wire = frame.to_proto(index as u64, 0);
+        wire.segmentation = None;
+        for (name, bytes) in encode_frame(&wire, &FramePlace::default(), 1)? {
+            if let Some(dir) = name.rsplit('/').next().and_then(|n| n.strip_suffix(".png")) {
                 write(&out.join(dir).join(format!("{index:06}.png")), &bytes)?;
             }
         }
@@ -429,9 +435,9 @@ mod tests {
         };
         render("a");
         render("b");
-        for file in ["rgb.png", "depth.png", "segmentation.png", "pose.json"] {
-            let a = std::fs::read(dir.path().join("a").join(file)).unwrap();
-            let b = std::fs::read(dir.path().join("b").join(file)).unwrap();
+        for file in ["rgb.png", "depth.png", "segmentation.png", "frame.json"] {
+            let a = std::fs::read(dir.path().join("a/frames/00000").join(file)).unwrap();
+            let b = std::fs::read(dir.path().join("b/frames/00000").join(file)).unwrap();
             assert!(!a.is_empty());
             assert_eq!(a, b, "{file}");
         }

@@ -1,84 +1,13 @@
-//! PNG encodings of frames and houses for people: RGB, 16-bit depth in millimetres, a colour
-//! coded segmentation, and a top-down floor plan (drawn by grapheqa-draw).
-
-use std::io::Cursor;
-
-use glam::Vec2;
-use grapheqa_draw::{
-    Colour, DEFAULT_LONG_SIDE_PX, DrawError, Legend, MapFigure, MapView, Rect, Swatch,
-};
-use image::{ImageBuffer, ImageFormat, Luma, RgbImage};
+//! A house drawn for people: the top-down floor plan (drawn by grapheqa-draw). Frames are
+//! written in the project's frame-record format by `grapheqa_core::record`.
 
 use crate::SimError;
 use crate::catalog::Category;
 use crate::house::{BODY_MAX_Z_M, House, StructureKind};
-use crate::render::Frame;
-
-fn encode<P, C>(image: &ImageBuffer<P, C>) -> Result<Vec<u8>, SimError>
-where
-    P: image::Pixel + image::PixelWithColorType,
-    [P::Subpixel]: image::EncodableLayout,
-    C: std::ops::Deref<Target = [P::Subpixel]>,
-{
-    let mut bytes = Vec::new();
-    image
-        .write_to(&mut Cursor::new(&mut bytes), ImageFormat::Png)
-        .map_err(|e| SimError::Image(e.to_string()))?;
-    Ok(bytes)
-}
-
-fn size(frame: &Frame) -> (u32, u32) {
-    let k = frame.intrinsics;
-    (
-        u32::try_from(k.width).unwrap_or(u32::MAX),
-        u32::try_from(k.height).unwrap_or(u32::MAX),
-    )
-}
-
-/// The colour image as PNG.
-pub(crate) fn rgb_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
-    let (w, h) = size(frame);
-    let image = RgbImage::from_raw(w, h, frame.rgb.clone())
-        .ok_or_else(|| SimError::Image("rgb buffer does not match the frame size".into()))?;
-    encode(&image)
-}
-
-/// Depth as a 16-bit grey PNG in millimetres (0 = no measurement), the usual RGB-D format.
-pub(crate) fn depth_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
-    let (w, h) = size(frame);
-    let image: ImageBuffer<Luma<u16>, Vec<u16>> = ImageBuffer::from_raw(w, h, frame.depth_mm())
-        .ok_or_else(|| SimError::Image("depth buffer does not match the frame size".into()))?;
-    encode(&image)
-}
-
-/// A stable, well-spread colour for an instance id (0 is black).
-pub(crate) fn id_colour(id: u32) -> [u8; 3] {
-    if id == 0 {
-        return [0, 0, 0];
-    }
-    let mut x = id.wrapping_mul(0x9E37_79B9) ^ 0x5bd1_e995;
-    x ^= x >> 15;
-    x = x.wrapping_mul(0x2c1b_3c6d);
-    x ^= x >> 12;
-    [
-        64 + (x & 0xbf) as u8,
-        64 + ((x >> 8) & 0xbf) as u8,
-        64 + ((x >> 16) & 0xbf) as u8,
-    ]
-}
-
-/// The instance image with one colour per id.
-pub(crate) fn segmentation_png(frame: &Frame) -> Result<Vec<u8>, SimError> {
-    let (w, h) = size(frame);
-    let data = frame
-        .instance_ids
-        .iter()
-        .flat_map(|&id| id_colour(id))
-        .collect();
-    let image = RgbImage::from_raw(w, h, data)
-        .ok_or_else(|| SimError::Image("segmentation does not match the frame size".into()))?;
-    encode(&image)
-}
+use glam::Vec2;
+use grapheqa_draw::{
+    Colour, DEFAULT_LONG_SIDE_PX, DrawError, Legend, MapFigure, MapView, Rect, Swatch,
+};
 
 /// The floor plan seen from above at `px_per_m`, or with its long side
 /// [`DEFAULT_LONG_SIDE_PX`] when `None` (drawn by grapheqa-draw): room floors tinted
@@ -191,29 +120,6 @@ const WALL: Colour = [60, 60, 64];
 const STAIRS: Colour = [150, 110, 200];
 const WINDOW: Colour = [120, 170, 230];
 const DOOR_OUTLINE: Colour = [20, 20, 20];
-
-/// The files `grapheqa sim render` writes for one frame: `rgb.png`, `depth.png` (16-bit, mm),
-/// `segmentation.png` and `pose.json` (base pose, `world_from_camera` as a column-major 4x4,
-/// intrinsics and the id -> label table).
-pub fn frame_files(frame: &Frame) -> Result<Vec<(&'static str, Vec<u8>)>, SimError> {
-    let m = glam::Mat4::from(frame.world_from_camera);
-    let pose = serde_json::json!({
-        "agent_pose": frame.agent_pose,
-        "world_from_camera_col_major": m.to_cols_array(),
-        "intrinsics": frame.intrinsics,
-        "depth_png": "uint16 millimetres along the optical axis, 0 = no measurement",
-        "labels": frame.labels,
-    });
-    Ok(vec![
-        ("rgb.png", rgb_png(frame)?),
-        ("depth.png", depth_png(frame)?),
-        ("segmentation.png", segmentation_png(frame)?),
-        (
-            "pose.json",
-            serde_json::to_vec_pretty(&pose).map_err(|e| SimError::Image(e.to_string()))?,
-        ),
-    ])
-}
 
 #[cfg(test)]
 mod tests {

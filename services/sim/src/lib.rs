@@ -23,8 +23,7 @@
 //! * Questions: [`generate_questions`] writes HM-EQA rows ([`EqaQuestion`]) and a start pose
 //!   ([`StartPose`]); [`read_questions`] / [`read_start_poses`] load the real HM-EQA files and
 //!   the synthetic ones alike, [`write_questions`] / [`write_start_poses`] write them.
-//! * Tools: [`topdown_png`] (a floor plan), [`frame_files`] (a frame as PNGs and its pose),
-//!   [`bench_renderer`] (frames per second).
+//! * Tools: [`topdown_png`] (a floor plan), [`bench_renderer`] (frames per second).
 //!
 //! Entry types for the service: [`SimConfig`] (the `[sim]` table), [`Environments`] (every
 //! session in-process, the [`grapheqa_proto::service::Environment`] that validates poses
@@ -63,7 +62,7 @@ pub use house::{
     AGENT_RADIUS_M, Box3, House, Object, ObjectState, Opening, Part, Room, StructureKind,
     StructurePart,
 };
-pub use images::{frame_files, topdown_png};
+pub use images::topdown_png;
 pub use noise::SensorNoiseConfig;
 pub use questions::{Census, HouseQuestions, QuestionConfig, generate_questions};
 pub use render::{

@@ -125,14 +125,6 @@ impl Frame {
             agent_pose: Some(self.agent_pose.into()),
         }
     }
-
-    /// Depth as u16 millimetres (0 = no measurement), as 16-bit depth PNGs store it.
-    pub fn depth_mm(&self) -> Vec<u16> {
-        self.depth_m
-            .iter()
-            .map(|&d| (d * 1000.0).round().clamp(0.0, f32::from(u16::MAX)) as u16)
-            .collect()
-    }
 }
 
 /// A box to render.
