@@ -2,6 +2,7 @@
 loopback (sim, mapping, memory, planner with its heuristic baseline, orchestrator), and Python
 environments the orchestrator reaches over gRPC."""
 
+import json
 import math
 import os
 import pathlib
@@ -23,7 +24,7 @@ from grapheqa import (
     StepStarted,
     TrajectoryExecuted,
 )
-from grapheqa.env import InvalidArgument, PoseRefused, ReplayEnvironment, serve
+from grapheqa.env import InvalidArgument, Pose2D, PoseRefused, ReplayEnvironment, serve
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("GRAPHEQA_BIN", str(ROOT / "target" / "debug" / "grapheqa"))
@@ -38,7 +39,13 @@ def free_port() -> int:
 
 
 @pytest.fixture(scope="module")
-def stack(tmp_path_factory):
+def record_dir(tmp_path_factory):
+    """Where the stack's orchestrator writes its episode records."""
+    return tmp_path_factory.mktemp("episodes")
+
+
+@pytest.fixture(scope="module")
+def stack(record_dir):
     """Every service on a free loopback port; yields the orchestrator's URL."""
     ports = {name: free_port() for name in ("sim", "mapping", "memory", "planner", "orchestrator")}
     url = {name: f"http://127.0.0.1:{port}" for name, port in ports.items()}
@@ -48,7 +55,7 @@ def stack(tmp_path_factory):
         GRAPHEQA_ORCHESTRATOR__SERVICES__MAPPING=url["mapping"],
         GRAPHEQA_ORCHESTRATOR__SERVICES__MEMORY=url["memory"],
         GRAPHEQA_ORCHESTRATOR__SERVICES__PLANNER=url["planner"],
-        GRAPHEQA_ORCHESTRATOR__RECORD_DIR=str(tmp_path_factory.mktemp("episodes")),
+        GRAPHEQA_ORCHESTRATOR__RECORD_DIR=str(record_dir),
     )
     procs = {}
     try:
@@ -187,25 +194,50 @@ class CountingReplay(ReplayEnvironment):
 
 
 @pytest.fixture(scope="module")
-def recording(tmp_path_factory):
-    out = tmp_path_factory.mktemp("recording")
-    for view in range(8):
-        subprocess.run([BIN, "sim", "render", "--seed", "0", "--view", str(view), "--out", str(out / f"{view:03}")],
-                       check=True, stdout=subprocess.DEVNULL)
-    return out
+def recording(stack, record_dir):
+    """The episode record of a real simulator episode: every frame it kept (at half the
+    simulator's resolution), in the project's frame-record format."""
+    with Client(stack, timeout=300) as client:
+        result = client.ask(QUESTION, choices=CHOICES, seed=0, max_steps=2)
+    return record_dir / result.episode_id
 
 
-def test_an_episode_runs_on_frames_replayed_from_python(stack, recording):
+def test_an_episode_record_replays_through_the_loop(stack, recording):
+    kept = json.loads((recording / "frames.json").read_text())["kept"]
     replay = CountingReplay(recording)
+    assert len(replay.frames) == len(kept) > 8
+    assert replay.frames[0].rgb.shape == (240, 320, 3)
     with serve(replay, "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
         result = client.ask(QUESTION, choices=CHOICES, scene_id="recording", environment=server.address, max_steps=3)
     assert_episode_grammar(list(result.events))
-    assert replay.served_reset == len(replay.frames) == 8
+    assert replay.served_reset == len(replay.frames)
     walks = [e for e in result.events if isinstance(e, TrajectoryExecuted)]
     assert sum(w.frames for w in walks) == replay.served_execute
     maps = [e for e in result.events if isinstance(e, MapUpdated)]
     assert maps[0].objects > 0
     assert math.isfinite(result.trajectory_length_m)
+
+
+def test_a_replay_answers_poses_with_the_nearest_recorded_frame(recording):
+    replay = ReplayEnvironment(recording)
+    for recorded in replay.frames[:: max(1, len(replay.frames) // 5)]:
+        p = recorded.agent_pose
+        (frame,) = replay.execute([Pose2D(p.x + 0.01, p.y - 0.01, p.yaw_rad)])
+        # The route may pass one place twice: any frame taken there.
+        assert math.hypot(frame.agent_pose.x - p.x, frame.agent_pose.y - p.y) <= 0.03
+        assert abs(math.remainder(frame.agent_pose.yaw_rad - p.yaw_rad, math.tau)) < 0.05
+
+
+def test_a_sim_render_record_replays_through_the_loop(stack, tmp_path):
+    out = tmp_path / "render"
+    subprocess.run([BIN, "sim", "render", "--seed", "0", "--view", "2", "--out", str(out)],
+                   check=True, stdout=subprocess.DEVNULL)
+    replay = CountingReplay(out)
+    with serve(replay, "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
+        result = client.ask(QUESTION, choices=CHOICES, scene_id="render", environment=server.address, max_steps=2)
+    assert_episode_grammar(list(result.events))
+    assert replay.served_reset == 1
+    assert [e for e in result.events if isinstance(e, MapUpdated)][0].objects > 0
 
 
 class StopsShort(CountingReplay):

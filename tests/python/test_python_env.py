@@ -1,5 +1,6 @@
-"""grapheqa.env without the orchestrator: frame encoding, the replay format against the Rust
-simulator, the Habitat bridge's conversions (plain numpy), and serve() over real gRPC."""
+"""grapheqa.env without the orchestrator: frame encoding, the frame-record format (written by
+`grapheqa sim render`) against the Rust simulator, the Habitat bridge's conversions (plain
+numpy), and serve() over real gRPC."""
 
 import json
 import math
@@ -16,14 +17,15 @@ from grpc_status import rpc_status
 
 from grapheqa._proto.grapheqa.v1 import environment_pb2, environment_pb2_grpc, geometry_pb2
 from grapheqa.env import (
+    CameraEnvironment,
     Frame,
     FrameError,
     Intrinsics,
     InvalidArgument,
     Pose2D,
     ReplayEnvironment,
-    id_colour,
     read_frame,
+    read_record,
     serve,
 )
 from grapheqa.env import habitat
@@ -110,7 +112,7 @@ def test_bad_frames_name_the_field(field, change):
         frame.to_proto(0, 0)
 
 
-# --- the replay format, checked against the Rust simulator ------------------------------------
+# --- the frame-record format, checked against the Rust simulator ------------------------------
 
 
 @pytest.fixture(scope="module")
@@ -128,12 +130,15 @@ def sim_server():
 
 
 def render(out: pathlib.Path, *args: str) -> pathlib.Path:
+    """A one-frame record of house 0 by `grapheqa sim render`."""
     subprocess.run([BIN, "sim", "render", "--seed", "0", "--out", str(out), *args], check=True, stdout=subprocess.DEVNULL)
     return out
 
 
 def test_recorded_frames_decode_to_what_the_simulator_streams(tmp_path, sim_server):
-    recorded = read_frame(render(tmp_path / "f0"))
+    (kept,) = read_record(render(tmp_path / "f0"))
+    assert (kept.sequence, kept.index, kept.planning_steps, kept.floor_z_m) == (0, 0, 0, 0.0)
+    recorded = kept.frame
     p = recorded.agent_pose
     (response,) = sim_server.Reset(
         environment_pb2.ResetRequest(
@@ -150,6 +155,7 @@ def test_recorded_frames_decode_to_what_the_simulator_streams(tmp_path, sim_serv
     live_ids = np.frombuffer(live.segmentation.data, "<u4").reshape(h, w)
     assert np.array_equal(live_ids, recorded.instance_ids)
     assert len(np.unique(live_ids)) > 3
+    assert recorded.labels == {label.instance_id: label.label for label in live.segmentation.labels}
     live_depth = np.frombuffer(live.depth.data, "<f4").reshape(h, w)
     assert np.abs(live_depth - recorded.depth_m).max() <= 0.0005 + 1e-6  # millimetre rounding
     ours = pose_to_proto(recorded.world_from_camera)
@@ -160,37 +166,36 @@ def test_recorded_frames_decode_to_what_the_simulator_streams(tmp_path, sim_serv
     assert (k.fx, k.cx, k.cy) == pytest.approx((recorded.intrinsics.fx, recorded.intrinsics.cx, recorded.intrinsics.cy))
 
 
-def test_id_colours_match_the_rust_palette():
-    # services/sim/src/images.rs id_colour, evaluated by hand for two ids.
-    assert id_colour(0) == (0, 0, 0)
-    for i in (1, 7, 1_000_000, 0xFFFF_FFFF):
-        assert all(64 <= c <= 255 for c in id_colour(i))
-    assert len({id_colour(i) for i in range(1, 2000)}) == 1999
+def test_a_rendered_record_replays_and_the_camera_serves_it_without_segmentation(tmp_path):
+    record = render(tmp_path / "f", "--width", "32", "--height", "24")
+    replay, camera = ReplayEnvironment(record), CameraEnvironment(record)
+    assert replay.floor_z_m == camera.floor_z_m == 0.0
+    (frame,) = replay.reset(None)
+    (seen,) = camera.reset(None)
+    assert frame.instance_ids is not None and seen.instance_ids is None and seen.labels == {}
+    assert np.array_equal(frame.rgb, seen.rgb) and np.array_equal(frame.depth_m, seen.depth_m)
+    assert not seen.to_proto(0, 1).HasField("segmentation")
 
 
 def test_broken_recordings_name_the_file(tmp_path):
-    frame = render(tmp_path / "f", "--width", "32", "--height", "24")
-    pose = json.loads((frame / "pose.json").read_text())
-    pose["labels"].pop(next(iter(pose["labels"])))
-    (frame / "pose.json").write_text(json.dumps(pose))
-    with pytest.raises(FrameError, match="segmentation.png"):
+    record = render(tmp_path / "f", "--width", "32", "--height", "24")
+    frame = record / "frames" / "00000"
+    meta = json.loads((frame / "frame.json").read_text())
+    meta["segmentation"]["labels"].pop()
+    (frame / "frame.json").write_text(json.dumps(meta))
+    with pytest.raises(FrameError, match="segmentation.png: pixel .* which no label names"):
         read_frame(frame)
+    meta["rgb"] = "../rgb.png"
+    (frame / "frame.json").write_text(json.dumps(meta))
+    with pytest.raises(FrameError, match="not a file name"):
+        read_frame(frame)
+    meta["rgb"] = "rgb.png"
+    (frame / "frame.json").write_text(json.dumps(meta))
     (frame / "depth.png").unlink()
     with pytest.raises(FrameError, match="depth.png: missing"):
         read_frame(frame)
-    with pytest.raises(FrameError, match="no frame directories"):
+    with pytest.raises(FrameError, match="no recorded frames"):
         ReplayEnvironment(tmp_path / "nothing")
-
-
-def test_replay_answers_poses_with_the_nearest_recorded_frame(tmp_path):
-    for view in range(3):
-        render(tmp_path / f"{view:03}", "--view", str(view), "--width", "32", "--height", "24")
-    replay = ReplayEnvironment(tmp_path)
-    assert len(list(replay.reset(None))) == 3
-    second = replay.frames[1].agent_pose
-    near = Pose2D(second.x + 0.05, second.y - 0.05, second.yaw_rad)
-    (frame,) = replay.execute([near])
-    assert frame.agent_pose == second
 
 
 # --- Habitat bridge conversions (no habitat-sim) ---------------------------------------------
@@ -233,7 +238,8 @@ def test_habitat_start_poses_follow_the_rust_convention():
 def test_habitat_sensor_pose_matches_the_rust_simulator_camera(tmp_path):
     # The same base pose and mount (1.5 m, -30 degree tilt) in both: the Rust simulator's
     # world_from_camera from `sim render`, and Habitat's sensor state converted here.
-    recorded = read_frame(render(tmp_path / "f", "--pose", "1.95,2.35,2.6", "--width", "32", "--height", "24"))
+    (kept,) = read_record(render(tmp_path / "f", "--pose", "1.95,2.35,2.6", "--width", "32", "--height", "24"))
+    recorded = kept.frame
     base = recorded.agent_pose
     position, angle = habitat.habitat_from_base_pose(base, 0.0)
     sensor_rotation = quat_mul(

@@ -2,9 +2,10 @@
 
 Write a class with `reset(spec) -> frames` and `execute(poses) -> frames` yielding `Frame`s of
 numpy arrays; `serve(env, addr)` does the rest: sessions, streaming, encoding to the wire
-format and validation. `ReplayEnvironment` serves recorded frames; `CameraEnvironment` serves a
-recorded RGB-D camera sequence without segmentation (TUM-style: colour/depth PNGs and a poses
-file), for the perception service; `HabitatEnvironment` bridges habitat-sim.
+format and validation. `ReplayEnvironment` serves a frame record (an episode record, `grapheqa
+sim render` output; `read_record` reads one); `CameraEnvironment` serves a frame record or a
+TUM-style RGB-D sequence (colour/depth PNGs and a poses file) without segmentation, for the
+perception service; `HabitatEnvironment` bridges habitat-sim.
 """
 
 from grapheqa.env.frame import Frame, FrameError, Intrinsics, Pose2D, pose_matrix
@@ -17,7 +18,8 @@ from grapheqa.env.server import (
     ResetSpec,
     serve,
 )
-from grapheqa.env.replay import ReplayEnvironment, id_colour, read_frame
+from grapheqa.env.record import RecordedFrame, read_frame, read_record
+from grapheqa.env.replay import ReplayEnvironment
 from grapheqa.env.habitat import HabitatEnvironment
 from grapheqa.env.camera import CameraEnvironment
 
@@ -33,10 +35,11 @@ __all__ = [
     "NotFound",
     "Pose2D",
     "PoseRefused",
+    "RecordedFrame",
     "ReplayEnvironment",
     "ResetSpec",
-    "id_colour",
     "pose_matrix",
     "read_frame",
+    "read_record",
     "serve",
 ]
