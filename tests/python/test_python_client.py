@@ -25,6 +25,7 @@ from grapheqa import (
     TrajectoryExecuted,
 )
 from grapheqa.env import InvalidArgument, Pose2D, PoseRefused, ReplayEnvironment, serve
+from grapheqa.env.record import read_record
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("GRAPHEQA_BIN", str(ROOT / "target" / "debug" / "grapheqa"))
@@ -237,7 +238,16 @@ def test_a_sim_render_record_replays_through_the_loop(stack, tmp_path):
         result = client.ask(QUESTION, choices=CHOICES, scene_id="render", environment=server.address, max_steps=2)
     assert_episode_grammar(list(result.events))
     assert replay.served_reset == 1
-    assert [e for e in result.events if isinstance(e, MapUpdated)][0].objects > 0
+    # Objects enter the graph on their second observation (mapping's object_min_observations),
+    # so the one recorded frame shows them once it is served again for a walk.
+    assert max(e.objects for e in result.events if isinstance(e, MapUpdated)) > 0
+
+
+def look_around_only(replay, recording):
+    """Keeps the record's frames from before its first plan (the look-around), so an episode
+    on them has to walk: the whole record can answer the question from the reset alone."""
+    replay.frames = replay.frames[: sum(r.planning_steps == 0 for r in read_record(recording))]
+    return replay
 
 
 class StopsShort(CountingReplay):
@@ -255,7 +265,7 @@ class StopsShort(CountingReplay):
 def test_the_orchestrator_walks_up_to_a_pose_python_refuses(stack, recording):
     # The refusal reaches Rust as a typed detail (not text), so the episode walks the poses
     # before it instead of failing at the environment stage.
-    replay = StopsShort(recording)
+    replay = look_around_only(StopsShort(recording), recording)
     with serve(replay, "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
         result = client.ask(QUESTION, choices=CHOICES, scene_id="recording", environment=server.address, max_steps=3)
     assert_episode_grammar(list(result.events))
@@ -273,7 +283,8 @@ class RefusesEveryWalk(CountingReplay):
 
 
 def test_a_refused_first_pose_fails_the_episode_with_the_typed_refusal(stack, recording):
-    with serve(RefusesEveryWalk(recording), "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
+    replay = look_around_only(RefusesEveryWalk(recording), recording)
+    with serve(replay, "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
         with pytest.raises(EpisodeError) as raised:
             client.ask(QUESTION, choices=CHOICES, scene_id="recording", environment=server.address, max_steps=3)
     assert_episode_grammar(list(raised.value.events), last=Failed)
@@ -350,7 +361,7 @@ def test_mutual_tls_and_a_bearer_token_reach_the_orchestrator(tmp_path):
 def test_mapping_integrates_every_frame_python_replays(stack, recording):
     # Holds whether the episode then finishes or fails later: the reset frames all came from
     # Python and the mapping service integrated each of them.
-    replay = CountingReplay(recording)
+    replay = look_around_only(CountingReplay(recording), recording)
     with serve(replay, "127.0.0.1:0") as server, Client(stack, timeout=300) as client:
         events = list(client.episodes(QUESTION, CHOICES, scene_id="recording", environment=server.address, max_steps=1))
     last = events[-1]
