@@ -6,6 +6,8 @@ use std::process::ExitCode;
 use clap::{Args, Subcommand};
 use grapheqa_eval::bench::{render, wire};
 
+use crate::args::CameraArgs;
+
 #[derive(Debug, Args)]
 pub(crate) struct BenchArgs {
     #[command(subcommand)]
@@ -23,10 +25,8 @@ enum BenchCommand {
         rooms: usize,
         #[arg(long, default_value_t = 100)]
         frames: usize,
-        #[arg(long, default_value_t = 640)]
-        width: u32,
-        #[arg(long, default_value_t = 480)]
-        height: u32,
+        #[command(flatten)]
+        camera: CameraArgs,
     },
     /// Stream a house's frames into mapping with gzip off and on, over the loopback or a
     /// paced link: wire bytes per frame and Integrate latency.
@@ -50,14 +50,13 @@ pub(crate) async fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
             seed,
             rooms,
             frames,
-            width,
-            height,
+            camera,
         } => render::run(&render::RenderOptions {
             seed,
             rooms,
             frames,
-            width,
-            height,
+            width: camera.width,
+            height: camera.height,
         })?,
         BenchCommand::Wire {
             seed,

@@ -1,33 +1,21 @@
 //! `grapheqa eval`: run a benchmark (resumable, shardable), merge shards, report the tables.
+//! The run is [`grapheqa_eval::benchmark`]'s; this module parses arguments and reports.
 
-use std::{
-    io::Write as _,
-    path::{Path, PathBuf},
-    process::ExitCode,
-    sync::Arc,
-    time::Duration,
-};
+use std::{io::Write as _, path::Path, path::PathBuf, process::ExitCode, time::Duration};
 
 use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
 use grapheqa_eval::{
-    datasets,
-    fingerprint::{self, RunFingerprint},
-    judge::{self, Judge},
-    predictions, report, results, runner,
+    benchmark::{self, Benchmark},
+    predictions, report, rerun,
     shard::Shard,
 };
 use grapheqa_planner::BackendKind;
-use grapheqa_proto::service::Orchestrator;
-use grapheqa_runtime::{
-    client::{Connection, OrchestratorClient, PlannerClient},
-    security::ClientSecurity,
-};
-use grapheqa_stack::{InProcess, StackConfig, in_process};
+use grapheqa_runtime::security::ClientSecurity;
+use grapheqa_stack::StackConfig;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::client::ClientArgs;
-use crate::house::StoreyArgs;
+use crate::args::{ClientArgs, StoreyArgs};
 use crate::variant::VariantArg;
 
 /// Run a benchmark of many episodes, concurrently and resumably; or merge shards; or report.
@@ -132,13 +120,10 @@ struct RunArgs {
 pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     match args.action {
         Some(Action::Merge { dir }) => {
-            let n = results::merge(&dir)?;
+            let (n, predictions) = benchmark::merge(&dir)?;
             let merged = dir.join("episodes.jsonl");
             eprintln!("merged {n} episodes into {}", merged.display());
-            if let Some(run) = fingerprint::read(&merged)? {
-                let choices = run.choices.as_deref().map(Path::new);
-                write_open_eqa_predictions(&dir, &run.dataset, choices, &merged)?;
-            }
+            report_predictions(&dir, predictions);
             Ok(ExitCode::SUCCESS)
         }
         Some(Action::Report {
@@ -154,15 +139,9 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
     }
 }
 
-/// For an `open-eqa:` dataset, writes OpenEQA's predictions file next to `results` and says
-/// how to score it.
-fn write_open_eqa_predictions(
-    dir: &Path,
-    dataset: &str,
-    choices: Option<&Path>,
-    results: &Path,
-) -> anyhow::Result<()> {
-    if let Some(n) = predictions::write_for_dataset(dir, dataset, choices, results)? {
+/// Says where OpenEQA's predictions file is and how to score it, when one was written.
+fn report_predictions(dir: &Path, predictions: Option<usize>) {
+    if let Some(n) = predictions {
         eprintln!(
             "{n} OpenEQA predictions in {} (score: python evaluate-predictions.py {} --dataset {})",
             dir.join(predictions::FILE).display(),
@@ -170,15 +149,17 @@ fn write_open_eqa_predictions(
             dir.join(predictions::QUESTIONS_FILE).display(),
         );
     }
-    Ok(())
 }
 
-/// Peak resident memory of this process, from /proc (Linux).
-fn peak_rss_mib() -> Option<f64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    let kib: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
-    Some(kib / 1024.0)
+/// The progress line of a run of many episodes (the runner sets its length and message).
+pub(crate) fn progress_bar() -> ProgressBar {
+    let progress = ProgressBar::new(0);
+    progress.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} eta {eta}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    progress.enable_steady_tick(Duration::from_millis(200));
+    progress
 }
 
 async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
@@ -194,124 +175,45 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
     let mut config = StackConfig::load(args.config.as_deref())?;
     config.planner.backend = backend;
     args.house.apply(&mut config.sim.house)?;
-    // Synthetic questions come from the house configuration the in-process simulator serves
-    // (with --orchestrator: the local [sim.house], which must match the deployed one).
-    let mut specs = datasets::load(&dataset, &config.sim.house)?;
-    if let Some(path) = &args.choices {
-        specs = datasets::with_choices(specs, path)?;
-    }
-    if let Some(shard) = args.shard {
-        specs = shard.select(specs);
-    }
-    let label = args.label.unwrap_or_else(|| {
-        let backend = format!("{backend:?}").to_lowercase();
-        match args.variant {
-            VariantArg::Full => backend,
-            variant => format!("{backend}-{}", variant.name()),
-        }
-    });
-    let run = RunFingerprint {
-        dataset: dataset.clone(),
-        choices: args.choices.as_ref().map(|p| p.display().to_string()),
-        planner: label.clone(),
-        variant: args.variant.name().to_owned(),
-        max_steps: args.max_steps,
-        orchestrator: args
-            .orchestrator
-            .clone()
-            .unwrap_or_else(|| "in-process".into()),
-        environment: args.environment.clone(),
-        config: RunFingerprint::config_hash(&config)?,
-    };
-    let file = args.out.join(
-        args.shard
-            .map_or_else(|| "episodes.jsonl".to_owned(), Shard::file_name),
-    );
-    if fingerprint::claim(&file, &run, args.new_run)? {
-        eprintln!("--new-run: deleted the previous {}", file.display());
-    }
-    let mut results_file =
-        results::ResultsFile::open(&file).with_context(|| format!("opening {}", file.display()))?;
-
-    let security = ClientSecurity::from(&args.client);
-    let (orchestrator, local_planner): (Arc<dyn Orchestrator>, _) = match &args.orchestrator {
-        Some(url) => {
-            let connection = Connection::connect(url, &security)
-                .await
-                .with_context(|| format!("connecting to the orchestrator at {url}"))?;
-            let deadline = Duration::from_secs_f64(config.orchestrator.deadlines.rpc_s);
-            (
-                Arc::new(OrchestratorClient::new(&connection, deadline)),
-                None,
-            )
-        }
-        None => {
-            let mut config = config.clone();
-            config.orchestrator.record_dir = args.out.join("episodes");
-            config.orchestrator.max_running_episodes = args.workers.max(1);
-            let stack = match &args.environment {
-                Some(url) => {
-                    let environment =
-                        in_process::remote_environment(url, &security, &config).await?;
-                    InProcess::with_environment(&config, environment)?
-                }
-                None => InProcess::build(&config)?,
-            };
-            (stack.orchestrator, Some(stack.planner))
-        }
-    };
-    let judge = match (&args.judge, local_planner) {
-        _ if !specs.iter().any(judge::is_open_vocabulary) => None,
-        (Some(url), _) => {
-            let connection = Connection::connect(url, &security)
-                .await
-                .with_context(|| format!("connecting to the judge (a planner) at {url}"))?;
-            let deadline = Duration::from_secs_f64(config.orchestrator.deadlines.planner_s);
-            Some(Judge::new(Arc::new(PlannerClient::new(
-                &connection,
-                deadline,
-            ))))
-        }
-        (None, Some(planner)) => Some(Judge::new(planner)),
-        (None, None) => Some(Judge::new(in_process::planner(&config.planner)?)),
-    };
-    let progress = ProgressBar::new(0);
-    progress.set_style(
-        ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} eta {eta}")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
-    progress.enable_steady_tick(Duration::from_millis(200));
-    let options = runner::RunOptions {
-        workers: args.workers,
-        planner: label,
+    let variant = args.variant.proto();
+    let run = Benchmark {
+        dataset,
+        choices: args.choices,
         shard: args.shard,
+        label: args
+            .label
+            .unwrap_or_else(|| benchmark::default_label(backend, variant)),
+        variant,
+        workers: args.workers,
+        out: args.out,
+        new_run: args.new_run,
         max_steps: args.max_steps,
-        variant: Some(args.variant.proto()),
-        // In-process, the stack itself runs on the named environment.
-        environment: args
-            .environment
-            .clone()
-            .filter(|_| args.orchestrator.is_some()),
+        orchestrator: args.orchestrator,
+        environment: args.environment,
+        judge: args.judge,
+        security: ClientSecurity::from(&args.client),
     };
-    let outcome = runner::run(
-        specs,
-        &mut results_file,
-        orchestrator,
-        judge,
-        options,
-        &progress,
-    )
-    .await;
+    let specs = run.specs(&config.sim.house)?;
+    let (mut results, deleted) = run.claim(&config)?;
+    if deleted {
+        eprintln!(
+            "--new-run: deleted the previous {}",
+            run.results_path().display()
+        );
+    }
+    let progress = progress_bar();
+    let outcome = run.run(&config, specs, &mut results, &progress).await;
     progress.finish_and_clear();
-    let stats = outcome?;
+    let finished = outcome?;
     if let Some(dir) = &args.rerun {
-        let n = crate::rerun::record_all(&args.out.join("episodes"), dir)?;
-        eprintln!("{n} Rerun recordings in {}", dir.display());
+        let written = rerun::record_all(&run.records_dir(), dir)?;
+        for recording in &written {
+            eprintln!("rerun: {}", recording.display());
+        }
+        eprintln!("{} Rerun recordings in {}", written.len(), dir.display());
     }
-    // A shard holds part of the questions: `eval merge` writes the predictions of the whole.
-    if args.shard.is_none() {
-        write_open_eqa_predictions(&args.out, &dataset, args.choices.as_deref(), &file)?;
-    }
+    report_predictions(&run.out, finished.predictions);
+    let stats = finished.stats;
     eprintln!(
         "{} episodes run ({} skipped as done), {} successes, {} failed, {:.1} s, {:.1} episodes/min with {} workers{}; results in {}",
         stats.ran,
@@ -320,9 +222,9 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         stats.failed,
         stats.elapsed.as_secs_f64(),
         stats.episodes_per_minute(),
-        args.workers,
-        peak_rss_mib().map_or_else(String::new, |m| format!(", peak RSS {m:.0} MiB")),
-        file.display(),
+        run.workers,
+        benchmark::peak_rss_mib().map_or_else(String::new, |m| format!(", peak RSS {m:.0} MiB")),
+        run.results_path().display(),
     );
     Ok(ExitCode::SUCCESS)
 }

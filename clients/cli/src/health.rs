@@ -9,7 +9,7 @@ use grapheqa_runtime::{
     security::ClientSecurity,
 };
 
-use crate::client::ClientArgs;
+use crate::args::ClientArgs;
 
 /// Ask a server's grpc.health.v1.Health whether it is serving. Exits 0 when it is, 1 otherwise.
 #[derive(Debug, Args)]

@@ -1,14 +1,12 @@
 //! `grapheqa`: one binary for every GraphEQA-rs service and tool.
 
+mod args;
 mod ask;
 mod bench;
-mod client;
 mod demo;
 mod eval;
 mod health;
-mod house;
 mod map;
-mod rerun;
 mod serve;
 mod sim;
 mod variant;

@@ -31,35 +31,31 @@ impl VariantArg {
             Self::MapFirst => Variant::MapFirst,
         }
     }
-
-    /// The name on the command line (`no-enrich`), for result labels.
-    pub(crate) fn name(self) -> String {
-        self.to_possible_value()
-            .map(|value| value.get_name().to_owned())
-            .unwrap_or_default()
-    }
-}
-
-/// The `LoopOverrides.variant` value for an optional `--variant`; unset keeps the server's
-/// default, the full method.
-pub(crate) fn override_value(variant: Option<VariantArg>) -> Option<i32> {
-    variant.map(|v| v.proto().into())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// The flag's names are the ones results are labelled with, so a label reads as the flag
+    /// that made it.
     #[test]
-    fn every_variant_has_a_clear_name_and_its_own_proto_value() {
+    fn every_variant_has_its_own_proto_value_named_as_results_name_it() {
         let names: Vec<String> = VariantArg::value_variants()
             .iter()
-            .map(|v| v.name())
+            .filter_map(|v| v.to_possible_value())
+            .map(|v| v.get_name().to_owned())
             .collect();
         assert_eq!(
             names,
             ["full", "sg", "vis", "no-enrich", "curr-view", "map-first"]
         );
+        for (variant, name) in VariantArg::value_variants().iter().zip(&names) {
+            assert_eq!(
+                grapheqa_eval::benchmark::variant_name(variant.proto()),
+                name
+            );
+        }
         let mut values: Vec<i32> = VariantArg::value_variants()
             .iter()
             .map(|v| v.proto().into())
@@ -67,10 +63,5 @@ mod tests {
         values.dedup();
         assert_eq!(values.len(), 6);
         assert!(!values.contains(&Variant::Unspecified.into()));
-        assert_eq!(override_value(None), None);
-        assert_eq!(
-            override_value(Some(VariantArg::MapFirst)),
-            Some(Variant::MapFirst.into())
-        );
     }
 }

@@ -8,8 +8,8 @@
 use std::{collections::HashMap, ops::RangeInclusive, path::Path};
 
 use grapheqa_sim::{
-    Census, EqaQuestion, House, HouseConfig, QuestionConfig, StartPose, generate_questions,
-    read_questions, read_start_poses,
+    EqaQuestion, HouseConfig, QuestionConfig, StartPose, read_questions, read_start_poses,
+    storey_questions,
 };
 use serde::Deserialize;
 
@@ -99,14 +99,9 @@ fn specs_from_rows(
 /// deterministic per seed and storey), each tagged with its floor and starting on it. Ids of
 /// ground-floor questions are `synth-SEED-I`, of upper storeys `synth-SEED-fFLOOR-I`.
 pub fn synthetic(seeds: RangeInclusive<u64>, house: &HouseConfig) -> Vec<EpisodeSpec> {
-    let config = QuestionConfig::default();
-    let census = Census::of(house);
-    let floors = house.floors;
-    seeds
-        .flat_map(|seed| (0..floors).map(move |floor| (seed, floor)))
-        .flat_map(|(seed, floor)| {
-            let storey = House::generate_storey(seed, floor, house);
-            let generated = generate_questions(&storey, &census, &config);
+    storey_questions(seeds, house, &QuestionConfig::default())
+        .flat_map(|(storey, generated)| {
+            let (seed, floor) = (storey.seed, storey.floor);
             let poses = HashMap::from([(generated.start.scene_floor.clone(), generated.start)]);
             let prefix = match floor {
                 0 => format!("synth-{seed}"),
@@ -283,6 +278,7 @@ pub fn with_choices(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use grapheqa_sim::{Census, House, generate_questions};
 
     fn shared(relative: &str) -> std::path::PathBuf {
         Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -403,6 +399,15 @@ mod tests {
             error.contains("not in the dataset (first: no-such-question)"),
             "{error}"
         );
+    }
+
+    #[test]
+    fn seed_ranges_include_both_ends_and_refuse_empty_ones() {
+        assert_eq!(seed_range("0..49"), Some(0..=49));
+        assert_eq!(seed_range(" 5 .. 5"), Some(5..=5));
+        for bad in ["5..4", "5", "a..b", "-1..2"] {
+            assert_eq!(seed_range(bad), None, "{bad}");
+        }
     }
 
     #[test]

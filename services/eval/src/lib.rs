@@ -7,18 +7,23 @@
 //! ([`fingerprint`]), the concurrent runner over any orchestrator ([`runner`]) with LLM-Match
 //! grading of open-vocabulary answers by any planner ([`judge`]), OpenEQA's predictions file
 //! for its own scorer ([`predictions`]), the blind prior ([`blind`]), and the paper's tables
-//! ([`report`]) and charts ([`charts`]). Maps: [`map`] scores a mapping service's scene graph
-//! against a simulator house's truth. Speed: [`bench`].
+//! ([`report`]) and charts ([`charts`]); [`benchmark`] puts them together as one run of
+//! `grapheqa eval`. One episode watched by a person (`grapheqa ask`): [`episode`]; Rerun
+//! recordings of episode records: [`rerun`]. Maps: [`map`] scores a mapping service's scene
+//! graph against a simulator house's truth. Speed and accuracy checks: [`bench`](mod@bench).
 
 pub mod bench;
+pub mod benchmark;
 pub mod blind;
 pub mod charts;
 pub mod datasets;
+pub mod episode;
 pub mod fingerprint;
 pub mod judge;
 pub mod map;
 pub mod predictions;
 pub mod report;
+pub mod rerun;
 pub mod results;
 pub mod runner;
 pub mod shard;

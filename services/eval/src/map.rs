@@ -3,8 +3,12 @@
 //! the map scored against the house's ground truth. [`eval_house`] scores the scene graph
 //! (object precision and recall, rooms matched, frontiers, the floor's height); [`build`]
 //! returns the top-down image and a summary of timings, map sizes, frontiers and occupancy
-//! agreement with the floor plan. Nothing here prints: `grapheqa map` does.
+//! agreement with the floor plan. [`eval_houses`] scores every storey of a range of seeds.
+//! Nothing here prints: the report lines are returned ([`HouseScores::report`],
+//! [`Aggregate::report`], [`Built::table`]) and `grapheqa map` prints them.
 
+use std::fmt::Write as _;
+use std::ops::RangeInclusive;
 use std::time::Instant;
 
 use anyhow::Context as _;
@@ -19,7 +23,7 @@ use grapheqa_proto::{
 use grapheqa_scene_graph::accuracy::{
     ObjectScores, TruthObject, TruthRoom, room_of_cell_from_polygons, score_objects, score_rooms,
 };
-use grapheqa_sim::{BasePose, CameraConfig, House, Renderer, SensorNoiseConfig};
+use grapheqa_sim::{BasePose, CameraConfig, House, HouseConfig, Renderer, SensorNoiseConfig};
 use serde_json::json;
 use tokio::sync::mpsc;
 use tokio_stream::{StreamExt as _, wrappers::ReceiverStream};
@@ -224,11 +228,200 @@ impl Aggregate {
     }
 }
 
+/// How [`eval_houses`] maps each house.
+#[derive(Debug, Clone)]
+pub struct EvalOptions {
+    pub camera: CameraConfig,
+    pub noise: SensorNoiseConfig,
+    /// Integrate every `every`-th pose of the route.
+    pub every: usize,
+    /// Leave the floor height out of the first frame's request, so mapping estimates it from
+    /// the frame (as with an environment that does not report it).
+    pub estimate_floor: bool,
+}
+
+impl EvalOptions {
+    /// The simulator's noise for an evaluation: none, or with `label_flip` per-frame
+    /// instance-id reshuffling and that fraction of instances given a wrong label, seeded by
+    /// [`EVAL_NOISE_SEED`]; checked.
+    pub fn noise(label_flip: Option<f32>) -> anyhow::Result<SensorNoiseConfig> {
+        let noise = match label_flip {
+            Some(label_flip) => SensorNoiseConfig {
+                reshuffle_ids: true,
+                label_flip,
+                seed: EVAL_NOISE_SEED,
+                ..SensorNoiseConfig::default()
+            },
+            None => SensorNoiseConfig::default(),
+        };
+        noise.validate()?;
+        Ok(noise)
+    }
+}
+
+/// Maps and scores every storey of each seed's building built with `house`, each storey its
+/// own session scored against that storey's truth; `each` gets every storey's scores as they
+/// come (a 20-house run takes minutes), and the aggregate is returned.
+pub async fn eval_houses(
+    mapping: &dyn Mapping,
+    seeds: RangeInclusive<u64>,
+    house: &HouseConfig,
+    options: &EvalOptions,
+    mut each: impl FnMut(&House, &HouseScores),
+) -> anyhow::Result<Aggregate> {
+    let mut all = Vec::new();
+    for seed in seeds {
+        for floor in 0..house.floors {
+            let storey = House::generate_storey(seed, floor, house);
+            let floor_z_m = (!options.estimate_floor).then_some(f64::from(storey.floor_z_m));
+            let scores = eval_house(
+                mapping,
+                &storey,
+                &options.camera,
+                &options.noise,
+                options.every,
+                floor_z_m,
+            )
+            .await?;
+            each(&storey, &scores);
+            all.push(scores);
+        }
+    }
+    Ok(Aggregate::of(&all))
+}
+
+/// Two decimals, space separated.
+fn join(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| format!("{v:.2}"))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+impl HouseScores {
+    /// The report lines of `house` (`seed S: <figure> <value>`, a fixed form that scripts and
+    /// the committed results grep), each ending in a newline.
+    pub fn report(&self, house: &House) -> String {
+        let (objects, frames, scene_graph_ms) = (&self.objects, self.frames, self.scene_graph_ms);
+        // Upper storeys are named with their floor; ground floors as single-storey houses were.
+        let seed = match house.floor {
+            0 => house.seed.to_string(),
+            floor => format!("{} floor {floor}", house.seed),
+        };
+        let mut lines = format!(
+            "seed {seed}: {} ({} rooms, {frames} frames), objects {} matched of {} mapped and {} true, GetSceneGraph {scene_graph_ms:.1} ms\n",
+            house.scene_name(),
+            house.rooms.len(),
+            objects.matched,
+            objects.predicted,
+            objects.truth,
+        );
+        let _ = writeln!(
+            lines,
+            "seed {seed}: object precision {:.2}",
+            objects.precision
+        );
+        let _ = writeln!(lines, "seed {seed}: object recall {:.2}", objects.recall);
+        let _ = writeln!(
+            lines,
+            "seed {seed}: rooms matched {:.2}",
+            self.rooms_matched
+        );
+        let _ = writeln!(
+            lines,
+            "seed {seed}: room count {}/{}",
+            self.rooms_found, self.rooms_true
+        );
+        let _ = writeln!(lines, "seed {seed}: room iou {}", join(&self.room_iou));
+        let _ = writeln!(lines, "seed {seed}: frontiers {}", self.frontiers);
+        if house.floor_z_m != 0.0 || self.floor_error_m != 0.0 {
+            let _ = writeln!(
+                lines,
+                "seed {seed}: floor at {:.2} m, map's floor off by {:.3} m",
+                house.floor_z_m, self.floor_error_m
+            );
+        }
+        lines
+    }
+}
+
+impl Aggregate {
+    /// The means over houses in the per-house line forms without the seed prefix, each line
+    /// ending in a newline; `noisy` and `estimated` say how the houses were mapped.
+    pub fn report(&self, noisy: bool, house: &HouseConfig, estimated: bool) -> String {
+        let noise = if noisy {
+            "id reshuffling + label noise"
+        } else {
+            "clean"
+        };
+        let mut lines = format!("houses {} ({noise})\n", self.houses);
+        let _ = writeln!(lines, "object precision {:.2}", self.precision);
+        let _ = writeln!(lines, "object recall {:.2}", self.recall);
+        let _ = writeln!(lines, "rooms matched {:.2}", self.rooms_matched);
+        let _ = writeln!(lines, "room count {}/{}", self.rooms_found, self.rooms_true);
+        let _ = writeln!(lines, "room iou mean {:.2}", self.room_iou_mean);
+        let _ = writeln!(lines, "frontiers {:.1}", self.frontiers);
+        if house.floors > 1 || house.floor_z_m != 0.0 || estimated {
+            let _ = writeln!(
+                lines,
+                "storeys {} per house, ground floor at {} m, floor {} (worst error {:.3} m)",
+                house.floors,
+                house.floor_z_m,
+                if estimated { "estimated" } else { "given" },
+                self.worst_floor_error_m
+            );
+        }
+        lines
+    }
+}
+
 /// What [`build`] made: the service's top-down PNG and the summary.
 #[derive(Debug, Clone)]
 pub struct Built {
     pub top_down_png: Vec<u8>,
     pub summary: serde_json::Value,
+}
+
+impl Built {
+    /// The summary as the table `grapheqa map build` prints: per-frame stage times, then the
+    /// map's size, frontiers and agreement with the floor plan.
+    pub fn table(&self) -> String {
+        let summary = &self.summary;
+        let ms = |key: &str, stat: &str| summary[key][stat].as_f64().unwrap_or(0.0);
+        let mut table = format!(
+            "{} ({} rooms), {} frames\n",
+            summary["scene"].as_str().unwrap_or(""),
+            summary["rooms"],
+            summary["frames"]
+        );
+        let _ = writeln!(
+            table,
+            "{:<28} {:>8} {:>8} {:>8} {:>8}",
+            "stage (ms per frame)", "mean", "p50", "p95", "max"
+        );
+        for (name, key) in [
+            ("TSDF integration", "integrate_ms"),
+            ("occupancy + frontiers", "update_ms"),
+        ] {
+            let _ = writeln!(
+                table,
+                "{name:<28} {:>8.2} {:>8.2} {:>8.2} {:>8.2}",
+                ms(key, "mean"),
+                ms(key, "p50"),
+                ms(key, "p95"),
+                ms(key, "max")
+            );
+        }
+        let _ = writeln!(
+            table,
+            "TSDF blocks {}, frontiers {}, floor-plan agreement {:.3}",
+            summary["tsdf_blocks"],
+            summary["frontiers"].as_array().map_or(0, Vec::len),
+            summary["floor_plan_agreement"].as_f64().unwrap_or(0.0)
+        );
+        table
+    }
 }
 
 /// Maps `house` along its coverage route (every `every`-th pose) through `mapping` at the
@@ -366,4 +559,117 @@ fn summary(
             json!({ "id": f.id, "x": p.x, "y": p.y, "unexplored_area_m2": f.unexplored_area_m2 })
         }).collect::<Vec<_>>(),
     }))
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, reason = "a failed step fails the test")]
+
+    use super::*;
+
+    fn scores(precision: f64, rooms_found: usize, floor_error_m: f64) -> HouseScores {
+        HouseScores {
+            frames: 12,
+            objects: ObjectScores {
+                precision,
+                recall: 0.5,
+                predicted: 4,
+                truth: 6,
+                matched: 3,
+            },
+            rooms_matched: 0.75,
+            rooms_found,
+            rooms_true: 4,
+            room_iou: vec![1.0, 0.5],
+            frontiers: 2,
+            floor_error_m,
+            scene_graph_ms: 1.3,
+        }
+    }
+
+    #[test]
+    fn a_house_reports_every_figure_in_its_fixed_line_form() {
+        let house = House::generate_with(1, &HouseConfig::with_rooms(4));
+        let lines = scores(0.75, 3, 0.0).report(&house);
+        let expected = [
+            "seed 1: sim-00001 (4 rooms, 12 frames), objects 3 matched of 4 mapped and 6 true, GetSceneGraph 1.3 ms",
+            "seed 1: object precision 0.75",
+            "seed 1: object recall 0.50",
+            "seed 1: rooms matched 0.75",
+            "seed 1: room count 3/4",
+            "seed 1: room iou 1.00 0.50",
+            "seed 1: frontiers 2",
+        ];
+        assert_eq!(lines.lines().collect::<Vec<_>>(), expected);
+        // A storey off the ground says where its floor is and how far the map's is.
+        let upper = House::generate_storey(
+            1,
+            1,
+            &HouseConfig {
+                floors: 2,
+                ..HouseConfig::default()
+            },
+        );
+        let lines = scores(0.75, 3, 0.02).report(&upper);
+        assert!(lines.starts_with("seed 1 floor 1: "), "{lines}");
+        assert!(lines.ends_with("map's floor off by 0.020 m\n"), "{lines}");
+    }
+
+    #[test]
+    fn the_aggregate_is_the_mean_over_houses_with_room_counts_summed() {
+        let all = Aggregate::of(&[scores(1.0, 3, 0.0), scores(0.5, 4, 0.03)]);
+        assert_eq!((all.houses, all.rooms_found, all.rooms_true), (2, 7, 8));
+        assert!((all.precision - 0.75).abs() < 1e-12);
+        assert!((all.room_iou_mean - 0.75).abs() < 1e-12);
+        assert!((all.worst_floor_error_m - 0.03).abs() < 1e-12);
+        let report = all.report(false, &HouseConfig::default(), false);
+        assert!(
+            report.starts_with("houses 2 (clean)\nobject precision 0.75\n"),
+            "{report}"
+        );
+        assert!(!report.contains("storeys"), "{report}");
+        let report = all.report(true, &HouseConfig::default(), true);
+        assert!(
+            report.contains("houses 2 (id reshuffling + label noise)"),
+            "{report}"
+        );
+        assert!(
+            report.contains("floor estimated (worst error 0.030 m)"),
+            "{report}"
+        );
+        assert_eq!(Aggregate::of(&[]).houses, 0);
+    }
+
+    #[test]
+    fn evaluation_noise_is_off_or_seeded_and_checked() {
+        assert_eq!(
+            EvalOptions::noise(None).unwrap(),
+            SensorNoiseConfig::default()
+        );
+        let noisy = EvalOptions::noise(Some(0.05)).unwrap();
+        assert!(noisy.reshuffle_ids);
+        assert_eq!(noisy.seed, EVAL_NOISE_SEED);
+        assert!(EvalOptions::noise(Some(2.0)).is_err());
+    }
+
+    #[test]
+    fn a_built_map_s_table_reads_its_summary() {
+        let built = Built {
+            top_down_png: Vec::new(),
+            summary: json!({
+                "scene": "sim-00000", "rooms": 8, "frames": 3, "tsdf_blocks": 40,
+                "integrate_ms": {"mean": 1.0, "p50": 1.0, "p95": 2.0, "max": 3.0},
+                "update_ms": {"mean": 0.5, "p50": 0.5, "p95": 0.5, "max": 0.5},
+                "frontiers": [{"id": "frontier_0"}], "floor_plan_agreement": 0.9876,
+            }),
+        };
+        let table = built.table();
+        let lines: Vec<&str> = table.lines().collect();
+        assert_eq!(lines[0], "sim-00000 (8 rooms), 3 frames");
+        assert!(lines[2].starts_with("TSDF integration") && lines[2].ends_with("3.00"));
+        assert_eq!(
+            lines[4],
+            "TSDF blocks 40, frontiers 1, floor-plan agreement 0.988"
+        );
+    }
 }

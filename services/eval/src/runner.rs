@@ -11,16 +11,15 @@ use anyhow::Context as _;
 use grapheqa_proto::{
     service::Orchestrator,
     v1::{
-        EnvironmentTarget, LoopOverrides, Pose2D, RunEpisodeRequest, SceneSpec, Variant,
-        run_episode_response::Event, scene_spec,
+        EnvironmentTarget, LoopOverrides, Pose2D, RunEpisodeRequest, SceneSpec, Variant, scene_spec,
     },
 };
 use indicatif::ProgressBar;
 use tokio::{sync::Semaphore, task::JoinSet};
-use tokio_stream::StreamExt as _;
 
 use crate::{
     EpisodeSpec, Scene,
+    episode::{self, Ending},
     judge::{self, Judge},
     report,
     results::EpisodeLine,
@@ -60,7 +59,16 @@ impl RunStats {
     }
 }
 
-fn request(spec: &EpisodeSpec, options: &RunOptions) -> RunEpisodeRequest {
+/// The `RunEpisode` request of `spec`: its question, choices and answer key, in its scene from
+/// its start pose (none: the environment picks one), with the step budget and variant given
+/// (`None`: the server's) in `environment` (`None`: the orchestrator's own). `grapheqa ask`
+/// sends its question through it too.
+pub fn request(
+    spec: &EpisodeSpec,
+    max_steps: Option<u32>,
+    variant: Option<Variant>,
+    environment: Option<&str>,
+) -> RunEpisodeRequest {
     let scene = match &spec.scene {
         Scene::HouseSeed(seed) => scene_spec::Scene::HouseSeed(*seed),
         Scene::SceneId(id) => scene_spec::Scene::SceneId(id.clone()),
@@ -76,11 +84,11 @@ fn request(spec: &EpisodeSpec, options: &RunOptions) -> RunEpisodeRequest {
             start_pose: spec
                 .start_pose
                 .map(|[x, y, yaw_rad]| Pose2D { x, y, yaw_rad }),
-            address: options.environment.clone().unwrap_or_default(),
+            address: environment.unwrap_or_default().to_owned(),
         }),
         overrides: Some(LoopOverrides {
-            max_steps: options.max_steps,
-            variant: options.variant.map(Into::into),
+            max_steps,
+            variant: variant.map(Into::into),
             ..Default::default()
         }),
         answer_key: spec.answer_key.clone().unwrap_or_default(),
@@ -98,27 +106,27 @@ async fn run_one(
     options: Arc<RunOptions>,
 ) -> anyhow::Result<EpisodeLine> {
     let started = Instant::now();
-    let mut events = orchestrator
-        .run_episode(request(&spec, &options))
+    let request = request(
+        &spec,
+        options.max_steps,
+        options.variant,
+        options.environment.as_deref(),
+    );
+    let events = orchestrator
+        .run_episode(request)
         .await
         .with_context(|| format!("starting episode {}", spec.id))?;
-    let mut outcome = None;
-    while let Some(event) = events.next().await {
-        let event = event.with_context(|| format!("episode {}", spec.id))?;
-        match event.event {
-            Some(Event::Finished(finished)) => outcome = Some((finished.result, None)),
-            Some(Event::Failed(failed)) => {
-                outcome = Some((
-                    failed.partial,
-                    Some(format!("{}: {}", failed.stage, failed.message)),
-                ));
-            }
-            _ => {}
-        }
-    }
-    let (result, failure) =
-        outcome.with_context(|| format!("episode {}: no final event", spec.id))?;
-    let result = result.unwrap_or_default();
+    let followed = episode::follow(events, |_| {})
+        .await
+        .with_context(|| format!("episode {}", spec.id))?;
+    let (result, failure) = match followed.ending {
+        Some(Ending::Finished(result)) => (result, None),
+        Some(Ending::Failed(failed)) => (
+            failed.partial.unwrap_or_default(),
+            Some(format!("{}: {}", failed.stage, failed.message)),
+        ),
+        None => anyhow::bail!("episode {}: no final event", spec.id),
+    };
     let grade = match &judge {
         Some(judge) => Some(judge.grade(&spec, &result.answer).await?),
         None => None,

@@ -49,6 +49,24 @@ impl BasePose {
     }
 }
 
+/// `x,y,yaw_rad` (metres, radians), as `grapheqa sim render --pose` takes it.
+impl std::str::FromStr for BasePose {
+    type Err = SimError;
+
+    fn from_str(text: &str) -> Result<Self, SimError> {
+        let parts: Result<Vec<f32>, _> = text.split(',').map(|p| p.trim().parse()).collect();
+        match parts.as_deref() {
+            Ok(&[x, y, yaw_rad]) if [x, y, yaw_rad].iter().all(|v| v.is_finite()) => {
+                Ok(Self::new(x, y, yaw_rad))
+            }
+            _ => Err(SimError::InvalidPose {
+                field: "pose".into(),
+                reason: format!("{text:?} is not three finite numbers x,y,yaw_rad"),
+            }),
+        }
+    }
+}
+
 impl From<BasePose> for v1::Pose2D {
     fn from(p: BasePose) -> Self {
         Self {
@@ -135,5 +153,22 @@ impl CameraConfig {
     /// the yaw, pitched by `tilt_rad`.
     pub fn world_from_camera(&self, pose: BasePose) -> Affine3A {
         world_from_mounted_camera(pose.position(), self.height_m, pose.yaw_rad, self.tilt_rad)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, reason = "a failed step fails the test")]
+
+    use super::*;
+
+    #[test]
+    fn base_poses_parse_from_three_finite_numbers() {
+        let p: BasePose = "1.5, -2,0.5".parse().unwrap();
+        assert_eq!((p.x, p.y, p.yaw_rad), (1.5, -2.0, 0.5));
+        for bad in ["1,2", "1,2,3,4", "1,nan,2", "1,inf,2", "a,b,c", ""] {
+            let error = bad.parse::<BasePose>().unwrap_err().to_string();
+            assert!(error.contains("x,y,yaw_rad"), "{bad}: {error}");
+        }
     }
 }

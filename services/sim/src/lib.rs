@@ -23,7 +23,11 @@
 //! * Questions: [`generate_questions`] writes HM-EQA rows ([`EqaQuestion`]) and a start pose
 //!   ([`StartPose`]); [`read_questions`] / [`read_start_poses`] load the real HM-EQA files and
 //!   the synthetic ones alike, [`write_questions`] / [`write_start_poses`] write them.
-//! * Tools: [`topdown_png`] (a floor plan), [`bench_renderer`] (frames per second).
+//!   [`storey_questions`] enumerates every storey of a range of seeds with its questions, the
+//!   one order of the synthetic benchmark.
+//! * Tools: [`topdown_png`] (a floor plan), [`bench_renderer`] (frames per second), and what
+//!   `grapheqa sim` writes to disk: [`write_render`] (a one-frame record), [`write_capture`]
+//!   (a TUM RGB-D camera directory), [`write_question_set`] (a synthetic HM-EQA).
 //!
 //! Entry types for the service: [`SimConfig`] (the `[sim]` table), [`Environments`] (every
 //! session in-process, the [`grapheqa_proto::service::Environment`] that validates poses
@@ -36,6 +40,7 @@ mod config;
 mod dataset;
 mod environment;
 mod error;
+mod export;
 mod freespace;
 mod furniture;
 mod generate;
@@ -56,6 +61,9 @@ pub use dataset::{
     write_start_poses,
 };
 pub use error::SimError;
+pub use export::{
+    ExportError, QuestionSet, viewpoint, write_capture, write_question_set, write_render,
+};
 pub use freespace::FreeSpace;
 pub use generate::HouseConfig;
 pub use house::{
@@ -64,7 +72,7 @@ pub use house::{
 };
 pub use images::topdown_png;
 pub use noise::SensorNoiseConfig;
-pub use questions::{Census, HouseQuestions, QuestionConfig, generate_questions};
+pub use questions::{Census, HouseQuestions, QuestionConfig, generate_questions, storey_questions};
 pub use render::{
     CEILING_ID, FLOOR_ID, FRAME_PERIOD_MS, Frame, Renderer, STAIRS_ID, WALL_ID, route_frames,
 };

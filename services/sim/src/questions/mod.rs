@@ -5,6 +5,7 @@
 mod census;
 
 use std::collections::{BTreeMap, BTreeSet};
+use std::ops::RangeInclusive;
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -13,6 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::camera::{BasePose, CameraConfig};
 use crate::catalog::{Category, ColourName, RoomType};
 use crate::dataset::{EqaQuestion, PADDING_CHOICE, StartPose, format_question};
+use crate::generate::HouseConfig;
 use crate::house::{House, Object, ObjectState};
 use crate::render::Renderer;
 
@@ -591,6 +593,27 @@ impl Asker<'_> {
             label: draft.label.into(),
         })
     }
+}
+
+/// Every storey of each seed's building, seed by seed and the ground floor first, with its
+/// questions: the one enumeration of the synthetic benchmark, so `grapheqa sim questions`, the
+/// `synth:` datasets and `grapheqa demo` ask the same questions in the same order. The
+/// census of houses built with `house` is taken once for all of them.
+pub fn storey_questions(
+    seeds: RangeInclusive<u64>,
+    house: &HouseConfig,
+    config: &QuestionConfig,
+) -> impl Iterator<Item = (House, HouseQuestions)> + use<> {
+    let census = Census::of(house);
+    let (house, config) = (house.clone(), config.clone());
+    let floors = house.floors;
+    seeds
+        .flat_map(move |seed| (0..floors).map(move |floor| (seed, floor)))
+        .map(move |(seed, floor)| {
+            let storey = House::generate_storey(seed, floor, &house);
+            let questions = generate_questions(&storey, &census, &config);
+            (storey, questions)
+        })
 }
 
 /// Questions for `house`: candidates of each category, then drawn round-robin across the five

@@ -1,6 +1,6 @@
-//! `--rerun`: Rerun recordings of episode records, made by the Python package's converter
-//! (`python -m grapheqa rerun EPISODE_DIR -o FILE.rrd`) once the record is written. The Rust
-//! `rerun` crate is not built in: see docs/rerun.md for why.
+//! `--rerun` of `grapheqa ask`, `demo` and `eval`: Rerun recordings of episode records, made
+//! by the Python package's converter (`python -m grapheqa rerun EPISODE_DIR -o FILE.rrd`) once
+//! the record is written. The Rust `rerun` crate is not built in: see docs/rerun.md for why.
 
 use std::{
     path::{Path, PathBuf},
@@ -18,8 +18,9 @@ fn python() -> PathBuf {
     std::env::var_os("GRAPHEQA_PYTHON").map_or_else(|| PathBuf::from("python3"), PathBuf::from)
 }
 
-/// Converts the record directory `episode` into the recording `out`.
-pub(crate) fn record(episode: &Path, out: &Path) -> anyhow::Result<()> {
+/// Converts the record directory `episode` into the recording `out`; a missing converter is
+/// named with what to install.
+pub fn record(episode: &Path, out: &Path) -> anyhow::Result<()> {
     if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent)
             .with_context(|| format!("--rerun: creating {}", parent.display()))?;
@@ -58,22 +59,46 @@ pub(crate) fn record(episode: &Path, out: &Path) -> anyhow::Result<()> {
             stderr.trim()
         );
     }
-    eprintln!("rerun: {}", out.display());
     Ok(())
 }
 
-/// Converts every episode record under `records` into `out_dir/<episode id>.rrd`; returns how
-/// many.
-pub(crate) fn record_all(records: &Path, out_dir: &Path) -> anyhow::Result<usize> {
+/// Converts every episode record under `records` into `out_dir/<episode id>.rrd`; returns the
+/// recordings written.
+pub fn record_all(records: &Path, out_dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
     let mut episodes: Vec<PathBuf> = std::fs::read_dir(records)
         .with_context(|| format!("--rerun: reading {}", records.display()))?
         .filter_map(|entry| entry.ok().map(|e| e.path()))
         .filter(|p| p.join("request.json").is_file())
         .collect();
     episodes.sort();
+    let mut written = Vec::new();
     for episode in &episodes {
         let name = episode.file_name().unwrap_or_default();
-        record(episode, &out_dir.join(name).with_extension("rrd"))?;
+        let out = out_dir.join(name).with_extension("rrd");
+        record(episode, &out)?;
+        written.push(out);
     }
-    Ok(episodes.len())
+    Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, reason = "a failed step fails the test")]
+
+    use super::*;
+
+    #[test]
+    fn only_directories_holding_an_episode_record_are_converted() {
+        let dir = tempfile::tempdir().unwrap();
+        // A directory without request.json is not an episode record: nothing to convert, so
+        // no converter is needed.
+        std::fs::create_dir_all(dir.path().join("records/not-an-episode")).unwrap();
+        let written = record_all(&dir.path().join("records"), &dir.path().join("rrd")).unwrap();
+        assert!(written.is_empty());
+        let missing = record_all(&dir.path().join("nothing"), dir.path()).unwrap_err();
+        assert!(
+            missing.to_string().contains("--rerun: reading"),
+            "{missing}"
+        );
+    }
 }
