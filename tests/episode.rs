@@ -6,7 +6,8 @@
 //!
 //! The simulator renders at the tests' small camera and the records keep no frames, except in
 //! the test of the record itself: these tests check what the loop does, not how well it maps.
-//! How often the baseline answers right is a benchmark (`grapheqa eval`), not a test.
+//! How often the baseline answers right is a benchmark (`grapheqa eval`), not a test; that it
+//! answers the easy questions right at the paper's camera is `grapheqa bench episodes`.
 
 #![allow(
     clippy::unwrap_used,
@@ -212,7 +213,8 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
 /// steps on the small camera: (house seed, index among the house's generated questions, what
 /// it asks). The question is regenerated and its own answer key checked, so a change to the
 /// generator shows up as a mismatch of the named question. How often the baseline answers the
-/// generated questions right is measured by `grapheqa eval`, not here.
+/// generated questions right is measured by `grapheqa eval`, not here, and this question with
+/// two others at 640×480 by `grapheqa bench episodes`.
 const EASY_QUESTION: (u64, usize, &str) = (2, 5, "Is there a monitor in the office?");
 
 /// End to end, a generated question is answered right: the simulator's frames through

@@ -5,7 +5,9 @@
 //! fixed at z = 0 the whole floor read as obstacles and the agent could not move.
 //!
 //! On the tests' small camera, with two planning steps: whether the baseline answers right on
-//! raised storeys is measured by `grapheqa eval --floor-z 1.3 --floors 2`, not here.
+//! raised storeys is measured by `grapheqa eval --floor-z 1.3 --floors 2`, and that it answers
+//! a ground-floor question right and walks on both storeys at 640×480 by `grapheqa bench
+//! episodes`, not here.
 
 #![allow(
     clippy::unwrap_used,

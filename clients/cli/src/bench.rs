@@ -1,10 +1,10 @@
 //! `grapheqa bench`: the developer benchmarks of [`grapheqa_eval::bench`], each printing the
 //! table it returns.
 
-use std::process::ExitCode;
+use std::{path::PathBuf, process::ExitCode};
 
 use clap::{Args, Subcommand};
-use grapheqa_eval::bench::{render, wire};
+use grapheqa_eval::bench::{episodes, render, wire};
 
 use crate::args::CameraArgs;
 
@@ -41,6 +41,18 @@ enum BenchCommand {
         #[arg(long, value_delimiter = ',', default_value = "0,100")]
         link_mbps: Vec<f64>,
     },
+    /// Whole episodes that must go right (the heuristic planner at 640x480, 8 steps, in this
+    /// process): easy generated questions answered right and confident, and the agent walking
+    /// on both storeys of a raised two-storey house. Prints a row per case; exits 1 if any
+    /// case fails its check.
+    Episodes {
+        /// Results directory, one benchmark per group of cases (replaced on every run).
+        #[arg(long, default_value = "results/bench-episodes")]
+        out: PathBuf,
+        /// Episodes in flight at once (1: each wall time is the episode's own).
+        #[arg(long, default_value_t = 1)]
+        workers: usize,
+    },
 }
 
 #[allow(clippy::print_stdout, reason = "the command's report")]
@@ -69,6 +81,18 @@ pub(crate) async fn run(args: BenchArgs) -> anyhow::Result<ExitCode> {
                 link_mbps,
             })
             .await?
+        }
+        BenchCommand::Episodes { out, workers } => {
+            let progress = crate::eval::progress_bar();
+            let options = episodes::EpisodesOptions { out, workers };
+            let outcome = episodes::run(&episodes::groups(), &options, &progress).await;
+            progress.finish_and_clear();
+            let report = outcome?;
+            print!("{}", report.table());
+            return Ok(match report.failed() {
+                0 => ExitCode::SUCCESS,
+                _ => ExitCode::FAILURE,
+            });
         }
     };
     print!("{table}");

@@ -29,7 +29,7 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     Ask(ask::AskArgs),
-    /// Developer benchmarks: the renderer, frames on the wire.
+    /// Developer benchmarks: the renderer, frames on the wire, whole episodes' accuracy.
     Bench(bench::BenchArgs),
     Demo(demo::DemoArgs),
     Eval(eval::EvalArgs),
