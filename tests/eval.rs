@@ -21,23 +21,9 @@ use grapheqa_runtime::{
     client::{Connection, OrchestratorClient},
     security::ClientSecurity,
 };
-use grapheqa_sim::CameraConfig;
 use grapheqa_stack::{InProcess, StackConfig};
-use grapheqa_tests::Stack;
+use grapheqa_tests::{Stack, comparison_config};
 use indicatif::ProgressBar;
-
-fn stack_config(records: &Path) -> StackConfig {
-    let mut config = StackConfig::default();
-    // Small frames keep the test quick; both runs use the same.
-    config.sim.camera = CameraConfig {
-        width: 96,
-        height: 72,
-        ..CameraConfig::default()
-    };
-    config.orchestrator.record_dir = records.to_owned();
-    config.orchestrator.record_frames.every_n = 0;
-    config
-}
 
 /// Runs the first questions of house 0 on `orchestrator` into `file`; returns its lines.
 async fn run(
@@ -78,11 +64,11 @@ async fn run(
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn eval_in_process_and_against_five_servers_writes_the_same_lines() {
     let dir = tempfile::tempdir().unwrap();
-    let config = stack_config(&dir.path().join("in-process"));
+    let config = comparison_config(&dir.path().join("in-process"));
     let local = InProcess::build(&config).unwrap();
     let in_process = run(local.orchestrator, &config, &dir.path().join("a.jsonl")).await;
 
-    let stack = Stack::start(stack_config(&dir.path().join("grpc")), None).await;
+    let stack = Stack::start(comparison_config(&dir.path().join("grpc")), None).await;
     let connection = Connection::connect(&stack.orchestrator.url(), &ClientSecurity::default())
         .await
         .unwrap();

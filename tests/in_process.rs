@@ -15,22 +15,7 @@ use grapheqa_proto::v1::{
     EnvironmentTarget, EpisodeResult, LoopOverrides, RunEpisodeRequest, SceneSpec,
     run_episode_response::Event, scene_spec,
 };
-use grapheqa_sim::CameraConfig;
-use grapheqa_stack::StackConfig;
-use grapheqa_tests::Stack;
-
-fn stack_config(records: &std::path::Path) -> StackConfig {
-    let mut config = StackConfig::default();
-    // Small frames keep the debug build quick; both runs use the same.
-    config.sim.camera = CameraConfig {
-        width: 96,
-        height: 72,
-        ..CameraConfig::default()
-    };
-    config.orchestrator.record_dir = records.to_owned();
-    config.orchestrator.record_frames.every_n = 0;
-    config
-}
+use grapheqa_tests::{Stack, comparison_config};
 
 fn request() -> RunEpisodeRequest {
     RunEpisodeRequest {
@@ -62,7 +47,7 @@ fn finished(event: Option<Event>) -> EpisodeResult {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_loop_on_the_libraries_ends_as_it_does_over_grpc() {
     let records = tempfile::tempdir().unwrap();
-    let config = stack_config(&records.path().join("in-process"));
+    let config = comparison_config(&records.path().join("in-process"));
     let services = Services {
         mapping: Arc::new(grapheqa_mapping::LocalMapping::new(&config.mapping)),
         memory: Arc::new(grapheqa_memory::LocalMemory::new(&config.memory).unwrap()),
@@ -78,7 +63,7 @@ async fn the_loop_on_the_libraries_ends_as_it_does_over_grpc() {
     }
     let local = finished(last);
 
-    let stack = Stack::start(stack_config(&records.path().join("grpc")), None).await;
+    let stack = Stack::start(comparison_config(&records.path().join("grpc")), None).await;
     let mut client = stack.client().await;
     let mut stream = client.run_episode(request()).await.unwrap().into_inner();
     let mut last = None;

@@ -12,4 +12,4 @@ mod stack;
 
 pub use grapheqa_planner::mock_vlm::{self as vlm, MockVlm};
 pub use server::TestServer;
-pub use stack::Stack;
+pub use stack::{Stack, comparison_config};

@@ -18,6 +18,20 @@ use tonic::transport::Channel;
 
 use crate::TestServer;
 
+/// The configuration of tests that run the same episodes in-process and on a [`Stack`] and
+/// compare them: 96×72 frames keep a debug build quick, and no record frames are written.
+pub fn comparison_config(records: &std::path::Path) -> StackConfig {
+    let mut config = StackConfig::default();
+    config.sim.camera = grapheqa_sim::CameraConfig {
+        width: 96,
+        height: 72,
+        ..grapheqa_sim::CameraConfig::default()
+    };
+    config.orchestrator.record_dir = records.to_owned();
+    config.orchestrator.record_frames.every_n = 0;
+    config
+}
+
 /// The five servers of one test.
 #[derive(Debug)]
 pub struct Stack {
