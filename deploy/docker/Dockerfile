@@ -11,8 +11,8 @@
 
 ARG RUST_VERSION=1.95
 ARG ORT_VERSION=1.32.0
-# cpu: ONNX Runtime's CPU library on Debian. cuda (linux/amd64): the memory service built with
-# grapheqa-memory/cuda and onnxruntime-gpu's library on NVIDIA's CUDA + cuDNN runtime.
+# cpu: ONNX Runtime's CPU library on Debian. cuda (linux/amd64): the same binary with
+# onnxruntime-gpu's library on NVIDIA's CUDA + cuDNN runtime.
 ARG VARIANT=cpu
 # onnxruntime-gpu 1.32 links CUDA 13 (libcudart.so.13, libcublas.so.13) and loads cuDNN 9;
 # Ubuntu 24.04 (glibc 2.39) because the binary is linked on bookworm (glibc 2.36), and a base
@@ -49,15 +49,10 @@ ARG VARIANT
 COPY --from=plan /src/recipe.json recipe.json
 RUN cargo chef cook --release --locked --target "$(cat /rust-target)" --recipe-path recipe.json
 COPY . .
-# ort is loaded at run time, so the cuda feature links nothing: it compiles in the registration
-# of the CUDA execution provider that `[memory.siglip] execution_providers` (and
-# `[perception] execution_providers`) asks for.
-RUN case "${VARIANT}" in \
-      cpu) features="" ;; \
-      cuda) features="grapheqa-memory/cuda grapheqa-perception/cuda" ;; \
-      *) echo "VARIANT ${VARIANT}: cpu or cuda" >&2; exit 1 ;; \
-    esac \
- && cargo build --release --locked --target "$(cat /rust-target)" --bin grapheqa --features "$features" \
+# One binary for both variants: ort is loaded at run time, so the CUDA and TensorRT provider
+# registration that `execution_providers` asks for is in every build and links nothing.
+RUN case "${VARIANT}" in cpu|cuda) ;; *) echo "VARIANT ${VARIANT}: cpu or cuda" >&2; exit 1 ;; esac \
+ && cargo build --release --locked --target "$(cat /rust-target)" --bin grapheqa \
  && cp "target/$(cat /rust-target)/release/grapheqa" /grapheqa
 
 # ONNX Runtime's shared library for the memory service's SigLIP scorer and the perception

@@ -270,7 +270,7 @@ fn the_service_ranks_rgb_only_frames_by_siglip_score() {
     assert!((current.score - row[3]).abs() < 1e-4);
 }
 
-/// Issue 20: a GPU provider the build or the library lacks refuses the model (so the service
+/// Issue 20: a GPU provider the library lacks refuses the model (so the service
 /// refuses to start) naming `siglip.execution_providers`, instead of running on the CPU
 /// unannounced. The CPU-only wheel CI installs has no CUDA or TensorRT provider.
 #[test]
@@ -286,15 +286,7 @@ fn a_gpu_provider_that_is_not_there_is_refused_by_name() {
         };
         let error = error.to_string();
         assert!(error.contains("siglip.execution_providers"), "{error}");
-        let feature_on = match kind {
-            ExecutionProviderKind::Cuda => cfg!(feature = "cuda"),
-            _ => cfg!(feature = "tensorrt"),
-        };
-        if feature_on {
-            assert!(error.contains("has no such provider"), "{error}");
-        } else {
-            assert!(error.contains("this build has no"), "{error}");
-        }
+        assert!(error.contains("has no such provider"), "{error}");
     }
     let cpu = SigLipConfig {
         execution_providers: vec![ExecutionProviderKind::Cpu],

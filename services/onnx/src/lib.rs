@@ -36,8 +36,6 @@ pub struct OnnxError(pub String);
 pub struct ModelSettings<'a> {
     /// The config table, as in messages: `memory.siglip`, `perception`.
     pub table: &'a str,
-    /// The crate whose `cuda` / `tensorrt` features forward ort's: `grapheqa-memory`.
-    pub crate_name: &'a str,
     /// `libonnxruntime.so` as configured; `None` uses [`ORT_DYLIB_ENV`].
     pub ort_dylib_path: Option<&'a Path>,
     /// Execution providers in order of preference; ONNX Runtime runs on the CPU what a GPU
@@ -103,9 +101,8 @@ impl ModelSettings<'_> {
     }
 
     /// The configured GPU providers, each checked against the loaded library first: asked for
-    /// a provider the library lacks (the CPU-only `onnxruntime` wheel has no CUDA), or one this
-    /// build left out (the `cuda` / `tensorrt` features), loading fails naming the setting
-    /// instead of ONNX Runtime quietly running on the CPU.
+    /// a provider the library lacks (the CPU-only `onnxruntime` wheel has no CUDA), loading
+    /// fails naming the setting instead of ONNX Runtime quietly running on the CPU.
     fn execution_providers(
         &self,
         dylib: &Path,
@@ -120,18 +117,10 @@ impl ModelSettings<'_> {
                 ExecutionProviderKind::Tensorrt => ("tensorrt", gpu_provider::tensorrt()),
             };
             let provider = match provider {
-                None => {
-                    return Err(OnnxError(format!(
-                        "{key} asks for \"{name}\", but this build has no {name} support: \
-                         build with `cargo build --release --features {}/{name}` (or ask for \
-                         [\"cpu\"])",
-                        self.crate_name
-                    )));
-                }
-                Some(Err(e)) => {
+                Err(e) => {
                     return Err(OnnxError(format!("listing execution providers: {e}")));
                 }
-                Some(Ok(None)) => {
+                Ok(None) => {
                     return Err(OnnxError(format!(
                         "{key} asks for \"{name}\", but the ONNX Runtime library {} has no \
                          such provider; point {}.ort_dylib_path at a build that has it (the \
@@ -141,7 +130,7 @@ impl ModelSettings<'_> {
                         self.table
                     )));
                 }
-                Some(Ok(Some(provider))) => provider,
+                Ok(Some(provider)) => provider,
             };
             providers.push(provider);
         }
@@ -174,37 +163,18 @@ impl ModelSettings<'_> {
     }
 }
 
-/// A GPU provider when this build has it (`None` otherwise): registered only if the loaded
-/// library offers it (`Ok(None)` when it does not).
+/// A GPU provider, registered only if the loaded library offers it (`Ok(None)` when it does
+/// not). ort is loaded at run time, so its provider code links nothing: every build has it, and
+/// the CPU and CUDA images differ only in the library they ship.
 mod gpu_provider {
-    use ort::ep::ExecutionProviderDispatch;
+    use ort::ep::{CUDA, ExecutionProvider as _, ExecutionProviderDispatch, TensorRT};
 
-    type Provider = Option<ort::Result<Option<ExecutionProviderDispatch>>>;
-
-    #[cfg(feature = "cuda")]
-    pub(super) fn cuda() -> Provider {
-        use ort::ep::{CUDA, ExecutionProvider as _};
-        Some(
-            CUDA::is_available().map(|yes| yes.then(|| CUDA::default().build().error_on_failure())),
-        )
+    pub(super) fn cuda() -> ort::Result<Option<ExecutionProviderDispatch>> {
+        CUDA::is_available().map(|yes| yes.then(|| CUDA::default().build().error_on_failure()))
     }
 
-    #[cfg(not(feature = "cuda"))]
-    pub(super) fn cuda() -> Provider {
-        None
-    }
-
-    #[cfg(feature = "tensorrt")]
-    pub(super) fn tensorrt() -> Provider {
-        use ort::ep::{ExecutionProvider as _, TensorRT};
-        Some(
-            TensorRT::is_available()
-                .map(|yes| yes.then(|| TensorRT::default().build().error_on_failure())),
-        )
-    }
-
-    #[cfg(not(feature = "tensorrt"))]
-    pub(super) fn tensorrt() -> Provider {
-        None
+    pub(super) fn tensorrt() -> ort::Result<Option<ExecutionProviderDispatch>> {
+        TensorRT::is_available()
+            .map(|yes| yes.then(|| TensorRT::default().build().error_on_failure()))
     }
 }

@@ -106,7 +106,6 @@ impl Segmenter {
         }
         let session = ModelSettings {
             table: "perception",
-            crate_name: "grapheqa-perception",
             ort_dylib_path: config.ort_dylib_path.as_deref(),
             execution_providers: &config.execution_providers,
             intra_threads: config.intra_threads,

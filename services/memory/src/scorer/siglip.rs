@@ -91,7 +91,6 @@ impl SigLip {
     pub fn load(config: &SigLipConfig) -> Result<Self, MemoryError> {
         let settings = ModelSettings {
             table: "memory.siglip",
-            crate_name: "grapheqa-memory",
             ort_dylib_path: config.ort_dylib_path.as_deref(),
             execution_providers: &config.execution_providers,
             intra_threads: config.intra_threads,
