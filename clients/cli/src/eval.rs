@@ -193,8 +193,8 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         judge: args.judge,
         security: ClientSecurity::from(&args.client),
     };
-    let specs = run.specs(&config.sim.house)?;
-    let (mut results, deleted) = run.claim(&config)?;
+    let questions = run.questions(&config.sim.house)?;
+    let (mut results, deleted) = run.claim(&config, &questions.hash)?;
     if deleted {
         eprintln!(
             "--new-run: deleted the previous {}",
@@ -202,7 +202,9 @@ async fn run_benchmark(args: RunArgs) -> anyhow::Result<ExitCode> {
         );
     }
     let progress = progress_bar();
-    let outcome = run.run(&config, specs, &mut results, &progress).await;
+    let outcome = run
+        .run(&config, questions.specs, &mut results, &progress)
+        .await;
     progress.finish_and_clear();
     let finished = outcome?;
     if let Some(dir) = &args.rerun {

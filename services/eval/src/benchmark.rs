@@ -85,6 +85,14 @@ pub struct Benchmark {
     pub security: ClientSecurity,
 }
 
+/// The questions of a run: this shard's episodes, and the hash of the dataset's whole
+/// question set ([`crate::question_set_hash`], the same for every shard) for its fingerprint.
+#[derive(Debug, Clone)]
+pub struct Questions {
+    pub specs: Vec<EpisodeSpec>,
+    pub hash: String,
+}
+
 /// How a run ended, for the caller's summary.
 #[derive(Debug, Clone)]
 pub struct Finished {
@@ -109,20 +117,22 @@ impl Benchmark {
 
     /// The episodes of the dataset (synthetic ones generated with `house`, the `[sim.house]`
     /// the simulator serves, which with a deployed orchestrator must match the deployed one),
-    /// with the choices applied and only this shard's.
-    pub fn specs(&self, house: &HouseConfig) -> anyhow::Result<Vec<EpisodeSpec>> {
+    /// with the choices applied and only this shard's, and the hash of the whole set.
+    pub fn questions(&self, house: &HouseConfig) -> anyhow::Result<Questions> {
         let mut specs = datasets::load(&self.dataset, house)?;
         if let Some(path) = &self.choices {
             specs = datasets::with_choices(specs, path)?;
         }
+        let hash = crate::question_set_hash(&specs);
         if let Some(shard) = self.shard {
             specs = shard.select(specs);
         }
-        Ok(specs)
+        Ok(Questions { specs, hash })
     }
 
-    /// What decides this run's outcomes, kept next to its results file.
-    fn fingerprint(&self, config: &StackConfig) -> anyhow::Result<RunFingerprint> {
+    /// What decides this run's outcomes, kept next to its results file: the settings, this
+    /// build and the question set (`questions`, [`Questions::hash`]).
+    fn fingerprint(&self, config: &StackConfig, questions: &str) -> anyhow::Result<RunFingerprint> {
         Ok(RunFingerprint {
             dataset: self.dataset.clone(),
             choices: self.choices.as_ref().map(|p| p.display().to_string()),
@@ -135,15 +145,23 @@ impl Benchmark {
                 .unwrap_or_else(|| "in-process".into()),
             environment: self.environment.clone(),
             config: RunFingerprint::config_hash(config)?,
+            build: Some(fingerprint::build_version()),
+            questions: Some(questions.to_owned()),
         })
     }
 
-    /// Opens the results file for this run with `config` ([`fingerprint::claim`]: the same
-    /// run resumes it, another is refused unless `new_run`); true when previous results were
-    /// deleted.
-    pub fn claim(&self, config: &StackConfig) -> anyhow::Result<(ResultsFile, bool)> {
+    /// Opens the results file for this run with `config` over `questions` (the hash of
+    /// [`Self::questions`]) ([`fingerprint::claim`]: the same run resumes it, another, or the
+    /// same settings with another build or question set, is refused unless `new_run`); true
+    /// when previous results were deleted.
+    pub fn claim(
+        &self,
+        config: &StackConfig,
+        questions: &str,
+    ) -> anyhow::Result<(ResultsFile, bool)> {
         let file = self.results_path();
-        let deleted = fingerprint::claim(&file, &self.fingerprint(config)?, self.new_run)?;
+        let run = self.fingerprint(config, questions)?;
+        let deleted = fingerprint::claim(&file, &run, self.new_run)?;
         let results =
             ResultsFile::open(&file).with_context(|| format!("opening {}", file.display()))?;
         Ok((results, deleted))
@@ -308,7 +326,15 @@ mod tests {
             dir.path().join("episodes.shard-1-of-3.jsonl")
         );
         let house = HouseConfig::default();
-        let (every, part) = (all.specs(&house).unwrap(), shard.specs(&house).unwrap());
+        let (every, part) = (
+            all.questions(&house).unwrap(),
+            shard.questions(&house).unwrap(),
+        );
+        assert_eq!(
+            every.hash, part.hash,
+            "a shard's run has the whole set's hash"
+        );
+        let (every, part) = (every.specs, part.specs);
         assert!(!part.is_empty() && part.len() < every.len());
         assert!(part.iter().all(|s| every.contains(s)));
     }
@@ -318,13 +344,13 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let run = benchmark(dir.path());
         let config = StackConfig::default();
-        assert!(!run.claim(&config).unwrap().1);
+        assert!(!run.claim(&config, "q").unwrap().1);
         assert!(fingerprint::path_of(&run.results_path()).is_file());
-        assert!(!run.claim(&config).unwrap().1, "the same run resumes");
+        assert!(!run.claim(&config, "q").unwrap().1, "the same run resumes");
         let mut other = config.clone();
         other.planner.backend = BackendKind::Prior;
         assert!(
-            run.claim(&other).is_err(),
+            run.claim(&other, "q").is_err(),
             "another configuration is refused"
         );
         let anew = Benchmark {
@@ -332,8 +358,36 @@ mod tests {
             ..benchmark(dir.path())
         };
         assert!(
-            anew.claim(&other).unwrap().1,
+            anew.claim(&other, "q").unwrap().1,
             "--new-run deletes the results"
+        );
+    }
+
+    #[test]
+    fn a_resume_over_a_changed_question_set_is_refused_and_an_unchanged_one_resumes() {
+        let dir = tempfile::tempdir().unwrap();
+        let run = benchmark(dir.path());
+        let (config, house) = (StackConfig::default(), HouseConfig::default());
+        let questions = run.questions(&house).unwrap();
+        run.claim(&config, &questions.hash).unwrap();
+        // The same questions generated again: the same hash, resumed.
+        let again = run.questions(&house).unwrap();
+        assert_eq!(again.hash, questions.hash);
+        assert!(!run.claim(&config, &again.hash).unwrap().1);
+        let written = fingerprint::read(&run.results_path()).unwrap().unwrap();
+        assert_eq!(written.build, Some(fingerprint::build_version()));
+        // One answer edited, as a generator change would: refused, naming the question set.
+        let mut changed = questions.specs.clone();
+        changed[0].answer_text = Some("something else".into());
+        let hash = crate::question_set_hash(&changed);
+        assert_ne!(hash, questions.hash);
+        let error = run.claim(&config, &hash).unwrap_err().to_string();
+        assert!(
+            error.contains(&format!(
+                "the question set changed (hash {} → {hash})",
+                questions.hash
+            )),
+            "{error}"
         );
     }
 }

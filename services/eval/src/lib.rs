@@ -63,3 +63,23 @@ pub struct EpisodeSpec {
     /// Start pose in the z-up world (x, y metres, yaw radians); none lets the environment pick.
     pub start_pose: Option<[f64; 3]>,
 }
+
+impl EpisodeSpec {
+    /// A stable hash of everything the question is (id, wording, choices, answers, scene,
+    /// storey and start: its JSON), 16 hex digits: two runs paired by id asked the same
+    /// question only when these agree. FNV-1a ([`grapheqa_core::stable_hash`]).
+    pub fn question_hash(&self) -> String {
+        // Serialising plain strings, numbers and a unit enum cannot fail.
+        let json = serde_json::to_vec(self).unwrap_or_default();
+        format!("{:016x}", grapheqa_core::stable_hash(&[&json]))
+    }
+}
+
+/// A stable hash of a question set, in order: FNV-1a over each question's
+/// [`EpisodeSpec::question_hash`], 16 hex digits. A changed wording, answer, start or order
+/// changes it.
+pub fn question_set_hash(specs: &[EpisodeSpec]) -> String {
+    let hashes: Vec<String> = specs.iter().map(EpisodeSpec::question_hash).collect();
+    let parts: Vec<&[u8]> = hashes.iter().map(|h| h.as_bytes()).collect();
+    format!("{:016x}", grapheqa_core::stable_hash(&parts))
+}

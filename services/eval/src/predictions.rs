@@ -162,6 +162,7 @@ mod tests {
             wall_ms: 0.0,
             failure: None,
             start_source: None,
+            question_hash: None,
         }
     }
 

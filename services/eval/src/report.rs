@@ -385,6 +385,42 @@ pub fn prior_gains(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> Vec<PriorGai
     out
 }
 
+/// Checks that the blind prior's lines asked the planners' questions: every id both hold must
+/// carry the same [`crate::EpisodeSpec::question_hash`] on both lines, or the pairing by id
+/// would set a planner against the prior on another question (another generator, another
+/// question file). Refused naming how many ids and one example. Lines written before the hash
+/// was recorded (`None` on either side) cannot be checked and are paired by id alone.
+pub fn check_prior_questions(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> anyhow::Result<()> {
+    let prior: BTreeMap<&str, &str> = prior
+        .iter()
+        .filter_map(|l| Some((l.id.as_str(), l.question_hash.as_deref()?)))
+        .collect();
+    let mut paired = BTreeSet::new();
+    let mut differ = BTreeMap::new();
+    for line in lines.iter().filter(|l| l.planner != PRIOR_PLANNER) {
+        let (Some(mine), Some(theirs)) =
+            (line.question_hash.as_deref(), prior.get(line.id.as_str()))
+        else {
+            continue;
+        };
+        paired.insert(line.id.as_str());
+        if mine != *theirs {
+            differ.insert(line.id.as_str(), (*theirs, mine));
+        }
+    }
+    if let Some((id, (theirs, mine))) = differ.iter().next() {
+        anyhow::bail!(
+            "the blind prior's results hold other questions under the same ids: {} of {} paired \
+             ids differ (e.g. {id}: the prior's question hash {theirs}, the run's {mine}), so \
+             the question set changed between the two runs; rerun `grapheqa eval --planner \
+             prior` on the same dataset with this build",
+            differ.len(),
+            paired.len()
+        );
+    }
+    Ok(())
+}
+
 /// The planners against the blind prior, or why the comparison is missing.
 fn write_prior(out: &mut String, lines: &[EpisodeLine], prior: &[EpisodeLine]) {
     let _ = writeln!(out, "\n## Against the blind prior\n");
@@ -596,6 +632,8 @@ pub fn write_files(
         );
         prior_lines.extend(more);
     }
+    check_prior_questions(&lines, &prior_lines)
+        .with_context(|| format!("pairing {} with the blind prior", path.display()))?;
     let markdown = markdown(&lines, &prior_lines);
     let write = |path: &Path, bytes: &[u8]| {
         std::fs::write(path, bytes).with_context(|| format!("writing {}", path.display()))
@@ -827,6 +865,59 @@ mod tests {
             "{text}"
         );
         assert!(text.contains("No blind-prior results"), "{text}");
+    }
+
+    #[test]
+    fn a_prior_that_asked_other_questions_under_the_same_ids_is_refused() {
+        let hashed = |id: &str, planner: &str, hash: Option<&str>| EpisodeLine {
+            planner: planner.into(),
+            question_hash: hash.map(str::to_owned),
+            ..line(id, "count", true, 2, 4.0)
+        };
+        let lines = vec![
+            hashed("a", "heuristic", Some("1111")),
+            hashed("b", "heuristic", Some("2222")),
+            hashed("c", "heuristic", None),
+        ];
+        let same = vec![
+            hashed("a", PRIOR_PLANNER, Some("1111")),
+            hashed("b", PRIOR_PLANNER, Some("2222")),
+            // Written before hashes were recorded: paired by id alone.
+            hashed("c", PRIOR_PLANNER, Some("3333")),
+            hashed("z", PRIOR_PLANNER, Some("9999")),
+        ];
+        check_prior_questions(&lines, &same).unwrap();
+        let mut other = same.clone();
+        other[1].question_hash = Some("2223".into());
+        let error = check_prior_questions(&lines, &other)
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains("1 of 2 paired ids differ"), "{error}");
+        assert!(
+            error.contains("b: the prior's question hash 2223, the run's 2222"),
+            "{error}"
+        );
+        assert!(error.contains("the question set changed"), "{error}");
+
+        // Through the report files: refused, and nothing written.
+        let (run, prior) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+        let write = |dir: &Path, lines: &[EpisodeLine]| {
+            let mut file = results::ResultsFile::open(&dir.join("episodes.jsonl")).unwrap();
+            for line in lines {
+                file.append(line).unwrap();
+            }
+        };
+        write(run.path(), &lines);
+        write(prior.path(), &other);
+        let error = write_files(run.path(), Some(prior.path()), None).unwrap_err();
+        assert!(
+            format!("{error:#}").contains("paired ids differ"),
+            "{error:#}"
+        );
+        assert!(!run.path().join("report.md").exists());
+        let fresh = tempfile::tempdir().unwrap();
+        write(fresh.path(), &same);
+        write_files(run.path(), Some(fresh.path()), None).unwrap();
     }
 
     #[test]

@@ -58,6 +58,11 @@ pub struct EpisodeLine {
     /// episode history's first pose, a seeded navigable point); `None` when it did not say.
     #[serde(default)]
     pub start_source: Option<String>,
+    /// The question's [`crate::EpisodeSpec::question_hash`], so a report pairing two runs by
+    /// id can tell they asked the same question; `None` on lines written before it was
+    /// recorded.
+    #[serde(default)]
+    pub question_hash: Option<String>,
 }
 
 /// An append-only results file.
@@ -286,6 +291,7 @@ pub(crate) mod tests {
             wall_ms: 5.0,
             failure: None,
             start_source: None,
+            question_hash: None,
         }
     }
 

@@ -131,6 +131,7 @@ async fn run_one(
         Some(judge) => Some(judge.grade(&spec, &result.answer).await?),
         None => None,
     };
+    let question_hash = spec.question_hash();
     Ok(EpisodeLine {
         id: spec.id,
         dataset: spec.dataset,
@@ -158,6 +159,7 @@ async fn run_one(
         wall_ms: started.elapsed().as_secs_f64() * 1e3,
         failure,
         start_source: Some(result.start_source).filter(|s| !s.is_empty()),
+        question_hash: Some(question_hash),
     })
 }
 

@@ -226,13 +226,13 @@ pub async fn run(
             judge: None,
             security: ClientSecurity::default(),
         };
-        let specs = bench.specs(&config.sim.house)?;
+        let questions = bench.questions(&config.sim.house)?;
         let specs = group
             .cases
             .iter()
-            .map(|case| find(&specs, case))
+            .map(|case| find(&questions.specs, case))
             .collect::<anyhow::Result<Vec<_>>>()?;
-        let (mut results, _) = bench.claim(&config)?;
+        let (mut results, _) = bench.claim(&config, &questions.hash)?;
         bench
             .run(&config, specs.clone(), &mut results, progress)
             .await?;
@@ -367,6 +367,7 @@ mod tests {
             wall_ms: 12_345.0,
             failure: None,
             start_source: None,
+            question_hash: None,
         }
     }
 
