@@ -228,7 +228,13 @@ impl Benchmark {
             workers: self.workers,
             planner: self.label.clone(),
             shard: self.shard,
-            max_steps: self.max_steps,
+            // In-process, the configuration's T_max is the one the episodes run with, so it is
+            // sent explicitly and every line can say whether it ran to T_max; a deployed
+            // orchestrator keeps its own unless overridden.
+            max_steps: self.max_steps.or(self
+                .orchestrator
+                .is_none()
+                .then_some(config.orchestrator.episode.max_steps)),
             variant: Some(self.variant),
             // In-process, the stack runs on the environment already; a deployed orchestrator
             // is asked to dial it per episode.

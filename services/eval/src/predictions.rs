@@ -163,6 +163,7 @@ mod tests {
             failure: None,
             start_source: None,
             question_hash: None,
+            stop: None,
         }
     }
 

@@ -3,7 +3,10 @@
 //!
 //! Success counts only episodes that finished (no stage failed), as the paper defines it; a
 //! failed episode scores no success whatever its last answer. Confident successes (the planner
-//! stopped itself) and successes at T_max (the step budget ran out) are reported apart.
+//! stopped itself), successes at T_max (the step budget ran out) and successes stopped
+//! unconfident before T_max (nothing reachable left to explore) are reported apart, from each
+//! line's [`Stop`]; unconfident lines that do not record it (written before it was) are in
+//! none of the three, and the report says how many.
 //! Averages of steps and length divide by the number of successes (the reference script divides
 //! by the number of episodes, which understates both).
 //!
@@ -26,7 +29,7 @@ use grapheqa_proto::v1::JudgeRubric;
 
 use crate::{
     charts,
-    results::{self, EpisodeLine},
+    results::{self, EpisodeLine, Stop},
 };
 
 /// HM-EQA's categories in the paper's order (HM-EQA's `label` spells counting `count`).
@@ -61,6 +64,10 @@ pub struct Summary {
     pub confident_successes: usize,
     /// Successes answered when the step budget (T_max) ran out, not confident.
     pub tmax_successes: usize,
+    /// Successes answered unconfident before T_max (nothing reachable left to explore).
+    pub early_successes: usize,
+    /// Unconfident successes whose line does not say whether T_max was reached.
+    pub unknown_stop_successes: usize,
     /// Failed episodes per failing stage.
     pub failures_by_stage: BTreeMap<String, usize>,
     pub mean_steps_successes: f64,
@@ -110,6 +117,7 @@ fn summarise(planner: &str, lines: &[&EpisodeLine]) -> Summary {
     }
     let scored = lines.iter().filter(|l| l.success.is_some()).count();
     let steps: u64 = lines.iter().map(|l| u64::from(l.planning_steps)).sum();
+    let stopped = |how: Option<Stop>| successes.iter().filter(|l| l.stopped() == how).count();
     Summary {
         planner: planner.into(),
         episodes: lines.len(),
@@ -117,8 +125,10 @@ fn summarise(planner: &str, lines: &[&EpisodeLine]) -> Summary {
         scored,
         successes: successes.len(),
         success_pct: 100.0 * mean(successes.len() as f64, scored),
-        confident_successes: successes.iter().filter(|l| l.confident).count(),
-        tmax_successes: successes.iter().filter(|l| !l.confident).count(),
+        confident_successes: stopped(Some(Stop::Confident)),
+        tmax_successes: stopped(Some(Stop::TMax)),
+        early_successes: stopped(Some(Stop::UnconfidentBeforeTMax)),
+        unknown_stop_successes: stopped(None),
         failures_by_stage,
         mean_steps_successes: mean(
             successes.iter().map(|l| f64::from(l.planning_steps)).sum(),
@@ -226,20 +236,24 @@ pub fn markdown(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> String {
     let _ = writeln!(out, "## Table 1\n");
     let _ = writeln!(
         out,
-        "| planner | episodes | failed | success % | confident success % | success at T_max % | planning steps (successes) | trajectory m (successes) | prompt tokens / step | completion tokens / step |"
+        "| planner | episodes | failed | success % | confident success % | success at T_max % | success stopped unconfident before T_max % | planning steps (successes) | trajectory m (successes) | prompt tokens / step | completion tokens / step |"
     );
-    let _ = writeln!(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(
+        out,
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
     let summaries = summaries(lines);
     for s in &summaries {
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {:.0} | {:.0} |",
+            "| {} | {} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} | {:.1} | {:.0} | {:.0} |",
             s.planner,
             s.episodes,
             s.failed,
             s.success_pct,
             100.0 * mean(s.confident_successes as f64, s.scored),
             100.0 * mean(s.tmax_successes as f64, s.scored),
+            100.0 * mean(s.early_successes as f64, s.scored),
             s.mean_steps_successes,
             s.mean_length_successes_m,
             s.prompt_tokens_per_step,
@@ -250,8 +264,18 @@ pub fn markdown(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> String {
         out,
         "\nSuccess counts only episodes that finished (no stage failed); percentages are of the \
          scored episodes. Confident: the planner stopped itself; at T_max: the step budget ran out \
-         first. Steps and trajectory length are averaged over successes."
+         first; stopped unconfident before T_max: nothing reachable was left to explore. Steps \
+         and trajectory length are averaged over successes."
     );
+    for s in summaries.iter().filter(|s| s.unknown_stop_successes > 0) {
+        let _ = writeln!(
+            out,
+            "\n{}: {} unconfident successes do not record whether they ran to T_max (lines \
+             written before it was recorded, or a deployed orchestrator's unknown T_max) and \
+             are in none of the three columns.",
+            s.planner, s.unknown_stop_successes
+        );
+    }
     write_failures(&mut out, &summaries);
     write_prior(&mut out, lines, prior);
     let table = by_category(lines);
@@ -562,6 +586,7 @@ pub fn csv(lines: &[EpisodeLine]) -> String {
             "success_pct",
             "confident_successes",
             "tmax_successes",
+            "early_successes",
             "mean_steps_successes",
             "mean_length_successes_m",
             "prompt_tokens_per_step",
@@ -581,6 +606,7 @@ pub fn csv(lines: &[EpisodeLine]) -> String {
             format!("{:.2}", s.success_pct),
             s.confident_successes.to_string(),
             s.tmax_successes.to_string(),
+            s.early_successes.to_string(),
             format!("{:.3}", s.mean_steps_successes),
             format!("{:.3}", s.mean_length_successes_m),
             format!("{:.1}", s.prompt_tokens_per_step),
@@ -670,7 +696,7 @@ mod tests {
         let mut reader = csv::Reader::from_reader(text.as_bytes());
         let row = reader.records().next().unwrap().unwrap();
         assert_eq!(&row[0], "vlm \"q\", v2");
-        assert_eq!(row.len(), 14, "{text}");
+        assert_eq!(row.len(), 15, "{text}");
     }
 
     #[test]
@@ -696,14 +722,14 @@ mod tests {
         assert_eq!(categories["existence"], None);
         assert!(
             markdown(&lines, &[])
-                .contains("| heuristic | 4 | 1 | 50.0 | 50.0 | 0.0 | 3.00 | 6.0 |")
+                .contains("| heuristic | 4 | 1 | 50.0 | 50.0 | 0.0 | 0.0 | 3.00 | 6.0 |")
         );
         assert!(
             csv(&lines)
                 .lines()
                 .nth(1)
                 .unwrap()
-                .starts_with("heuristic,4,1,4,2,50.00,2,0,3.000,6.000")
+                .starts_with("heuristic,4,1,4,2,50.00,2,0,0,3.000,6.000")
         );
     }
 
@@ -838,6 +864,53 @@ mod tests {
     }
 
     #[test]
+    fn unconfident_stops_before_t_max_and_runs_to_t_max_are_counted_in_separate_rows() {
+        let unsure = |id: &str, steps: u32, stop: Option<Stop>| EpisodeLine {
+            confident: false,
+            stop,
+            ..line(id, "count", true, steps, 4.0)
+        };
+        let lines = vec![
+            line("a", "count", true, 2, 4.0),
+            unsure("b", 20, Some(Stop::TMax)),
+            unsure("c", 4, Some(Stop::UnconfidentBeforeTMax)),
+            unsure("d", 6, Some(Stop::UnconfidentBeforeTMax)),
+            // A line from before the stop was recorded: in none of the three.
+            unsure("e", 7, None),
+        ];
+        let s = &summaries(&lines)[0];
+        assert_eq!(
+            (
+                s.successes,
+                s.confident_successes,
+                s.tmax_successes,
+                s.early_successes,
+                s.unknown_stop_successes
+            ),
+            (5, 1, 1, 2, 1)
+        );
+        let text = markdown(&lines, &[]);
+        assert!(
+            text.contains("| success at T_max % | success stopped unconfident before T_max % |"),
+            "{text}"
+        );
+        assert!(
+            text.contains("| heuristic | 5 | 0 | 100.0 | 20.0 | 20.0 | 40.0 |"),
+            "{text}"
+        );
+        assert!(
+            text.contains("heuristic: 1 unconfident successes do not record"),
+            "{text}"
+        );
+        let csv = csv(&lines);
+        assert!(
+            csv.contains("confident_successes,tmax_successes,early_successes,"),
+            "{csv}"
+        );
+        assert!(csv.contains(",100.00,1,1,2,"), "{csv}");
+    }
+
+    #[test]
     fn a_failed_episode_is_no_success_and_is_counted_by_stage() {
         let mut lines = vec![
             line("a", "count", true, 2, 4.0),
@@ -847,6 +920,7 @@ mod tests {
         // Right answer, but the mapping stage died: no success.
         lines[2].failure = Some("mapping: connection reset".into());
         lines[1].confident = false;
+        lines[1].stop = Some(Stop::TMax);
         let s = &summaries(&lines)[0];
         assert_eq!(
             (s.successes, s.confident_successes, s.tmax_successes),
@@ -861,7 +935,7 @@ mod tests {
         let text = markdown(&lines, &[]);
         assert!(text.contains("| heuristic | mapping | 1 |"), "{text}");
         assert!(
-            text.contains("| heuristic | 3 | 1 | 66.7 | 33.3 | 33.3 |"),
+            text.contains("| heuristic | 3 | 1 | 66.7 | 33.3 | 33.3 | 0.0 |"),
             "{text}"
         );
         assert!(text.contains("No blind-prior results"), "{text}");

@@ -13,6 +13,31 @@ use serde::{Deserialize, Serialize};
 use crate::fingerprint::{self, RunFingerprint};
 use crate::shard::Shard;
 
+/// How a finished episode stopped, recorded on its line as `stop`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Stop {
+    /// The planner was confident and stopped itself.
+    Confident,
+    /// It ran to the step budget (T_max), not confident.
+    TMax,
+    /// It stopped before T_max, not confident: nothing reachable was left to explore.
+    UnconfidentBeforeTMax,
+}
+
+impl Stop {
+    /// How an episode that took `planning_steps` of a budget of `t_max` stopped; `None` when
+    /// it was not confident and the budget is unknown (a deployed orchestrator's own).
+    pub fn of(confident: bool, planning_steps: u32, t_max: Option<u32>) -> Option<Self> {
+        match (confident, t_max) {
+            (true, _) => Some(Self::Confident),
+            (false, Some(t_max)) if planning_steps >= t_max => Some(Self::TMax),
+            (false, Some(_)) => Some(Self::UnconfidentBeforeTMax),
+            (false, None) => None,
+        }
+    }
+}
+
 /// The record of one episode.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct EpisodeLine {
@@ -63,6 +88,19 @@ pub struct EpisodeLine {
     /// recorded.
     #[serde(default)]
     pub question_hash: Option<String>,
+    /// How the episode stopped ([`Stop`]); `None` when it failed, on lines written before it
+    /// was recorded, and when it was not confident under an unknown T_max. Read it through
+    /// [`Self::stopped`].
+    #[serde(default)]
+    pub stop: Option<Stop>,
+}
+
+impl EpisodeLine {
+    /// How the episode stopped: as recorded, else confident when the line says so (older
+    /// lines); `None` for an unconfident line that does not say whether it reached T_max.
+    pub fn stopped(&self) -> Option<Stop> {
+        self.stop.or(self.confident.then_some(Stop::Confident))
+    }
 }
 
 /// An append-only results file.
@@ -292,7 +330,35 @@ pub(crate) mod tests {
             failure: None,
             start_source: None,
             question_hash: None,
+            stop: None,
         }
+    }
+
+    #[test]
+    fn a_stop_is_confident_at_t_max_or_unconfident_before_it_and_old_lines_still_read() {
+        assert_eq!(Stop::of(true, 3, Some(20)), Some(Stop::Confident));
+        assert_eq!(Stop::of(false, 20, Some(20)), Some(Stop::TMax));
+        assert_eq!(
+            Stop::of(false, 4, Some(20)),
+            Some(Stop::UnconfidentBeforeTMax)
+        );
+        assert_eq!(Stop::of(false, 4, None), None);
+        assert_eq!(
+            serde_json::to_value(Stop::UnconfidentBeforeTMax).unwrap(),
+            "unconfident_before_t_max"
+        );
+        // A line written before `stop` (and `question_hash`) were recorded.
+        let mut old = serde_json::to_value(line("a", "count", true, 2, 3.0)).unwrap();
+        let fields = old.as_object_mut().unwrap();
+        fields.remove("stop");
+        fields.remove("question_hash");
+        let read: EpisodeLine = serde_json::from_value(old).unwrap();
+        assert_eq!((read.stop, read.stopped()), (None, Some(Stop::Confident)));
+        let unsure = EpisodeLine {
+            confident: false,
+            ..read
+        };
+        assert_eq!(unsure.stopped(), None);
     }
 
     #[test]

@@ -22,8 +22,8 @@ use crate::{
     episode::{self, Ending},
     judge::{self, Judge},
     report,
-    results::EpisodeLine,
     results::ResultsFile,
+    results::{EpisodeLine, Stop},
     shard::Shard,
 };
 
@@ -35,6 +35,9 @@ pub struct RunOptions {
     /// Name of the planner configuration, recorded on every line.
     pub planner: String,
     pub shard: Option<Shard>,
+    /// T_max sent with every request; `None` keeps the orchestrator's. When given it is also
+    /// the budget a line's [`Stop`] is judged against (an unconfident episode without it
+    /// records none).
     pub max_steps: Option<u32>,
     /// The method or a baseline/ablation for every episode; `None` keeps the server's default.
     pub variant: Option<Variant>,
@@ -132,6 +135,11 @@ async fn run_one(
         None => None,
     };
     let question_hash = spec.question_hash();
+    let stop = if failure.is_some() {
+        None
+    } else {
+        Stop::of(result.confident, result.planning_steps, options.max_steps)
+    };
     Ok(EpisodeLine {
         id: spec.id,
         dataset: spec.dataset,
@@ -160,6 +168,7 @@ async fn run_one(
         failure,
         start_source: Some(result.start_source).filter(|s| !s.is_empty()),
         question_hash: Some(question_hash),
+        stop,
     })
 }
 

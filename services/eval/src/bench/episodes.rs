@@ -368,6 +368,7 @@ mod tests {
             failure: None,
             start_source: None,
             question_hash: None,
+            stop: None,
         }
     }
 
