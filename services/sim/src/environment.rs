@@ -275,29 +275,37 @@ impl Sessions {
         field: &str,
     ) -> Result<(), EnvironmentError> {
         let p = pose.position();
-        let blocked = |reason: &str| EnvironmentError::Blocked {
-            field: field.into(),
-            x: p.x,
-            y: p.y,
-            reason: reason.into(),
-        };
-        if !house.is_inside(p) {
-            let (lo, hi) = house.bounds_xy();
-            let in_footprint = p.cmpge(lo).all() && p.cmple(hi).all();
-            return Err(blocked(if in_footprint {
+        match blocked_reason(house, p, self.config.agent_radius_m) {
+            Some(reason) => Err(EnvironmentError::Blocked {
+                field: field.into(),
+                x: p.x,
+                y: p.y,
+                reason,
+            }),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Why the agent's base, a disc of `agent_radius_m`, cannot stand at `p` on `house`'s storey:
+/// outside the house, in a wall, or within the radius of a wall, the stairs or furniture
+/// ([`House::clearance_m`]); `None` when it can. The one check of every start and pose the
+/// environment is given, which the question generator runs on the starts it emits too.
+pub(crate) fn blocked_reason(house: &House, p: Vec2, agent_radius_m: f32) -> Option<String> {
+    if !house.is_inside(p) {
+        let (lo, hi) = house.bounds_xy();
+        let in_footprint = p.cmpge(lo).all() && p.cmple(hi).all();
+        return Some(
+            if in_footprint {
                 "collides with a wall"
             } else {
                 "is outside the house"
-            }));
-        }
-        if house.clearance_m(p) <= self.config.agent_radius_m {
-            return Err(blocked(&format!(
-                "collides with a wall or furniture (agent radius {} m)",
-                self.config.agent_radius_m
-            )));
-        }
-        Ok(())
+            }
+            .into(),
+        );
     }
+    (house.clearance_m(p) <= agent_radius_m)
+        .then(|| format!("collides with a wall or furniture (agent radius {agent_radius_m} m)"))
 }
 
 /// A straight step must not pass through a wall or an object (teleports through walls).

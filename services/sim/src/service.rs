@@ -388,6 +388,43 @@ mod tests {
         assert!(error.message().starts_with("scene.floor is 2"), "{error}");
     }
 
+    /// Issue 30: the start the question generator emits for houses whose route begins on a
+    /// cell at the radius's very edge (1002, 3033) or never leaves it (64) is accepted by
+    /// `Reset`, where the route's first pose as the start row rounds it was refused.
+    #[tokio::test]
+    async fn the_generated_start_of_a_house_once_unplayable_is_accepted_by_reset() {
+        let environments = Environments::new(config());
+        let environment: &dyn Environment = &environments;
+        let reset = |seed, start: BasePose| ResetRequest {
+            scene: Some(SceneSpec {
+                scene: Some(scene_spec::Scene::HouseSeed(seed)),
+                floor: 0,
+            }),
+            start_pose: Some(pose(start)),
+            look_around_frames: 1,
+            ..ResetRequest::default()
+        };
+        for seed in [64, 1002, 3033] {
+            let house = House::generate_with(seed, &config().house);
+            let first = house.coverage_route()[0];
+            let old = crate::StartPose::from_base_pose("old".into(), first).base_pose();
+            let error = collect_error(environment.reset(reset(seed, old)).await);
+            assert!(
+                error.message().contains("collides"),
+                "house {seed}: {error}"
+            );
+            let start = crate::questions::playable_start(&house, 0.0).unwrap();
+            let frames = collect(
+                environment
+                    .reset(reset(seed, start.base_pose()))
+                    .await
+                    .unwrap(),
+            )
+            .await;
+            assert_eq!(frames.len(), 1, "house {seed}");
+        }
+    }
+
     fn collect_error<T>(result: Result<T, ServiceError>) -> ServiceError {
         match result {
             Ok(_) => panic!("the request was not refused"),

@@ -14,8 +14,9 @@ use serde::{Deserialize, Serialize};
 use crate::camera::{BasePose, CameraConfig};
 use crate::catalog::{Category, ColourName, RoomType};
 use crate::dataset::{EqaQuestion, PADDING_CHOICE, StartPose, format_question};
+use crate::environment::blocked_reason;
 use crate::generate::HouseConfig;
-use crate::house::{House, Object, ObjectState};
+use crate::house::{AGENT_RADIUS_M, House, Object, ObjectState};
 use crate::render::Renderer;
 
 pub use census::Census;
@@ -667,19 +668,62 @@ pub fn generate_questions(
             }
         }
     }
-    let route = house.coverage_route();
-    let start = route
-        .first()
-        .copied()
-        .unwrap_or(BasePose::new(0.0, 0.0, 0.0));
     let yaw = asker.rng.random_range(0..4) as f32 * std::f32::consts::FRAC_PI_2;
+    let start = playable_start(house, yaw).unwrap_or_else(|| {
+        // No pose of the route is playable (no room has free floor): the house's origin, as
+        // before; `every_start_of_a_thousand_houses_passes_the_environments_check` guards
+        // that generated houses never get here.
+        start_pose(house, BasePose::new(0.0, 0.0, yaw))
+    });
+    HouseQuestions { questions, start }
+}
+
+/// The start row of `house` at `pose` (its yaw wrapped), on this storey's floor.
+fn start_pose(house: &House, pose: BasePose) -> StartPose {
     let mut start = StartPose::from_base_pose(
         format!("{}_{}", house.scene_name(), house.floor),
-        BasePose::new(start.x, start.y, crate::freespace::wrap_angle(yaw)),
+        BasePose::new(pose.x, pose.y, crate::freespace::wrap_angle(pose.yaw_rad)),
     );
     // Habitat's y is up: the start stands on this storey's floor.
     start.init_y = f64::from(house.floor_z_m);
-    HouseQuestions { questions, start }
+    start
+}
+
+/// How far, metres, a start may be moved off a route pose the environment refuses.
+const START_NUDGES_M: [f32; 3] = [0.01, 0.02, 0.05];
+
+/// The start of `house`'s questions, facing `yaw_rad`: the coverage route's first pose, or
+/// the nearest point a few centimetres off it ([`START_NUDGES_M`], eight directions), or else
+/// the same for the route's next poses — the first that the environment's own check
+/// ([`blocked_reason`], at the default agent radius) accepts as the episode sends it. The
+/// route's cells are free by a hair (0.18000007 m from a wall for a 0.18 m radius), and the
+/// start row's micrometre rounding (`StartPose::base_pose`) moved 2–7 % of them into the
+/// radius, which made every episode of those houses fail when the first pose was taken
+/// unchecked; some houses' routes never leave that one cell (house 64). On `house`'s storey
+/// (the route never leaves it) and clear of walls, stairs and furniture; `None` when no
+/// candidate passes.
+pub(crate) fn playable_start(house: &House, yaw_rad: f32) -> Option<StartPose> {
+    let directions = (0..8).map(|k| {
+        let angle = k as f32 * std::f32::consts::FRAC_PI_4;
+        glam::Vec2::new(angle.cos(), angle.sin())
+    });
+    let offsets: Vec<glam::Vec2> = std::iter::once(glam::Vec2::ZERO)
+        .chain(
+            START_NUDGES_M
+                .iter()
+                .flat_map(|&r| directions.clone().map(move |d| d * r)),
+        )
+        .collect();
+    house
+        .coverage_route()
+        .into_iter()
+        .flat_map(|p| {
+            offsets
+                .iter()
+                .map(move |o| BasePose::new(p.x + o.x, p.y + o.y, yaw_rad))
+        })
+        .map(|pose| start_pose(house, pose))
+        .find(|start| blocked_reason(house, start.base_pose().position(), AGENT_RADIUS_M).is_none())
 }
 
 #[cfg(test)]

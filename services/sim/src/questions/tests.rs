@@ -432,3 +432,54 @@ fn each_storey_asks_about_itself_from_its_own_floor() {
         "the upper storey repeats the ground floor's questions"
     );
 }
+
+/// Regression: 2–7 % of houses had a start the environment refused (the route's first cell
+/// centre, 0.18000007 m from a wall, rounded to micrometres in the start row, is within the
+/// 0.18 m radius), and every episode of such a house failed (houses 1002, 1013, 3033, ...).
+/// The generator's start of 1,000 one-storey houses (1000–1999) and of both storeys of 50
+/// two-storey ones (3000–3049), checked by the environment's own check as the episode would
+/// send it: no episode or question is needed, `playable_start` is what `generate_questions`
+/// emits. 1,200 storeys took 21–33 s in the test profile on the shared 2-core machine, so
+/// the two-storey houses are 50, and the houses are spread over rayon.
+#[test]
+fn every_start_of_a_thousand_houses_passes_the_environments_check() {
+    use crate::environment::blocked_reason;
+    use rayon::prelude::*;
+    let one = HouseConfig::default();
+    let two = HouseConfig {
+        floors: 2,
+        ..HouseConfig::default()
+    };
+    let storeys: Vec<(u64, u32, &HouseConfig)> = (1000..2000)
+        .map(|seed| (seed, 0, &one))
+        .chain((3000..3050).flat_map(|seed| [(seed, 0, &two), (seed, 1, &two)]))
+        .collect();
+    let refused: Vec<String> = storeys
+        .par_iter()
+        .filter_map(|&(seed, floor, config)| {
+            let house = House::generate_storey(seed, floor, config);
+            let Some(start) = playable_start(&house, std::f32::consts::FRAC_PI_2) else {
+                return Some(format!("house {seed} storey {floor}: no playable start"));
+            };
+            let pose = start.base_pose();
+            let on_storey = start.scene_floor == format!("{}_{floor}", house.scene_name())
+                && start.init_y == f64::from(house.floor_z_m);
+            match blocked_reason(&house, pose.position(), AGENT_RADIUS_M) {
+                Some(reason) => Some(format!(
+                    "house {seed} storey {floor}: start ({}, {}) {reason}",
+                    pose.x, pose.y
+                )),
+                None if !on_storey => Some(format!(
+                    "house {seed} storey {floor}: start not on its storey ({start:?})"
+                )),
+                None => None,
+            }
+        })
+        .collect();
+    assert_eq!(storeys.len(), 1_100);
+    assert!(
+        refused.is_empty(),
+        "{} refused: {refused:#?}",
+        refused.len()
+    );
+}
