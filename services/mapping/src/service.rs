@@ -89,13 +89,15 @@ async fn blocking<T: Send + 'static>(
         .map_err(ServiceError::from)
 }
 
-/// Validates and fuses one request; the frame is checked before any session is created.
+/// Validates and fuses one request of a stream begun at `requested_at`; the frame is checked
+/// before any session is created, and a session deleted since the stream began is not reopened
+/// by it (a cancelled episode's frames still in flight when its sessions are freed).
 fn integrate_one(
     store: &SessionStore,
     caller: &Caller,
     request: &IntegrateRequest,
+    requested_at: Instant,
 ) -> Result<IntegrateResponse, MapError> {
-    let requested_at = Instant::now();
     if request.session_id.is_empty() {
         return Err(MapError::InvalidRequest {
             field: "session_id".into(),
@@ -216,10 +218,11 @@ impl Mapping for LocalMapping {
     ) -> Result<ServiceStream<IntegrateResponse>, ServiceError> {
         let (acks, outbound) = mpsc::channel(INTEGRATE_ACK_BUFFER);
         let (store, caller) = (self.store.clone(), self.caller.clone());
+        let began = Instant::now();
         tokio::spawn(async move {
             while let Some(request) = frames.next().await {
                 let (store, caller) = (store.clone(), caller.clone());
-                let ack = blocking(move || integrate_one(&store, &caller, &request)).await;
+                let ack = blocking(move || integrate_one(&store, &caller, &request, began)).await;
                 // A refused frame ends the stream with its error; earlier frames stay fused.
                 let refused = ack.is_err();
                 if acks.send(ack).await.is_err() || refused {

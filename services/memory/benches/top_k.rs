@@ -53,6 +53,7 @@ fn top_k(c: &mut Criterion) {
             .add_frame(
                 &Caller::anonymous(),
                 SESSION,
+                std::time::Instant::now(),
                 Some(frame),
                 false,
                 &mut summary,
@@ -76,6 +77,7 @@ fn top_k(c: &mut Criterion) {
                 .add_frame(
                     &Caller::anonymous(),
                     SESSION,
+                    std::time::Instant::now(),
                     Some(&frame),
                     i == 0,
                     &mut AddFramesResponse::default(),

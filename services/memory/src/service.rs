@@ -79,6 +79,9 @@ impl Memory for LocalMemory {
         &self,
         mut frames: MessageStream<AddFramesRequest>,
     ) -> Result<AddFramesResponse, ServiceError> {
+        // Every message of the stream counts as begun now, so a session deleted while the
+        // stream is still arriving stays deleted.
+        let began = std::time::Instant::now();
         let mut summary = AddFramesResponse::default();
         let mut session_id: Option<String> = None;
         let mut position = 0u32;
@@ -106,6 +109,7 @@ impl Memory for LocalMemory {
                         .add_frame(
                             caller,
                             &message.session_id,
+                            began,
                             message.frame.as_ref(),
                             message.starts_trajectory,
                             &mut summary,

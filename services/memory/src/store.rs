@@ -60,16 +60,18 @@ impl MemoryStore {
     }
 
     /// Offers one streamed frame to its session (created by its first valid frame) and counts
-    /// the outcome in `summary`.
+    /// the outcome in `summary`. `requested_at` is when the frame's stream began: a session
+    /// deleted since is not reopened by the rest of that stream (a cancelled episode's frames
+    /// still in flight when its sessions are freed), only by a later stream.
     pub fn add_frame(
         &self,
         caller: &Caller,
         session_id: &str,
+        requested_at: Instant,
         frame: Option<&SensorFrame>,
         starts_trajectory: bool,
         summary: &mut AddFramesSummary,
     ) -> Result<(), MemoryError> {
-        let requested_at = Instant::now();
         let frame = Frame::from_proto(
             frame.ok_or_else(|| MemoryError::invalid("frame", "is missing"))?,
             &self.config.world,
@@ -221,14 +223,47 @@ mod tests {
     }
 
     fn add(store: &MemoryStore, session: &str, index: u64, label: &str) -> Result<(), MemoryError> {
+        add_in_stream(store, session, Instant::now(), index, label)
+    }
+
+    /// One frame of a stream begun at `began`.
+    fn add_in_stream(
+        store: &MemoryStore,
+        session: &str,
+        began: Instant,
+        index: u64,
+        label: &str,
+    ) -> Result<(), MemoryError> {
         let msg = frame_message(index, 8, 6, [100, 100, 100], index as f64, 0.0, Some(label));
         store.add_frame(
             &me(),
             session,
+            began,
             Some(&msg),
             false,
             &mut AddFramesSummary::default(),
         )
+    }
+
+    /// A cancelled episode's frames still arriving when its session is deleted (the CI flake of
+    /// `hardening::episodes_cancelled_at_any_instant_leave_no_session`): the rest of that stream
+    /// opens nothing, and a stream begun after the delete opens the session again.
+    #[test]
+    fn the_rest_of_a_stream_begun_before_a_delete_does_not_reopen_the_session() {
+        let store = store();
+        let began = Instant::now();
+        add_in_stream(&store, "a", began, 0, "chair").unwrap();
+        store.delete(&me(), "a").unwrap();
+        let error = add_in_stream(&store, "a", began, 1, "chair").unwrap_err();
+        assert!(
+            error
+                .to_string()
+                .contains("closed while this request was in flight"),
+            "{error}"
+        );
+        assert!(store.list(&me()).is_empty(), "{:?}", store.list(&me()));
+        add(&store, "a", 2, "chair").unwrap();
+        assert_eq!(store.list(&me()), ["a"]);
     }
 
     fn request(session: &str, question: &str, layout: ImageLayout) -> TopKRequest {
@@ -257,6 +292,7 @@ mod tests {
             .add_frame(
                 &me(),
                 "a",
+                Instant::now(),
                 Some(&bad),
                 false,
                 &mut AddFramesSummary::default(),
@@ -418,6 +454,7 @@ mod tests {
             .add_frame(
                 &me(),
                 "new",
+                Instant::now(),
                 Some(&rgb_only),
                 false,
                 &mut AddFramesSummary::default(),

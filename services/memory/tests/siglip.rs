@@ -229,6 +229,7 @@ fn the_service_ranks_rgb_only_frames_by_siglip_score() {
             .add_frame(
                 &Caller::anonymous(),
                 "ep",
+                std::time::Instant::now(),
                 Some(&frame),
                 false,
                 &mut summary,
