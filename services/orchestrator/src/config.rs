@@ -92,7 +92,7 @@ pub struct ServiceUrls {
 }
 
 /// Per-service client settings, each the shared `[client]` with the service's own table over
-/// it (the loader's [`ServiceConfig::CLIENT_TABLES`]).
+/// it (the loader's [`ServiceConfig::INHERITS`]).
 #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(default, deny_unknown_fields)]
 pub struct UpstreamClients {
@@ -233,12 +233,13 @@ impl OrchestratorConfig {
 
 impl ServiceConfig for OrchestratorConfig {
     const SECTION: &'static str = "orchestrator";
-    const CLIENT_TABLES: &'static [&'static str] = &[
-        "clients.mapping",
-        "clients.memory",
-        "clients.planner",
-        "clients.perception",
-        "clients.environment",
+    const INHERITS: &'static [(&'static str, &'static str)] = &[
+        ("server", "server"),
+        ("client", "clients.mapping"),
+        ("client", "clients.memory"),
+        ("client", "clients.planner"),
+        ("client", "clients.perception"),
+        ("client", "clients.environment"),
     ];
 
     fn validate(&self) -> Result<(), ConfigError> {

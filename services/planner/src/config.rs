@@ -50,7 +50,8 @@ pub struct JudgeConfig {
     /// `planner` (default): the planning backend's model (warned at startup: a model grading
     /// its own answers), or the string-match baseline when the planner has no model;
     /// `string_match`: the offline baseline (not LLM-Match); `openai` or `anthropic`: the model
-    /// of `[planner.judge.openai]` / `[planner.judge.anthropic]`.
+    /// of `[planner.judge.openai]` / `[planner.judge.anthropic]`, each over the planner's
+    /// table of that backend key by key.
     pub backend: JudgeBackend,
     /// OpenEQA's single-answer LLM-Match prompt (its `prompts/mmbench.txt`); with
     /// `prompt_extra_answers_file`, replaces our `llm_match.txt` and judges as OpenEQA's
@@ -58,10 +59,13 @@ pub struct JudgeConfig {
     pub prompt_file: Option<PathBuf>,
     /// OpenEQA's prompt for questions with further correct answers (`prompts/mmbench-extra.txt`).
     pub prompt_extra_answers_file: Option<PathBuf>,
-    /// `[planner.judge.openai]`: the judge's OpenAI-compatible model (same keys as
-    /// `[planner.openai]`).
+    /// `[planner.judge.openai]`: the judge's OpenAI-compatible model, over `[planner.openai]`
+    /// key by key (a judge on the planner's server sets only `model`).
+    #[schemars(extend("x-inherits" = "planner.openai"))]
     pub openai: OpenAiConfig,
-    /// `[planner.judge.anthropic]`: the judge's Anthropic model.
+    /// `[planner.judge.anthropic]`: the judge's Anthropic model, over `[planner.anthropic]`
+    /// key by key.
+    #[schemars(extend("x-inherits" = "planner.anthropic"))]
     pub anthropic: AnthropicConfig,
 }
 
@@ -393,6 +397,20 @@ fn unit_interval(key: &str, value: f64) -> Result<(), ConfigError> {
 
 impl ServiceConfig for PlannerConfig {
     const SECTION: &'static str = "planner";
+    /// The judge's model blocks over the planner's: one endpoint, written once.
+    const INHERITS: &'static [(&'static str, &'static str)] = &[
+        ("server", "server"),
+        ("planner.openai", "judge.openai"),
+        ("planner.anthropic", "judge.anthropic"),
+    ];
+
+    fn uses_table(&self, at: &str) -> bool {
+        match at {
+            "judge.openai" => self.judge.backend == JudgeBackend::Openai,
+            "judge.anthropic" => self.judge.backend == JudgeBackend::Anthropic,
+            _ => true,
+        }
+    }
 
     fn validate(&self) -> Result<(), ConfigError> {
         self.server.validate(Self::SECTION)?;
@@ -531,6 +549,40 @@ mod tests {
             },
             PlannerConfig::default()
         );
+    }
+
+    /// The judge's model block inherits the planner's key by key, so a judge on the planner's
+    /// server names only its model; a key that used to be the judge's own default is reported.
+    #[test]
+    fn the_judge_inherits_the_planners_endpoint_key_by_key() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("grapheqa.toml");
+        std::fs::write(
+            &path,
+            "[planner]\nbackend = \"openai\"\n[planner.openai]\n\
+             base_url = \"http://localhost:8000/v1\"\nmodel = \"qwen\"\napi_key_env = \"\"\n\
+             [planner.judge]\nbackend = \"openai\"\n[planner.judge.openai]\nmodel = \"judge\"\n\
+             [planner.anthropic]\nmodel = \"claude-x\"\n",
+        )
+        .unwrap();
+        let loaded =
+            grapheqa_runtime::config::load_reporting::<PlannerConfig>(Some(&path)).unwrap();
+        let judge = &loaded.config.judge;
+        assert_eq!(judge.openai.base_url, "http://localhost:8000/v1");
+        assert_eq!(judge.openai.api_key_env, "");
+        assert_eq!(judge.openai.model, "judge");
+        assert_eq!(judge.anthropic.model, "claude-x");
+        assert_eq!(loaded.config.judge_model().as_deref(), Some("openai/judge"));
+        let keys: Vec<&str> = loaded.inherited.iter().map(|i| i.key.as_str()).collect();
+        // The anthropic judge is not in use: its inherited model is not reported.
+        assert_eq!(
+            keys,
+            [
+                "planner.judge.openai.api_key_env",
+                "planner.judge.openai.base_url"
+            ]
+        );
+        assert_eq!(loaded.inherited[1].from, "planner.openai.base_url");
     }
 
     #[test]

@@ -21,16 +21,31 @@ use serde::{Deserialize, Serialize, de::DeserializeOwned};
 
 use crate::security::{ClientSecurity, ServerAuth, ServerTls};
 
+mod migrate;
 pub mod reference;
+
+pub use migrate::{Deprecation, MOVED_KEYS, migrate};
+use migrate::{get_path, insert_path};
 
 /// A service's configuration type.
 pub trait ServiceConfig: Serialize + DeserializeOwned + Default + schemars::JsonSchema {
     /// The TOML table and the environment prefix of this service, lower case: `"mapping"`.
     const SECTION: &'static str;
 
-    /// The tables of this config that inherit the file's top-level `[client]` key by key (the
-    /// callers' per-service overrides), as dotted paths inside the section.
-    const CLIENT_TABLES: &'static [&'static str] = &[];
+    /// The tables of this config that inherit another table key by key, as `(from, at)`: `from`
+    /// is a shared top-level table of the file (`server`, `client`) or a table of this section
+    /// (`planner.openai`), `at` the dotted path inside the section that inherits it. Each key
+    /// the table at `at` leaves unset comes from `from`, then from `at`'s default. Mark the
+    /// field at `at` with `#[schemars(extend("x-inherits" = "<from>"))]` so the reference lists
+    /// `from`'s keys once.
+    const INHERITS: &'static [(&'static str, &'static str)] = &[("server", "server")];
+
+    /// Whether the table at `at` (one of [`Self::INHERITS`]) is in use with these settings (a
+    /// judge's model block only when the judge runs on that backend): the keys it newly
+    /// inherits from a table of its own section are reported ([`Inherited`]) only then.
+    fn uses_table(&self, _at: &str) -> bool {
+        true
+    }
 
     /// Checks values that parse but make no sense. Name the key in the error.
     fn validate(&self) -> Result<(), ConfigError> {
@@ -151,132 +166,19 @@ impl SharedTables {
             client: Some(ClientSecurity::default()),
         }
     }
-}
 
-/// The first-level keys of the shared top-level table `shared` (`server` or `client`), which
-/// the reference lists once under it rather than under every table that inherits it.
-pub(crate) fn shared_table_keys(shared: &str) -> Vec<String> {
-    let schema = match shared {
-        "server" => schemars::schema_for!(SharedServer),
-        "client" => schemars::schema_for!(ClientSecurity),
-        _ => return Vec::new(),
-    };
-    schema
-        .as_object()
-        .and_then(|o| o.get("properties"))
-        .and_then(serde_json::Value::as_object)
-        .map(|p| p.keys().cloned().collect())
-        .unwrap_or_default()
-}
-
-/// A key of an old-style file that moved: it still works for one release, with a warning.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Deprecation {
-    /// The old dotted key, as the file has it: `orchestrator.client`.
-    pub old: String,
-    /// Where it lives now: `client`.
-    pub new: String,
-}
-
-impl std::fmt::Display for Deprecation {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "configuration key `{}` is deprecated and will be removed in the next release: \
-             use `{}`",
-            self.old, self.new
-        )
+    /// Checks values that parse but make no sense, naming the key.
+    fn validate(&self) -> Result<(), ConfigError> {
+        if let Some(server) = &self.server {
+            ServerConfig::check_message_limit("server", server.max_message_bytes)?;
+        }
+        Ok(())
     }
 }
 
-/// Keys that moved, old → new. Each old key keeps working for one release; a file that sets
-/// both is an error naming both.
-pub const MOVED_KEYS: &[(&str, &str)] = &[
-    // One [client] for every caller instead of the orchestrator's own copy.
-    ("orchestrator.client", "client"),
-];
-
-fn get_path<'a>(dict: &'a Dict, path: &str) -> Option<&'a Value> {
-    let mut parts = path.split('.');
-    let mut value = dict.get(parts.next()?)?;
-    for part in parts {
-        value = value.as_dict()?.get(part)?;
-    }
-    Some(value)
-}
-
-fn remove_path(dict: &mut Dict, path: &str) -> Option<Value> {
-    match path.split_once('.') {
-        None => dict.remove(path),
-        Some((head, rest)) => match dict.get_mut(head)? {
-            Value::Dict(_, inner) => remove_path(inner, rest),
-            _ => None,
-        },
-    }
-}
-
-fn insert_path(dict: &mut Dict, path: &str, value: Value) {
-    match path.split_once('.') {
-        None => {
-            dict.insert(path.to_owned(), value);
-        }
-        Some((head, rest)) => {
-            let entry = dict
-                .entry(head.to_owned())
-                .or_insert_with(|| Value::from(Dict::new()));
-            if !matches!(entry, Value::Dict(..)) {
-                *entry = Value::from(Dict::new());
-            }
-            if let Value::Dict(_, inner) = entry {
-                insert_path(inner, rest, value);
-            }
-        }
-    }
-}
-
-/// Moves the old keys of `tables` (a whole file) to their new places, returning what moved.
-/// Meaning is kept: `[orchestrator.clients.<service>]` tables of a file that still has
-/// `[orchestrator.client]` replaced it whole, so they get its unset keys' defaults rather than
-/// inheriting the moved table.
-pub fn migrate(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
-    let mut moved = Vec::new();
-    for &(old, new) in MOVED_KEYS {
-        if get_path(tables, old).is_none() {
-            continue;
-        }
-        if get_path(tables, new).is_some() {
-            return Err(ConfigError::Conflict {
-                old: old.into(),
-                new: new.into(),
-            });
-        }
-        if old == "orchestrator.client"
-            && let Some(Value::Dict(_, clients)) = get_path(tables, "orchestrator.clients")
-        {
-            let defaults = match Value::serialize(ClientSecurity::default()) {
-                Ok(Value::Dict(_, defaults)) => defaults,
-                _ => Dict::new(),
-            };
-            let mut filled = clients.clone();
-            for own in filled.values_mut() {
-                if let Value::Dict(_, own) = own {
-                    for (key, value) in &defaults {
-                        own.entry(key.clone()).or_insert_with(|| value.clone());
-                    }
-                }
-            }
-            insert_path(tables, "orchestrator.clients", Value::from(filled));
-        }
-        if let Some(value) = remove_path(tables, old) {
-            insert_path(tables, new, value);
-        }
-        moved.push(Deprecation {
-            old: old.into(),
-            new: new.into(),
-        });
-    }
-    Ok(moved)
-}
+/// The shared top-level tables, as they are named in the file and in the environment
+/// (`GRAPHEQA_SERVER__...`).
+pub const SHARED_TABLES: &[&str] = &["server", "client"];
 
 /// One layer of already-read settings, with the metadata (file or environment) its errors name.
 struct Layer {
@@ -298,7 +200,7 @@ fn load_error(error: figment::Error) -> ConfigError {
     ConfigError::Load(Box::new(error))
 }
 
-/// The environment's `GRAPHEQA_<TABLE>__...` settings of a shared table, as a dict.
+/// The environment's `GRAPHEQA_<TABLE>__...` settings of a table, as a dict.
 fn env_table(table: &str) -> Result<Dict, ConfigError> {
     let data = Env::prefixed(&env_prefix(table))
         .split("__")
@@ -307,61 +209,176 @@ fn env_table(table: &str) -> Result<Dict, ConfigError> {
     Ok(data.into_values().next().unwrap_or_default())
 }
 
-/// A configuration and the deprecated keys its file used.
+/// A key that inherits another table's value in this release where the previous one gave it
+/// its own default: reported so that an old file's meaning does not change silently (the
+/// judge's model block over the planner's). Goes with the deprecated keys, next release.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Inherited {
+    /// The inheriting key: `planner.judge.openai.base_url`.
+    pub key: String,
+    /// Where its value comes from: `planner.openai.base_url`.
+    pub from: String,
+    /// The inherited value, as TOML writes it.
+    pub value: String,
+    /// The key's own default, which the previous release used.
+    pub default: String,
+}
+
+impl std::fmt::Display for Inherited {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "configuration key `{}` now inherits `{}` ({}); before this release it was its own \
+             default ({}): set `{}` to keep that",
+            self.key, self.from, self.value, self.default, self.key
+        )
+    }
+}
+
+/// A configuration, the deprecated keys its file used and the keys that newly inherit.
 #[derive(Debug)]
 pub struct Loaded<C> {
     pub config: C,
     /// The moved keys of this section that the file still uses, one per key.
     pub deprecations: Vec<Deprecation>,
+    /// The keys of this section whose value is inherited where it used to be a default.
+    pub inherited: Vec<Inherited>,
 }
 
-/// Loads `C` from its defaults, the file's shared `[server]` (and `[client]`, for
-/// [`ServiceConfig::CLIENT_TABLES`]), the environment's `GRAPHEQA_SERVER__`/`GRAPHEQA_CLIENT__`,
-/// its own table of `file` and its own environment variables, each overriding the one before
-/// key by key; logs a warning per deprecated key (see [`load_reporting`]).
+/// Loads `C` from its defaults, the file's shared tables ([`ServiceConfig::INHERITS`]), the
+/// environment's `GRAPHEQA_SERVER__`/`GRAPHEQA_CLIENT__`, its own table of `file` and its own
+/// environment variables, each overriding the one before key by key; logs a warning per
+/// deprecated or newly inherited key (see [`load_reporting`]).
 pub fn load<C: ServiceConfig>(file: Option<&Path>) -> Result<C, ConfigError> {
     let loaded = load_reporting::<C>(file)?;
     for deprecation in &loaded.deprecations {
         tracing::warn!(old = %deprecation.old, new = %deprecation.new, "{deprecation}");
     }
+    for inherited in &loaded.inherited {
+        tracing::warn!(key = %inherited.key, from = %inherited.from, "{inherited}");
+    }
     Ok(loaded.config)
 }
 
-/// As [`load`], returning the deprecated keys of `C`'s section instead of logging them.
-pub fn load_reporting<C: ServiceConfig>(file: Option<&Path>) -> Result<Loaded<C>, ConfigError> {
-    let (mut tables, file_metadata) = match file {
-        Some(path) => {
-            if !path.is_file() {
-                return Err(ConfigError::FileNotFound(path.to_owned()));
-            }
-            let toml = Toml::file_exact(path);
-            let tables = toml
-                .data()
-                .map_err(load_error)?
-                .into_values()
-                .next()
-                .unwrap_or_default();
-            (tables, toml.metadata())
-        }
-        None => (Dict::new(), Metadata::named("no file")),
+/// The file's top-level tables, or none without a file, and the metadata its errors name.
+fn read_file(file: Option<&Path>) -> Result<(Dict, Metadata), ConfigError> {
+    let Some(path) = file else {
+        return Ok((Dict::new(), Metadata::named("no file")));
     };
+    if !path.is_file() {
+        return Err(ConfigError::FileNotFound(path.to_owned()));
+    }
+    let toml = Toml::file_exact(path);
+    let tables = toml
+        .data()
+        .map_err(load_error)?
+        .into_values()
+        .next()
+        .unwrap_or_default();
+    Ok((tables, toml.metadata()))
+}
+
+/// What `C` inherits, in `C`'s own shape: each `(from, at)` of [`ServiceConfig::INHERITS`]
+/// with `from` taken from `shared` (the top-level tables) or `section` (its own table), at
+/// `at`.
+fn inherited_tables<C: ServiceConfig>(shared: &Dict, section: &Dict) -> Dict {
+    let own = format!("{}.", C::SECTION);
+    let mut dict = Dict::new();
+    for &(from, at) in C::INHERITS {
+        let value = match from.strip_prefix(&own) {
+            Some(inner) => get_path(section, inner),
+            None => shared.get(from),
+        };
+        if let Some(value) = value {
+            insert_path(&mut dict, at, value.clone());
+        }
+    }
+    dict
+}
+
+/// Every leaf of `dict` as a dotted key below `prefix`, with its value.
+fn leaves(dict: &Dict, prefix: &str, out: &mut Vec<(String, Value)>) {
+    for (key, value) in dict {
+        let key = format!("{prefix}.{key}");
+        match value {
+            Value::Dict(_, inner) => leaves(inner, &key, out),
+            _ => out.push((key, value.clone())),
+        }
+    }
+}
+
+/// The keys of `C` that inherit, from a table of `C`'s own section, a value set in the file or
+/// the environment where the previous release used the key's own default.
+fn newly_inherited<C: ServiceConfig>(config: &C, set: &[&Dict]) -> Vec<Inherited> {
+    let json = |value: &Value| serde_json::to_value(value).unwrap_or_default();
+    let defaults = match Value::serialize(C::default()) {
+        Ok(Value::Dict(_, defaults)) => defaults,
+        _ => Dict::new(),
+    };
+    let own = format!("{}.", C::SECTION);
+    let mut out = Vec::new();
+    for &(from, at) in C::INHERITS {
+        let Some(inner) = from.strip_prefix(&own) else {
+            continue;
+        };
+        if !config.uses_table(at) {
+            continue;
+        }
+        let mut values = Vec::new();
+        for dict in set {
+            if let Some(Value::Dict(_, table)) = get_path(dict, inner) {
+                leaves(table, "", &mut values);
+            }
+        }
+        for (leaf, value) in values {
+            let target = format!("{at}{leaf}");
+            let own_set = set.iter().any(|d| get_path(d, &target).is_some());
+            let default = get_path(&defaults, &target).map(json);
+            let key = format!("{own}{target}");
+            if own_set
+                || default.as_ref() == Some(&json(&value))
+                || out.iter().any(|i: &Inherited| i.key == key)
+            {
+                continue;
+            }
+            out.push(Inherited {
+                key,
+                from: format!("{from}{leaf}"),
+                value: reference::toml_value(&json(&value)),
+                default: default.map_or_else(|| "unset".into(), |d| reference::toml_value(&d)),
+            });
+        }
+    }
+    out
+}
+
+/// As [`load`], returning the deprecated and newly inherited keys of `C`'s section instead of
+/// logging them.
+pub fn load_reporting<C: ServiceConfig>(file: Option<&Path>) -> Result<Loaded<C>, ConfigError> {
+    let (mut tables, file_metadata) = read_file(file)?;
     let prefix = format!("{}.", C::SECTION);
     let deprecations = migrate(&mut tables)?
         .into_iter()
-        .filter(|d| d.old.starts_with(&prefix))
+        .filter(|d| d.old.starts_with(&prefix) || d.new.starts_with(&prefix))
         .collect();
 
     // The shared tables, checked on their own so an unknown key is named as `server.<key>`.
-    let shared_file = ["server", "client"]
-        .into_iter()
-        .filter_map(|t| tables.get(t).map(|v| (t.to_owned(), v.clone())))
+    let shared_file = SHARED_TABLES
+        .iter()
+        .filter_map(|&t| tables.get(t).map(|v| (t.to_owned(), v.clone())))
         .collect::<Dict>();
-    let shared_env = ["server", "client"]
-        .into_iter()
-        .map(|t| Ok((t.to_owned(), Value::from(env_table(t)?))))
+    let shared_env = SHARED_TABLES
+        .iter()
+        .map(|&t| Ok((t.to_owned(), Value::from(env_table(t)?))))
         .collect::<Result<Dict, ConfigError>>()?;
-    let env_metadata =
-        Metadata::named("environment variables GRAPHEQA_SERVER__*, GRAPHEQA_CLIENT__*");
+    let env_metadata = Metadata::named(format!(
+        "environment variables {}",
+        SHARED_TABLES
+            .iter()
+            .map(|t| format!("{}*", env_prefix(t)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
     let shared: SharedTables = Figment::from(Layer {
         metadata: file_metadata.clone(),
         dict: shared_file.clone(),
@@ -372,47 +389,35 @@ pub fn load_reporting<C: ServiceConfig>(file: Option<&Path>) -> Result<Loaded<C>
     })
     .extract()
     .map_err(load_error)?;
-    if let Some(server) = &shared.server {
-        ServerConfig::check_message_limit("server", server.max_message_bytes)?;
-    }
+    shared.validate()?;
 
-    // Into the section's own shape: `[server]` at `server`, `[client]` at each client table.
-    let inherited = |shared: &Dict| {
-        let mut dict = Dict::new();
-        if let Some(server) = shared.get("server") {
-            dict.insert("server".into(), server.clone());
-        }
-        if let Some(client) = shared.get("client") {
-            for at in C::CLIENT_TABLES {
-                insert_path(&mut dict, at, client.clone());
-            }
-        }
-        dict
-    };
-    let section = match tables.get(C::SECTION) {
+    let section_file = match tables.get(C::SECTION) {
         Some(Value::Dict(_, dict)) => dict.clone(),
         _ => Dict::new(),
     };
+    let section_env = env_table(C::SECTION)?;
     let config: C = Figment::from(Serialized::defaults(C::default()))
         .merge(Layer {
             metadata: file_metadata.clone(),
-            dict: inherited(&shared_file),
+            dict: inherited_tables::<C>(&shared_file, &section_file),
         })
         .merge(Layer {
             metadata: env_metadata,
-            dict: inherited(&shared_env),
+            dict: inherited_tables::<C>(&shared_env, &section_env),
         })
         .merge(Layer {
             metadata: file_metadata,
-            dict: section,
+            dict: section_file.clone(),
         })
         .merge(Env::prefixed(&env_prefix(C::SECTION)).split("__"))
         .extract()
         .map_err(load_error)?;
     config.validate()?;
+    let inherited = newly_inherited(&config, &[&section_file, &section_env]);
     Ok(Loaded {
         config,
         deprecations,
+        inherited,
     })
 }
 
@@ -434,6 +439,29 @@ mod tests {
         labels: Vec<String>,
         #[serde(default)]
         upstream: DemoUpstream,
+        #[serde(default)]
+        model: DemoModel,
+        /// A second model block over the first.
+        #[serde(default)]
+        #[schemars(extend("x-inherits" = "demo.model"))]
+        judge: DemoModel,
+    }
+
+    /// A model endpoint.
+    #[derive(Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+    #[serde(deny_unknown_fields, default)]
+    struct DemoModel {
+        url: String,
+        name: String,
+    }
+
+    impl Default for DemoModel {
+        fn default() -> Self {
+            Self {
+                url: "https://api".into(),
+                name: "m".into(),
+            }
+        }
     }
 
     /// Two callees, each inheriting `[client]`.
@@ -455,13 +483,24 @@ mod tests {
                 voxel_size_m: 0.1,
                 labels: vec!["chair".into()],
                 upstream: DemoUpstream::default(),
+                model: DemoModel::default(),
+                judge: DemoModel::default(),
             }
         }
     }
 
     impl ServiceConfig for DemoConfig {
         const SECTION: &'static str = "demo";
-        const CLIENT_TABLES: &'static [&'static str] = &["upstream.a", "upstream.b"];
+        const INHERITS: &'static [(&'static str, &'static str)] = &[
+            ("server", "server"),
+            ("client", "upstream.a"),
+            ("client", "upstream.b"),
+            ("demo.model", "judge"),
+        ];
+
+        fn uses_table(&self, at: &str) -> bool {
+            at != "judge" || self.judge.name != "off"
+        }
 
         fn validate(&self) -> Result<(), ConfigError> {
             self.server.validate(Self::SECTION)?;
@@ -610,6 +649,73 @@ mod tests {
     }
 
     #[test]
+    fn a_table_inherits_one_of_its_section_key_by_key_and_the_change_is_reported() {
+        let loaded = |file: &str, env: &[(&str, &str)]| {
+            let mut out = None;
+            figment::Jail::expect_with(|jail| {
+                jail.clear_env();
+                jail.create_file("grapheqa.toml", file)?;
+                for (key, value) in env {
+                    jail.set_env(key, value);
+                }
+                out = Some(load_reporting::<DemoConfig>(Some(Path::new(
+                    "grapheqa.toml",
+                ))));
+                Ok(())
+            });
+            out.unwrap().unwrap()
+        };
+        let both = loaded(
+            "[demo.model]\nurl = \"http://local\"\nname = \"big\"\n[demo.judge]\nname = \"small\"\n",
+            &[],
+        );
+        assert_eq!(
+            both.config.judge,
+            DemoModel {
+                url: "http://local".into(),
+                name: "small".into()
+            }
+        );
+        // The judge's url used to be its own default: that change is named, once.
+        assert_eq!(
+            both.inherited,
+            vec![Inherited {
+                key: "demo.judge.url".into(),
+                from: "demo.model.url".into(),
+                value: "\"http://local\"".into(),
+                default: "\"https://api\"".into(),
+            }]
+        );
+        assert!(
+            both.inherited[0]
+                .to_string()
+                .contains("set `demo.judge.url`")
+        );
+        // The environment's model block is inherited too, below the judge's own keys.
+        let env = loaded(
+            "[demo.judge]\nname = \"small\"\n",
+            &[
+                ("GRAPHEQA_DEMO__MODEL__URL", "http://env"),
+                ("GRAPHEQA_DEMO__MODEL__NAME", "big"),
+            ],
+        );
+        assert_eq!(env.config.judge.url, "http://env");
+        assert_eq!(env.config.judge.name, "small");
+        // A judge that sets its own keys, or is not in use, reports nothing.
+        let own = loaded(
+            "[demo.model]\nurl = \"http://local\"\n[demo.judge]\nurl = \"http://j\"\n",
+            &[],
+        );
+        assert_eq!(own.config.judge.url, "http://j");
+        assert!(own.inherited.is_empty());
+        let off = loaded(
+            "[demo.model]\nurl = \"http://local\"\n[demo.judge]\nname = \"off\"\n",
+            &[],
+        );
+        assert!(off.inherited.is_empty());
+    }
+
+    #[test]
     fn env_sets_the_shared_tables_below_the_services_own() {
         let config = load_in_jail(
             "[demo.upstream.b]\ntoken_env = \"B\"\n",
@@ -693,6 +799,12 @@ mod tests {
             keys.contains(&"demo.upstream.a.*") && !keys.contains(&"demo.upstream.a.token_env"),
             "{keys:?}"
         );
+        // A table over another of its section is one row.
+        assert!(
+            keys.contains(&"demo.judge.*") && !keys.contains(&"demo.judge.url"),
+            "{keys:?}"
+        );
+        assert!(keys.contains(&"demo.model.url"), "{keys:?}");
         let voxel = rows.iter().find(|r| r.key == "demo.voxel_size_m").unwrap();
         assert_eq!(voxel.default.as_deref(), Some("0.1"));
         let shared = reference::keys("", &SharedTables::reference_defaults());

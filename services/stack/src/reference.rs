@@ -61,10 +61,13 @@ pub fn markdown() -> String {
          # Configuration reference\n\n\
          One TOML file (`--config FILE` or `GRAPHEQA_CONFIG`) configures every service, each from \
          its own table; environment variables `GRAPHEQA_<TABLE>__<KEY>` (`__` between nested \
-         keys) override the file. Every server's `[<service>.server]` inherits the top-level \
-         `[server]` key by key, and every `[orchestrator.clients.<service>]` the top-level \
-         `[client]`; a service's own table overrides the shared one (`GRAPHEQA_SERVER__...` and \
-         `GRAPHEQA_CLIENT__...` set the shared tables). Unknown keys are errors.\n\n\
+         keys) override the file. A row ending in `.*` is a table that inherits another key by \
+         key: each key it leaves unset comes from the table it names, so that table's keys are \
+         listed once, there (every `[<service>.server]` over the top-level `[server]`, every \
+         `[orchestrator.clients.<service>]` over `[client]`, the judge's model blocks over the \
+         planner's); its default column holds only the defaults of its own that differ. \
+         `GRAPHEQA_SERVER__...` and `GRAPHEQA_CLIENT__...` set the shared tables, below each \
+         service's own. Unknown keys are errors.\n\n\
          {total} keys. An empty default is unset.\n\n"
     );
     for (name, rows) in tables() {

@@ -30,11 +30,14 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
         "`mapping.server.*`",
         "`orchestrator.clients.mapping.*`",
         "`planner.openai.model`",
+        "`planner.judge.openai.*`",
+        "`planner.judge.anthropic.*`",
     ] {
         assert!(text.contains(key), "{key} missing");
     }
     assert!(!text.contains("`mapping.server.max_message_bytes`"));
     assert!(!text.contains("`orchestrator.clients.mapping.token_env`"));
+    assert!(!text.contains("`planner.judge.openai.model`"));
 }
 
 fn fixture(name: &str) -> std::path::PathBuf {
@@ -81,6 +84,14 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert_eq!(memory.config.scorer, grapheqa_memory::ScorerKind::Siglip);
     let planner = load_reporting::<grapheqa_planner::PlannerConfig>(Some(&old)).unwrap();
     assert_eq!(planner.config.openai.model, "gpt-4o");
+    // The judge's block now inherits the planner's: the file's planner keys are the defaults,
+    // so nothing it meant changes.
+    assert_eq!(
+        planner.config.judge.openai.base_url,
+        "https://api.openai.com/v1"
+    );
+    assert_eq!(planner.config.judge.openai.model, "gpt-4o");
+    assert!(planner.inherited.is_empty(), "{:?}", planner.inherited);
     let perception = load_reporting::<grapheqa_perception::PerceptionConfig>(Some(&old)).unwrap();
     assert_eq!(perception.config.classes.len(), 4);
     load_reporting::<grapheqa_sim::SimConfig>(Some(&old)).unwrap();
