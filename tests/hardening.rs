@@ -311,11 +311,11 @@ async fn episodes_cancelled_at_any_instant_leave_no_session() {
     config.orchestrator.record_dir = records.path().to_owned();
     config.orchestrator.max_running_episodes = 64;
     // Few simulator slots, so one leaked session shows as a refused reset below.
-    config.sim.max_sessions = 8;
+    config.sim.sessions.max_sessions = 8;
     config.sim.camera.width = 96;
     config.sim.camera.height = 72;
     config.orchestrator.record_frames.every_n = 0;
-    let slots = config.sim.max_sessions;
+    let slots = config.sim.sessions.max_sessions;
     let stack = Stack::start(config, None).await;
     let mut client = stack.client().await;
 

@@ -111,7 +111,7 @@ async fn a_full_server_and_an_unknown_session_have_one_code_each_on_every_servic
 
     // Memory: a stream of frames opens a session.
     let config = grapheqa_memory::MemoryConfig {
-        max_sessions: 1,
+        sessions: grapheqa_core::SessionSettings::with_max_sessions(1),
         ..Default::default()
     };
     let server = TestServer::start(
@@ -142,7 +142,7 @@ async fn a_full_server_and_an_unknown_session_have_one_code_each_on_every_servic
 
     // Simulator: a reset opens a session.
     let config = grapheqa_sim::SimConfig {
-        max_sessions: 1,
+        sessions: grapheqa_core::SessionSettings::with_max_sessions(1),
         camera: frames::small_camera(),
         ..Default::default()
     };

@@ -36,5 +36,7 @@ pub use grid::{BasePose, CellState, FreeSpaceGrid, Frontier, FrontierId, GridErr
 pub use hash::stable_hash;
 pub use ids::{Assignment, StableIds};
 pub use record::{FramePlace, RecordError, RecordedFrame, decode_frame, encode_frame};
-pub use session::{MAX_SESSION_ID_BYTES, SessionError, SessionLimits, SessionStore, lock};
+pub use session::{
+    MAX_SESSION_ID_BYTES, SessionError, SessionLimits, SessionSettings, SessionStore, lock,
+};
 pub use world::WorldExtent;

@@ -37,6 +37,56 @@ impl SessionLimits {
     }
 }
 
+/// `[<service>.sessions]`: how many sessions a stateful service (mapping, memory, the simulator)
+/// holds and for how long. Each key the table leaves unset comes from the file's top-level
+/// `[sessions]`, then from the service's own default.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, schemars::JsonSchema,
+)]
+#[serde(deny_unknown_fields)]
+pub struct SessionSettings {
+    /// Sessions held at once; a new one beyond this is refused until one is deleted.
+    pub max_sessions: usize,
+    /// Sessions one client (bearer token) may hold at once, so one cannot lock the others
+    /// out; unset, all of `max_sessions`. Without auth every caller is the same client.
+    pub max_sessions_per_client: Option<usize>,
+    /// A session untouched this long is deleted, seconds: a caller that died without deleting
+    /// its sessions frees them then.
+    pub idle_expiry_s: u64,
+}
+
+impl SessionSettings {
+    /// At most `max_sessions`, all of them for one client, each kept 30 minutes idle (a long
+    /// episode's pause).
+    pub const fn with_max_sessions(max_sessions: usize) -> Self {
+        Self {
+            max_sessions,
+            max_sessions_per_client: None,
+            idle_expiry_s: 1800,
+        }
+    }
+
+    /// The store's limits.
+    pub fn limits(&self) -> SessionLimits {
+        SessionLimits::new(
+            self.max_sessions,
+            self.max_sessions_per_client,
+            self.idle_expiry_s,
+        )
+    }
+
+    /// The key (within the table) of a limit that would refuse every session, and why.
+    pub fn check(&self) -> Result<(), (&'static str, String)> {
+        if self.max_sessions == 0 {
+            return Err(("max_sessions", "must be at least 1".into()));
+        }
+        if self.max_sessions_per_client == Some(0) {
+            return Err(("max_sessions_per_client", "must be at least 1".into()));
+        }
+        Ok(())
+    }
+}
+
 /// Why a session could not be used; every service answers it through the one
 /// `From<SessionError> for ServiceError` below (`TooMany` is `RESOURCE_EXHAUSTED`, `Unknown`
 /// `NOT_FOUND`, `EmptyId` `INVALID_ARGUMENT`).

@@ -20,7 +20,9 @@ pub struct MappingConfig {
     pub frontiers: FrontierConfig,
     /// `[mapping.paths]`: path planning.
     pub paths: PathConfig,
-    /// `[mapping.sessions]`: how many maps, how long, how big.
+    /// `[mapping.sessions]`: how many maps, how long (default 64, 30 min idle; over
+    /// `[sessions]`), how big.
+    #[schemars(extend("x-inherits" = "sessions"))]
     pub sessions: SessionConfig,
     /// `[mapping.scene_graph]`: objects, regions, rooms and enrichment (issue #5).
     pub scene_graph: grapheqa_scene_graph::SceneGraphConfig,
@@ -100,7 +102,8 @@ pub struct PathConfig {
     pub point_target_radius_m: f32,
 }
 
-/// Session bookkeeping.
+/// Session bookkeeping: the keys of [`grapheqa_core::SessionSettings`] (over `[sessions]`) and
+/// a map's memory budget.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct SessionConfig {
@@ -192,8 +195,21 @@ impl Default for SessionConfig {
     }
 }
 
+impl SessionConfig {
+    /// The session limits, as every stateful service has them.
+    pub fn settings(&self) -> grapheqa_core::SessionSettings {
+        grapheqa_core::SessionSettings {
+            max_sessions: self.max_sessions,
+            max_sessions_per_client: self.max_sessions_per_client,
+            idle_expiry_s: self.idle_expiry_s,
+        }
+    }
+}
+
 impl ServiceConfig for MappingConfig {
     const SECTION: &'static str = "mapping";
+    const INHERITS: &'static [(&'static str, &'static str)] =
+        &[("server", "server"), ("sessions", "sessions")];
 
     fn validate(&self) -> Result<(), ConfigError> {
         self.server.validate(Self::SECTION)?;
@@ -245,15 +261,11 @@ impl ServiceConfig for MappingConfig {
                 "must not exceed frontiers.max_agent_distance_m",
             ));
         }
-        let sessions = &self.sessions;
-        if sessions.max_sessions == 0
-            || sessions.max_sessions_per_client == Some(0)
-            || sessions.max_memory_mib == 0
-        {
-            return Err(invalid(
-                "sessions",
-                "max_sessions, max_sessions_per_client and max_memory_mib must be > 0",
-            ));
+        if let Err((key, message)) = self.sessions.settings().check() {
+            return Err(invalid(&format!("sessions.{key}"), &message));
+        }
+        if self.sessions.max_memory_mib == 0 {
+            return Err(invalid("sessions.max_memory_mib", "must be at least 1"));
         }
         Ok(())
     }

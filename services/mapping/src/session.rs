@@ -5,7 +5,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 use glam::{Vec2, Vec3};
-use grapheqa_core::{FreeSpaceGrid, FrontierId, SessionError, SessionLimits};
+use grapheqa_core::{FreeSpaceGrid, FrontierId, SessionError};
 use grapheqa_proto::{Caller, v1};
 use grapheqa_scene_graph::{FrameView, SceneGraphBuilder, SceneGraphError, ids};
 
@@ -426,12 +426,7 @@ pub(crate) struct SessionStore {
 
 impl SessionStore {
     pub(crate) fn new(config: Arc<MappingConfig>) -> Self {
-        let sessions = &config.sessions;
-        let limits = SessionLimits::new(
-            sessions.max_sessions,
-            sessions.max_sessions_per_client,
-            sessions.idle_expiry_s,
-        );
+        let limits = config.sessions.settings().limits();
         Self {
             config,
             sessions: grapheqa_core::SessionStore::new("map", limits),

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use grapheqa_core::WorldExtent;
+use grapheqa_core::{SessionSettings, WorldExtent};
 use grapheqa_onnx::ExecutionProviderKind;
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
@@ -26,14 +26,10 @@ pub struct MemoryConfig {
     pub image_format: ImageFormat,
     /// JPEG quality 1–100 when `image_format = "jpeg"`.
     pub jpeg_quality: u8,
-    /// Sessions kept at once; the next new session is refused until one is deleted.
-    pub max_sessions: usize,
-    /// Sessions one client (bearer token) may keep at once, so one cannot lock the others
-    /// out; unset, all of `max_sessions`. Without auth every caller is the same client.
-    pub max_sessions_per_client: Option<usize>,
-    /// A session untouched this long is deleted, seconds. Default 1800 (as mapping's: an
-    /// episode's orchestrator that died without deleting its sessions frees them in 30 min).
-    pub idle_expiry_s: u64,
+    /// `[memory.sessions]`: how many keyframe buffers, how long (default 256, 30 min idle),
+    /// over `[sessions]`.
+    #[schemars(extend("x-inherits" = "sessions"))]
+    pub sessions: SessionSettings,
     /// `[memory.world]`: frames whose camera is outside `±half_extent_m` (default 500 m) on any
     /// axis are refused.
     pub world: WorldExtent,
@@ -49,9 +45,7 @@ impl Default for MemoryConfig {
             siglip: SigLipConfig::default(),
             image_format: ImageFormat::Jpeg,
             jpeg_quality: 90,
-            max_sessions: 256,
-            max_sessions_per_client: None,
-            idle_expiry_s: 1800,
+            sessions: SessionSettings::with_max_sessions(256),
             world: WorldExtent::default(),
         }
     }
@@ -162,6 +156,8 @@ impl Default for SigLipConfig {
 
 impl ServiceConfig for MemoryConfig {
     const SECTION: &'static str = "memory";
+    const INHERITS: &'static [(&'static str, &'static str)] =
+        &[("server", "server"), ("sessions", "sessions")];
 
     fn validate(&self) -> Result<(), ConfigError> {
         self.server.validate(Self::SECTION)?;
@@ -224,15 +220,9 @@ impl ServiceConfig for MemoryConfig {
                 format!("must be in 1..=100, got {}", self.jpeg_quality),
             ));
         }
-        if self.max_sessions == 0 {
-            return Err(invalid("max_sessions", "must be at least 1".into()));
-        }
-        if self.max_sessions_per_client == Some(0) {
-            return Err(invalid(
-                "max_sessions_per_client",
-                "must be at least 1".into(),
-            ));
-        }
+        self.sessions
+            .check()
+            .map_err(|(key, message)| invalid(&format!("sessions.{key}"), message))?;
         Ok(())
     }
 }

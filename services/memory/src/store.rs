@@ -5,7 +5,7 @@
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
-use grapheqa_core::{SessionLimits, SessionStore};
+use grapheqa_core::SessionStore;
 use grapheqa_proto::Caller;
 
 use grapheqa_proto::v1::{
@@ -38,11 +38,7 @@ impl MemoryStore {
     /// A store with the scorer `config` asks for (loading a SigLIP model can fail here).
     pub fn new(config: MemoryConfig) -> Result<Self, MemoryError> {
         let scorer = build_scorer(&config)?;
-        let limits = SessionLimits::new(
-            config.max_sessions,
-            config.max_sessions_per_client,
-            config.idle_expiry_s,
-        );
+        let limits = config.sessions.limits();
         Ok(Self {
             config,
             scorer,
@@ -216,7 +212,7 @@ mod tests {
                 sample_every_n_frames: 1,
                 ..BufferConfig::default()
             },
-            max_sessions: 2,
+            sessions: grapheqa_core::SessionSettings::with_max_sessions(2),
             ..MemoryConfig::default()
         })
         .unwrap()

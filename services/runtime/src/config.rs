@@ -152,10 +152,33 @@ pub struct SharedTables {
     /// token, compression); `[orchestrator.clients.<service>]` overrides it key by key.
     #[serde(default)]
     pub client: Option<ClientSecurity>,
+    /// `[sessions]`: the session limits of every stateful service (mapping, memory, sim);
+    /// `[<service>.sessions]` overrides it key by key, and a key set in neither is the
+    /// service's own default.
+    #[serde(default)]
+    pub sessions: Option<SharedSessions>,
+}
+
+/// `[sessions]`: what `[mapping.sessions]`, `[memory.sessions]` and `[sim.sessions]` inherit,
+/// key by key. Unset keys leave each service its own default.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SharedSessions {
+    /// Sessions each service holds at once; unset, each its own (mapping 64, memory 256, sim
+    /// 64).
+    #[serde(default)]
+    pub max_sessions: Option<usize>,
+    /// Sessions one client (bearer token) may hold in each service, so one cannot lock the
+    /// others out; unset, all of `max_sessions`. Without auth every caller is the same client.
+    #[serde(default)]
+    pub max_sessions_per_client: Option<usize>,
+    /// A session untouched this long is deleted, seconds; unset, each service's own (1800).
+    #[serde(default)]
+    pub idle_expiry_s: Option<u64>,
 }
 
 impl SharedTables {
-    /// Both tables at their defaults, for the reference.
+    /// The shared tables at their defaults, for the reference.
     pub fn reference_defaults() -> Self {
         Self {
             server: Some(SharedServer {
@@ -164,6 +187,7 @@ impl SharedTables {
                 auth: None,
             }),
             client: Some(ClientSecurity::default()),
+            sessions: Some(SharedSessions::default()),
         }
     }
 
@@ -172,13 +196,26 @@ impl SharedTables {
         if let Some(server) = &self.server {
             ServerConfig::check_message_limit("server", server.max_message_bytes)?;
         }
+        if let Some(sessions) = &self.sessions {
+            for (key, value) in [
+                ("max_sessions", sessions.max_sessions),
+                ("max_sessions_per_client", sessions.max_sessions_per_client),
+            ] {
+                if value == Some(0) {
+                    return Err(ConfigError::Invalid {
+                        key: format!("sessions.{key}"),
+                        message: "must be at least 1".into(),
+                    });
+                }
+            }
+        }
         Ok(())
     }
 }
 
 /// The shared top-level tables, as they are named in the file and in the environment
 /// (`GRAPHEQA_SERVER__...`).
-pub const SHARED_TABLES: &[&str] = &["server", "client"];
+pub const SHARED_TABLES: &[&str] = &["server", "client", "sessions"];
 
 /// One layer of already-read settings, with the metadata (file or environment) its errors name.
 struct Layer {

@@ -1,5 +1,6 @@
 //! The `[sim]` table of the config file.
 
+use grapheqa_core::SessionSettings;
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
@@ -24,14 +25,10 @@ pub struct SimConfig {
     pub look_around_frames: u32,
     /// Radius of the agent's base for collision checks, metres.
     pub agent_radius_m: f32,
-    /// Most sessions open at once.
-    pub max_sessions: usize,
-    /// Most sessions one client (bearer token) may have open, so one cannot lock the others
-    /// out; unset, all of `max_sessions`. Without auth every caller is the same client.
-    pub max_sessions_per_client: Option<usize>,
-    /// A session untouched this long is closed, seconds. Default 1800 (as mapping's and
-    /// memory's: an agent that died without closing its session frees it in 30 min).
-    pub idle_expiry_s: u64,
+    /// `[sim.sessions]`: how many simulated agents, how long (default 64, 30 min idle), over
+    /// `[sessions]`.
+    #[schemars(extend("x-inherits" = "sessions"))]
+    pub sessions: SessionSettings,
     /// Most poses one `Execute` may ask for.
     pub max_poses_per_execute: usize,
     /// Simulated time between frames, milliseconds (frame timestamps are index x period, so
@@ -51,9 +48,7 @@ impl Default for SimConfig {
             noise: SensorNoiseConfig::default(),
             look_around_frames: 8,
             agent_radius_m: AGENT_RADIUS_M,
-            max_sessions: 64,
-            max_sessions_per_client: None,
-            idle_expiry_s: 1800,
+            sessions: SessionSettings::with_max_sessions(64),
             max_poses_per_execute: 2000,
             frame_period_ms: FRAME_PERIOD_MS,
             segmentation: true,
@@ -63,6 +58,8 @@ impl Default for SimConfig {
 
 impl ServiceConfig for SimConfig {
     const SECTION: &'static str = "sim";
+    const INHERITS: &'static [(&'static str, &'static str)] =
+        &[("server", "server"), ("sessions", "sessions")];
 
     fn validate(&self) -> Result<(), ConfigError> {
         self.server.validate(Self::SECTION)?;
@@ -97,13 +94,12 @@ impl ServiceConfig for SimConfig {
                 "must be in (0, 0.44) so doors stay passable",
             ));
         }
-        if self.look_around_frames == 0
-            || self.max_sessions == 0
-            || self.max_sessions_per_client == Some(0)
-            || self.max_poses_per_execute == 0
-        {
+        if let Err((key, message)) = self.sessions.check() {
+            return Err(bad(&format!("sessions.{key}"), &message));
+        }
+        if self.look_around_frames == 0 || self.max_poses_per_execute == 0 {
             return Err(bad(
-                "look_around_frames/max_sessions/max_sessions_per_client/max_poses_per_execute",
+                "look_around_frames/max_poses_per_execute",
                 "must be at least 1",
             ));
         }

@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 use glam::Vec2;
-use grapheqa_core::{SessionError, SessionLimits, SessionStore, lock};
+use grapheqa_core::{SessionError, SessionStore, lock};
 use grapheqa_proto::Caller;
 
 use crate::camera::BasePose;
@@ -102,11 +102,7 @@ const SEGMENT_CHECK_M: f32 = 0.05;
 
 impl Sessions {
     pub(crate) fn new(config: SimConfig) -> Self {
-        let limits = SessionLimits::new(
-            config.max_sessions,
-            config.max_sessions_per_client,
-            config.idle_expiry_s,
-        );
+        let limits = config.sessions.limits();
         Self {
             config,
             sessions: SessionStore::new("environment", limits),

@@ -32,6 +32,8 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
         "`planner.openai.model`",
         "`planner.judge.openai.*`",
         "`planner.judge.anthropic.*`",
+        "`sessions.max_sessions`",
+        "`memory.sessions.*`",
     ] {
         assert!(text.contains(key), "{key} missing");
     }
@@ -82,6 +84,16 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert_eq!(mapping.config.server.max_message_bytes, 16 * 1024 * 1024);
     let memory = load_reporting::<grapheqa_memory::MemoryConfig>(Some(&old)).unwrap();
     assert_eq!(memory.config.scorer, grapheqa_memory::ScorerKind::Siglip);
+    let sessions = memory.config.sessions;
+    assert_eq!((sessions.max_sessions, sessions.idle_expiry_s), (128, 900));
+    assert_eq!(sessions.max_sessions_per_client, None);
+    assert_moved(
+        &memory.deprecations,
+        &[
+            ("memory.max_sessions", "memory.sessions.max_sessions"),
+            ("memory.idle_expiry_s", "memory.sessions.idle_expiry_s"),
+        ],
+    );
     let planner = load_reporting::<grapheqa_planner::PlannerConfig>(Some(&old)).unwrap();
     assert_eq!(planner.config.openai.model, "gpt-4o");
     // The judge's block now inherits the planner's: the file's planner keys are the defaults,
@@ -94,7 +106,56 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert!(planner.inherited.is_empty(), "{:?}", planner.inherited);
     let perception = load_reporting::<grapheqa_perception::PerceptionConfig>(Some(&old)).unwrap();
     assert_eq!(perception.config.classes.len(), 4);
-    load_reporting::<grapheqa_sim::SimConfig>(Some(&old)).unwrap();
+    let sim = load_reporting::<grapheqa_sim::SimConfig>(Some(&old)).unwrap();
+    let sessions = sim.config.sessions;
+    assert_eq!(
+        (sessions.max_sessions, sessions.max_sessions_per_client),
+        (32, Some(4))
+    );
+    assert_eq!(sessions.idle_expiry_s, 1800);
+    assert_moved(
+        &sim.deprecations,
+        &[
+            ("sim.max_sessions", "sim.sessions.max_sessions"),
+            (
+                "sim.max_sessions_per_client",
+                "sim.sessions.max_sessions_per_client",
+            ),
+        ],
+    );
+}
+
+/// `deprecations` names each of `moved` (old, new), in any order, and nothing else.
+fn assert_moved(deprecations: &[grapheqa_runtime::config::Deprecation], moved: &[(&str, &str)]) {
+    let mut got: Vec<(&str, &str)> = deprecations
+        .iter()
+        .map(|d| (d.old.as_str(), d.new.as_str()))
+        .collect();
+    let mut want = moved.to_vec();
+    got.sort_unstable();
+    want.sort_unstable();
+    assert_eq!(got, want);
+}
+
+/// A file that sets a moved key and its new one is refused, naming both, by the service that
+/// reads it.
+#[test]
+fn an_old_key_beside_its_new_one_is_a_conflict() {
+    use grapheqa_runtime::config::{ConfigError, load_reporting};
+
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("grapheqa.toml");
+    std::fs::write(
+        &path,
+        "[memory]\nmax_sessions = 3\n[memory.sessions]\nmax_sessions = 4\n",
+    )
+    .unwrap();
+    let error = load_reporting::<grapheqa_memory::MemoryConfig>(Some(&path)).unwrap_err();
+    assert!(
+        matches!(&error, ConfigError::Conflict { old, new }
+            if old == "memory.max_sessions" && new == "memory.sessions.max_sessions"),
+        "{error}"
+    );
 }
 
 /// The new shape: `[server]` and `[client]` once, each service's table over them.
@@ -125,6 +186,22 @@ fn a_new_style_file_gives_each_service_the_shared_tables_under_its_own() {
         mapping.server.tls.unwrap().cert_path,
         PathBuf::from("certs/server.pem")
     );
+    // `[sessions]` under each service's own table and its defaults.
+    let memory = load_reporting::<grapheqa_memory::MemoryConfig>(Some(&new))
+        .unwrap()
+        .config;
+    let sim = load_reporting::<grapheqa_sim::SimConfig>(Some(&new))
+        .unwrap()
+        .config;
+    for (sessions, max) in [
+        (mapping.sessions.settings(), 64),
+        (memory.sessions, 100),
+        (sim.sessions, 64),
+    ] {
+        assert_eq!(sessions.max_sessions, max);
+        assert_eq!(sessions.max_sessions_per_client, Some(8));
+        assert_eq!(sessions.idle_expiry_s, 600);
+    }
     let orchestrator =
         load_reporting::<grapheqa_orchestrator::OrchestratorConfig>(Some(&new)).unwrap();
     assert!(orchestrator.deprecations.is_empty());

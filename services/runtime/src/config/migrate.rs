@@ -32,6 +32,19 @@ impl std::fmt::Display for Deprecation {
 pub const MOVED_KEYS: &[(&str, &str)] = &[
     // One [client] for every caller instead of the orchestrator's own copy.
     ("orchestrator.client", "client"),
+    // One [<service>.sessions] shape (mapping's) for every stateful service.
+    ("memory.max_sessions", "memory.sessions.max_sessions"),
+    (
+        "memory.max_sessions_per_client",
+        "memory.sessions.max_sessions_per_client",
+    ),
+    ("memory.idle_expiry_s", "memory.sessions.idle_expiry_s"),
+    ("sim.max_sessions", "sim.sessions.max_sessions"),
+    (
+        "sim.max_sessions_per_client",
+        "sim.sessions.max_sessions_per_client",
+    ),
+    ("sim.idle_expiry_s", "sim.sessions.idle_expiry_s"),
 ];
 
 pub(super) fn get_path<'a>(dict: &'a Dict, path: &str) -> Option<&'a Value> {
@@ -114,4 +127,45 @@ pub fn migrate(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
         });
     }
     Ok(moved)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn with(keys: &[&str]) -> Dict {
+        let mut dict = Dict::new();
+        for key in keys {
+            insert_path(&mut dict, key, Value::from(7));
+        }
+        dict
+    }
+
+    /// Every moved key, alone, lands at its new key with a deprecation naming it; with its new
+    /// key also set, it is a conflict naming both.
+    #[test]
+    fn every_moved_key_moves_with_a_warning_and_both_set_is_a_conflict() {
+        for &(old, new) in MOVED_KEYS {
+            let mut file = with(&[old]);
+            let moved = migrate(&mut file).unwrap();
+            assert_eq!(
+                moved,
+                vec![Deprecation {
+                    old: old.into(),
+                    new: new.into()
+                }]
+            );
+            assert!(moved[0].to_string().contains(&format!("use `{new}`")));
+            assert!(get_path(&file, old).is_none(), "{old}");
+            assert_eq!(get_path(&file, new), Some(&Value::from(7)), "{new}");
+
+            let mut both = with(&[old, new]);
+            match migrate(&mut both) {
+                Err(ConfigError::Conflict { old: o, new: n }) => {
+                    assert_eq!((o, n), (old.into(), new.into()))
+                }
+                other => panic!("{old} and {new}: {other:?}"),
+            }
+        }
+    }
 }
