@@ -44,7 +44,7 @@ async fn episode(
     config.sim.segmentation = false;
     config.sim.camera.width = 160;
     config.sim.camera.height = 120;
-    config.sim.look_around_frames = 8;
+    config.orchestrator.episode.look_around_frames = 8;
     config.orchestrator.record_dir = records.to_owned();
     config.orchestrator.record_frames.every_n = 0;
     config.orchestrator.services.perception = perception;

@@ -7,6 +7,10 @@ use grapheqa_onnx::ExecutionProviderKind;
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
+/// K of a `TopK` request that asks for 0: the paper's 2 (an episode's K is the orchestrator's
+/// `[orchestrator.episode] top_k`).
+pub const PAPER_TOP_K: usize = 2;
+
 /// Configuration of the memory service.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
@@ -16,8 +20,6 @@ pub struct MemoryConfig {
     pub server: ServerConfig,
     /// `[memory.buffer]`: what is kept per session.
     pub buffer: BufferConfig,
-    /// Frames returned by `TopK` when the request says 0 (paper: K = 2).
-    pub top_k: u32,
     /// Which scorer ranks frames: `label_overlap` (default, no model) or `siglip`.
     pub scorer: ScorerKind,
     /// `[memory.siglip]`: the SigLIP model, used when `scorer = "siglip"`.
@@ -40,7 +42,6 @@ impl Default for MemoryConfig {
         Self {
             server: ServerConfig::on_port(50052),
             buffer: BufferConfig::default(),
-            top_k: 2,
             scorer: ScorerKind::LabelOverlap,
             siglip: SigLipConfig::default(),
             image_format: ImageFormat::Jpeg,
@@ -196,15 +197,6 @@ impl ServiceConfig for MemoryConfig {
                 ),
             ));
         }
-        if self.top_k == 0 || self.top_k as usize > b.pixel_budget_frames {
-            return Err(invalid(
-                "top_k",
-                format!(
-                    "must be in 1..=buffer.pixel_budget_frames ({}), got {}",
-                    b.pixel_budget_frames, self.top_k
-                ),
-            ));
-        }
         if self.siglip.batch_size == 0 {
             return Err(invalid("siglip.batch_size", "must be at least 1".into()));
         }
@@ -237,7 +229,7 @@ mod tests {
         let file = dir.path().join("grapheqa.toml");
         std::fs::write(
             &file,
-            "[memory]\nscorer = \"siglip\"\ntop_k = 2\n\n[memory.siglip]\n\
+            "[memory]\nscorer = \"siglip\"\n\n[memory.siglip]\n\
              model_dir = \"models/siglip-base-patch16-224\"\nbatch_size = 8\n\n\
              [memory.buffer]\npolicy = \"trajectory\"\nsample_every_n_frames = 2\n\
              black_fraction_max = 0.3\n",
@@ -252,14 +244,17 @@ mod tests {
         );
 
         let bad = MemoryConfig {
-            top_k: 9,
+            buffer: BufferConfig {
+                pixel_budget_frames: 0,
+                ..BufferConfig::default()
+            },
             ..MemoryConfig::default()
         };
         assert!(
             bad.validate()
                 .unwrap_err()
                 .to_string()
-                .contains("memory.top_k")
+                .contains("memory.buffer.pixel_budget_frames")
         );
     }
 }

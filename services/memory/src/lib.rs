@@ -23,7 +23,9 @@ mod service;
 mod store;
 mod task;
 
-pub use config::{BufferConfig, BufferPolicy, ImageFormat, MemoryConfig, ScorerKind, SigLipConfig};
+pub use config::{
+    BufferConfig, BufferPolicy, ImageFormat, MemoryConfig, PAPER_TOP_K, ScorerKind, SigLipConfig,
+};
 pub use error::MemoryError;
 /// The `execution_providers` values (shared with the perception service).
 pub use grapheqa_onnx::ExecutionProviderKind;

@@ -125,7 +125,7 @@ impl MemoryStore {
         let query = Query::from_task(&task.question, &task.choices, &task.keywords)?;
         let budget = self.config.buffer.pixel_budget_frames;
         let k = match request.k {
-            0 => self.config.top_k as usize,
+            0 => crate::config::PAPER_TOP_K.min(budget),
             k if k as usize > budget => {
                 return Err(MemoryError::invalid(
                     "k",

@@ -220,7 +220,6 @@ fn the_service_ranks_rgb_only_frames_by_siglip_score() {
         ..MemoryConfig::default()
     };
     config.buffer.sample_every_n_frames = 1;
-    config.top_k = 3;
     let store = MemoryStore::new(config).unwrap_or_else(|e| panic!("{e}"));
     let mut summary = AddFramesSummary::default();
     for (i, name) in expected.images.iter().enumerate() {

@@ -149,9 +149,11 @@ pub struct LoopConfig {
     /// The episode ends when the planner says `is_confident` or its confidence exceeds this
     /// (paper: 0.9).
     pub confidence_threshold: f64,
-    /// K: task-relevant frames shown to the planner besides the current view (paper: 2).
+    /// K: task-relevant frames shown to the planner besides the current view (paper: 2); 0
+    /// asks memory for the paper's K. At most memory's `buffer.pixel_budget_frames` (8).
     pub top_k: u32,
-    /// Frames of the initial turn in place; 0 leaves it to the environment.
+    /// Frames of the initial turn in place; 0 leaves it to the environment (the built-in
+    /// simulator turns in 8).
     pub look_around_frames: u32,
     /// SayPlanVision-like variant: at most this many walks to frontiers before planning.
     pub map_first_max_trips: u32,

@@ -8,6 +8,11 @@ use crate::{
     AGENT_RADIUS_M, CameraConfig, FRAME_PERIOD_MS, HouseConfig, SensorNoiseConfig, SimError,
 };
 
+/// Frames of the in-place turn `Reset` streams when the request asks for 0: a full turn in 45°
+/// steps. An episode's look-around is the orchestrator's `[orchestrator.episode]
+/// look_around_frames`, which asks for 0 by default.
+pub const LOOK_AROUND_FRAMES: u32 = 8;
+
 /// Configuration of the sim service (the `[sim]` table).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
@@ -21,8 +26,6 @@ pub struct SimConfig {
     pub house: HouseConfig,
     /// `[sim.noise]`: optional sensor realism (off by default).
     pub noise: SensorNoiseConfig,
-    /// Frames of the in-place turn streamed by `Reset` when the request asks for 0.
-    pub look_around_frames: u32,
     /// Radius of the agent's base for collision checks, metres.
     pub agent_radius_m: f32,
     /// `[sim.sessions]`: how many simulated agents, how long (default 64, 30 min idle), over
@@ -46,7 +49,6 @@ impl Default for SimConfig {
             camera: CameraConfig::default(),
             house: HouseConfig::default(),
             noise: SensorNoiseConfig::default(),
-            look_around_frames: 8,
             agent_radius_m: AGENT_RADIUS_M,
             sessions: SessionSettings::with_max_sessions(64),
             max_poses_per_execute: 2000,
@@ -97,11 +99,8 @@ impl ServiceConfig for SimConfig {
         if let Err((key, message)) = self.sessions.check() {
             return Err(bad(&format!("sessions.{key}"), &message));
         }
-        if self.look_around_frames == 0 || self.max_poses_per_execute == 0 {
-            return Err(bad(
-                "look_around_frames/max_poses_per_execute",
-                "must be at least 1",
-            ));
+        if self.max_poses_per_execute == 0 {
+            return Err(bad("max_poses_per_execute", "must be at least 1"));
         }
         Ok(())
     }

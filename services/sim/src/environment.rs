@@ -164,7 +164,7 @@ impl Sessions {
         let renderer = Renderer::new(&house, self.config.camera.clone())?;
         let world = Arc::new(World { house, renderer });
         let turns = if look_around_frames == 0 {
-            self.config.look_around_frames
+            crate::LOOK_AROUND_FRAMES
         } else {
             look_around_frames.min(360)
         };

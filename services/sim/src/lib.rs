@@ -55,7 +55,7 @@ mod service;
 pub use bench::{BenchRow, bench_renderer};
 pub use camera::{BasePose, CameraConfig};
 pub use catalog::{Category, ColourName, RoomType};
-pub use config::SimConfig;
+pub use config::{LOOK_AROUND_FRAMES, SimConfig};
 pub use dataset::{
     DatasetError, EqaQuestion, StartPose, read_questions, read_start_poses, write_questions,
     write_start_poses,

@@ -28,13 +28,29 @@ pub struct StackConfig {
 impl StackConfig {
     /// Every table but `[perception]` from `file` (none: the defaults) and the environment.
     pub fn load(file: Option<&Path>) -> anyhow::Result<Self> {
-        Ok(Self {
+        let config = Self {
             mapping: wiring::load(file)?,
             memory: wiring::load(file)?,
             planner: wiring::load(file)?,
             sim: wiring::load(file)?,
             orchestrator: wiring::load(file)?,
             perception: None,
-        })
+        };
+        config.check()?;
+        Ok(config)
+    }
+
+    /// Checks what two services must agree on: the episode's K fits in the frames memory keeps
+    /// pixels of (each service alone cannot know).
+    pub fn check(&self) -> anyhow::Result<()> {
+        let (k, budget) = (
+            self.orchestrator.episode.top_k as usize,
+            self.memory.buffer.pixel_budget_frames,
+        );
+        anyhow::ensure!(
+            k <= budget,
+            "configuration key `orchestrator.episode.top_k` is {k}, but memory keeps the pixels              of at most `memory.buffer.pixel_budget_frames` = {budget} frames"
+        );
+        Ok(())
     }
 }

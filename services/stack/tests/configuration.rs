@@ -52,19 +52,27 @@ fn fixture(name: &str) -> std::path::PathBuf {
 /// one warning per moved key naming the new key, and keeps its meaning.
 #[test]
 fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() {
-    use grapheqa_runtime::config::{Deprecation, load_reporting};
+    use grapheqa_runtime::config::load_reporting;
     use std::path::PathBuf;
 
     let old = fixture("grapheqa-d562f49.toml");
     let orchestrator =
         load_reporting::<grapheqa_orchestrator::OrchestratorConfig>(Some(&old)).unwrap();
-    assert_eq!(
-        orchestrator.deprecations,
-        vec![Deprecation {
-            old: "orchestrator.client".into(),
-            new: "client".into()
-        }]
+    assert_moved(
+        &orchestrator.deprecations,
+        &[
+            ("orchestrator.client", "client"),
+            ("memory.top_k", "orchestrator.episode.top_k"),
+            (
+                "sim.look_around_frames",
+                "orchestrator.episode.look_around_frames",
+            ),
+        ],
     );
+    // K and the look-around are the episode's now: what the file's memory and sim keys gave
+    // the episodes the orchestrator runs.
+    assert_eq!(orchestrator.config.episode.top_k, 2);
+    assert_eq!(orchestrator.config.episode.look_around_frames, 12);
     let clients = &orchestrator.config.clients;
     // What `[orchestrator.client]` meant: every service without its own table.
     for own in [&clients.memory, &clients.planner, &clients.environment] {
@@ -92,6 +100,7 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
         &[
             ("memory.max_sessions", "memory.sessions.max_sessions"),
             ("memory.idle_expiry_s", "memory.sessions.idle_expiry_s"),
+            ("memory.top_k", "orchestrator.episode.top_k"),
         ],
     );
     let planner = load_reporting::<grapheqa_planner::PlannerConfig>(Some(&old)).unwrap();
@@ -121,8 +130,14 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
                 "sim.max_sessions_per_client",
                 "sim.sessions.max_sessions_per_client",
             ),
+            (
+                "sim.look_around_frames",
+                "orchestrator.episode.look_around_frames",
+            ),
         ],
     );
+    // One file for the whole stack loads too, its cross-service check included.
+    grapheqa_stack::StackConfig::load(Some(&old)).unwrap();
 }
 
 /// `deprecations` names each of `moved` (old, new), in any order, and nothing else.
@@ -135,6 +150,25 @@ fn assert_moved(deprecations: &[grapheqa_runtime::config::Deprecation], moved: &
     got.sort_unstable();
     want.sort_unstable();
     assert_eq!(got, want);
+}
+
+/// The episode's K must fit in what memory keeps, which neither service alone can check.
+#[test]
+fn an_episode_k_above_memorys_pixel_budget_is_refused_naming_both_keys() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("grapheqa.toml");
+    std::fs::write(
+        &path,
+        "[orchestrator.episode]\ntop_k = 6\n[memory.buffer]\npixel_budget_frames = 4\n",
+    )
+    .unwrap();
+    let error = grapheqa_stack::StackConfig::load(Some(&path))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("orchestrator.episode.top_k") && error.contains("pixel_budget_frames"),
+        "{error}"
+    );
 }
 
 /// A file that sets a moved key and its new one is refused, naming both, by the service that

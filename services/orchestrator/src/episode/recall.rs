@@ -26,8 +26,8 @@ impl Episode {
                 choices: self.request.choices.clone(),
                 keywords: Vec::new(),
             }),
-            // Without top-K frames only the current view is kept; K = 0 would mean memory's
-            // configured K, so the cheapest query is K = 1.
+            // Without top-K frames only the current view is kept; K = 0 would mean the paper's
+            // K = 2, so the cheapest query is K = 1.
             k: match self.inputs.top_k_frames {
                 true => self.params.top_k,
                 false => 1,

@@ -45,6 +45,13 @@ pub const MOVED_KEYS: &[(&str, &str)] = &[
         "sim.sessions.max_sessions_per_client",
     ),
     ("sim.idle_expiry_s", "sim.sessions.idle_expiry_s"),
+    // K and the look-around are the episode's, in one place; a request's 0 means the paper's
+    // K = 2 to memory and the simulator's 8 frames to it.
+    ("memory.top_k", "orchestrator.episode.top_k"),
+    (
+        "sim.look_around_frames",
+        "orchestrator.episode.look_around_frames",
+    ),
 ];
 
 pub(super) fn get_path<'a>(dict: &'a Dict, path: &str) -> Option<&'a Value> {
