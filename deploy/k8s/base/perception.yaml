@@ -54,7 +54,7 @@ spec:
             initialDelaySeconds: 10
             periodSeconds: 10
           # CPU inference; a GPU node pool adds `nvidia.com/gpu: 1` to the limits and
-          # execution_providers = ["cuda", "cpu"] with the onnxruntime-gpu library.
+          # [onnx] execution_providers = ["cuda", "cpu"] with the onnxruntime-gpu library.
           resources:
             requests:
               cpu: "1"

@@ -19,6 +19,7 @@ mod frame;
 mod grid;
 mod hash;
 mod ids;
+mod onnx;
 pub mod python_list;
 pub mod record;
 mod session;
@@ -35,6 +36,7 @@ pub use frame::{
 pub use grid::{BasePose, CellState, FreeSpaceGrid, Frontier, FrontierId, GridError};
 pub use hash::stable_hash;
 pub use ids::{Assignment, StableIds};
+pub use onnx::ExecutionProviderKind;
 pub use record::{FramePlace, RecordError, RecordedFrame, decode_frame, encode_frame};
 pub use session::{
     MAX_SESSION_ID_BYTES, SessionError, SessionLimits, SessionSettings, SessionStore, lock,

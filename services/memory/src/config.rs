@@ -22,7 +22,8 @@ pub struct MemoryConfig {
     pub buffer: BufferConfig,
     /// Which scorer ranks frames: `label_overlap` (default, no model) or `siglip`.
     pub scorer: ScorerKind,
-    /// `[memory.siglip]`: the SigLIP model, used when `scorer = "siglip"`.
+    /// `[memory.siglip]`: the SigLIP model, used when `scorer = "siglip"`, over `[onnx]`.
+    #[schemars(extend("x-inherits" = "onnx"))]
     pub siglip: SigLipConfig,
     /// How `TopK` encodes the images it returns: `jpeg` (default) or `png`.
     pub image_format: ImageFormat,
@@ -136,10 +137,7 @@ pub struct SigLipConfig {
     pub batch_size: usize,
     /// ONNX Runtime intra-op threads; 0 lets ONNX Runtime choose.
     pub intra_threads: usize,
-    /// Execution providers in order of preference (`"cuda"`, `"tensorrt"`, `"cpu"`; default
-    /// `["cpu"]`). A GPU provider needs a library that has it (the `onnxruntime-gpu` wheel's);
-    /// asked for one the library lacks, the service refuses to start. ONNX Runtime runs on the
-    /// CPU what a GPU provider does not take.
+    /// Execution providers in order of preference, as `[onnx] execution_providers`.
     pub execution_providers: Vec<ExecutionProviderKind>,
 }
 
@@ -157,8 +155,11 @@ impl Default for SigLipConfig {
 
 impl ServiceConfig for MemoryConfig {
     const SECTION: &'static str = "memory";
-    const INHERITS: &'static [(&'static str, &'static str)] =
-        &[("server", "server"), ("sessions", "sessions")];
+    const INHERITS: &'static [(&'static str, &'static str)] = &[
+        ("server", "server"),
+        ("sessions", "sessions"),
+        ("onnx", "siglip"),
+    ];
 
     fn validate(&self) -> Result<(), ConfigError> {
         self.server.validate(Self::SECTION)?;

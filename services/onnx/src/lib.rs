@@ -12,19 +12,11 @@ use std::{
 };
 
 use ort::{environment::Environment, ep::ExecutionProviderDispatch, session::Session};
-use serde::{Deserialize, Serialize};
 
 /// The environment variable naming `libonnxruntime.so` when the config does not.
 pub const ORT_DYLIB_ENV: &str = "ORT_DYLIB_PATH";
 
-/// An ONNX Runtime execution provider a model can run on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
-#[serde(rename_all = "lowercase")]
-pub enum ExecutionProviderKind {
-    Cpu,
-    Cuda,
-    Tensorrt,
-}
+pub use grapheqa_core::ExecutionProviderKind;
 
 /// Why a model could not be loaded; the message names the setting to change.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -50,7 +42,8 @@ impl ModelSettings<'_> {
         format!(
             "install it with `scripts/install-onnxruntime.sh` (pip installs the PyPI \
              `onnxruntime` wheel and prints the path of onnxruntime/capi/libonnxruntime.so.*), \
-             then set {ORT_DYLIB_ENV} to that path or [{}] ort_dylib_path",
+             then set {ORT_DYLIB_ENV} to that path or [onnx] ort_dylib_path ([{}] for this \
+             model alone)",
             self.table
         )
     }

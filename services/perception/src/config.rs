@@ -6,9 +6,10 @@ use grapheqa_onnx::ExecutionProviderKind;
 use grapheqa_runtime::{ConfigError, ServerConfig, ServiceConfig};
 use serde::{Deserialize, Serialize};
 
-/// Configuration of the perception service.
+/// Configuration of the perception service; its ONNX Runtime keys are over `[onnx]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
+#[schemars(extend("x-inherits" = "onnx"))]
 pub struct PerceptionConfig {
     /// `[perception.server]`: listen address (default `0.0.0.0:50055`), over `[server]`.
     #[schemars(extend("x-inherits" = "server"))]
@@ -38,9 +39,7 @@ pub struct PerceptionConfig {
     pub ort_dylib_path: Option<PathBuf>,
     /// ONNX Runtime intra-op threads; 0 lets ONNX Runtime choose.
     pub intra_threads: usize,
-    /// Execution providers in order of preference (`"cuda"`, `"tensorrt"`, `"cpu"`; default
-    /// `["cpu"]`), as `[memory.siglip] execution_providers`: a GPU provider the build or the
-    /// library lacks refuses to start.
+    /// Execution providers in order of preference, as `[onnx] execution_providers`.
     pub execution_providers: Vec<ExecutionProviderKind>,
 }
 
@@ -77,6 +76,7 @@ impl PerceptionConfig {
 
 impl ServiceConfig for PerceptionConfig {
     const SECTION: &'static str = "perception";
+    const INHERITS: &'static [(&'static str, &'static str)] = &[("server", "server"), ("onnx", "")];
 
     fn validate(&self) -> Result<(), ConfigError> {
         self.server.validate(Self::SECTION)?;

@@ -19,6 +19,8 @@ use figment::{
 };
 use serde::{Deserialize, Serialize, de::DeserializeOwned};
 
+use grapheqa_core::ExecutionProviderKind;
+
 use crate::security::{ClientSecurity, ServerAuth, ServerTls};
 
 mod migrate;
@@ -157,6 +159,44 @@ pub struct SharedTables {
     /// service's own default.
     #[serde(default)]
     pub sessions: Option<SharedSessions>,
+    /// `[onnx]`: ONNX Runtime for every model (memory's SigLIP scorer, the perception
+    /// service's segmenter); `[memory.siglip]` and `[perception]` override it key by key.
+    #[serde(default)]
+    pub onnx: Option<SharedOnnx>,
+}
+
+/// `[onnx]`: the ONNX Runtime settings that `[memory.siglip]` and `[perception]` inherit, key
+/// by key. One process loads one library: the first model's `ort_dylib_path` is every
+/// model's there.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SharedOnnx {
+    /// `libonnxruntime.so`; when unset, `ORT_DYLIB_PATH` is used.
+    #[serde(default)]
+    pub ort_dylib_path: Option<PathBuf>,
+    /// ONNX Runtime intra-op threads; 0 lets ONNX Runtime choose.
+    #[serde(default)]
+    pub intra_threads: usize,
+    /// Execution providers in order of preference (`"cuda"`, `"tensorrt"`, `"cpu"`). A GPU
+    /// provider needs a library that has it (the `onnxruntime-gpu` wheel's); asked for one the
+    /// library lacks, the service refuses to start. ONNX Runtime runs on the CPU
+    /// what a GPU provider does not take.
+    #[serde(default = "cpu_only")]
+    pub execution_providers: Vec<ExecutionProviderKind>,
+}
+
+fn cpu_only() -> Vec<ExecutionProviderKind> {
+    vec![ExecutionProviderKind::Cpu]
+}
+
+impl Default for SharedOnnx {
+    fn default() -> Self {
+        Self {
+            ort_dylib_path: None,
+            intra_threads: 0,
+            execution_providers: cpu_only(),
+        }
+    }
 }
 
 /// `[sessions]`: what `[mapping.sessions]`, `[memory.sessions]` and `[sim.sessions]` inherit,
@@ -188,6 +228,7 @@ impl SharedTables {
             }),
             client: Some(ClientSecurity::default()),
             sessions: Some(SharedSessions::default()),
+            onnx: Some(SharedOnnx::default()),
         }
     }
 
@@ -195,6 +236,16 @@ impl SharedTables {
     fn validate(&self) -> Result<(), ConfigError> {
         if let Some(server) = &self.server {
             ServerConfig::check_message_limit("server", server.max_message_bytes)?;
+        }
+        if self
+            .onnx
+            .as_ref()
+            .is_some_and(|o| o.execution_providers.is_empty())
+        {
+            return Err(ConfigError::Invalid {
+                key: "onnx.execution_providers".into(),
+                message: "is empty; use [\"cpu\"] to run on the CPU".into(),
+            });
         }
         if let Some(sessions) = &self.sessions {
             for (key, value) in [
@@ -215,7 +266,7 @@ impl SharedTables {
 
 /// The shared top-level tables, as they are named in the file and in the environment
 /// (`GRAPHEQA_SERVER__...`).
-pub const SHARED_TABLES: &[&str] = &["server", "client", "sessions"];
+pub const SHARED_TABLES: &[&str] = &["server", "client", "sessions", "onnx"];
 
 /// One layer of already-read settings, with the metadata (file or environment) its errors name.
 struct Layer {
@@ -326,8 +377,11 @@ fn inherited_tables<C: ServiceConfig>(shared: &Dict, section: &Dict) -> Dict {
             Some(inner) => get_path(section, inner),
             None => shared.get(from),
         };
-        if let Some(value) = value {
-            insert_path(&mut dict, at, value.clone());
+        match (at, value) {
+            (_, None) => {}
+            // The section's own table inherits (`[perception]` over `[onnx]`).
+            ("", Some(Value::Dict(_, keys))) => dict.extend(keys.clone()),
+            (_, Some(value)) => insert_path(&mut dict, at, value.clone()),
         }
     }
     dict

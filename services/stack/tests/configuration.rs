@@ -34,12 +34,17 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
         "`planner.judge.anthropic.*`",
         "`sessions.max_sessions`",
         "`memory.sessions.*`",
+        "`onnx.execution_providers`",
+        "`memory.siglip.*`",
+        "`perception.*`",
     ] {
         assert!(text.contains(key), "{key} missing");
     }
     assert!(!text.contains("`mapping.server.max_message_bytes`"));
     assert!(!text.contains("`orchestrator.clients.mapping.token_env`"));
     assert!(!text.contains("`planner.judge.openai.model`"));
+    assert!(!text.contains("`perception.execution_providers`"));
+    assert!(!text.contains("`memory.siglip.intra_threads`"));
 }
 
 fn fixture(name: &str) -> std::path::PathBuf {
@@ -236,6 +241,17 @@ fn a_new_style_file_gives_each_service_the_shared_tables_under_its_own() {
         assert_eq!(sessions.max_sessions_per_client, Some(8));
         assert_eq!(sessions.idle_expiry_s, 600);
     }
+    // `[onnx]` under memory's SigLIP table and the perception service's own.
+    use grapheqa_memory::ExecutionProviderKind::{Cpu, Cuda};
+    let ort = Some(PathBuf::from("/opt/onnxruntime/libonnxruntime.so"));
+    assert_eq!(memory.siglip.ort_dylib_path, ort);
+    assert_eq!(memory.siglip.execution_providers, [Cuda, Cpu]);
+    let perception = load_reporting::<grapheqa_perception::PerceptionConfig>(Some(&new))
+        .unwrap()
+        .config;
+    assert_eq!(perception.ort_dylib_path, ort);
+    assert_eq!(perception.execution_providers, [Cpu]);
+    assert_eq!(perception.intra_threads, 0);
     let orchestrator =
         load_reporting::<grapheqa_orchestrator::OrchestratorConfig>(Some(&new)).unwrap();
     assert!(orchestrator.deprecations.is_empty());
