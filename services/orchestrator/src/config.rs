@@ -136,7 +136,10 @@ pub struct ExternalEnvironments {
     /// Addresses a request may name. Empty allows any address while the orchestrator's own
     /// server is open, and none when it requires a token (`[orchestrator.server.auth]`).
     pub allowed_addresses: Vec<String>,
-    /// TLS roots, certificate and token for them; default plaintext without a token.
+    /// `[orchestrator.external_environments.client]`: TLS roots, certificate and token for
+    /// them; default plaintext without a token, so the deployment's token never reaches an
+    /// address a client named.
+    #[schemars(extend("x-keys-of" = "client"))]
     pub client: ClientSecurity,
 }
 

@@ -37,6 +37,7 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
         "`onnx.execution_providers`",
         "`memory.siglip.*`",
         "`perception.*`",
+        "`orchestrator.external_environments.client.*`",
     ] {
         assert!(text.contains(key), "{key} missing");
     }
@@ -45,6 +46,8 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
     assert!(!text.contains("`planner.judge.openai.model`"));
     assert!(!text.contains("`perception.execution_providers`"));
     assert!(!text.contains("`memory.siglip.intra_threads`"));
+    assert!(!text.contains("`orchestrator.external_environments.client.token_env`"));
+    assert!(text.contains("it does not inherit `[client]`"));
 }
 
 fn fixture(name: &str) -> std::path::PathBuf {
@@ -262,4 +265,9 @@ fn a_new_style_file_gives_each_service_the_shared_tables_under_its_own() {
         Some("GRAPHEQA_PLANNER_TOKEN")
     );
     assert_eq!(clients.planner.ca_path, Some(PathBuf::from("certs/ca.pem")));
+    // An address a request names is the client's choice: it never gets the shared token.
+    assert_eq!(
+        orchestrator.config.external_environments.client,
+        grapheqa_runtime::security::ClientSecurity::default()
+    );
 }

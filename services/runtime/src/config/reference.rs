@@ -195,8 +195,8 @@ impl Walker<'_> {
                     key: format!("{key}.*"),
                     default: None,
                     doc: format!(
-                        "{doc} The keys of `[{shape}]`, each unset by default; not inherited \
-                         from it."
+                        "{doc} Its keys and defaults are `[{shape}]`'s; it does not inherit \
+                         `[{shape}]`."
                     ),
                     inherits: None,
                     keys_of: Some(shape.to_owned()),
