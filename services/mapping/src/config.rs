@@ -26,8 +26,9 @@ pub struct MappingConfig {
     pub sessions: SessionConfig,
     /// `[mapping.scene_graph]`: objects, regions, rooms and enrichment (issue #5).
     pub scene_graph: grapheqa_scene_graph::SceneGraphConfig,
-    /// `[mapping.world]`: frames whose camera or agent is outside `±half_extent_m` (default
-    /// 500 m) on any axis, and path targets outside it, are refused.
+    /// The file's `[world]`: frames whose camera or agent is outside `±half_extent_m` (default
+    /// 500 m) on any axis, and path targets outside it, are refused (as memory refuses them).
+    #[schemars(skip)]
     pub world: WorldExtent,
 }
 
@@ -208,13 +209,19 @@ impl SessionConfig {
 
 impl ServiceConfig for MappingConfig {
     const SECTION: &'static str = "mapping";
-    const INHERITS: &'static [(&'static str, &'static str)] =
-        &[("server", "server"), ("sessions", "sessions")];
+    const INHERITS: &'static [(&'static str, &'static str)] = &[
+        ("server", "server"),
+        ("sessions", "sessions"),
+        ("world", "world"),
+    ];
 
     fn validate(&self) -> Result<(), ConfigError> {
         self.server.validate(Self::SECTION)?;
         if let Err(message) = self.world.validate() {
-            return Err(invalid("world.half_extent_m", &message));
+            return Err(ConfigError::Invalid {
+                key: "world.half_extent_m".into(),
+                message,
+            });
         }
         if let Err(error) = self.scene_graph.validate() {
             return Err(invalid("scene_graph", &error.to_string()));

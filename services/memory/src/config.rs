@@ -33,8 +33,9 @@ pub struct MemoryConfig {
     /// over `[sessions]`.
     #[schemars(extend("x-inherits" = "sessions"))]
     pub sessions: SessionSettings,
-    /// `[memory.world]`: frames whose camera is outside `±half_extent_m` (default 500 m) on any
-    /// axis are refused.
+    /// The file's `[world]`: frames whose camera is outside `±half_extent_m` (default 500 m) on
+    /// any axis are refused (as mapping refuses them).
+    #[schemars(skip)]
     pub world: WorldExtent,
 }
 
@@ -159,6 +160,7 @@ impl ServiceConfig for MemoryConfig {
         ("server", "server"),
         ("sessions", "sessions"),
         ("onnx", "siglip"),
+        ("world", "world"),
     ];
 
     fn validate(&self) -> Result<(), ConfigError> {
@@ -169,7 +171,10 @@ impl ServiceConfig for MemoryConfig {
         };
         self.world
             .validate()
-            .map_err(|message| invalid("world.half_extent_m", message))?;
+            .map_err(|message| ConfigError::Invalid {
+                key: "world.half_extent_m".into(),
+                message,
+            })?;
         let b = &self.buffer;
         if b.sample_every_n_frames == 0 {
             return Err(invalid(

@@ -19,7 +19,7 @@ use figment::{
 };
 use serde::{Deserialize, Serialize, de::DeserializeOwned};
 
-use grapheqa_core::ExecutionProviderKind;
+use grapheqa_core::{ExecutionProviderKind, WorldExtent};
 
 use crate::security::{ClientSecurity, ServerAuth, ServerTls};
 
@@ -144,7 +144,7 @@ fn default_max_message_bytes() -> usize {
 }
 
 /// The file's top-level tables that services inherit.
-#[derive(Debug, Clone, PartialEq, Eq, Default, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SharedTables {
     /// `[server]`: TLS, auth and the message limit of every server.
@@ -163,6 +163,10 @@ pub struct SharedTables {
     /// service's segmenter); `[memory.siglip]` and `[perception]` override it key by key.
     #[serde(default)]
     pub onnx: Option<SharedOnnx>,
+    /// `[world]`: frames whose camera or agent is outside `±half_extent_m` on any axis, and
+    /// path targets outside it, are refused, by mapping and memory alike.
+    #[serde(default)]
+    pub world: Option<WorldExtent>,
 }
 
 /// `[onnx]`: the ONNX Runtime settings that `[memory.siglip]` and `[perception]` inherit, key
@@ -229,6 +233,7 @@ impl SharedTables {
             client: Some(ClientSecurity::default()),
             sessions: Some(SharedSessions::default()),
             onnx: Some(SharedOnnx::default()),
+            world: Some(WorldExtent::default()),
         }
     }
 
@@ -245,6 +250,12 @@ impl SharedTables {
             return Err(ConfigError::Invalid {
                 key: "onnx.execution_providers".into(),
                 message: "is empty; use [\"cpu\"] to run on the CPU".into(),
+            });
+        }
+        if let Some(Err(message)) = self.world.as_ref().map(WorldExtent::validate) {
+            return Err(ConfigError::Invalid {
+                key: "world.half_extent_m".into(),
+                message,
             });
         }
         if let Some(sessions) = &self.sessions {
@@ -266,7 +277,7 @@ impl SharedTables {
 
 /// The shared top-level tables, as they are named in the file and in the environment
 /// (`GRAPHEQA_SERVER__...`).
-pub const SHARED_TABLES: &[&str] = &["server", "client", "sessions", "onnx"];
+pub const SHARED_TABLES: &[&str] = &["server", "client", "sessions", "onnx", "world"];
 
 /// One layer of already-read settings, with the metadata (file or environment) its errors name.
 struct Layer {

@@ -38,6 +38,7 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
         "`memory.siglip.*`",
         "`perception.*`",
         "`orchestrator.external_environments.client.*`",
+        "`world.half_extent_m`",
     ] {
         assert!(text.contains(key), "{key} missing");
     }
@@ -48,6 +49,7 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
     assert!(!text.contains("`memory.siglip.intra_threads`"));
     assert!(!text.contains("`orchestrator.external_environments.client.token_env`"));
     assert!(text.contains("it does not inherit `[client]`"));
+    assert!(!text.contains("`mapping.world.half_extent_m`"));
 }
 
 fn fixture(name: &str) -> std::path::PathBuf {
@@ -96,7 +98,8 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert_eq!(orchestrator.config.record_retention.max_episodes, 5000);
 
     let mapping = load_reporting::<grapheqa_mapping::MappingConfig>(Some(&old)).unwrap();
-    assert!(mapping.deprecations.is_empty());
+    assert_moved(&mapping.deprecations, &[("mapping.world", "world")]);
+    assert_eq!(mapping.config.world.half_extent_m, 200.0);
     assert_eq!(mapping.config.server.max_message_bytes, 16 * 1024 * 1024);
     let memory = load_reporting::<grapheqa_memory::MemoryConfig>(Some(&old)).unwrap();
     assert_eq!(memory.config.scorer, grapheqa_memory::ScorerKind::Siglip);
@@ -109,8 +112,10 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
             ("memory.max_sessions", "memory.sessions.max_sessions"),
             ("memory.idle_expiry_s", "memory.sessions.idle_expiry_s"),
             ("memory.top_k", "orchestrator.episode.top_k"),
+            ("memory.world", "world"),
         ],
     );
+    assert_eq!(memory.config.world.half_extent_m, 200.0);
     let planner = load_reporting::<grapheqa_planner::PlannerConfig>(Some(&old)).unwrap();
     assert_eq!(planner.config.openai.model, "gpt-4o");
     // The judge's block now inherits the planner's: the file's planner keys are the defaults,
@@ -244,6 +249,9 @@ fn a_new_style_file_gives_each_service_the_shared_tables_under_its_own() {
         assert_eq!(sessions.max_sessions_per_client, Some(8));
         assert_eq!(sessions.idle_expiry_s, 600);
     }
+    // One `[world]` for both services that refuse frames outside it.
+    assert_eq!(mapping.world.half_extent_m, 50.0);
+    assert_eq!(memory.world.half_extent_m, 50.0);
     // `[onnx]` under memory's SigLIP table and the perception service's own.
     use grapheqa_memory::ExecutionProviderKind::{Cpu, Cuda};
     let ort = Some(PathBuf::from("/opt/onnxruntime/libonnxruntime.so"));

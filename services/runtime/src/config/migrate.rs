@@ -48,6 +48,9 @@ pub const MOVED_KEYS: &[(&str, &str)] = &[
     // K and the look-around are the episode's, in one place; a request's 0 means the paper's
     // K = 2 to memory and the simulator's 8 frames to it.
     ("memory.top_k", "orchestrator.episode.top_k"),
+    // Mapping and memory refuse frames outside one world box: one [world] for both.
+    ("mapping.world", "world"),
+    ("memory.world", "world"),
     (
         "sim.look_around_frames",
         "orchestrator.episode.look_around_frames",
@@ -98,35 +101,41 @@ pub(super) fn insert_path(dict: &mut Dict, path: &str, value: Value) {
 /// inheriting the moved table.
 pub fn migrate(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
     let mut moved = Vec::new();
+    // The new keys this run wrote, each with the old key that wrote it: another old key may
+    // land on one (two services' copies of one setting) when the two agree.
+    let mut written: Vec<(&str, &str)> = Vec::new();
     for &(old, new) in MOVED_KEYS {
-        if get_path(tables, old).is_none() {
+        let Some(value) = get_path(tables, old).cloned() else {
             continue;
-        }
-        if get_path(tables, new).is_some() {
-            return Err(ConfigError::Conflict {
-                old: old.into(),
-                new: new.into(),
-            });
-        }
-        if old == "orchestrator.client"
-            && let Some(Value::Dict(_, clients)) = get_path(tables, "orchestrator.clients")
-        {
-            let defaults = match Value::serialize(ClientSecurity::default()) {
-                Ok(Value::Dict(_, defaults)) => defaults,
-                _ => Dict::new(),
-            };
-            let mut filled = clients.clone();
-            for own in filled.values_mut() {
-                if let Value::Dict(_, own) = own {
-                    for (key, value) in &defaults {
-                        own.entry(key.clone()).or_insert_with(|| value.clone());
-                    }
+        };
+        if let Some(existing) = get_path(tables, new) {
+            match written.iter().find(|(n, _)| *n == new) {
+                None => {
+                    return Err(ConfigError::Conflict {
+                        old: old.into(),
+                        new: new.into(),
+                    });
+                }
+                Some((_, first)) if *existing != value => {
+                    return Err(ConfigError::Invalid {
+                        key: new.into(),
+                        message: format!(
+                            "`{first}` and `{old}` both moved here and differ; set `{new}` \
+                             once instead"
+                        ),
+                    });
+                }
+                Some(_) => {
+                    remove_path(tables, old);
                 }
             }
-            insert_path(tables, "orchestrator.clients", Value::from(filled));
-        }
-        if let Some(value) = remove_path(tables, old) {
+        } else {
+            if old == "orchestrator.client" {
+                fill_client_tables(tables);
+            }
+            remove_path(tables, old);
             insert_path(tables, new, value);
+            written.push((new, old));
         }
         moved.push(Deprecation {
             old: old.into(),
@@ -134,6 +143,27 @@ pub fn migrate(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
         });
     }
     Ok(moved)
+}
+
+/// `[orchestrator.clients.<service>]` tables beside `[orchestrator.client]` replaced it whole:
+/// their unset keys get the defaults, so they do not inherit the table moved to `[client]`.
+fn fill_client_tables(tables: &mut Dict) {
+    let Some(Value::Dict(_, clients)) = get_path(tables, "orchestrator.clients") else {
+        return;
+    };
+    let defaults = match Value::serialize(ClientSecurity::default()) {
+        Ok(Value::Dict(_, defaults)) => defaults,
+        _ => Dict::new(),
+    };
+    let mut filled = clients.clone();
+    for own in filled.values_mut() {
+        if let Value::Dict(_, own) = own {
+            for (key, value) in &defaults {
+                own.entry(key.clone()).or_insert_with(|| value.clone());
+            }
+        }
+    }
+    insert_path(tables, "orchestrator.clients", Value::from(filled));
 }
 
 #[cfg(test)]
@@ -166,6 +196,7 @@ mod tests {
             assert!(get_path(&file, old).is_none(), "{old}");
             assert_eq!(get_path(&file, new), Some(&Value::from(7)), "{new}");
 
+            // Every old key, and its new key: the new wins nothing, the file is refused.
             let mut both = with(&[old, new]);
             match migrate(&mut both) {
                 Err(ConfigError::Conflict { old: o, new: n }) => {
@@ -174,5 +205,27 @@ mod tests {
                 other => panic!("{old} and {new}: {other:?}"),
             }
         }
+    }
+
+    /// Two services' copies of one setting land on its one key when they agree, and are
+    /// refused, naming both, when they do not.
+    #[test]
+    fn two_old_copies_of_one_setting_merge_when_they_agree() {
+        let mut same = with(&["mapping.world.half_extent_m", "memory.world.half_extent_m"]);
+        let moved = migrate(&mut same).unwrap();
+        assert_eq!(moved.len(), 2);
+        assert_eq!(
+            get_path(&same, "world.half_extent_m"),
+            Some(&Value::from(7))
+        );
+        assert!(get_path(&same, "memory.world").is_none());
+
+        let mut differ = with(&["mapping.world.half_extent_m"]);
+        insert_path(&mut differ, "memory.world.half_extent_m", Value::from(8));
+        let error = migrate(&mut differ).unwrap_err().to_string();
+        assert!(
+            error.contains("`mapping.world`") && error.contains("`memory.world`"),
+            "{error}"
+        );
     }
 }
