@@ -94,8 +94,8 @@ fn main() {
         k.cy,
         config.tsdf.voxel_size_m,
         config.tsdf.truncation_m,
-        config.tsdf.min_depth_m,
-        config.tsdf.max_depth_m,
+        config.tsdf.depth_range_m[0],
+        config.tsdf.depth_range_m[1],
         poses
     );
     std::fs::write(out.join("frames.json"), meta).expect("write frames.json");

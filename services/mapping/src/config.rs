@@ -42,10 +42,9 @@ pub struct TsdfConfig {
     pub voxel_size_m: f32,
     /// Truncation distance, metres (reference 0.3-0.5). Default 0.3 = 3 voxels.
     pub truncation_m: f32,
-    /// Depth readings nearer than this are ignored, metres. Default 0.1.
-    pub min_depth_m: f32,
-    /// Depth readings farther than this are ignored, metres. Default 6.0 (a large room).
-    pub max_depth_m: f32,
+    /// Depth readings outside `[nearest, farthest]` are ignored, metres. Default [0.1, 6.0]
+    /// (a large room).
+    pub depth_range_m: [f32; 2],
     /// Voxel weights saturate here so the map can still change. Default 100.
     pub max_weight: f32,
 }
@@ -54,11 +53,10 @@ pub struct TsdfConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct OccupancyConfig {
-    /// Surfaces below this height above the floor are floor, not obstacles, metres. Default 0.2
-    /// (rugs, thresholds, one TSDF voxel of floor noise).
-    pub obstacle_min_height_m: f32,
-    /// Surfaces above this height do not block the robot, metres. Default 1.6 (camera at 1.5 m).
-    pub obstacle_max_height_m: f32,
+    /// Surfaces between these heights above the floor are obstacles, metres: lower is floor
+    /// (rugs, thresholds, one TSDF voxel of floor noise), higher does not block the robot.
+    /// Default [0.2, 1.6] (camera at 1.5 m).
+    pub obstacle_height_range_m: [f32; 2],
     /// Clearance the robot needs from occupied cells, metres. Default 0.25 (paper's robot).
     pub robot_radius_m: f32,
 }
@@ -77,10 +75,9 @@ pub struct FrontierConfig {
     pub cluster_radius_m: f32,
     /// Frontiers closer than this to a larger kept one are dropped, metres (reference 1.0).
     pub merge_distance_m: f32,
-    /// Frontiers nearer the agent than this are dropped, metres (reference 1.0).
-    pub min_agent_distance_m: f32,
-    /// Frontiers farther from the agent than this are dropped, metres (reference 10.0).
-    pub max_agent_distance_m: f32,
+    /// Frontiers nearer the agent than the first or farther than the second are dropped,
+    /// metres (reference [1.0, 10.0]).
+    pub agent_distance_range_m: [f32; 2],
     /// At most this many frontiers, largest first (reference samples 10).
     pub max_count: usize,
     /// A new frontier within this distance of an old one keeps the old id, metres. Default 1.0.
@@ -142,8 +139,7 @@ impl Default for TsdfConfig {
         Self {
             voxel_size_m: 0.1,
             truncation_m: 0.3,
-            min_depth_m: 0.1,
-            max_depth_m: 6.0,
+            depth_range_m: [0.1, 6.0],
             max_weight: 100.0,
         }
     }
@@ -152,8 +148,7 @@ impl Default for TsdfConfig {
 impl Default for OccupancyConfig {
     fn default() -> Self {
         Self {
-            obstacle_min_height_m: 0.2,
-            obstacle_max_height_m: 1.6,
+            obstacle_height_range_m: [0.2, 1.6],
             robot_radius_m: 0.25,
         }
     }
@@ -166,8 +161,7 @@ impl Default for FrontierConfig {
             min_cells: 3,
             cluster_radius_m: 1.0,
             merge_distance_m: 1.0,
-            min_agent_distance_m: 1.0,
-            max_agent_distance_m: 10.0,
+            agent_distance_range_m: [1.0, 10.0],
             max_count: 10,
             match_distance_m: 1.0,
             area_radius_m: 2.0,
@@ -229,11 +223,11 @@ impl ServiceConfig for MappingConfig {
         let positive = [
             ("tsdf.voxel_size_m", self.tsdf.voxel_size_m),
             ("tsdf.truncation_m", self.tsdf.truncation_m),
-            ("tsdf.max_depth_m", self.tsdf.max_depth_m),
+            ("tsdf.depth_range_m", self.tsdf.depth_range_m[1]),
             ("tsdf.max_weight", self.tsdf.max_weight),
             (
-                "occupancy.obstacle_max_height_m",
-                self.occupancy.obstacle_max_height_m,
+                "occupancy.obstacle_height_range_m",
+                self.occupancy.obstacle_height_range_m[1],
             ),
             (
                 "frontiers.cluster_radius_m",
@@ -247,25 +241,34 @@ impl ServiceConfig for MappingConfig {
                 return Err(invalid(name, "must be a positive number"));
             }
         }
-        if self.tsdf.min_depth_m < 0.0 || self.tsdf.min_depth_m >= self.tsdf.max_depth_m {
+        let [nearest_m, farthest_m] = self.tsdf.depth_range_m;
+        if !(nearest_m >= 0.0 && nearest_m < farthest_m) {
             return Err(invalid(
-                "tsdf.min_depth_m",
-                "must be >= 0 and below tsdf.max_depth_m",
+                "tsdf.depth_range_m",
+                &format!(
+                    "must be [nearest, farthest] with 0 <= nearest < farthest, got [{nearest_m}, {farthest_m}]"
+                ),
             ));
         }
         if self.occupancy.robot_radius_m < 0.0 {
             return Err(invalid("occupancy.robot_radius_m", "must be >= 0"));
         }
-        if self.occupancy.obstacle_min_height_m >= self.occupancy.obstacle_max_height_m {
+        let [lowest_m, highest_m] = self.occupancy.obstacle_height_range_m;
+        if !(lowest_m.is_finite() && highest_m.is_finite() && lowest_m < highest_m) {
             return Err(invalid(
-                "occupancy.obstacle_min_height_m",
-                "must be below occupancy.obstacle_max_height_m",
+                "occupancy.obstacle_height_range_m",
+                &format!(
+                    "must be [lowest, highest] with lowest < highest, got [{lowest_m}, {highest_m}]"
+                ),
             ));
         }
-        if self.frontiers.min_agent_distance_m > self.frontiers.max_agent_distance_m {
+        let [nearest_m, farthest_m] = self.frontiers.agent_distance_range_m;
+        if nearest_m > farthest_m || nearest_m.is_nan() || farthest_m.is_nan() {
             return Err(invalid(
-                "frontiers.min_agent_distance_m",
-                "must not exceed frontiers.max_agent_distance_m",
+                "frontiers.agent_distance_range_m",
+                &format!(
+                    "must be [nearest, farthest] with nearest <= farthest, got [{nearest_m}, {farthest_m}]"
+                ),
             ));
         }
         if let Err((key, message)) = self.sessions.settings().check() {

@@ -6,7 +6,7 @@
 //! pieces, each piece is covered by farthest-point seeds until every cell is within
 //! `cluster_radius_m` of one, and each cluster sits on one of its own cells, so a frontier is
 //! always reachable. The reference's filters follow: drop within `merge_distance_m` of a larger
-//! kept frontier, keep `min/max_agent_distance_m` from the agent, at most `max_count`.
+//! kept frontier, keep those within `agent_distance_range_m` of the agent, at most `max_count`.
 
 use std::collections::VecDeque;
 
@@ -163,7 +163,8 @@ fn detect_frontiers(grid: &OccupancyGrid, agent_m: Vec2, config: &FrontierConfig
 
     clusters.retain(|f| {
         let distance = f.position_m.distance(agent_m);
-        distance >= config.min_agent_distance_m && distance <= config.max_agent_distance_m
+        let [nearest_m, farthest_m] = config.agent_distance_range_m;
+        distance >= nearest_m && distance <= farthest_m
     });
     clusters.sort_by(|a, b| {
         b.cells

@@ -405,8 +405,8 @@ impl HeightBand {
         let floor = (floor_z_m / voxel).round() as i32;
         Self {
             floor_z: (floor - 1)..=floor,
-            obstacle_z: floor + row(config.obstacle_min_height_m)
-                ..=floor + row(config.obstacle_max_height_m),
+            obstacle_z: floor + row(config.obstacle_height_range_m[0])
+                ..=floor + row(config.obstacle_height_range_m[1]),
             // Clearly on a surface whichever side of it the voxel centre is.
             on_surface_m: voxel * 0.25,
         }

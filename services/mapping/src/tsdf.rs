@@ -199,20 +199,20 @@ impl TsdfLayer {
         let block_size_m = self.block_size_m();
         // Sample pixels densely enough that neighbouring samples at max depth are under half a
         // block apart, and points along each ray every half truncation.
-        let stride =
-            ((block_size_m * k.fx.min(k.fy) / (2.0 * config.max_depth_m)) as usize).clamp(1, 8);
+        let [min_depth_m, max_depth_m] = config.depth_range_m;
+        let stride = ((block_size_m * k.fx.min(k.fy) / (2.0 * max_depth_m)) as usize).clamp(1, 8);
         let steps = [-1.0, -0.5, 0.0, 0.5, 1.0].map(|s| s * self.truncation_m);
         let mut band: FxHashSet<BlockIndex> = FxHashSet::default();
         for v in (0..k.height).step_by(stride) {
             for u in (0..k.width).step_by(stride) {
                 let depth_m = view.depth_m[v * k.width + u];
-                if depth_m < config.min_depth_m || depth_m > config.max_depth_m {
+                if depth_m < min_depth_m || depth_m > max_depth_m {
                     continue;
                 }
                 let ray = k.unproject(u, v, 1.0);
                 let mut last = None;
                 for step in steps {
-                    let z = (depth_m + step).max(config.min_depth_m);
+                    let z = (depth_m + step).max(min_depth_m);
                     let point = view.world_from_camera.transform_point3(ray * z);
                     let block = (point / block_size_m).floor().as_ivec3();
                     if last != Some(block) {
@@ -335,8 +335,8 @@ impl<'a> BlockIntegrator<'a> {
             voxel_size_m,
             truncation_m,
             label_band_m: voxel_size_m,
-            min_depth_m: config.min_depth_m,
-            max_depth_m: config.max_depth_m,
+            min_depth_m: config.depth_range_m[0],
+            max_depth_m: config.depth_range_m[1],
             max_weight: config.max_weight,
         }
     }

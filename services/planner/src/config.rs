@@ -238,10 +238,9 @@ pub struct HttpConfig {
     pub request_timeout_s: f64,
     /// Retries after the first request on 429, 5xx, timeouts and connection errors.
     pub max_retries: u32,
-    /// First backoff delay, milliseconds; doubles per retry, with jitter.
-    pub backoff_initial_ms: u64,
-    /// Longest backoff delay, milliseconds.
-    pub backoff_max_ms: u64,
+    /// First and longest backoff delay, milliseconds: the first doubles per retry, with jitter,
+    /// up to the longest. Default [500, 20000].
+    pub backoff_range_ms: [u64; 2],
     /// Longest `Retry-After` honoured, seconds; a longer one fails the call instead of waiting.
     pub retry_after_max_s: f64,
     /// Most requests per minute to the backend's API (retries included), 0 = no limit; shared
@@ -349,8 +348,7 @@ impl Default for HttpConfig {
             connect_timeout_s: 10.0,
             request_timeout_s: 120.0,
             max_retries: 4,
-            backoff_initial_ms: 500,
-            backoff_max_ms: 20_000,
+            backoff_range_ms: [500, 20_000],
             retry_after_max_s: 60.0,
             requests_per_minute: 0,
             tokens_per_minute: 0,
@@ -481,10 +479,13 @@ impl ServiceConfig for PlannerConfig {
         if self.http.retry_after_max_s.is_nan() || self.http.retry_after_max_s < 0.0 {
             return Err(invalid("http.retry_after_max_s", "must not be negative"));
         }
-        if self.http.backoff_max_ms < self.http.backoff_initial_ms {
+        let [first_ms, longest_ms] = self.http.backoff_range_ms;
+        if longest_ms < first_ms {
             return Err(invalid(
-                "http.backoff_max_ms",
-                "must be at least http.backoff_initial_ms",
+                "http.backoff_range_ms",
+                format!(
+                    "must be [first, longest] with first <= longest, got [{first_ms}, {longest_ms}]"
+                ),
             ));
         }
         positive("heuristic.close_view_m", self.heuristic.close_view_m)?;

@@ -180,11 +180,8 @@ impl HttpClient {
     /// (half fixed, half uniform) so concurrent clients spread out.
     fn backoff(&self, retry: u32) -> Duration {
         let exponent = retry.saturating_sub(1).min(30);
-        let base_ms = self
-            .config
-            .backoff_initial_ms
-            .saturating_mul(1u64 << exponent)
-            .min(self.config.backoff_max_ms);
+        let [first_ms, longest_ms] = self.config.backoff_range_ms;
+        let base_ms = first_ms.saturating_mul(1u64 << exponent).min(longest_ms);
         let half = base_ms / 2;
         Duration::from_millis(half + rand::rng().random_range(0..=base_ms - half))
     }
@@ -297,8 +294,7 @@ mod tests {
     fn backoff_grows_is_capped_and_jittered() {
         let client = HttpClient::new(
             &HttpConfig {
-                backoff_initial_ms: 100,
-                backoff_max_ms: 1000,
+                backoff_range_ms: [100, 1000],
                 ..HttpConfig::default()
             },
             &|_| None,

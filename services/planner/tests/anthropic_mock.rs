@@ -26,7 +26,7 @@ fn planner(mock: &MockVlm) -> Planner {
     };
     config.anthropic.base_url = mock.base_url();
     config.anthropic.api_key_env = "MOCK_ANTHROPIC_KEY".into();
-    config.http.backoff_initial_ms = 10;
+    config.http.backoff_range_ms[0] = 10;
     Planner::with_env(&config, &|name| {
         (name == "MOCK_ANTHROPIC_KEY").then(|| KEY.to_owned())
     })

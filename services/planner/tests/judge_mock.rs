@@ -35,7 +35,7 @@ fn openai(mock: &MockVlm) -> Planner {
     };
     config.openai.base_url = mock.base_url();
     config.openai.api_key_env = String::new();
-    config.http.backoff_initial_ms = 10;
+    config.http.backoff_range_ms[0] = 10;
     Planner::new(&config).unwrap()
 }
 

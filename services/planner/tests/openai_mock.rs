@@ -39,8 +39,7 @@ fn config(mock: &MockVlm) -> PlannerConfig {
             connect_timeout_s: 1.0,
             request_timeout_s: 2.0,
             max_retries: 2,
-            backoff_initial_ms: 10,
-            backoff_max_ms: 40,
+            backoff_range_ms: [10, 40],
             retry_after_max_s: 5.0,
             ..HttpConfig::default()
         },

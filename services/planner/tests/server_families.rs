@@ -57,8 +57,7 @@ fn config(mock: &MockVlm, format: ResponseFormat) -> PlannerConfig {
     config.openai.max_tokens_field = "max_tokens".into();
     config.openai.max_output_tokens = 700;
     config.http.max_retries = 2;
-    config.http.backoff_initial_ms = 1;
-    config.http.backoff_max_ms = 2;
+    config.http.backoff_range_ms = [1, 2];
     config
 }
 

@@ -459,7 +459,11 @@ fn newly_inherited<C: ServiceConfig>(config: &C, set: &[&Dict]) -> Vec<Inherited
 pub fn load_reporting<C: ServiceConfig>(file: Option<&Path>) -> Result<Loaded<C>, ConfigError> {
     let (mut tables, file_metadata) = read_file(file)?;
     let prefix = format!("{}.", C::SECTION);
-    let deprecations = migrate(&mut tables)?
+    let defaults = match Value::serialize(C::default()) {
+        Ok(own) => Dict::from([(C::SECTION.to_owned(), own)]),
+        Err(_) => Dict::new(),
+    };
+    let deprecations = migrate(&mut tables, &defaults)?
         .into_iter()
         .filter(|d| d.old.starts_with(&prefix) || d.new.starts_with(&prefix))
         .collect();
@@ -852,7 +856,7 @@ mod tests {
             "[orchestrator.client]\nca_path = \"ca.pem\"\n\
              [orchestrator.clients.mapping]\ntoken_env = \"M\"\n",
         );
-        let moved = migrate(&mut old).unwrap();
+        let moved = migrate(&mut old, &Dict::new()).unwrap();
         assert_eq!(
             moved,
             vec![Deprecation {
@@ -880,14 +884,14 @@ mod tests {
 
         let mut both =
             dict("[client]\ntoken_env = \"A\"\n[orchestrator.client]\ntoken_env = \"B\"\n");
-        let error = migrate(&mut both).unwrap_err().to_string();
+        let error = migrate(&mut both, &Dict::new()).unwrap_err().to_string();
         assert!(
             error.contains("`orchestrator.client`") && error.contains("`client`"),
             "{error}"
         );
         // A file without old keys moves nothing.
         let mut new = dict("[client]\ntoken_env = \"A\"\n");
-        assert!(migrate(&mut new).unwrap().is_empty());
+        assert!(migrate(&mut new, &Dict::new()).unwrap().is_empty());
     }
 
     #[test]

@@ -33,12 +33,11 @@ pub struct SceneGraphConfig {
     pub object_min_observations: u32,
     /// Labels that are structure, not objects.
     pub object_ignored_labels: Vec<String>,
-    /// Points lower than this relative to the session's floor are the storey below (seen down
-    /// a stairwell) and are ignored, metres. Default -0.3 (the floor band, one voxel of noise).
-    pub object_min_height_m: f32,
-    /// Points higher than this above the session's floor are the storey above and are ignored,
-    /// metres. Default 2.9 (above a 2.6 m ceiling, below the next storey's floor).
-    pub object_max_height_m: f32,
+    /// Object points outside these heights relative to the session's floor are ignored,
+    /// metres: lower is the storey below (seen down a stairwell), higher the storey above.
+    /// Default [-0.3, 2.9] (the floor band with one voxel of noise; above a 2.6 m ceiling,
+    /// below the next storey's floor).
+    pub object_height_range_m: [f32; 2],
     /// A segment whose voxels lie this much (fraction within one voxel) on voxels seen as
     /// structure is a wall, floor or ceiling the segmenter mislabelled, and is no object.
     pub object_structure_overlap: f32,
@@ -46,10 +45,8 @@ pub struct SceneGraphConfig {
     pub region_spacing_m: f32,
     /// Skeleton cells with less clearance than this carry no region, metres.
     pub region_min_clearance_m: f32,
-    /// Lowest clearance threshold of the room sweep, metres (Hydra: 0.5).
-    pub room_clearance_min_m: f32,
-    /// Highest clearance threshold of the room sweep, metres (Hydra: 1.2).
-    pub room_clearance_max_m: f32,
+    /// Lowest and highest clearance threshold of the room sweep, metres (Hydra: [0.5, 1.2]).
+    pub room_clearance_range_m: [f32; 2],
     /// Step of the room sweep, metres.
     pub room_clearance_step_m: f32,
     /// A thresholded free-space component smaller than this seeds no room, square metres.
@@ -79,13 +76,11 @@ impl Default for SceneGraphConfig {
             object_ignored_labels: ["wall", "floor", "ceiling", "stairs"]
                 .map(String::from)
                 .to_vec(),
-            object_min_height_m: -0.3,
-            object_max_height_m: 2.9,
+            object_height_range_m: [-0.3, 2.9],
             object_structure_overlap: 0.8,
             region_spacing_m: 1.5,
             region_min_clearance_m: 0.2,
-            room_clearance_min_m: 0.5,
-            room_clearance_max_m: 1.2,
+            room_clearance_range_m: [0.5, 1.2],
             room_clearance_step_m: 0.1,
             room_min_seed_area_m2: 0.5,
             frontier_object_count: 3,
@@ -102,7 +97,7 @@ impl SceneGraphConfig {
             ("object_voxel_size_m", self.object_voxel_size_m),
             ("object_max_depth_m", self.object_max_depth_m),
             ("region_spacing_m", self.region_spacing_m),
-            ("room_clearance_min_m", self.room_clearance_min_m),
+            ("room_clearance_range_m", self.room_clearance_range_m[0]),
             ("room_clearance_step_m", self.room_clearance_step_m),
         ];
         for (field, value) in positive {
@@ -130,19 +125,22 @@ impl SceneGraphConfig {
                 ));
             }
         }
-        if !(self.object_min_height_m.is_finite()
-            && self.object_max_height_m.is_finite()
-            && self.object_min_height_m < self.object_max_height_m)
-        {
+        let [lowest_m, highest_m] = self.object_height_range_m;
+        if !(lowest_m.is_finite() && highest_m.is_finite() && lowest_m < highest_m) {
             return Err(SceneGraphError::invalid(
-                "object_max_height_m",
-                "must be finite and above object_min_height_m",
+                "object_height_range_m",
+                format!(
+                    "must be [lowest, highest], finite, lowest < highest, got [{lowest_m}, {highest_m}]"
+                ),
             ));
         }
-        if self.room_clearance_max_m < self.room_clearance_min_m {
+        let [lowest_m, highest_m] = self.room_clearance_range_m;
+        if lowest_m > highest_m || highest_m.is_nan() {
             return Err(SceneGraphError::invalid(
-                "room_clearance_max_m",
-                "must not be below room_clearance_min_m",
+                "room_clearance_range_m",
+                format!(
+                    "must be [lowest, highest] with lowest <= highest, got [{lowest_m}, {highest_m}]"
+                ),
             ));
         }
         if self.object_pixel_stride == 0 {
@@ -173,12 +171,10 @@ impl SceneGraphConfig {
 
     /// The sweep's clearance thresholds, lowest first.
     pub(crate) fn room_thresholds_m(&self) -> Vec<f32> {
-        let steps = ((self.room_clearance_max_m - self.room_clearance_min_m)
-            / self.room_clearance_step_m
-            + 1e-3)
-            .floor() as usize;
+        let [lowest_m, highest_m] = self.room_clearance_range_m;
+        let steps = ((highest_m - lowest_m) / self.room_clearance_step_m + 1e-3).floor() as usize;
         (0..=steps)
-            .map(|i| self.room_clearance_min_m + i as f32 * self.room_clearance_step_m)
+            .map(|i| lowest_m + i as f32 * self.room_clearance_step_m)
             .collect()
     }
 }

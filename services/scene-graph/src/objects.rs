@@ -329,7 +329,8 @@ fn extract_segments(
     floor_z_m: f32,
     config: &SceneGraphConfig,
 ) -> (Vec<Segment>, HashSet<IVec3>) {
-    let storey_z = floor_z_m + config.object_min_height_m..=floor_z_m + config.object_max_height_m;
+    let [lowest_m, highest_m] = config.object_height_range_m;
+    let storey_z = floor_z_m + lowest_m..=floor_z_m + highest_m;
     let mut structure = HashSet::new();
     let k = frame.intrinsics;
     let (width, height) = (k.width, k.height);

@@ -83,10 +83,13 @@ impl ServiceConfig for SimConfig {
                 reason: reason.into(),
             })
         };
-        if self.house.min_rooms > self.house.max_rooms || self.house.max_rooms > 16 {
+        let [fewest, most] = self.house.room_count_range;
+        if fewest > most || most > 16 {
             return Err(bad(
-                "house.min_rooms/max_rooms",
-                "must satisfy min <= max <= 16",
+                "house.room_count_range",
+                &format!(
+                    "must be [fewest, most] with fewest <= most <= 16, got [{fewest}, {most}]"
+                ),
             ));
         }
         self.house.validate().map_err(invalid)?;

@@ -98,8 +98,41 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert_eq!(orchestrator.config.record_retention.max_episodes, 5000);
 
     let mapping = load_reporting::<grapheqa_mapping::MappingConfig>(Some(&old)).unwrap();
-    assert_moved(&mapping.deprecations, &[("mapping.world", "world")]);
-    assert_eq!(mapping.config.world.half_extent_m, 200.0);
+    assert_moved(
+        &mapping.deprecations,
+        &[
+            ("mapping.world", "world"),
+            ("mapping.tsdf.min_depth_m", "mapping.tsdf.depth_range_m[0]"),
+            (
+                "mapping.occupancy.obstacle_min_height_m",
+                "mapping.occupancy.obstacle_height_range_m[0]",
+            ),
+            (
+                "mapping.occupancy.obstacle_max_height_m",
+                "mapping.occupancy.obstacle_height_range_m[1]",
+            ),
+            (
+                "mapping.frontiers.max_agent_distance_m",
+                "mapping.frontiers.agent_distance_range_m[1]",
+            ),
+            (
+                "mapping.scene_graph.object_max_height_m",
+                "mapping.scene_graph.object_height_range_m[1]",
+            ),
+            (
+                "mapping.scene_graph.room_clearance_min_m",
+                "mapping.scene_graph.room_clearance_range_m[0]",
+            ),
+        ],
+    );
+    let m = &mapping.config;
+    assert_eq!(m.world.half_extent_m, 200.0);
+    // Each pair: the file's bound, the other one's default.
+    assert_eq!(m.tsdf.depth_range_m, [0.2, 6.0]);
+    assert_eq!(m.occupancy.obstacle_height_range_m, [0.1, 1.8]);
+    assert_eq!(m.frontiers.agent_distance_range_m, [1.0, 8.0]);
+    assert_eq!(m.scene_graph.object_height_range_m, [-0.3, 2.5]);
+    assert_eq!(m.scene_graph.room_clearance_range_m, [0.6, 1.2]);
     assert_eq!(mapping.config.server.max_message_bytes, 16 * 1024 * 1024);
     let memory = load_reporting::<grapheqa_memory::MemoryConfig>(Some(&old)).unwrap();
     assert_eq!(memory.config.scorer, grapheqa_memory::ScorerKind::Siglip);
@@ -118,6 +151,20 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert_eq!(memory.config.world.half_extent_m, 200.0);
     let planner = load_reporting::<grapheqa_planner::PlannerConfig>(Some(&old)).unwrap();
     assert_eq!(planner.config.openai.model, "gpt-4o");
+    assert_eq!(planner.config.http.backoff_range_ms, [500, 20_000]);
+    assert_moved(
+        &planner.deprecations,
+        &[
+            (
+                "planner.http.backoff_initial_ms",
+                "planner.http.backoff_range_ms[0]",
+            ),
+            (
+                "planner.http.backoff_max_ms",
+                "planner.http.backoff_range_ms[1]",
+            ),
+        ],
+    );
     // The judge's block now inherits the planner's: the file's planner keys are the defaults,
     // so nothing it meant changes.
     assert_eq!(
@@ -135,9 +182,12 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
         (32, Some(4))
     );
     assert_eq!(sessions.idle_expiry_s, 1800);
+    assert_eq!(sim.config.house.room_count_range, [5, 7]);
     assert_moved(
         &sim.deprecations,
         &[
+            ("sim.house.min_rooms", "sim.house.room_count_range[0]"),
+            ("sim.house.max_rooms", "sim.house.room_count_range[1]"),
             ("sim.max_sessions", "sim.sessions.max_sessions"),
             (
                 "sim.max_sessions_per_client",
@@ -180,6 +230,59 @@ fn an_episode_k_above_memorys_pixel_budget_is_refused_naming_both_keys() {
         .to_string();
     assert!(
         error.contains("orchestrator.episode.top_k") && error.contains("pixel_budget_frames"),
+        "{error}"
+    );
+}
+
+/// A pair checks its order, naming the key, wherever its bounds came from.
+#[test]
+fn a_pair_out_of_order_is_refused_naming_it() {
+    use grapheqa_runtime::config::load_reporting;
+
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("grapheqa.toml");
+    for (toml, key) in [
+        // An old file's lower bound above the default upper one.
+        (
+            "[mapping.tsdf]\nmin_depth_m = 7.0\n",
+            "mapping.tsdf.depth_range_m",
+        ),
+        (
+            "[mapping.frontiers]\nagent_distance_range_m = [3.0, 2.0]\n",
+            "mapping.frontiers.agent_distance_range_m",
+        ),
+        (
+            "[mapping.scene_graph]\nroom_clearance_range_m = [1.2, 0.5]\n",
+            "room_clearance_range_m",
+        ),
+    ] {
+        std::fs::write(&path, toml).unwrap();
+        let error = load_reporting::<grapheqa_mapping::MappingConfig>(Some(&path))
+            .unwrap_err()
+            .to_string();
+        assert!(error.contains(key), "{toml}: {error}");
+    }
+    std::fs::write(&path, "[sim.house]\nroom_count_range = [8, 5]\n").unwrap();
+    let error = load_reporting::<grapheqa_sim::SimConfig>(Some(&path))
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains("sim.house.room_count_range"), "{error}");
+    std::fs::write(&path, "[planner.http]\nbackoff_max_ms = 100\n").unwrap();
+    let error = load_reporting::<grapheqa_planner::PlannerConfig>(Some(&path))
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains("planner.http.backoff_range_ms"), "{error}");
+    // One old bound beside the new pair is a conflict.
+    std::fs::write(
+        &path,
+        "[mapping.tsdf]\nmax_depth_m = 5.0\ndepth_range_m = [0.1, 4.0]\n",
+    )
+    .unwrap();
+    let error = load_reporting::<grapheqa_mapping::MappingConfig>(Some(&path))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("`mapping.tsdf.max_depth_m`") && error.contains("depth_range_m[1]"),
         "{error}"
     );
 }

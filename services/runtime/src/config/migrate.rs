@@ -48,14 +48,67 @@ pub const MOVED_KEYS: &[(&str, &str)] = &[
     // K and the look-around are the episode's, in one place; a request's 0 means the paper's
     // K = 2 to memory and the simulator's 8 frames to it.
     ("memory.top_k", "orchestrator.episode.top_k"),
-    // Mapping and memory refuse frames outside one world box: one [world] for both.
-    ("mapping.world", "world"),
-    ("memory.world", "world"),
     (
         "sim.look_around_frames",
         "orchestrator.episode.look_around_frames",
     ),
+    // Mapping and memory refuse frames outside one world box: one [world] for both.
+    ("mapping.world", "world"),
+    ("memory.world", "world"),
+    // Bounds that always go together are one `[min, max]` pair.
+    ("mapping.tsdf.min_depth_m", "mapping.tsdf.depth_range_m[0]"),
+    ("mapping.tsdf.max_depth_m", "mapping.tsdf.depth_range_m[1]"),
+    (
+        "mapping.occupancy.obstacle_min_height_m",
+        "mapping.occupancy.obstacle_height_range_m[0]",
+    ),
+    (
+        "mapping.occupancy.obstacle_max_height_m",
+        "mapping.occupancy.obstacle_height_range_m[1]",
+    ),
+    (
+        "mapping.frontiers.min_agent_distance_m",
+        "mapping.frontiers.agent_distance_range_m[0]",
+    ),
+    (
+        "mapping.frontiers.max_agent_distance_m",
+        "mapping.frontiers.agent_distance_range_m[1]",
+    ),
+    (
+        "mapping.scene_graph.object_min_height_m",
+        "mapping.scene_graph.object_height_range_m[0]",
+    ),
+    (
+        "mapping.scene_graph.object_max_height_m",
+        "mapping.scene_graph.object_height_range_m[1]",
+    ),
+    (
+        "mapping.scene_graph.room_clearance_min_m",
+        "mapping.scene_graph.room_clearance_range_m[0]",
+    ),
+    (
+        "mapping.scene_graph.room_clearance_max_m",
+        "mapping.scene_graph.room_clearance_range_m[1]",
+    ),
+    ("sim.house.min_rooms", "sim.house.room_count_range[0]"),
+    ("sim.house.max_rooms", "sim.house.room_count_range[1]"),
+    (
+        "planner.http.backoff_initial_ms",
+        "planner.http.backoff_range_ms[0]",
+    ),
+    (
+        "planner.http.backoff_max_ms",
+        "planner.http.backoff_range_ms[1]",
+    ),
 ];
+
+/// `new` without a pair index, and the index: `depth_range_m[1]` is `(depth_range_m, 1)`.
+fn split_index(new: &str) -> (&str, Option<usize>) {
+    match new.strip_suffix(']').and_then(|n| n.rsplit_once('[')) {
+        Some((key, index)) => (key, index.parse().ok()),
+        None => (new, None),
+    }
+}
 
 pub(super) fn get_path<'a>(dict: &'a Dict, path: &str) -> Option<&'a Value> {
     let mut parts = path.split('.');
@@ -95,28 +148,37 @@ pub(super) fn insert_path(dict: &mut Dict, path: &str, value: Value) {
     }
 }
 
-/// Moves the old keys of `tables` (a whole file) to their new places, returning what moved.
+/// Moves the old keys of `tables` (a whole file) to their new places, returning what moved;
+/// `defaults` (in the file's shape: the loading section's defaults) fills the half of a
+/// `[min, max]` pair an old file leaves unset.
 /// Meaning is kept: `[orchestrator.clients.<service>]` tables of a file that still has
 /// `[orchestrator.client]` replaced it whole, so they get its unset keys' defaults rather than
 /// inheriting the moved table.
-pub fn migrate(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
+pub fn migrate(tables: &mut Dict, defaults: &Dict) -> Result<Vec<Deprecation>, ConfigError> {
     let mut moved = Vec::new();
     // The new keys this run wrote, each with the old key that wrote it: another old key may
-    // land on one (two services' copies of one setting) when the two agree.
+    // land on one (the other half of a pair, or another service's copy of one setting).
     let mut written: Vec<(&str, &str)> = Vec::new();
     for &(old, new) in MOVED_KEYS {
         let Some(value) = get_path(tables, old).cloned() else {
             continue;
         };
-        if let Some(existing) = get_path(tables, new) {
-            match written.iter().find(|(n, _)| *n == new) {
-                None => {
-                    return Err(ConfigError::Conflict {
-                        old: old.into(),
-                        new: new.into(),
-                    });
-                }
-                Some((_, first)) if *existing != value => {
+        let (key, index) = split_index(new);
+        let first = written.iter().find(|(n, _)| *n == key).map(|w| w.1);
+        let value = match (get_path(tables, key).cloned(), index, first) {
+            (Some(_), _, None) => {
+                return Err(ConfigError::Conflict {
+                    old: old.into(),
+                    new: new.into(),
+                });
+            }
+            // The other half of a pair this run wrote: set this half.
+            (Some(Value::Array(tag, mut items)), Some(i), Some(_)) if i < items.len() => {
+                items[i] = value;
+                Value::Array(tag, items)
+            }
+            (Some(existing), _, Some(first)) => {
+                if existing != value {
                     return Err(ConfigError::Invalid {
                         key: new.into(),
                         message: format!(
@@ -125,17 +187,29 @@ pub fn migrate(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
                         ),
                     });
                 }
-                Some(_) => {
-                    remove_path(tables, old);
+                existing
+            }
+            // One half of a pair: the other is the default. A pair of a section whose defaults
+            // this load lacks is not read by it, and stays as it is.
+            (None, Some(i), _) => match get_path(defaults, key) {
+                Some(Value::Array(tag, items)) if i < items.len() => {
+                    let mut items = items.clone();
+                    items[i] = value;
+                    Value::Array(*tag, items)
                 }
+                _ => continue,
+            },
+            (None, None, _) => {
+                if old == "orchestrator.client" {
+                    fill_client_tables(tables);
+                }
+                value
             }
-        } else {
-            if old == "orchestrator.client" {
-                fill_client_tables(tables);
-            }
-            remove_path(tables, old);
-            insert_path(tables, new, value);
-            written.push((new, old));
+        };
+        remove_path(tables, old);
+        insert_path(tables, key, value);
+        if first.is_none() {
+            written.push((key, old));
         }
         moved.push(Deprecation {
             old: old.into(),
@@ -173,9 +247,28 @@ mod tests {
     fn with(keys: &[&str]) -> Dict {
         let mut dict = Dict::new();
         for key in keys {
-            insert_path(&mut dict, key, Value::from(7));
+            insert_path(&mut dict, split_index(key).0, Value::from(7));
         }
         dict
+    }
+
+    /// Defaults holding every pair a moved key lands in, as `[1, 2]`.
+    fn pair_defaults() -> Dict {
+        let mut dict = Dict::new();
+        for (_, new) in MOVED_KEYS {
+            if let (key, Some(_)) = split_index(new) {
+                insert_path(&mut dict, key, Value::from(vec![1, 2]));
+            }
+        }
+        dict
+    }
+
+    /// `new`'s value, an element of its pair for a pair's half.
+    fn value_of(dict: &Dict, new: &str) -> Option<Value> {
+        match split_index(new) {
+            (key, Some(i)) => get_path(dict, key)?.as_array()?.get(i).cloned(),
+            (key, None) => get_path(dict, key).cloned(),
+        }
     }
 
     /// Every moved key, alone, lands at its new key with a deprecation naming it; with its new
@@ -184,7 +277,7 @@ mod tests {
     fn every_moved_key_moves_with_a_warning_and_both_set_is_a_conflict() {
         for &(old, new) in MOVED_KEYS {
             let mut file = with(&[old]);
-            let moved = migrate(&mut file).unwrap();
+            let moved = migrate(&mut file, &pair_defaults()).unwrap();
             assert_eq!(
                 moved,
                 vec![Deprecation {
@@ -194,13 +287,13 @@ mod tests {
             );
             assert!(moved[0].to_string().contains(&format!("use `{new}`")));
             assert!(get_path(&file, old).is_none(), "{old}");
-            assert_eq!(get_path(&file, new), Some(&Value::from(7)), "{new}");
+            assert_eq!(value_of(&file, new), Some(Value::from(7)), "{new}");
 
-            // Every old key, and its new key: the new wins nothing, the file is refused.
+            // An old key beside its new one: the file is refused, naming both.
             let mut both = with(&[old, new]);
-            match migrate(&mut both) {
+            match migrate(&mut both, &pair_defaults()) {
                 Err(ConfigError::Conflict { old: o, new: n }) => {
-                    assert_eq!((o, n), (old.into(), new.into()))
+                    assert_eq!((o, n), (old.into(), new.into()));
                 }
                 other => panic!("{old} and {new}: {other:?}"),
             }
@@ -212,7 +305,7 @@ mod tests {
     #[test]
     fn two_old_copies_of_one_setting_merge_when_they_agree() {
         let mut same = with(&["mapping.world.half_extent_m", "memory.world.half_extent_m"]);
-        let moved = migrate(&mut same).unwrap();
+        let moved = migrate(&mut same, &Dict::new()).unwrap();
         assert_eq!(moved.len(), 2);
         assert_eq!(
             get_path(&same, "world.half_extent_m"),
@@ -222,10 +315,37 @@ mod tests {
 
         let mut differ = with(&["mapping.world.half_extent_m"]);
         insert_path(&mut differ, "memory.world.half_extent_m", Value::from(8));
-        let error = migrate(&mut differ).unwrap_err().to_string();
+        let error = migrate(&mut differ, &Dict::new()).unwrap_err().to_string();
         assert!(
             error.contains("`mapping.world`") && error.contains("`memory.world`"),
             "{error}"
         );
+    }
+
+    /// The two bounds of an old file become one `[min, max]` pair; one bound alone takes the
+    /// other from the defaults, and a file without the defaults leaves them as they are.
+    #[test]
+    fn two_old_bounds_become_one_pair() {
+        let mut both = Dict::new();
+        insert_path(&mut both, "mapping.tsdf.min_depth_m", Value::from(0.2));
+        insert_path(&mut both, "mapping.tsdf.max_depth_m", Value::from(5.0));
+        let moved = migrate(&mut both, &pair_defaults()).unwrap();
+        assert_eq!(moved.len(), 2);
+        assert_eq!(
+            get_path(&both, "mapping.tsdf.depth_range_m"),
+            Some(&Value::from(vec![0.2, 5.0]))
+        );
+        assert!(get_path(&both, "mapping.tsdf.max_depth_m").is_none());
+
+        let mut one = with(&["mapping.tsdf.max_depth_m"]);
+        migrate(&mut one, &pair_defaults()).unwrap();
+        assert_eq!(
+            get_path(&one, "mapping.tsdf.depth_range_m"),
+            Some(&Value::from(vec![1, 7]))
+        );
+        // Another section's pair (no defaults here): not read by this load, left alone.
+        let mut other = with(&["mapping.tsdf.max_depth_m"]);
+        assert!(migrate(&mut other, &Dict::new()).unwrap().is_empty());
+        assert!(get_path(&other, "mapping.tsdf.max_depth_m").is_some());
     }
 }

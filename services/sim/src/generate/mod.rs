@@ -31,10 +31,9 @@ use crate::house::{Box3, House, Part};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct HouseConfig {
-    /// Fewest rooms (at least 4).
-    pub min_rooms: usize,
-    /// Most rooms.
-    pub max_rooms: usize,
+    /// Fewest and most rooms of a house, `[fewest, most]` (fewest at least 4, most at most 16);
+    /// each seed draws its count between them. Default [4, 10].
+    pub room_count_range: [usize; 2],
     /// Floor-to-ceiling height, metres.
     pub wall_height_m: f32,
     /// Height of the ground floor in the world, metres (Habitat scenes rarely have it at 0).
@@ -50,8 +49,7 @@ pub struct HouseConfig {
 impl Default for HouseConfig {
     fn default() -> Self {
         Self {
-            min_rooms: 4,
-            max_rooms: 10,
+            room_count_range: [4, 10],
             wall_height_m: 2.6,
             floor_z_m: 0.0,
             floors: 1,
@@ -101,8 +99,7 @@ impl HouseConfig {
     /// Houses with exactly `rooms` rooms (as long as the plan can be split that far).
     pub fn with_rooms(rooms: usize) -> Self {
         Self {
-            min_rooms: rooms,
-            max_rooms: rooms,
+            room_count_range: [rooms, rooms],
             ..Self::default()
         }
     }
@@ -181,8 +178,9 @@ impl Layout {
     /// The plan for `seed` with its floor at z = 0.
     fn of(seed: u64, config: &HouseConfig) -> Self {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let min_rooms = config.min_rooms.max(4);
-        let room_count = rng.random_range(min_rooms..=config.max_rooms.max(min_rooms));
+        let [fewest, most] = config.room_count_range;
+        let min_rooms = fewest.max(4);
+        let room_count = rng.random_range(min_rooms..=most.max(min_rooms));
         let mut floor_plan = plan::split_plan(room_count, &mut rng);
         let types = plan::room_types(&floor_plan.rooms, &mut rng);
         let rooms = plan::rooms(&floor_plan.rooms, &types);
