@@ -3,6 +3,7 @@
 mod args;
 mod ask;
 mod bench;
+mod config;
 mod demo;
 mod eval;
 mod health;
@@ -31,6 +32,7 @@ enum Command {
     Ask(ask::AskArgs),
     /// Developer benchmarks: the renderer, frames on the wire, whole episodes' accuracy.
     Bench(bench::BenchArgs),
+    Config(config::ConfigArgs),
     Demo(demo::DemoArgs),
     Eval(eval::EvalArgs),
     Serve(serve::ServeArgs),
@@ -47,6 +49,7 @@ async fn main() -> ExitCode {
     let result = match cli.command {
         Command::Ask(args) => ask::run(args).await,
         Command::Bench(args) => bench::run(args).await,
+        Command::Config(args) => config::run(&args),
         Command::Demo(args) => demo::run(args).await,
         // The eval future holds every worker's in-process services: on the heap, not the stack.
         Command::Eval(args) => Box::pin(eval::run(args)).await,

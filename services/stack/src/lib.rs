@@ -2,9 +2,10 @@
 //! built and served ([`wiring`]), the one configuration file ([`StackConfig`]), all of them in
 //! one process on loopback ports ([`LoopbackStack`]) and all of them from their libraries with
 //! no network ([`InProcess`]), a deployment's services through their gRPC clients
-//! ([`remote`]), and the generated configuration reference ([`reference`],
-//! `docs/configuration.md`). The CLI and the evaluation engine build on it; no service depends
-//! on it.
+//! ([`remote`]), the configuration in effect ([`StackConfig::effective`], `grapheqa config`)
+//! and the generated configuration reference ([`reference`], `docs/configuration.md`,
+//! `grapheqa config --reference`). The CLI and the evaluation engine build on it; no service
+//! depends on it.
 
 mod config;
 pub mod in_process;
@@ -13,7 +14,7 @@ pub mod reference;
 pub mod remote;
 pub mod wiring;
 
-pub use config::StackConfig;
+pub use config::{Effective, StackConfig};
 pub use in_process::InProcess;
 pub use loopback::LoopbackStack;
 pub use wiring::Service;

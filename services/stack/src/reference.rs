@@ -9,7 +9,7 @@ use grapheqa_planner::PlannerConfig;
 use grapheqa_runtime::{
     ServiceConfig,
     config::{
-        MOVED_KEYS, SharedTables,
+        MOVED_KEYS, SHARED_TABLES, SharedTables,
         reference::{KeyDoc, keys},
     },
 };
@@ -23,20 +23,30 @@ fn section<C: ServiceConfig>() -> (&'static str, Vec<KeyDoc>) {
     (C::SECTION, keys(C::SECTION, &C::default()))
 }
 
-/// Every table's rows: the shared `[server]` and `[client]` first, then each service's.
+/// Every table's rows: the shared top-level tables first (`[server]`, `[client]`, ...), then
+/// each service's.
 pub fn tables() -> Vec<(&'static str, Vec<KeyDoc>)> {
-    vec![
-        (
-            "server and client",
-            keys("", &SharedTables::reference_defaults()),
-        ),
+    let shared = keys("", &SharedTables::reference_defaults());
+    let mut tables: Vec<(&'static str, Vec<KeyDoc>)> = SHARED_TABLES
+        .iter()
+        .map(|&table| {
+            let rows = shared
+                .iter()
+                .filter(|row| row.key.split('.').next() == Some(table))
+                .cloned()
+                .collect();
+            (table, rows)
+        })
+        .collect();
+    tables.extend([
         section::<MappingConfig>(),
         section::<MemoryConfig>(),
         section::<PlannerConfig>(),
         section::<OrchestratorConfig>(),
         section::<SimConfig>(),
         section::<PerceptionConfig>(),
-    ]
+    ]);
+    tables
 }
 
 /// The number of keys one can set, per table (rows that stand for an inherited table are not
@@ -61,13 +71,15 @@ pub fn markdown() -> String {
          # Configuration reference\n\n\
          One TOML file (`--config FILE` or `GRAPHEQA_CONFIG`) configures every service, each from \
          its own table; environment variables `GRAPHEQA_<TABLE>__<KEY>` (`__` between nested \
-         keys) override the file. A row ending in `.*` is a table that inherits another key by \
-         key: each key it leaves unset comes from the table it names, so that table's keys are \
-         listed once, there (every `[<service>.server]` over the top-level `[server]`, every \
-         `[orchestrator.clients.<service>]` over `[client]`, the judge's model blocks over the \
-         planner's); its default column holds only the defaults of its own that differ. \
-         `GRAPHEQA_SERVER__...` and `GRAPHEQA_CLIENT__...` set the shared tables, below each \
-         service's own. Unknown keys are errors.\n\n\
+         keys) override the file. The top-level `[server]`, `[client]`, `[sessions]`, `[onnx]` \
+         and `[world]` are shared: a row ending in `.*` is a table that inherits one key by key \
+         (each key it leaves unset comes from the table it names, whose keys are listed once, \
+         there), such as every `[<service>.server]` over `[server]`, every \
+         `[orchestrator.clients.<service>]` over `[client]` and the judge's model blocks over \
+         the planner's; its default column holds the defaults of its own that differ. \
+         `GRAPHEQA_SERVER__...` (and so on) set the shared tables, below each service's own. \
+         Unknown keys are errors. `grapheqa config` prints the configuration in effect, \
+         `grapheqa config --reference` this page.\n\n\
          {total} keys. An empty default is unset.\n\n"
     );
     for (name, rows) in tables() {

@@ -382,3 +382,38 @@ fn a_new_style_file_gives_each_service_the_shared_tables_under_its_own() {
         grapheqa_runtime::security::ClientSecurity::default()
     );
 }
+
+/// `grapheqa config`'s text: every service's table resolved, a new-style file that means what
+/// the old one did (it loads again with no warning and prints the same), the old file's
+/// warnings once each.
+#[test]
+fn the_effective_configuration_of_an_old_file_is_a_new_file_that_means_the_same() {
+    let old = fixture("grapheqa-d562f49.toml");
+    let effective = grapheqa_stack::StackConfig::effective(Some(&old)).unwrap();
+    let top_k: Vec<&String> = effective
+        .warnings
+        .iter()
+        .filter(|w| w.contains("`memory.top_k`"))
+        .collect();
+    assert_eq!(top_k.len(), 1, "{:?}", effective.warnings);
+    assert!(
+        effective
+            .warnings
+            .iter()
+            .any(|w| w.contains("`orchestrator.client`"))
+    );
+    assert!(effective.toml.contains("[world]"), "{}", effective.toml);
+    assert!(
+        effective.toml.contains("depth_range_m = [0.2, 6.0]"),
+        "{}",
+        effective.toml
+    );
+    assert!(effective.toml.contains("[perception]"));
+
+    let dir = tempfile::tempdir().unwrap();
+    let new = dir.path().join("grapheqa.toml");
+    std::fs::write(&new, &effective.toml).unwrap();
+    let again = grapheqa_stack::StackConfig::effective(Some(&new)).unwrap();
+    assert!(again.warnings.is_empty(), "{:?}", again.warnings);
+    assert_eq!(again.toml, effective.toml);
+}

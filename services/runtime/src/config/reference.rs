@@ -243,7 +243,10 @@ pub(crate) fn toml_value(value: &Value) -> String {
     match value {
         Value::Null => String::new(),
         Value::Bool(b) => b.to_string(),
-        Value::Number(n) => n.to_string(),
+        Value::Number(n) => match n.as_f64().filter(|_| n.is_f64()) {
+            Some(f) => float(f),
+            None => n.to_string(),
+        },
         Value::String(s) => format!("{s:?}"),
         Value::Array(items) => {
             let items: Vec<String> = items.iter().map(toml_value).collect();
@@ -268,5 +271,19 @@ pub(crate) fn toml_value(value: &Value) -> String {
                 false => format!("{{ {} }}", items.join(", ")),
             }
         }
+    }
+}
+
+/// A float as TOML writes it, in the fewest digits of the `f32` most keys hold (`0.2`, not
+/// `0.20000000298023224`) when it is one.
+pub(crate) fn float(f: f64) -> String {
+    let narrow = f as f32;
+    let text = match f64::from(narrow) == f {
+        true => narrow.to_string(),
+        false => f.to_string(),
+    };
+    match text.contains(['.', 'e', 'E', 'N', 'n']) {
+        true => text,
+        false => format!("{text}.0"),
     }
 }
