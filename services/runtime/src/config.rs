@@ -124,10 +124,17 @@ pub fn env_prefix(section: &str) -> String {
 }
 
 /// `[server]`: what every service's `[<service>.server]` inherits, key by key; a service's own
-/// table overrides it. The listen address is per service, so it is not here.
+/// table overrides it. Each service has its own default listen address; `addr` here replaces
+/// them all, for the one-service-per-process layout (`grapheqa serve <service>` in its own
+/// container), where `GRAPHEQA_SERVER__ADDR` gives every container the same port.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SharedServer {
+    /// Address every service listens on; unset, each its own (mapping `0.0.0.0:50051`, memory
+    /// `:50052`, planner `:50053`, sim `:50054`, orchestrator `:50050`, perception `:50055`).
+    /// `grapheqa serve --addr` overrides both.
+    #[serde(default)]
+    pub addr: Option<SocketAddr>,
     /// Largest gRPC message accepted or sent, bytes (default 16 MiB).
     #[serde(default = "default_max_message_bytes")]
     pub max_message_bytes: usize,
@@ -226,6 +233,7 @@ impl SharedTables {
     pub fn reference_defaults() -> Self {
         Self {
             server: Some(SharedServer {
+                addr: None,
                 max_message_bytes: default_max_message_bytes(),
                 tls: None,
                 auth: None,
@@ -706,6 +714,24 @@ mod tests {
         assert!(error.contains("demo.server.max_message_bytes"), "{error}");
     }
 
+    /// `[server] addr` (or `GRAPHEQA_SERVER__ADDR`) replaces every service's own default
+    /// listen address; a service's own `addr` still wins, and without either the default stays.
+    #[test]
+    fn a_shared_addr_replaces_the_services_default_and_their_own_wins() {
+        let shared = load_in_jail("[server]\naddr = \"0.0.0.0:8080\"\n", &[]).unwrap();
+        assert_eq!(shared.server.addr, "0.0.0.0:8080".parse().unwrap());
+        let env = load_in_jail("", &[("GRAPHEQA_SERVER__ADDR", "0.0.0.0:8081")]).unwrap();
+        assert_eq!(env.server.addr, "0.0.0.0:8081".parse().unwrap());
+        let own = load_in_jail(
+            "[server]\naddr = \"0.0.0.0:8080\"\n[demo.server]\naddr = \"127.0.0.1:6000\"\n",
+            &[],
+        )
+        .unwrap();
+        assert_eq!(own.server.addr, "127.0.0.1:6000".parse().unwrap());
+        let none = load_in_jail("", &[]).unwrap();
+        assert_eq!(none.server.addr, "0.0.0.0:50099".parse().unwrap());
+    }
+
     #[test]
     fn services_inherit_server_key_by_key_and_their_own_table_wins() {
         let config = load_in_jail(
@@ -728,9 +754,11 @@ mod tests {
     }
 
     #[test]
-    fn the_shared_server_table_has_no_address_and_its_limit_is_checked() {
-        let error = load_in_jail("[server]\naddr = \"0.0.0.0:1\"\n", &[]).unwrap_err();
+    fn the_shared_server_tables_keys_are_checked() {
+        let error = load_in_jail("[server]\naddr = \"nowhere\"\n", &[]).unwrap_err();
         assert!(error.contains("addr"), "{error}");
+        let error = load_in_jail("[server]\nadr = \"0.0.0.0:1\"\n", &[]).unwrap_err();
+        assert!(error.contains("adr"), "{error}");
         let error = load_in_jail("[server]\nmax_message_bytes = 10\n", &[]).unwrap_err();
         assert!(error.contains("server.max_message_bytes"), "{error}");
     }
@@ -895,11 +923,15 @@ mod tests {
     }
 
     #[test]
-    fn the_reference_lists_shared_keys_once_and_only_addr_per_service() {
+    fn the_reference_lists_shared_keys_once_and_the_own_defaults_in_the_inherited_row() {
         let rows = reference::keys(DemoConfig::SECTION, &DemoConfig::default());
         let keys: Vec<&str> = rows.iter().map(|r| r.key.as_str()).collect();
-        assert!(keys.contains(&"demo.server.addr"), "{keys:?}");
-        assert!(keys.contains(&"demo.server.*"), "{keys:?}");
+        assert!(!keys.contains(&"demo.server.addr"), "{keys:?}");
+        let server = rows.iter().find(|r| r.key == "demo.server.*").unwrap();
+        assert_eq!(
+            server.default.as_deref(),
+            Some("{ addr = \"0.0.0.0:50099\" }")
+        );
         assert!(!keys.contains(&"demo.server.max_message_bytes"), "{keys:?}");
         assert!(
             keys.contains(&"demo.upstream.a.*") && !keys.contains(&"demo.upstream.a.token_env"),
@@ -916,6 +948,7 @@ mod tests {
         let shared = reference::keys("", &SharedTables::reference_defaults());
         let shared: Vec<&str> = shared.iter().map(|r| r.key.as_str()).collect();
         assert!(shared.contains(&"server.max_message_bytes"), "{shared:?}");
+        assert!(shared.contains(&"server.addr"), "{shared:?}");
         assert!(shared.contains(&"server.auth.token_env"), "{shared:?}");
         assert!(shared.contains(&"client.compression"), "{shared:?}");
     }

@@ -26,7 +26,7 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
     for key in [
         "`server.max_message_bytes`",
         "`client.token_env`",
-        "`mapping.server.addr`",
+        "`server.addr`",
         "`mapping.server.*`",
         "`orchestrator.clients.mapping.*`",
         "`planner.openai.model`",
@@ -43,6 +43,8 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
         assert!(text.contains(key), "{key} missing");
     }
     assert!(!text.contains("`mapping.server.max_message_bytes`"));
+    assert!(!text.contains("`mapping.server.addr`"));
+    assert!(text.contains("`{ addr = \"0.0.0.0:50051\" }`"));
     assert!(!text.contains("`orchestrator.clients.mapping.token_env`"));
     assert!(!text.contains("`planner.judge.openai.model`"));
     assert!(!text.contains("`perception.execution_providers`"));
