@@ -101,6 +101,12 @@ pub fn normalise(label: &str) -> String {
     normal_words(label).join(" ")
 }
 
+/// Whether a multiple-choice option is HM-EQA's padding ("(Do not choose this option)"),
+/// which pads every question to four choices and is never a real answer.
+pub fn is_padding_choice(choice: &str) -> bool {
+    choice.to_lowercase().contains("do not choose")
+}
+
 /// Number words up to twenty; a word's index is its value ("two" is 2).
 pub const NUMBER_WORDS: [&str; 21] = [
     "zero",

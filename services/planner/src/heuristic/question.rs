@@ -77,9 +77,9 @@ pub(crate) fn classify(question: &str, choices: &[String]) -> Kind {
     }
 }
 
-/// A choice that is a real option (HM-EQA pads with "(Do not choose this option)").
+/// A choice that is a real option, not HM-EQA's padding.
 pub(crate) fn usable(choice: &str) -> bool {
-    !choice.to_lowercase().contains("do not choose")
+    !grapheqa_core::vocabulary::is_padding_choice(choice)
 }
 
 /// The number an option names, in digits or words ("None" is 0).
