@@ -9,6 +9,7 @@ use std::ops::RangeInclusive;
 
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::camera::{BasePose, CameraConfig};
@@ -596,10 +597,16 @@ impl Asker<'_> {
     }
 }
 
+/// Storeys generated at once by [`storey_questions`]: enough to keep every core busy, few
+/// enough that a thousand-house range never holds many houses.
+const STOREYS_AT_ONCE: usize = 16;
+
 /// Every storey of each seed's building, seed by seed and the ground floor first, with its
 /// questions: the one enumeration of the synthetic benchmark, so `grapheqa sim questions`, the
 /// `synth:` datasets and `grapheqa demo` ask the same questions in the same order. The
-/// census of houses built with `house` is taken once for all of them.
+/// census of houses built with `house` is taken once for all of them; the storeys are made
+/// [`STOREYS_AT_ONCE`] at a time on every core (each is seeded by its own house, so the
+/// result does not depend on the threads).
 pub fn storey_questions(
     seeds: RangeInclusive<u64>,
     house: &HouseConfig,
@@ -608,13 +615,20 @@ pub fn storey_questions(
     let census = Census::of(house);
     let (house, config) = (house.clone(), config.clone());
     let floors = house.floors;
-    seeds
-        .flat_map(move |seed| (0..floors).map(move |floor| (seed, floor)))
-        .map(move |(seed, floor)| {
-            let storey = House::generate_storey(seed, floor, &house);
-            let questions = generate_questions(&storey, &census, &config);
-            (storey, questions)
-        })
+    let storeys: Vec<(u64, u32)> = seeds
+        .flat_map(|seed| (0..floors).map(move |floor| (seed, floor)))
+        .collect();
+    let chunks: Vec<Vec<(u64, u32)>> = storeys.chunks(STOREYS_AT_ONCE).map(<[_]>::to_vec).collect();
+    chunks.into_iter().flat_map(move |chunk| {
+        chunk
+            .into_par_iter()
+            .map(|(seed, floor)| {
+                let storey = House::generate_storey(seed, floor, &house);
+                let questions = generate_questions(&storey, &census, &config);
+                (storey, questions)
+            })
+            .collect::<Vec<_>>()
+    })
 }
 
 /// Questions for `house`: candidates of each category, then drawn round-robin across the five
