@@ -73,14 +73,12 @@ async fn plans_labels_and_judgements_come_from_the_real_server() {
     let _ = tracing_subscriber::fmt().with_test_writer().try_init();
     let planner = Planner::new(&config()).unwrap();
     let graph = graph();
+    // The largest and the smallest answer enum: each call is a minute or more on a CI
+    // machine's CPU, so a middle one would add time and no case.
     let questions = [
         (
             "How many chairs are in the dining room?",
             vec!["2", "3", "4", "5"],
-        ),
-        (
-            "Where is the kettle?",
-            vec!["kitchen", "garage", "bathroom"],
         ),
         ("Is there a car in the house?", vec!["Yes", "No"]),
     ];
