@@ -7,7 +7,7 @@ use anyhow::Context as _;
 use clap::{Args, Subcommand, ValueEnum};
 use grapheqa_eval::{
     benchmark::{self, Benchmark},
-    predictions, report, rerun,
+    blind, datasets, predictions, report, rerun,
     shard::Shard,
 };
 use grapheqa_planner::BackendKind;
@@ -35,14 +35,39 @@ enum Action {
     /// Print the paper's tables for a results directory; write report.md, report.csv and PNG charts.
     Report {
         dir: PathBuf,
-        /// The blind prior's results directory (`eval --planner prior` on the same dataset), to
-        /// compare every planner with; lines labelled `prior` in DIR are used as well.
+        /// The blind baselines' results directory (`eval blind --out`, or `eval --planner
+        /// prior`, on the same dataset), to compare every planner with; blind lines in DIR
+        /// are used as well.
         #[arg(long)]
         prior: Option<PathBuf>,
         /// Also write the Markdown report here (e.g. bench/results/NAME.md, to commit).
         #[arg(long)]
         summary: Option<PathBuf>,
     },
+    /// Score the blind baselines on a dataset's questions without running episodes: the rule
+    /// prior, and with --train a text-only guesser fitted on other houses' questions.
+    Blind(BlindArgs),
+}
+
+#[derive(Debug, Args)]
+struct BlindArgs {
+    /// The questions to guess: synth:A..B, hm-eqa:DIR or open-eqa:FILE.json (multiple choice).
+    #[arg(long)]
+    dataset: String,
+    /// Questions of other houses to fit the guesser on, e.g. synth:1000..1999.
+    #[arg(long)]
+    train: Option<String>,
+    /// Write episodes.jsonl (both baselines' lines, for `eval report --prior DIR`) and blind.md here.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Also write the table here (e.g. bench/results/NAME.md, to commit).
+    #[arg(long)]
+    summary: Option<PathBuf>,
+    /// TOML config file; its [sim.house] makes the synthetic questions.
+    #[arg(long, env = "GRAPHEQA_CONFIG")]
+    config: Option<PathBuf>,
+    #[command(flatten)]
+    house: StoreyArgs,
 }
 
 #[derive(Debug, Clone, Copy, ValueEnum)]
@@ -133,6 +158,26 @@ pub(crate) async fn run(args: EvalArgs) -> anyhow::Result<ExitCode> {
         }) => {
             let markdown = report::write_files(&dir, prior.as_deref(), summary.as_deref())?;
             std::io::stdout().lock().write_all(markdown.as_bytes())?;
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Action::Blind(args)) => {
+            let mut config = StackConfig::load(args.config.as_deref())?;
+            args.house.apply(&mut config.sim.house)?;
+            let house = &config.sim.house;
+            let test = datasets::load(&args.dataset, house)?;
+            let train = args
+                .train
+                .as_deref()
+                .map(|train| datasets::load(train, house))
+                .transpose()?;
+            let table = blind::run(
+                train.as_deref(),
+                &test,
+                args.out.as_deref(),
+                args.summary.as_deref(),
+            )
+            .await?;
+            std::io::stdout().lock().write_all(table.as_bytes())?;
             Ok(ExitCode::SUCCESS)
         }
         None => Box::pin(run_benchmark(args.run)).await,

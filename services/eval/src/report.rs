@@ -10,9 +10,11 @@
 //! Averages of steps and length divide by the number of successes (the reference script divides
 //! by the number of episodes, which understates both).
 //!
-//! Next to every planner the report puts the blind prior (`--planner prior`, lines labelled
-//! [`PRIOR_PLANNER`]) on the same questions, per category, and the gain over it: the floor a
-//! method must beat. Its lines come from the same results file or a second one.
+//! Next to every planner the report puts the blind baselines on the same questions, per
+//! category, and the gain over the better of them: the floor a method must beat. They are the
+//! rule prior (`--planner prior` or `eval blind`, lines labelled [`PRIOR_PLANNER`]) and the
+//! fitted text-only guesser (`eval blind --train`, [`FITTED_PLANNER`]); their lines come from
+//! the same results file or a second one.
 //!
 //! Open-vocabulary episodes (OpenEQA) have no success; their LLM-Match mark `s` (1–5) counts as
 //! OpenEQA does: LLM-Match % is the mean of (s − 1) / 4 × 100 over the judged episodes.
@@ -37,6 +39,14 @@ const CATEGORIES: [&str; 5] = ["identification", "count", "existence", "state", 
 
 /// The label the blind prior's lines carry (the default label of `--planner prior`).
 pub const PRIOR_PLANNER: &str = "prior";
+
+/// The label of the fitted text-only guesser's lines ([`crate::blind::FrequencyGuesser`]).
+pub const FITTED_PLANNER: &str = "blind-fitted";
+
+/// Whether lines labelled `planner` are a blind baseline's, compared with and not against.
+fn is_blind(planner: &str) -> bool {
+    planner == PRIOR_PLANNER || planner == FITTED_PLANNER
+}
 
 /// A success as the paper counts it: right, and the episode finished without a failure.
 fn succeeded(line: &EpisodeLine) -> bool {
@@ -82,6 +92,23 @@ pub struct Summary {
 
 fn mean(total: f64, n: usize) -> f64 {
     if n == 0 { 0.0 } else { total / n as f64 }
+}
+
+/// The 95 % Wilson score interval of `successes` of `n`, in percent: unlike the normal
+/// approximation it stays inside 0–100 and is honest at the 50–500 questions of a benchmark.
+pub fn wilson(successes: usize, n: usize) -> (f64, f64) {
+    if n == 0 {
+        return (0.0, 100.0);
+    }
+    const Z: f64 = 1.959_963_984_540_054;
+    let (k, n) = (successes as f64, n as f64);
+    let p = k / n;
+    let centre = (p + Z * Z / (2.0 * n)) / (1.0 + Z * Z / n);
+    let half = Z / (1.0 + Z * Z / n) * (p * (1.0 - p) / n + Z * Z / (4.0 * n * n)).sqrt();
+    (
+        100.0 * (centre - half).max(0.0),
+        100.0 * (centre + half).min(1.0),
+    )
 }
 
 /// One LLM-Match mark (1–5) as OpenEQA's percentage: (score − 1) / 4 × 100.
@@ -323,7 +350,7 @@ fn write_failures(out: &mut String, summaries: &[Summary]) {
     }
 }
 
-/// One planner against the blind prior on the questions both answered.
+/// One planner against the blind baselines on the questions it and the rule prior answered.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PriorGain {
     pub planner: String,
@@ -333,6 +360,16 @@ pub struct PriorGain {
     pub questions: usize,
     pub success_pct: f64,
     pub prior_pct: f64,
+    /// The fitted guesser's success on the same questions, when it answered every one.
+    pub fitted_pct: Option<f64>,
+}
+
+impl PriorGain {
+    /// The better blind baseline's success: the floor this planner must beat.
+    pub fn floor_pct(&self) -> f64 {
+        self.fitted_pct
+            .map_or(self.prior_pct, |f| f.max(self.prior_pct))
+    }
 }
 
 /// The questions one row of the prior table is over.
@@ -360,18 +397,22 @@ impl Group<'_> {
     }
 }
 
-/// Every planner but the prior against the prior, overall (`all`), per category and, when the
-/// questions are on several storeys, per floor, over the scored questions both ran (matched by
-/// episode id).
-pub fn prior_gains(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> Vec<PriorGain> {
-    let prior: BTreeMap<&str, &EpisodeLine> = prior
-        .iter()
-        .filter(|l| l.success.is_some())
-        .map(|l| (l.id.as_str(), l))
-        .collect();
+/// Every planner but the blind ones against them, overall (`all`), per category and, when
+/// the questions are on several storeys, per floor, over the scored questions it and the rule
+/// prior ran (matched by episode id); `blind` holds the rule prior's and the fitted guesser's
+/// lines.
+pub fn prior_gains(lines: &[EpisodeLine], blind: &[EpisodeLine]) -> Vec<PriorGain> {
+    let scored = |label: &str| -> BTreeMap<&str, &EpisodeLine> {
+        blind
+            .iter()
+            .filter(|l| l.planner == label && l.success.is_some())
+            .map(|l| (l.id.as_str(), l))
+            .collect()
+    };
+    let (prior, fitted) = (scored(PRIOR_PLANNER), scored(FITTED_PLANNER));
     let mut out = Vec::new();
     for (planner, mine) in by_planner(lines) {
-        if planner == PRIOR_PLANNER {
+        if is_blind(planner) {
             continue;
         }
         let both: Vec<(&EpisodeLine, &EpisodeLine)> = mine
@@ -397,12 +438,17 @@ pub fn prior_gains(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> Vec<PriorGai
                 continue;
             }
             let pct = |wins: usize| 100.0 * mean(wins as f64, pairs.len());
+            let fitted: Option<Vec<&EpisodeLine>> = pairs
+                .iter()
+                .map(|(l, _)| fitted.get(l.id.as_str()).copied())
+                .collect();
             out.push(PriorGain {
                 planner: planner.to_owned(),
                 group: group.name(),
                 questions: pairs.len(),
                 success_pct: pct(pairs.iter().filter(|(l, _)| succeeded(l)).count()),
                 prior_pct: pct(pairs.iter().filter(|(_, p)| succeeded(p)).count()),
+                fitted_pct: fitted.map(|f| pct(f.iter().filter(|l| succeeded(l)).count())),
             });
         }
     }
@@ -421,7 +467,7 @@ pub fn check_prior_questions(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> an
         .collect();
     let mut paired = BTreeSet::new();
     let mut differ = BTreeMap::new();
-    for line in lines.iter().filter(|l| l.planner != PRIOR_PLANNER) {
+    for line in lines.iter().filter(|l| !is_blind(&l.planner)) {
         let (Some(mine), Some(theirs)) =
             (line.question_hash.as_deref(), prior.get(line.id.as_str()))
         else {
@@ -436,8 +482,8 @@ pub fn check_prior_questions(lines: &[EpisodeLine], prior: &[EpisodeLine]) -> an
         anyhow::bail!(
             "the blind prior's results hold other questions under the same ids: {} of {} paired \
              ids differ (e.g. {id}: the prior's question hash {theirs}, the run's {mine}), so \
-             the question set changed between the two runs; rerun `grapheqa eval --planner \
-             prior` on the same dataset with this build",
+             the question set changed between the two runs; rerun `grapheqa eval blind` (or \
+             `eval --planner prior`) on the same dataset with this build",
             differ.len(),
             paired.len()
         );
@@ -452,8 +498,9 @@ fn write_prior(out: &mut String, lines: &[EpisodeLine], prior: &[EpisodeLine]) {
         let _ = writeln!(
             out,
             "No blind-prior results are among this report's inputs, so no planner is compared \
-             with the floor it must beat: run `grapheqa eval --planner prior` on the same dataset \
-             into another directory and pass it with `--prior DIR`."
+             with the floor it must beat: run `grapheqa eval blind` on the same dataset (with \
+             `--train` for the fitted guesser too) into another directory and pass it with \
+             `--prior DIR`."
         );
         return;
     }
@@ -468,24 +515,30 @@ fn write_prior(out: &mut String, lines: &[EpisodeLine], prior: &[EpisodeLine]) {
     }
     let _ = writeln!(
         out,
-        "The prior answers from the question and options alone and never explores; both columns \
-         are over the questions both ran.\n"
+        "The blind baselines answer from the question and options alone and never explore: the \
+         rule prior from common-sense tables, the fitted guesser from how often each option was \
+         right for the same wording in other houses (– when it did not run). Every column is \
+         over the questions the planner and the rule prior both ran; the gain is over the better \
+         baseline.\n"
     );
     let _ = writeln!(
         out,
-        "| planner | category or floor | questions | success % | prior success % | gain (points) |"
+        "| planner | category or floor | questions | success % | rule prior % | fitted guesser % | gain over the better (points) |"
     );
-    let _ = writeln!(out, "|---|---|---:|---:|---:|---:|");
+    let _ = writeln!(out, "|---|---|---:|---:|---:|---:|---:|");
     for g in gains {
+        let fitted = g
+            .fitted_pct
+            .map_or_else(|| "–".to_owned(), |f| format!("{f:.1}"));
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {:.1} | {:.1} | {:+.1} |",
+            "| {} | {} | {} | {:.1} | {:.1} | {fitted} | {:+.1} |",
             g.planner,
             g.group,
             g.questions,
             g.success_pct,
             g.prior_pct,
-            g.success_pct - g.prior_pct
+            g.success_pct - g.floor_pct()
         );
     }
 }
@@ -641,7 +694,7 @@ pub fn write_files(
     anyhow::ensure!(!lines.is_empty(), "{}: no episodes", path.display());
     let mut prior_lines: Vec<_> = lines
         .iter()
-        .filter(|l| l.planner == PRIOR_PLANNER)
+        .filter(|l| is_blind(&l.planner))
         .cloned()
         .collect();
     // The chart sets the prior's bars beside the planners', on the same questions.
@@ -687,6 +740,19 @@ pub fn write_files(
 mod tests {
     use super::*;
     use crate::results::tests::line;
+
+    /// Textbook values: 50 of 100 is 40.4–59.6 %, 0 of 10 reaches 27.8 %, 10 of 10 falls
+    /// to 72.2 %.
+    #[test]
+    fn wilson_intervals_match_the_textbook_and_stay_in_range() {
+        let close = |(lo, hi): (f64, f64), (a, b): (f64, f64)| {
+            assert!((lo - a).abs() < 0.05 && (hi - b).abs() < 0.05, "{lo} {hi}");
+        };
+        close(wilson(50, 100), (40.38, 59.62));
+        close(wilson(0, 10), (0.0, 27.75));
+        close(wilson(10, 10), (72.25, 100.0));
+        assert_eq!(wilson(0, 0), (0.0, 100.0));
+    }
 
     #[test]
     fn a_comma_in_a_planner_name_stays_in_its_csv_field() {
@@ -1056,12 +1122,29 @@ mod tests {
         lines.extend(prior.clone());
         let text = markdown(&lines, &prior);
         assert!(
-            text.contains("| heuristic | count | 2 | 100.0 | 50.0 | +50.0 |"),
+            text.contains("| heuristic | count | 2 | 100.0 | 50.0 | – | +50.0 |"),
             "{text}"
         );
         assert!(!text.contains("| prior | all"), "{text}");
         assert!(
-            text.contains("| heuristic | floor 1 | 2 | 50.0 | 100.0 | -50.0 |"),
+            text.contains("| heuristic | floor 1 | 2 | 50.0 | 100.0 | – | -50.0 |"),
+            "{text}"
+        );
+        // With the fitted guesser beside it, the gain is over the better of the two.
+        let mut fitted = prior.clone();
+        for (f, won) in fitted.iter_mut().zip([true, true, false]) {
+            f.planner = FITTED_PLANNER.into();
+            f.success = Some(won);
+        }
+        let blind: Vec<EpisodeLine> = prior.iter().chain(&fitted).cloned().collect();
+        let text = markdown(&lines, &blind);
+        assert!(
+            text.contains("| heuristic | count | 2 | 100.0 | 50.0 | 100.0 | +0.0 |"),
+            "{text}"
+        );
+        assert!(!text.contains("| blind-fitted | all"), "{text}");
+        assert!(
+            text.contains("| heuristic | state | 1 | 0.0 | 100.0 | 0.0 | -100.0 |"),
             "{text}"
         );
     }
