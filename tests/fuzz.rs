@@ -185,8 +185,7 @@ async fn integrate(
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn random_mutations_of_valid_requests_leave_every_service_up_and_other_sessions_alone() {
     let camera = CameraConfig {
-        width: 96,
-        height: 72,
+        resolution: [96, 72],
         ..CameraConfig::default()
     };
     let server = TestServer::start(

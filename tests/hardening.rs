@@ -213,8 +213,7 @@ async fn memory_and_the_simulator_refuse_values_beyond_f32_and_the_world() {
             .add_service(MemoryGrpc::server(&MemoryConfig::default()).unwrap())
             .add_service(SimGrpc::server(&SimConfig {
                 camera: CameraConfig {
-                    width: 64,
-                    height: 48,
+                    resolution: [64, 48],
                     ..CameraConfig::default()
                 },
                 ..SimConfig::default()
@@ -312,8 +311,7 @@ async fn episodes_cancelled_at_any_instant_leave_no_session() {
     config.orchestrator.max_running_episodes = 64;
     // Few simulator slots, so one leaked session shows as a refused reset below.
     config.sim.sessions.max_sessions = 8;
-    config.sim.camera.width = 96;
-    config.sim.camera.height = 72;
+    config.sim.camera.resolution = [96, 72];
     config.orchestrator.record_frames.every_n = 0;
     let slots = config.sim.sessions.max_sessions;
     let stack = Stack::start(config, None).await;

@@ -42,8 +42,7 @@ async fn episode(
 ) -> Result<(EpisodeResult, u64, String), (String, String)> {
     let mut config = StackConfig::default();
     config.sim.segmentation = false;
-    config.sim.camera.width = 160;
-    config.sim.camera.height = 120;
+    config.sim.camera.resolution = [160, 120];
     config.orchestrator.episode.look_around_frames = 8;
     config.orchestrator.record_dir = records.to_owned();
     config.orchestrator.record_frames.every_n = 0;

@@ -130,8 +130,7 @@ async fn episodes_spread_over_replicas_and_a_dead_replica_fails_only_its_own() {
     let records = tempfile::tempdir().unwrap();
     config.orchestrator.record_dir = records.path().to_owned();
     // Small frames and a short look-around: seventeen episodes on two cores.
-    config.sim.camera.width = 96;
-    config.sim.camera.height = 72;
+    config.sim.camera.resolution = [96, 72];
     config.orchestrator.episode.look_around_frames = 4;
     config.orchestrator.record_frames.every_n = 0;
 

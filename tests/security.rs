@@ -268,8 +268,7 @@ async fn a_client_named_environment_gets_no_token_and_must_be_allowed() {
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
     let robot = format!("http://{}", listener.local_addr().unwrap());
     let mut sim = grapheqa_sim::SimConfig::default();
-    sim.camera.width = 96;
-    sim.camera.height = 72;
+    sim.camera.resolution = [96, 72];
     tokio::spawn(
         tonic::transport::Server::builder()
             .layer(tonic::service::InterceptorLayer::new(record))

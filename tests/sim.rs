@@ -17,8 +17,7 @@ fn config() -> SimConfig {
     SimConfig {
         // Small frames keep the debug-build test quick; the convention is the same.
         camera: CameraConfig {
-            width: 96,
-            height: 72,
+            resolution: [96, 72],
             ..CameraConfig::default()
         },
         ..SimConfig::default()

@@ -113,8 +113,7 @@ async fn start_stack(record_dir: &Path, episode: LoopConfig) -> Setup {
         planner: vlm.planner_config(),
         ..StackConfig::default()
     };
-    config.sim.camera.width = 160;
-    config.sim.camera.height = 120;
+    config.sim.camera.resolution = [160, 120];
     config.orchestrator.episode = episode;
     config.orchestrator.record_dir = record_dir.to_owned();
     // The records are read for the planner's steps, not the frames.

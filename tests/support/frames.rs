@@ -10,8 +10,7 @@ use grapheqa_sim::{CameraConfig, House, Renderer, route_frames};
 /// sixteenth of the pixels of 640×480 to render, send and integrate.
 pub fn small_camera() -> CameraConfig {
     CameraConfig {
-        width: 160,
-        height: 120,
+        resolution: [160, 120],
         ..CameraConfig::default()
     }
 }

@@ -23,8 +23,7 @@ use crate::TestServer;
 pub fn comparison_config(records: &std::path::Path) -> StackConfig {
     let mut config = StackConfig::default();
     config.sim.camera = grapheqa_sim::CameraConfig {
-        width: 96,
-        height: 72,
+        resolution: [96, 72],
         ..grapheqa_sim::CameraConfig::default()
     };
     config.orchestrator.record_dir = records.to_owned();

@@ -58,8 +58,7 @@ pub(crate) struct CameraArgs {
 impl CameraArgs {
     pub(crate) fn camera(&self) -> CameraConfig {
         CameraConfig {
-            width: self.width,
-            height: self.height,
+            resolution: [self.width, self.height],
             ..CameraConfig::default()
         }
     }

@@ -149,8 +149,7 @@ async fn build(args: BuildArgs) -> anyhow::Result<ExitCode> {
 async fn eval(args: EvalArgs) -> anyhow::Result<ExitCode> {
     let options = EvalOptions {
         camera: CameraConfig {
-            width: args.width,
-            height: args.width * 3 / 4,
+            resolution: [args.width, args.width * 3 / 4],
             ..CameraConfig::default()
         },
         noise: EvalOptions::noise(args.noise.then_some(args.label_flip))?,

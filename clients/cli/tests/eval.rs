@@ -20,7 +20,7 @@ const BIN: &str = env!("CARGO_BIN_EXE_grapheqa");
 
 /// Small frames, one planning step and a third of one house's questions keep the test short in
 /// a debug build.
-const CONFIG: &str = "[sim.camera]\nwidth = 96\nheight = 72\n";
+const CONFIG: &str = "[sim.camera]\nresolution = [96, 72]\n";
 
 fn eval_command(dir: &Path) -> Command {
     let mut command = Command::new(BIN);

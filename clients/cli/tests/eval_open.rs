@@ -16,7 +16,7 @@ use serde_json::Value;
 const BIN: &str = env!("CARGO_BIN_EXE_grapheqa");
 
 /// Small frames and a short step budget keep a debug-build episode to a few seconds.
-const CONFIG: &str = "[sim.camera]\nwidth = 96\nheight = 72\n";
+const CONFIG: &str = "[sim.camera]\nresolution = [96, 72]\n";
 
 fn eval(dir: &Path) {
     let output = Command::new(BIN)

@@ -76,8 +76,7 @@ async fn omit_frontier_object_edges_strips_them_from_every_form_and_only_them() 
     // doorways near some of them.
     let house = House::generate(2);
     let camera = CameraConfig {
-        width: 320,
-        height: 240,
+        resolution: [320, 240],
         ..CameraConfig::default()
     };
     let renderer = Renderer::new(&house, camera).unwrap();

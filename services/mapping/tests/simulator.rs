@@ -30,8 +30,7 @@ fn first_turn(route: &[BasePose]) -> usize {
 /// A smaller image than the paper's keeps the debug-build test quick; the geometry is the same.
 fn small_camera() -> CameraConfig {
     CameraConfig {
-        width: 320,
-        height: 240,
+        resolution: [320, 240],
         ..CameraConfig::default()
     }
 }

@@ -59,8 +59,7 @@ struct Figures {
 fn run(seed: u64, width: u32, noise: &SensorNoiseConfig) -> Figures {
     let house = House::generate(seed);
     let camera = CameraConfig {
-        width,
-        height: width * 3 / 4,
+        resolution: [width, width * 3 / 4],
         ..CameraConfig::default()
     };
     let renderer = Renderer::new(&house, camera).expect("renderer");

@@ -81,10 +81,8 @@ impl From<BasePose> for v1::Pose2D {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct CameraConfig {
-    /// Image width, pixels.
-    pub width: u32,
-    /// Image height, pixels.
-    pub height: u32,
+    /// Image size, `[width, height]` pixels.
+    pub resolution: [u32; 2],
     /// Horizontal field of view, radians (120 degrees).
     pub hfov_rad: f32,
     /// Camera height above the floor, metres.
@@ -98,8 +96,7 @@ pub struct CameraConfig {
 impl Default for CameraConfig {
     fn default() -> Self {
         Self {
-            width: 640,
-            height: 480,
+            resolution: [640, 480],
             hfov_rad: 120_f32.to_radians(),
             height_m: 1.5,
             tilt_rad: (-30_f32).to_radians(),
@@ -117,8 +114,8 @@ impl CameraConfig {
                 reason: reason.into(),
             })
         };
-        if self.width == 0 || self.height == 0 || self.width > 4096 || self.height > 4096 {
-            return bad("camera.width/height", "must be 1..=4096 pixels");
+        if self.resolution.iter().any(|&n| n == 0 || n > 4096) {
+            return bad("camera.resolution", "must be 1..=4096 pixels each");
         }
         if self.hfov_rad.is_nan() || self.hfov_rad <= 0.0 || self.hfov_rad >= std::f32::consts::PI {
             return bad("camera.hfov_rad", "must be in (0, pi)");
@@ -138,14 +135,15 @@ impl CameraConfig {
 
     /// Square pixels, principal point at the image centre.
     pub fn intrinsics(&self) -> Intrinsics {
-        let fx = self.width as f32 / 2.0 / (self.hfov_rad / 2.0).tan();
+        let [width, height] = self.resolution;
+        let fx = width as f32 / 2.0 / (self.hfov_rad / 2.0).tan();
         Intrinsics {
-            width: self.width as usize,
-            height: self.height as usize,
+            width: width as usize,
+            height: height as usize,
             fx,
             fy: fx,
-            cx: self.width as f32 / 2.0,
-            cy: self.height as f32 / 2.0,
+            cx: width as f32 / 2.0,
+            cy: height as f32 / 2.0,
         }
     }
 

@@ -225,8 +225,7 @@ mod tests {
 
     fn small_camera() -> CameraConfig {
         CameraConfig {
-            width: 80,
-            height: 60,
+            resolution: [80, 60],
             ..CameraConfig::default()
         }
     }

@@ -128,8 +128,7 @@ mod tests {
     fn frame() -> Frame {
         let house = House::generate(6);
         let camera = CameraConfig {
-            width: 64,
-            height: 48,
+            resolution: [64, 48],
             ..CameraConfig::default()
         };
         Renderer::new(&house, camera)

@@ -475,8 +475,7 @@ mod tests {
         });
         let camera = CameraConfig {
             tilt_rad: 0.0,
-            width: 64,
-            height: 48,
+            resolution: [64, 48],
             ..CameraConfig::default()
         };
         let frame = Renderer::new(&house, camera)
@@ -492,8 +491,7 @@ mod tests {
     fn the_same_house_and_pose_render_identical_bytes() {
         let house = House::generate(11);
         let camera = CameraConfig {
-            width: 160,
-            height: 120,
+            resolution: [160, 120],
             ..CameraConfig::default()
         };
         let pose = house.coverage_route()[3];
@@ -514,8 +512,7 @@ mod tests {
     fn route_frames_are_numbered_from_the_first_index_on_a_tenth_of_a_second_clock() {
         let house = House::generate(11);
         let camera = CameraConfig {
-            width: 32,
-            height: 24,
+            resolution: [32, 24],
             ..CameraConfig::default()
         };
         let renderer = Renderer::new(&house, camera).unwrap();

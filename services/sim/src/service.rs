@@ -226,8 +226,7 @@ mod tests {
         SimConfig {
             // Small frames keep the debug build quick; the checks do not depend on the size.
             camera: CameraConfig {
-                width: 48,
-                height: 36,
+                resolution: [48, 36],
                 ..CameraConfig::default()
             },
             ..SimConfig::default()

@@ -185,11 +185,13 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     );
     assert_eq!(sessions.idle_expiry_s, 1800);
     assert_eq!(sim.config.house.room_count_range, [5, 7]);
+    assert_eq!(sim.config.camera.resolution, [320, 480]);
     assert_moved(
         &sim.deprecations,
         &[
             ("sim.house.min_rooms", "sim.house.room_count_range[0]"),
             ("sim.house.max_rooms", "sim.house.room_count_range[1]"),
+            ("sim.camera.width", "sim.camera.resolution[0]"),
             ("sim.max_sessions", "sim.sessions.max_sessions"),
             (
                 "sim.max_sessions_per_client",

@@ -284,10 +284,10 @@ impl EpisodesReport {
     /// The Markdown table the command prints: one row per case, grouped by house, then the
     /// verdict and the machine's load.
     pub fn table(&self) -> String {
+        let [width, height] = CameraConfig::default().resolution;
         let mut table = format!(
-            "heuristic planner, {}x{} camera, at most {MAX_STEPS} planning steps, in-process\n",
-            CameraConfig::default().width,
-            CameraConfig::default().height
+            "heuristic planner, {width}x{height} camera, at most {MAX_STEPS} planning steps, \
+             in-process\n"
         );
         let mut group = "";
         for row in &self.rows {

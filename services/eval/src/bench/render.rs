@@ -20,8 +20,7 @@ pub struct RenderOptions {
 pub fn run(options: &RenderOptions) -> anyhow::Result<String> {
     let house = House::generate_with(options.seed, &HouseConfig::with_rooms(options.rooms));
     let camera = CameraConfig {
-        width: options.width,
-        height: options.height,
+        resolution: [options.width, options.height],
         ..CameraConfig::default()
     };
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());

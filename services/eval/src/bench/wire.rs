@@ -247,8 +247,8 @@ pub async fn run(args: &WireOptions) -> anyhow::Result<String> {
         "{} frames of {} ({}x{}), protobuf {:.0} bytes per frame",
         frames.len(),
         house.scene_name(),
-        camera.width,
-        camera.height,
+        camera.resolution[0],
+        camera.resolution[1],
         raw
     )?;
     writeln!(

@@ -90,6 +90,8 @@ pub const MOVED_KEYS: &[(&str, &str)] = &[
         "mapping.scene_graph.room_clearance_max_m",
         "mapping.scene_graph.room_clearance_range_m[1]",
     ),
+    ("sim.camera.width", "sim.camera.resolution[0]"),
+    ("sim.camera.height", "sim.camera.resolution[1]"),
     ("sim.house.min_rooms", "sim.house.room_count_range[0]"),
     ("sim.house.max_rooms", "sim.house.room_count_range[1]"),
     (

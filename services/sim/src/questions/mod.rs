@@ -39,8 +39,7 @@ impl Default for QuestionConfig {
         Self {
             per_house: 10,
             visibility_camera: CameraConfig {
-                width: 128,
-                height: 96,
+                resolution: [128, 96],
                 ..CameraConfig::default()
             },
             min_visible_pixels: 12,
