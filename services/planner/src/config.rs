@@ -267,12 +267,27 @@ pub struct HeuristicConfig {
     /// plane, to its nearest point) while seeing it, metres; above the mapping's approach
     /// distance (`paths.view_distance_m`, 1 m) so that walking to an object verifies it.
     pub close_view_m: f64,
-    /// Confidence once every object the answer rests on is verified.
-    pub verified_confidence: f64,
-    /// Confidence when the answer rests on objects seen only from afar.
-    pub distant_confidence: f64,
+    /// Confidence by evidence, `[unseen, distant, verified]`: the graph does not hold the
+    /// answer yet, the objects it rests on were seen only from afar, every one is verified.
+    /// Each in [0, 1], non-decreasing: more evidence never lowers it.
+    pub confidences: [f64; 3],
+}
+
+impl HeuristicConfig {
     /// Confidence when the graph does not hold the answer yet.
-    pub unseen_confidence: f64,
+    pub fn unseen_confidence(&self) -> f64 {
+        self.confidences[0]
+    }
+
+    /// Confidence when the answer rests on objects seen only from afar.
+    pub fn distant_confidence(&self) -> f64 {
+        self.confidences[1]
+    }
+
+    /// Confidence once every object the answer rests on is verified.
+    pub fn verified_confidence(&self) -> f64 {
+        self.confidences[2]
+    }
 }
 
 /// The reference implementation's room vocabulary.
@@ -363,9 +378,7 @@ impl Default for HeuristicConfig {
     fn default() -> Self {
         Self {
             close_view_m: 1.5,
-            verified_confidence: 0.95,
-            distant_confidence: 0.6,
-            unseen_confidence: 0.2,
+            confidences: [0.2, 0.6, 0.95],
         }
     }
 }
@@ -382,14 +395,6 @@ fn positive(key: &str, value: f64) -> Result<(), ConfigError> {
         Ok(())
     } else {
         Err(invalid(key, format!("must be positive, got {value}")))
-    }
-}
-
-fn unit_interval(key: &str, value: f64) -> Result<(), ConfigError> {
-    if (0.0..=1.0).contains(&value) {
-        Ok(())
-    } else {
-        Err(invalid(key, format!("must lie in [0, 1], got {value}")))
     }
 }
 
@@ -489,18 +494,18 @@ impl ServiceConfig for PlannerConfig {
             ));
         }
         positive("heuristic.close_view_m", self.heuristic.close_view_m)?;
-        unit_interval(
-            "heuristic.verified_confidence",
-            self.heuristic.verified_confidence,
-        )?;
-        unit_interval(
-            "heuristic.distant_confidence",
-            self.heuristic.distant_confidence,
-        )?;
-        unit_interval(
-            "heuristic.unseen_confidence",
-            self.heuristic.unseen_confidence,
-        )?;
+        let confidences = self.heuristic.confidences;
+        if !confidences.iter().all(|c| (0.0..=1.0).contains(c))
+            || confidences.windows(2).any(|w| w[1] < w[0])
+        {
+            return Err(invalid(
+                "heuristic.confidences",
+                format!(
+                    "must be [unseen, distant, verified], each in [0, 1] and non-decreasing, \
+                     got {confidences:?}"
+                ),
+            ));
+        }
         Ok(())
     }
 }
@@ -605,8 +610,17 @@ mod tests {
                 "planner.http.request_timeout_s",
             ),
             (
-                "[planner.heuristic]\nverified_confidence = 1.5\n",
-                "planner.heuristic.verified_confidence",
+                "[planner.heuristic]\nconfidences = [0.2, 0.6, 1.5]\n",
+                "planner.heuristic.confidences",
+            ),
+            (
+                "[planner.heuristic]\nconfidences = [0.7, 0.6, 0.95]\n",
+                "planner.heuristic.confidences",
+            ),
+            // An old file's bound out of order with the defaults' others.
+            (
+                "[planner.heuristic]\nunseen_confidence = 0.9\n",
+                "planner.heuristic.confidences",
             ),
             ("[planner]\nbackend = \"gpt\"\n", "backend"),
         ];

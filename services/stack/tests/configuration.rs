@@ -154,9 +154,22 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     let planner = load_reporting::<grapheqa_planner::PlannerConfig>(Some(&old)).unwrap();
     assert_eq!(planner.config.openai.model, "gpt-4o");
     assert_eq!(planner.config.http.backoff_range_ms, [500, 20_000]);
+    assert_eq!(planner.config.heuristic.confidences, [0.2, 0.6, 0.95]);
     assert_moved(
         &planner.deprecations,
         &[
+            (
+                "planner.heuristic.unseen_confidence",
+                "planner.heuristic.confidences[0]",
+            ),
+            (
+                "planner.heuristic.distant_confidence",
+                "planner.heuristic.confidences[1]",
+            ),
+            (
+                "planner.heuristic.verified_confidence",
+                "planner.heuristic.confidences[2]",
+            ),
             (
                 "planner.http.backoff_initial_ms",
                 "planner.http.backoff_range_ms[0]",

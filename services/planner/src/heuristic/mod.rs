@@ -94,7 +94,7 @@ impl Heuristic {
         let all_verified =
             !conclusion.evidence.is_empty() && conclusion.evidence.iter().all(|o| self.verified(o));
         let (confidence, reason) = self.confidence(&conclusion, explored, all_verified);
-        let is_confident = confidence >= self.config.verified_confidence;
+        let is_confident = confidence >= self.config.verified_confidence();
 
         let answer = match (conclusion.choice, &candidates) {
             (Some(i), Some(candidates)) => candidates[i].clone(),
@@ -141,34 +141,34 @@ impl Heuristic {
     ) -> (f64, &'static str) {
         if !conclusion.observable || conclusion.choice.is_none() {
             (
-                self.config.unseen_confidence,
+                self.config.unseen_confidence(),
                 "the scene graph does not hold this answer",
             )
         } else if conclusion.evidence.is_empty() {
             if explored {
                 (
-                    self.config.verified_confidence,
+                    self.config.verified_confidence(),
                     "the question's room (or house) is explored and the target was never seen",
                 )
             } else {
                 (
-                    self.config.unseen_confidence,
+                    self.config.unseen_confidence(),
                     "the target is not in the graph yet and the question's room (or house) is not explored",
                 )
             }
         } else if all_verified && (!conclusion.needs_scope_explored || explored) {
             (
-                self.config.verified_confidence,
+                self.config.verified_confidence(),
                 "every object the answer rests on was seen from close by",
             )
         } else if all_verified {
             (
-                self.config.distant_confidence,
+                self.config.distant_confidence(),
                 "more instances may lie in unexplored space",
             )
         } else {
             (
-                self.config.distant_confidence,
+                self.config.distant_confidence(),
                 "the objects the answer rests on were only seen from afar",
             )
         }

@@ -94,6 +94,19 @@ pub const MOVED_KEYS: &[(&str, &str)] = &[
     ("sim.camera.height", "sim.camera.resolution[1]"),
     ("sim.house.min_rooms", "sim.house.room_count_range[0]"),
     ("sim.house.max_rooms", "sim.house.room_count_range[1]"),
+    // Values read together are one array: the heuristic's confidence by evidence.
+    (
+        "planner.heuristic.unseen_confidence",
+        "planner.heuristic.confidences[0]",
+    ),
+    (
+        "planner.heuristic.distant_confidence",
+        "planner.heuristic.confidences[1]",
+    ),
+    (
+        "planner.heuristic.verified_confidence",
+        "planner.heuristic.confidences[2]",
+    ),
     (
         "planner.http.backoff_initial_ms",
         "planner.http.backoff_range_ms[0]",
@@ -254,12 +267,16 @@ mod tests {
         dict
     }
 
-    /// Defaults holding every pair a moved key lands in, as `[1, 2]`.
+    /// Defaults holding every array a moved key lands in, as `[1, 2]` (a pair) or `[1, 2, 3]`.
     fn pair_defaults() -> Dict {
         let mut dict = Dict::new();
         for (_, new) in MOVED_KEYS {
-            if let (key, Some(_)) = split_index(new) {
-                insert_path(&mut dict, key, Value::from(vec![1, 2]));
+            if let (key, Some(i)) = split_index(new) {
+                let len = get_path(&dict, key)
+                    .and_then(Value::as_array)
+                    .map_or(2, |items| items.len())
+                    .max(i + 1);
+                insert_path(&mut dict, key, Value::from((1..=len as i64).collect::<Vec<_>>()));
             }
         }
         dict
