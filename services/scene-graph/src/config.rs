@@ -45,10 +45,9 @@ pub struct SceneGraphConfig {
     pub region_spacing_m: f32,
     /// Skeleton cells with less clearance than this carry no region, metres.
     pub region_min_clearance_m: f32,
-    /// Lowest and highest clearance threshold of the room sweep, metres (Hydra: [0.5, 1.2]).
-    pub room_clearance_range_m: [f32; 2],
-    /// Step of the room sweep, metres.
-    pub room_clearance_step_m: f32,
+    /// The room sweep's clearance thresholds, `[lowest, highest, step]` metres (Hydra's
+    /// [0.5, 1.2, 0.1]).
+    pub room_clearance_sweep_m: [f32; 3],
     /// A thresholded free-space component smaller than this seeds no room, square metres.
     pub room_min_seed_area_m2: f32,
     /// j: each frontier links to its j nearest objects (0 = every object within the distance).
@@ -80,8 +79,7 @@ impl Default for SceneGraphConfig {
             object_structure_overlap: 0.8,
             region_spacing_m: 1.5,
             region_min_clearance_m: 0.2,
-            room_clearance_range_m: [0.5, 1.2],
-            room_clearance_step_m: 0.1,
+            room_clearance_sweep_m: [0.5, 1.2, 0.1],
             room_min_seed_area_m2: 0.5,
             frontier_object_count: 3,
             frontier_object_distance_m: 2.0,
@@ -97,8 +95,8 @@ impl SceneGraphConfig {
             ("object_voxel_size_m", self.object_voxel_size_m),
             ("object_max_depth_m", self.object_max_depth_m),
             ("region_spacing_m", self.region_spacing_m),
-            ("room_clearance_range_m", self.room_clearance_range_m[0]),
-            ("room_clearance_step_m", self.room_clearance_step_m),
+            ("room_clearance_sweep_m", self.room_clearance_sweep_m[0]),
+            ("room_clearance_sweep_m", self.room_clearance_sweep_m[2]),
         ];
         for (field, value) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -134,12 +132,13 @@ impl SceneGraphConfig {
                 ),
             ));
         }
-        let [lowest_m, highest_m] = self.room_clearance_range_m;
+        let [lowest_m, highest_m, step_m] = self.room_clearance_sweep_m;
         if lowest_m > highest_m || highest_m.is_nan() {
             return Err(SceneGraphError::invalid(
-                "room_clearance_range_m",
+                "room_clearance_sweep_m",
                 format!(
-                    "must be [lowest, highest] with lowest <= highest, got [{lowest_m}, {highest_m}]"
+                    "must be [lowest, highest, step] with lowest <= highest, got \
+                     [{lowest_m}, {highest_m}, {step_m}]"
                 ),
             ));
         }
@@ -171,10 +170,10 @@ impl SceneGraphConfig {
 
     /// The sweep's clearance thresholds, lowest first.
     pub(crate) fn room_thresholds_m(&self) -> Vec<f32> {
-        let [lowest_m, highest_m] = self.room_clearance_range_m;
-        let steps = ((highest_m - lowest_m) / self.room_clearance_step_m + 1e-3).floor() as usize;
+        let [lowest_m, highest_m, step_m] = self.room_clearance_sweep_m;
+        let steps = ((highest_m - lowest_m) / step_m + 1e-3).floor() as usize;
         (0..=steps)
-            .map(|i| lowest_m + i as f32 * self.room_clearance_step_m)
+            .map(|i| lowest_m + i as f32 * step_m)
             .collect()
     }
 }

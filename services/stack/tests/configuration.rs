@@ -123,7 +123,11 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
             ),
             (
                 "mapping.scene_graph.room_clearance_min_m",
-                "mapping.scene_graph.room_clearance_range_m[0]",
+                "mapping.scene_graph.room_clearance_sweep_m[0]",
+            ),
+            (
+                "mapping.scene_graph.room_clearance_step_m",
+                "mapping.scene_graph.room_clearance_sweep_m[2]",
             ),
         ],
     );
@@ -134,7 +138,7 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert_eq!(m.occupancy.obstacle_height_range_m, [0.1, 1.8]);
     assert_eq!(m.frontiers.agent_distance_range_m, [1.0, 8.0]);
     assert_eq!(m.scene_graph.object_height_range_m, [-0.3, 2.5]);
-    assert_eq!(m.scene_graph.room_clearance_range_m, [0.6, 1.2]);
+    assert_eq!(m.scene_graph.room_clearance_sweep_m, [0.6, 1.2, 0.2]);
     assert_eq!(mapping.config.server.max_message_bytes, 16 * 1024 * 1024);
     let memory = load_reporting::<grapheqa_memory::MemoryConfig>(Some(&old)).unwrap();
     assert_eq!(memory.config.scorer, grapheqa_memory::ScorerKind::Siglip);
@@ -269,8 +273,8 @@ fn a_pair_out_of_order_is_refused_naming_it() {
             "mapping.frontiers.agent_distance_range_m",
         ),
         (
-            "[mapping.scene_graph]\nroom_clearance_range_m = [1.2, 0.5]\n",
-            "room_clearance_range_m",
+            "[mapping.scene_graph]\nroom_clearance_sweep_m = [1.2, 0.5, 0.1]\n",
+            "room_clearance_sweep_m",
         ),
     ] {
         std::fs::write(&path, toml).unwrap();

@@ -82,13 +82,18 @@ pub const MOVED_KEYS: &[(&str, &str)] = &[
         "mapping.scene_graph.object_max_height_m",
         "mapping.scene_graph.object_height_range_m[1]",
     ),
+    // Hydra's room sweep, `[lowest, highest, step]`.
     (
         "mapping.scene_graph.room_clearance_min_m",
-        "mapping.scene_graph.room_clearance_range_m[0]",
+        "mapping.scene_graph.room_clearance_sweep_m[0]",
     ),
     (
         "mapping.scene_graph.room_clearance_max_m",
-        "mapping.scene_graph.room_clearance_range_m[1]",
+        "mapping.scene_graph.room_clearance_sweep_m[1]",
+    ),
+    (
+        "mapping.scene_graph.room_clearance_step_m",
+        "mapping.scene_graph.room_clearance_sweep_m[2]",
     ),
     ("sim.camera.width", "sim.camera.resolution[0]"),
     ("sim.camera.height", "sim.camera.resolution[1]"),
