@@ -56,8 +56,8 @@ fn bench_mapping(c: &mut Criterion) {
             let frame = &frames[next % frames.len()];
             next += 1;
             let view = view(frame);
-            let band = tsdf.block_band(&view, &config.tsdf);
-            tsdf.integrate_frame(&view, &band, &config.tsdf)
+            let band = tsdf.block_band(&view, config.depth_range_m);
+            tsdf.integrate_frame(&view, &band, &config.tsdf, config.depth_range_m)
         });
     });
 
@@ -68,7 +68,11 @@ fn bench_mapping(c: &mut Criterion) {
     }
     let bands: Vec<BlockBand> = frames
         .iter()
-        .map(|frame| session.tsdf().block_band(&view(frame), &config.tsdf))
+        .map(|frame| {
+            session
+                .tsdf()
+                .block_band(&view(frame), config.depth_range_m)
+        })
         .collect();
     let mut grid: OccupancyGrid = session.occupancy().clone();
     let mut frontiers = FrontierLayer::default();

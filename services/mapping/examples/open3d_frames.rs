@@ -94,8 +94,8 @@ fn main() {
         k.cy,
         config.tsdf.voxel_size_m,
         config.tsdf.truncation_m,
-        config.tsdf.depth_range_m[0],
-        config.tsdf.depth_range_m[1],
+        config.depth_range_m[0],
+        config.depth_range_m[1],
         poses
     );
     std::fs::write(out.join("frames.json"), meta).expect("write frames.json");
@@ -114,8 +114,8 @@ fn main() {
                 labels: None,
             };
             let started = Instant::now();
-            let band = tsdf.block_band(&view, &config.tsdf);
-            tsdf.integrate_frame(&view, &band, &config.tsdf);
+            let band = tsdf.block_band(&view, config.depth_range_m);
+            tsdf.integrate_frame(&view, &band, &config.tsdf, config.depth_range_m);
             if pass == 1 {
                 times_ms.push(started.elapsed().as_secs_f64() * 1e3);
             }

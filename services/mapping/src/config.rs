@@ -12,6 +12,10 @@ pub struct MappingConfig {
     /// `[mapping.server]`: listen address (default `0.0.0.0:50051`), over `[server]`.
     #[schemars(extend("x-inherits" = "server"))]
     pub server: ServerConfig,
+    /// Depth readings outside `[nearest, farthest]` are ignored by the TSDF and by the objects
+    /// stage alike (one range the map trusts), metres. Default [0.1, 6.0] (a large room;
+    /// farther, depth gets noisy).
+    pub depth_range_m: [f32; 2],
     /// `[mapping.tsdf]`: voxel grid and depth integration.
     pub tsdf: TsdfConfig,
     /// `[mapping.occupancy]`: the 2D map and the robot's footprint.
@@ -42,9 +46,6 @@ pub struct TsdfConfig {
     pub voxel_size_m: f32,
     /// Truncation distance, metres (reference 0.3-0.5). Default 0.3 = 3 voxels.
     pub truncation_m: f32,
-    /// Depth readings outside `[nearest, farthest]` are ignored, metres. Default [0.1, 6.0]
-    /// (a large room).
-    pub depth_range_m: [f32; 2],
     /// Voxel weights saturate here so the map can still change. Default 100.
     pub max_weight: f32,
 }
@@ -123,6 +124,7 @@ impl Default for MappingConfig {
     fn default() -> Self {
         Self {
             server: ServerConfig::on_port(50051),
+            depth_range_m: grapheqa_scene_graph::DEPTH_RANGE_M,
             tsdf: TsdfConfig::default(),
             occupancy: OccupancyConfig::default(),
             frontiers: FrontierConfig::default(),
@@ -139,7 +141,6 @@ impl Default for TsdfConfig {
         Self {
             voxel_size_m: 0.1,
             truncation_m: 0.3,
-            depth_range_m: [0.1, 6.0],
             max_weight: 100.0,
         }
     }
@@ -223,7 +224,7 @@ impl ServiceConfig for MappingConfig {
         let positive = [
             ("tsdf.voxel_size_m", self.tsdf.voxel_size_m),
             ("tsdf.truncation_m", self.tsdf.truncation_m),
-            ("tsdf.depth_range_m", self.tsdf.depth_range_m[1]),
+            ("depth_range_m", self.depth_range_m[1]),
             ("tsdf.max_weight", self.tsdf.max_weight),
             (
                 "occupancy.obstacle_height_range_m",
@@ -241,10 +242,10 @@ impl ServiceConfig for MappingConfig {
                 return Err(invalid(name, "must be a positive number"));
             }
         }
-        let [nearest_m, farthest_m] = self.tsdf.depth_range_m;
+        let [nearest_m, farthest_m] = self.depth_range_m;
         if !(nearest_m >= 0.0 && nearest_m < farthest_m) {
             return Err(invalid(
-                "tsdf.depth_range_m",
+                "depth_range_m",
                 &format!(
                     "must be [nearest, farthest] with 0 <= nearest < farthest, got [{nearest_m}, {farthest_m}]"
                 ),

@@ -92,7 +92,7 @@ pub(crate) fn resolve_floor(
             source: FloorSource::Request,
         };
     }
-    match estimate_floor_z(frame, config.tsdf.depth_range_m[1]) {
+    match estimate_floor_z(frame, config.depth_range_m[1]) {
         Some(z_m) => Floor {
             z_m,
             source: FloorSource::Estimated,

@@ -93,7 +93,11 @@ impl MapSession {
             frames: 0,
             floor,
             last_frame_index: None,
-            scene: SceneGraphBuilder::new(config.scene_graph.clone(), floor.z_m)?,
+            scene: SceneGraphBuilder::new(
+                config.scene_graph.clone(),
+                floor.z_m,
+                config.depth_range_m,
+            )?,
         })
     }
 
@@ -162,7 +166,7 @@ impl MapSession {
             rgb: None,
             labels: None,
         };
-        let band = self.tsdf.block_band(&probe, &config.tsdf);
+        let band = self.tsdf.block_band(&probe, config.depth_range_m);
         let blocks_bytes =
             (self.tsdf.block_count() + band.new_blocks) * TsdfLayer::bytes_per_block();
         let cells = self.occupancy.cells_after_update(
@@ -188,7 +192,9 @@ impl MapSession {
             labels: pixel_labels.as_deref(),
             ..probe
         };
-        let integration = self.tsdf.integrate_frame(&view, &band, &config.tsdf);
+        let integration =
+            self.tsdf
+                .integrate_frame(&view, &band, &config.tsdf, config.depth_range_m);
         let integrated = Instant::now();
 
         let agent_m = frame.agent_pose.position_m;

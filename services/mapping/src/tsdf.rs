@@ -193,13 +193,13 @@ impl TsdfLayer {
         self.block(block).map(|b| b.voxel(local))
     }
 
-    /// The blocks within the truncation band of `view`'s valid depth readings.
-    pub fn block_band(&self, view: &DepthView<'_>, config: &TsdfConfig) -> BlockBand {
+    /// The blocks within the truncation band of `view`'s depth readings in `depth_range_m`.
+    pub fn block_band(&self, view: &DepthView<'_>, depth_range_m: [f32; 2]) -> BlockBand {
         let k = view.intrinsics;
         let block_size_m = self.block_size_m();
         // Sample pixels densely enough that neighbouring samples at max depth are under half a
         // block apart, and points along each ray every half truncation.
-        let [min_depth_m, max_depth_m] = config.depth_range_m;
+        let [min_depth_m, max_depth_m] = depth_range_m;
         let stride = ((block_size_m * k.fx.min(k.fy) / (2.0 * max_depth_m)) as usize).clamp(1, 8);
         let steps = [-1.0, -0.5, 0.0, 0.5, 1.0].map(|s| s * self.truncation_m);
         let mut band: FxHashSet<BlockIndex> = FxHashSet::default();
@@ -238,6 +238,7 @@ impl TsdfLayer {
         view: &DepthView<'_>,
         band: &BlockBand,
         config: &TsdfConfig,
+        depth_range_m: [f32; 2],
     ) -> IntegrationStats {
         self.passes += 1;
         let pass = self.passes;
@@ -254,7 +255,13 @@ impl TsdfLayer {
             };
             self.blocks[slot].updated_pass = pass;
         }
-        let integrator = BlockIntegrator::new(view, config, self.voxel_size_m, self.truncation_m);
+        let integrator = BlockIntegrator::new(
+            view,
+            config,
+            depth_range_m,
+            self.voxel_size_m,
+            self.truncation_m,
+        );
         let voxels_updated = self
             .blocks
             .par_iter_mut()
@@ -326,6 +333,7 @@ impl<'a> BlockIntegrator<'a> {
     fn new(
         view: &'a DepthView<'a>,
         config: &TsdfConfig,
+        [min_depth_m, max_depth_m]: [f32; 2],
         voxel_size_m: f32,
         truncation_m: f32,
     ) -> Self {
@@ -335,8 +343,8 @@ impl<'a> BlockIntegrator<'a> {
             voxel_size_m,
             truncation_m,
             label_band_m: voxel_size_m,
-            min_depth_m: config.depth_range_m[0],
-            max_depth_m: config.depth_range_m[1],
+            min_depth_m,
+            max_depth_m,
             max_weight: config.max_weight,
         }
     }
@@ -434,6 +442,7 @@ mod tests {
     use crate::frame::Frame;
     use crate::labels::LabelVocabulary;
     use crate::test_scene::{Scene, SceneBox, box_distance_m, camera, robot_camera};
+    use grapheqa_scene_graph::DEPTH_RANGE_M;
 
     fn integrate(
         layer: &mut TsdfLayer,
@@ -455,8 +464,8 @@ mod tests {
             rgb: frame.rgb.as_deref(),
             labels: pixel_labels.as_deref(),
         };
-        let band = layer.block_band(&view, &config);
-        let stats = layer.integrate_frame(&view, &band, &config);
+        let band = layer.block_band(&view, DEPTH_RANGE_M);
+        let stats = layer.integrate_frame(&view, &band, &config, DEPTH_RANGE_M);
         assert!(stats.voxels_updated > 0);
     }
 

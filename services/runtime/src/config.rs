@@ -26,7 +26,7 @@ use crate::security::{ClientSecurity, ServerAuth, ServerTls};
 mod migrate;
 pub mod reference;
 
-pub use migrate::{Deprecation, MOVED_KEYS, migrate};
+pub use migrate::{Deprecation, FOLDED_KEYS, MOVED_KEYS, migrate};
 use migrate::{get_path, insert_path};
 
 /// A service's configuration type.

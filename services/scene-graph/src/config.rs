@@ -5,6 +5,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::SceneGraphError;
 
+/// The depth readings a map trusts by default, `[nearest, farthest]` metres: beyond 6 m depth
+/// gets noisy (a large room). The mapping service's `depth_range_m` sets it for the TSDF and the
+/// objects stage alike.
+pub const DEPTH_RANGE_M: [f32; 2] = [0.1, 6.0];
+
 /// Scene-graph parameters.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields, default)]
@@ -13,8 +18,6 @@ pub struct SceneGraphConfig {
     pub object_voxel_size_m: f32,
     /// Back-project every n-th pixel of a segment in each direction.
     pub object_pixel_stride: u32,
-    /// Segment pixels farther than this are ignored (depth gets noisy), metres.
-    pub object_max_depth_m: f32,
     /// A segment with fewer back-projected points than this is ignored.
     pub object_min_segment_points: u32,
     /// Boxes are grown by this much on every side before overlap tests, metres.
@@ -64,7 +67,6 @@ impl Default for SceneGraphConfig {
         Self {
             object_voxel_size_m: 0.05,
             object_pixel_stride: 2,
-            object_max_depth_m: 6.0,
             object_min_segment_points: 20,
             object_box_margin_m: 0.1,
             object_association_overlap: 0.15,
@@ -93,7 +95,6 @@ impl SceneGraphConfig {
     pub fn validate(&self) -> Result<(), SceneGraphError> {
         let positive = [
             ("object_voxel_size_m", self.object_voxel_size_m),
-            ("object_max_depth_m", self.object_max_depth_m),
             ("region_spacing_m", self.region_spacing_m),
             ("room_clearance_sweep_m", self.room_clearance_sweep_m[0]),
             ("room_clearance_sweep_m", self.room_clearance_sweep_m[2]),
@@ -172,8 +173,6 @@ impl SceneGraphConfig {
     pub(crate) fn room_thresholds_m(&self) -> Vec<f32> {
         let [lowest_m, highest_m, step_m] = self.room_clearance_sweep_m;
         let steps = ((highest_m - lowest_m) / step_m + 1e-3).floor() as usize;
-        (0..=steps)
-            .map(|i| lowest_m + i as f32 * step_m)
-            .collect()
+        (0..=steps).map(|i| lowest_m + i as f32 * step_m).collect()
     }
 }

@@ -32,7 +32,7 @@ pub mod spark_dsg;
 pub mod synthetic;
 mod topdown;
 
-pub use config::SceneGraphConfig;
+pub use config::{DEPTH_RANGE_M, SceneGraphConfig};
 pub use error::SceneGraphError;
 pub use frame::FrameView;
 pub use snapshot::{SceneGraphBuilder, UpdateCounts};

@@ -144,13 +144,15 @@ pub(crate) struct ObjectMap {
 impl ObjectMap {
     /// Associates the frame's segments to objects (creating new ones), then merges duplicates.
     /// Points outside `config.object_{min,max}_height_m` over `floor_z_m` are another storey's.
+    /// Depth readings outside `depth_range_m` are not trusted (the map's one range).
     pub(crate) fn integrate(
         &mut self,
         frame: &FrameView<'_>,
         floor_z_m: f32,
+        depth_range_m: [f32; 2],
         config: &SceneGraphConfig,
     ) -> ObjectsUpdate {
-        let (segments, structure) = extract_segments(frame, floor_z_m, config);
+        let (segments, structure) = extract_segments(frame, floor_z_m, depth_range_m, config);
         self.structure.extend(structure);
         let mut update = ObjectsUpdate {
             segments: segments.len(),
@@ -323,12 +325,14 @@ fn voxel_bounds(voxels: &HashSet<IVec3>, voxel_size_m: f32) -> Aabb {
 /// Groups the frame's pixels by instance id, keeping only pixels whose four neighbours share
 /// the id (depth at segment borders often belongs to the background), and back-projects them.
 /// Pixels with a structure label are returned apart, as voxels. Points outside the storey
-/// over `floor_z_m` are dropped.
+/// over `floor_z_m`, and pixels whose depth is outside `depth_range_m`, are dropped.
 fn extract_segments(
     frame: &FrameView<'_>,
     floor_z_m: f32,
+    depth_range_m: [f32; 2],
     config: &SceneGraphConfig,
 ) -> (Vec<Segment>, HashSet<IVec3>) {
+    let [nearest_m, farthest_m] = depth_range_m;
     let [lowest_m, highest_m] = config.object_height_range_m;
     let storey_z = floor_z_m + lowest_m..=floor_z_m + highest_m;
     let mut structure = HashSet::new();
@@ -345,7 +349,7 @@ fn extract_segments(
                 continue;
             }
             let depth_m = frame.depth_m[i];
-            if depth_m <= 0.0 || depth_m > config.object_max_depth_m {
+            if depth_m <= 0.0 || depth_m < nearest_m || depth_m > farthest_m {
                 continue;
             }
             let ids = frame.instance_ids;
@@ -410,6 +414,7 @@ fn extract_segments(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::DEPTH_RANGE_M;
     use crate::synthetic::{BoxObject, intrinsics, look_at, render};
     use grapheqa_core::vocabulary::nearest_colour_name;
 
@@ -448,7 +453,7 @@ mod tests {
         for (frame, eye) in eyes.iter().enumerate() {
             let shuffle = |i: usize| ((i as u32 + 7 * frame as u32 + 3) % 13) * 17 + 1;
             let decoded = render(boxes, look_at(*eye, target), k, shuffle);
-            map.integrate(&decoded.view(), floor_z_m, &config());
+            map.integrate(&decoded.view(), floor_z_m, DEPTH_RANGE_M, &config());
         }
     }
 
@@ -577,7 +582,7 @@ mod tests {
                 if lap == 1 {
                     decoded.instance_labels.insert(id(1), "bed".into());
                 }
-                let update = map.integrate(&decoded.view(), 0.0, &config());
+                let update = map.integrate(&decoded.view(), 0.0, DEPTH_RANGE_M, &config());
                 assert_eq!(update.structure, lap, "frame {frame}");
             }
         }

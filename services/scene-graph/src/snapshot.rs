@@ -40,6 +40,9 @@ struct Layout {
 #[derive(Debug)]
 pub struct SceneGraphBuilder {
     config: SceneGraphConfig,
+    /// Depth readings outside `[nearest, farthest]` are not trusted, metres: the map's one
+    /// range, which the TSDF uses too.
+    depth_range_m: [f32; 2],
     objects: ObjectMap,
     place_tracker: PlaceTracker,
     room_tracker: RoomTracker,
@@ -61,12 +64,18 @@ pub struct SceneGraphBuilder {
 const TRAJECTORY_SPACING_M: f32 = 0.1;
 
 impl SceneGraphBuilder {
-    /// A builder for a map whose floor is at height `floor_z_m`.
-    pub fn new(config: SceneGraphConfig, floor_z_m: f32) -> Result<Self, SceneGraphError> {
+    /// A builder for a map whose floor is at height `floor_z_m`, trusting depth readings in
+    /// `depth_range_m` ([`DEPTH_RANGE_M`](crate::DEPTH_RANGE_M) unless the map says otherwise).
+    pub fn new(
+        config: SceneGraphConfig,
+        floor_z_m: f32,
+        depth_range_m: [f32; 2],
+    ) -> Result<Self, SceneGraphError> {
         config.validate()?;
         Ok(Self {
             floor_z_m,
             config,
+            depth_range_m,
             objects: ObjectMap::default(),
             place_tracker: PlaceTracker::default(),
             room_tracker: RoomTracker::default(),
@@ -91,7 +100,9 @@ impl SceneGraphBuilder {
         frame: &FrameView<'_>,
     ) -> Result<ObjectsUpdate, SceneGraphError> {
         frame.validate()?;
-        let update = self.objects.integrate(frame, self.floor_z_m, &self.config);
+        let update =
+            self.objects
+                .integrate(frame, self.floor_z_m, self.depth_range_m, &self.config);
         self.cached = None;
         Ok(update)
     }
@@ -621,7 +632,8 @@ mod tests {
 
     #[test]
     fn bad_frames_are_refused_naming_the_field() {
-        let mut builder = SceneGraphBuilder::new(SceneGraphConfig::default(), 0.0).unwrap();
+        let mut builder =
+            SceneGraphBuilder::new(SceneGraphConfig::default(), 0.0, crate::DEPTH_RANGE_M).unwrap();
         let labels = std::collections::HashMap::new();
         let frame = FrameView {
             world_from_camera: glam::Affine3A::IDENTITY,

@@ -321,7 +321,7 @@ impl GridHouse {
         config: SceneGraphConfig,
         k: Intrinsics,
     ) -> Result<SceneGraphBuilder, SceneGraphError> {
-        let mut builder = SceneGraphBuilder::new(config, 0.0)?;
+        let mut builder = SceneGraphBuilder::new(config, 0.0, crate::DEPTH_RANGE_M)?;
         for i in 0..self.views_m.len() {
             let frame = self.render_view(i, k);
             builder.integrate_frame(&frame.view())?;

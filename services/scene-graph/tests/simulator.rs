@@ -69,7 +69,8 @@ fn run(seed: u64, width: u32, noise: &SensorNoiseConfig) -> Figures {
         object_pixel_stride: 1,
         ..SceneGraphConfig::default()
     };
-    let mut builder = SceneGraphBuilder::new(config, 0.0).expect("config");
+    let mut builder =
+        SceneGraphBuilder::new(config, 0.0, grapheqa_scene_graph::DEPTH_RANGE_M).expect("config");
     builder.set_free_space(true_free_space(&house));
     for (index, pose) in house.coverage_route().into_iter().enumerate() {
         let mut frame = renderer.render(pose);

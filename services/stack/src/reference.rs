@@ -9,7 +9,7 @@ use grapheqa_planner::PlannerConfig;
 use grapheqa_runtime::{
     ServiceConfig,
     config::{
-        MOVED_KEYS, SHARED_TABLES, SharedTables,
+        FOLDED_KEYS, MOVED_KEYS, SHARED_TABLES, SharedTables,
         reference::{KeyDoc, keys},
     },
 };
@@ -103,6 +103,9 @@ pub fn markdown() -> String {
     );
     for (old, new) in MOVED_KEYS {
         out.push_str(&format!("| `{old}` | `{new}` |\n"));
+    }
+    for (old, new, how) in FOLDED_KEYS {
+        out.push_str(&format!("| `{old}` | `{new}`, {} |\n", cell(how)));
     }
     out
 }

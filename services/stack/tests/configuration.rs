@@ -104,7 +104,11 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
         &mapping.deprecations,
         &[
             ("mapping.world", "world"),
-            ("mapping.tsdf.min_depth_m", "mapping.tsdf.depth_range_m[0]"),
+            ("mapping.tsdf.min_depth_m", "mapping.depth_range_m[0]"),
+            (
+                "mapping.scene_graph.object_max_depth_m",
+                "mapping.depth_range_m[1]",
+            ),
             (
                 "mapping.occupancy.obstacle_min_height_m",
                 "mapping.occupancy.obstacle_height_range_m[0]",
@@ -134,7 +138,7 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     let m = &mapping.config;
     assert_eq!(m.world.half_extent_m, 200.0);
     // Each pair: the file's bound, the other one's default.
-    assert_eq!(m.tsdf.depth_range_m, [0.2, 6.0]);
+    assert_eq!(m.depth_range_m, [0.2, 6.0]);
     assert_eq!(m.occupancy.obstacle_height_range_m, [0.1, 1.8]);
     assert_eq!(m.frontiers.agent_distance_range_m, [1.0, 8.0]);
     assert_eq!(m.scene_graph.object_height_range_m, [-0.3, 2.5]);
@@ -266,7 +270,7 @@ fn a_pair_out_of_order_is_refused_naming_it() {
         // An old file's lower bound above the default upper one.
         (
             "[mapping.tsdf]\nmin_depth_m = 7.0\n",
-            "mapping.tsdf.depth_range_m",
+            "mapping.depth_range_m",
         ),
         (
             "[mapping.frontiers]\nagent_distance_range_m = [3.0, 2.0]\n",
@@ -296,7 +300,7 @@ fn a_pair_out_of_order_is_refused_naming_it() {
     // One old bound beside the new pair is a conflict.
     std::fs::write(
         &path,
-        "[mapping.tsdf]\nmax_depth_m = 5.0\ndepth_range_m = [0.1, 4.0]\n",
+        "[mapping]\ndepth_range_m = [0.1, 4.0]\n[mapping.tsdf]\nmax_depth_m = 5.0\n",
     )
     .unwrap();
     let error = load_reporting::<grapheqa_mapping::MappingConfig>(Some(&path))
@@ -306,6 +310,34 @@ fn a_pair_out_of_order_is_refused_naming_it() {
         error.contains("`mapping.tsdf.max_depth_m`") && error.contains("depth_range_m[1]"),
         "{error}"
     );
+}
+
+/// The objects stage's old far bound is refused, naming both keys, where it is not the far bound
+/// of the map's one depth range (the file's or the default), since the map would then see
+/// other depths than the file meant.
+#[test]
+fn an_old_object_max_depth_other_than_the_far_bound_is_refused_naming_both() {
+    use grapheqa_runtime::config::load_reporting;
+
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("grapheqa.toml");
+    for toml in [
+        "[mapping.scene_graph]\nobject_max_depth_m = 5.0\n",
+        "[mapping.tsdf]\nmax_depth_m = 4.0\n[mapping.scene_graph]\nobject_max_depth_m = 6.0\n",
+    ] {
+        std::fs::write(&path, toml).unwrap();
+        let error = load_reporting::<grapheqa_mapping::MappingConfig>(Some(&path))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            error.contains("mapping.scene_graph.object_max_depth_m")
+                && error.contains("mapping.depth_range_m")
+                && error.contains("one depth range"),
+            "{toml}: {error}"
+        );
+    }
+    // Another service does not read it.
+    load_reporting::<grapheqa_sim::SimConfig>(Some(&path)).unwrap();
 }
 
 /// A file that sets a moved key and its new one is refused, naming both, by the service that

@@ -55,9 +55,10 @@ pub const MOVED_KEYS: &[(&str, &str)] = &[
     // Mapping and memory refuse frames outside one world box: one [world] for both.
     ("mapping.world", "world"),
     ("memory.world", "world"),
-    // Bounds that always go together are one `[min, max]` pair.
-    ("mapping.tsdf.min_depth_m", "mapping.tsdf.depth_range_m[0]"),
-    ("mapping.tsdf.max_depth_m", "mapping.tsdf.depth_range_m[1]"),
+    // Bounds that always go together are one `[min, max]` pair; the map trusts one depth range,
+    // the TSDF's and the objects stage's.
+    ("mapping.tsdf.min_depth_m", "mapping.depth_range_m[0]"),
+    ("mapping.tsdf.max_depth_m", "mapping.depth_range_m[1]"),
     (
         "mapping.occupancy.obstacle_min_height_m",
         "mapping.occupancy.obstacle_height_range_m[0]",
@@ -121,6 +122,17 @@ pub const MOVED_KEYS: &[(&str, &str)] = &[
         "planner.http.backoff_range_ms[1]",
     ),
 ];
+
+/// Keys folded into another on a condition, beside [`MOVED_KEYS`]: `(old, new, how)`. Each
+/// keeps working for one release, with a warning, when the file's meaning survives the fold,
+/// and is an error naming both keys when it would not.
+pub const FOLDED_KEYS: &[(&str, &str, &str)] = &[(
+    OBJECT_MAX_DEPTH,
+    "mapping.depth_range_m[1]",
+    "only when equal to it: the map trusts one depth range",
+)];
+
+const OBJECT_MAX_DEPTH: &str = "mapping.scene_graph.object_max_depth_m";
 
 /// `new` without a pair index, and the index: `depth_range_m[1]` is `(depth_range_m, 1)`.
 fn split_index(new: &str) -> (&str, Option<usize>) {
@@ -236,7 +248,44 @@ pub fn migrate(tables: &mut Dict, defaults: &Dict) -> Result<Vec<Deprecation>, C
             new: new.into(),
         });
     }
+    moved.extend(fold_object_max_depth(tables, defaults)?);
     Ok(moved)
+}
+
+/// The objects stage's own far bound went: the map trusts one depth range. An old value equal
+/// to the far bound in effect (the file's, else the default) means what it did; another would
+/// change what the objects stage sees, so it is refused. A load without mapping's defaults
+/// does not read it and leaves it.
+fn fold_object_max_depth(
+    tables: &mut Dict,
+    defaults: &Dict,
+) -> Result<Option<Deprecation>, ConfigError> {
+    const RANGE: &str = "mapping.depth_range_m";
+    let Some(old) = get_path(tables, OBJECT_MAX_DEPTH).and_then(Value::to_f64) else {
+        return Ok(None);
+    };
+    let far = get_path(tables, RANGE)
+        .or_else(|| get_path(defaults, RANGE))
+        .and_then(Value::as_array)
+        .and_then(|range| range.get(1))
+        .and_then(Value::to_f64);
+    let Some(far) = far else {
+        return Ok(None);
+    };
+    if old != far {
+        return Err(ConfigError::Invalid {
+            key: OBJECT_MAX_DEPTH.into(),
+            message: format!(
+                "is {old} but `{RANGE}[1]` is {far}: the map now trusts one depth range, for the \
+                 TSDF and the objects alike; remove `{OBJECT_MAX_DEPTH}` and set `{RANGE}`"
+            ),
+        });
+    }
+    remove_path(tables, OBJECT_MAX_DEPTH);
+    Ok(Some(Deprecation {
+        old: OBJECT_MAX_DEPTH.into(),
+        new: format!("{RANGE}[1]"),
+    }))
 }
 
 /// `[orchestrator.clients.<service>]` tables beside `[orchestrator.client]` replaced it whole:
@@ -281,7 +330,11 @@ mod tests {
                     .and_then(Value::as_array)
                     .map_or(2, |items| items.len())
                     .max(i + 1);
-                insert_path(&mut dict, key, Value::from((1..=len as i64).collect::<Vec<_>>()));
+                insert_path(
+                    &mut dict,
+                    key,
+                    Value::from((1..=len as i64).collect::<Vec<_>>()),
+                );
             }
         }
         dict
@@ -356,7 +409,7 @@ mod tests {
         let moved = migrate(&mut both, &pair_defaults()).unwrap();
         assert_eq!(moved.len(), 2);
         assert_eq!(
-            get_path(&both, "mapping.tsdf.depth_range_m"),
+            get_path(&both, "mapping.depth_range_m"),
             Some(&Value::from(vec![0.2, 5.0]))
         );
         assert!(get_path(&both, "mapping.tsdf.max_depth_m").is_none());
@@ -364,12 +417,42 @@ mod tests {
         let mut one = with(&["mapping.tsdf.max_depth_m"]);
         migrate(&mut one, &pair_defaults()).unwrap();
         assert_eq!(
-            get_path(&one, "mapping.tsdf.depth_range_m"),
+            get_path(&one, "mapping.depth_range_m"),
             Some(&Value::from(vec![1, 7]))
         );
         // Another section's pair (no defaults here): not read by this load, left alone.
         let mut other = with(&["mapping.tsdf.max_depth_m"]);
         assert!(migrate(&mut other, &Dict::new()).unwrap().is_empty());
         assert!(get_path(&other, "mapping.tsdf.max_depth_m").is_some());
+    }
+
+    /// The objects stage's old far bound folds into the map's one range when it equals the far
+    /// bound in effect, and is refused, naming both keys, when it does not.
+    #[test]
+    fn an_old_object_max_depth_folds_only_when_it_is_the_far_bound() {
+        let defaults = pair_defaults();
+        let mut same = with(&["mapping.tsdf.max_depth_m", OBJECT_MAX_DEPTH]);
+        let moved = migrate(&mut same, &defaults).unwrap();
+        assert!(
+            moved.contains(&Deprecation {
+                old: OBJECT_MAX_DEPTH.into(),
+                new: "mapping.depth_range_m[1]".into()
+            }),
+            "{moved:?}"
+        );
+        assert!(get_path(&same, OBJECT_MAX_DEPTH).is_none());
+
+        // Alone, it is compared with the default far bound (2 here).
+        let mut differ = with(&[OBJECT_MAX_DEPTH]);
+        let error = migrate(&mut differ, &defaults).unwrap_err().to_string();
+        assert!(
+            error.contains(OBJECT_MAX_DEPTH)
+                && error.contains("`mapping.depth_range_m[1]`")
+                && error.contains("one depth range"),
+            "{error}"
+        );
+        // Another service's load does not read it.
+        let mut other = with(&[OBJECT_MAX_DEPTH]);
+        assert!(migrate(&mut other, &Dict::new()).unwrap().is_empty());
     }
 }
