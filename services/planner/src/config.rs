@@ -252,11 +252,29 @@ pub struct HttpConfig {
     /// PEM bundle of extra CA certificates for the API's TLS (an in-house server behind an
     /// internal CA), trusted besides the webpki roots.
     pub ca_path: Option<PathBuf>,
-    /// Extra headers sent with every request, name -> value (e.g. `OpenAI-Organization`).
-    pub headers: BTreeMap<String, String>,
-    /// Extra headers read from the environment, name -> variable (e.g. Azure's
-    /// `api-key = "AZURE_OPENAI_API_KEY"`); sent marked sensitive and never logged.
-    pub header_envs: BTreeMap<String, String>,
+    /// Extra headers sent with every request, name -> value: the text (`OpenAI-Organization =
+    /// "org-123"`) or `{ env = "VAR" }`, read from the environment, sent marked sensitive and
+    /// never logged (Azure's `api-key = { env = "AZURE_OPENAI_API_KEY" }`).
+    pub headers: BTreeMap<String, HeaderSetting>,
+}
+
+/// A header's value in `[planner.http] headers`: written out, or read from the environment.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(untagged)]
+pub enum HeaderSetting {
+    /// The value itself.
+    Text(String),
+    /// `{ env = "VAR" }`: the value of an environment variable, so that keys stay out of the
+    /// file; sent marked sensitive and never logged.
+    Env(EnvHeader),
+}
+
+/// `{ env = "VAR" }`: a header read from the environment.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct EnvHeader {
+    /// The environment variable holding the value.
+    pub env: String,
 }
 
 /// The rule-based baseline's thresholds.
@@ -339,6 +357,7 @@ impl Default for OpenAiConfig {
             vision: true,
             additional_properties: true,
             max_tokens_field: "max_completion_tokens".into(),
+            api_version: "2023-06-01".into(),
             max_output_tokens: 4096,
             temperature: None,
         }
@@ -351,7 +370,6 @@ impl Default for AnthropicConfig {
             base_url: "https://api.anthropic.com/v1".into(),
             model: "claude-sonnet-4-5".into(),
             api_key_env: "ANTHROPIC_API_KEY".into(),
-            api_version: "2023-06-01".into(),
             max_output_tokens: 4096,
         }
     }
@@ -369,7 +387,6 @@ impl Default for HttpConfig {
             tokens_per_minute: 0,
             ca_path: None,
             headers: BTreeMap::new(),
-            header_envs: BTreeMap::new(),
         }
     }
 }

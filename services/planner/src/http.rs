@@ -15,7 +15,7 @@ use reqwest::{
 use serde_json::Value;
 
 use crate::{
-    config::HttpConfig,
+    config::{EnvHeader, HeaderSetting, HttpConfig},
     error::{BackendError, SetupError},
     rate_limit::RateLimiter,
 };
@@ -62,7 +62,7 @@ pub(crate) struct HttpClient {
     client: reqwest::Client,
     config: HttpConfig,
     limiter: RateLimiter,
-    /// `headers` and `header_envs`, sent with every request.
+    /// `headers`, sent with every request.
     headers: HeaderMap,
 }
 
@@ -110,32 +110,33 @@ fn retry_after(headers: &HeaderMap) -> Option<Duration> {
     )
 }
 
-/// `[planner.http] headers` and `header_envs` (read through `env`, marked sensitive).
+/// `[planner.http] headers`, the `{ env = "VAR" }` ones read through `env` and marked
+/// sensitive.
 fn extra_headers(config: &HttpConfig, env: &Env<'_>) -> Result<HeaderMap, SetupError> {
-    let name = |name: &str| {
-        HeaderName::from_bytes(name.as_bytes())
-            .map_err(|_| SetupError::Http(format!("http.headers: {name:?} is not a header name")))
-    };
     let mut headers = HeaderMap::new();
-    for (key, value) in &config.headers {
-        let value = HeaderValue::from_str(value).map_err(|_| {
-            SetupError::Http(format!("http.headers.{key}: not a valid header value"))
-        })?;
-        headers.insert(name(key)?, value);
-    }
-    for (key, var) in &config.header_envs {
-        let mut value = env(var)
-            .filter(|v| !v.trim().is_empty())
-            .ok_or_else(|| SetupError::MissingApiKey(var.clone()))
-            .and_then(|v| {
-                HeaderValue::from_str(v.trim()).map_err(|_| {
-                    SetupError::Http(format!(
-                        "http.header_envs.{key}: ${var} is not a valid header value"
-                    ))
-                })
-            })?;
-        value.set_sensitive(true);
-        headers.insert(name(key)?, value);
+    for (key, setting) in &config.headers {
+        let name = HeaderName::from_bytes(key.as_bytes())
+            .map_err(|_| SetupError::Http(format!("http.headers: {key:?} is not a header name")))?;
+        let value = match setting {
+            HeaderSetting::Text(text) => HeaderValue::from_str(text).map_err(|_| {
+                SetupError::Http(format!("http.headers.{key}: not a valid header value"))
+            })?,
+            HeaderSetting::Env(EnvHeader { env: var }) => {
+                let mut value = env(var)
+                    .filter(|v| !v.trim().is_empty())
+                    .ok_or_else(|| SetupError::MissingApiKey(var.clone()))
+                    .and_then(|v| {
+                        HeaderValue::from_str(v.trim()).map_err(|_| {
+                            SetupError::Http(format!(
+                                "http.headers.{key}: ${var} is not a valid header value"
+                            ))
+                        })
+                    })?;
+                value.set_sensitive(true);
+                value
+            }
+        };
+        headers.insert(name, value);
     }
     Ok(headers)
 }

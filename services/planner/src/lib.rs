@@ -34,8 +34,8 @@ mod server;
 mod validate;
 
 pub use config::{
-    AnthropicConfig, BackendKind, HeuristicConfig, HttpConfig, JudgeBackend, JudgeConfig,
-    OpenAiConfig, PlannerConfig, ResponseFormat,
+    AnthropicConfig, BackendKind, EnvHeader, HeaderSetting, HeuristicConfig, HttpConfig,
+    JudgeBackend, JudgeConfig, OpenAiConfig, PlannerConfig, ResponseFormat,
 };
 pub use error::{BackendError, PlanError, ReplyError, SetupError};
 pub use judge::STRING_MATCH_MODEL;

@@ -19,8 +19,8 @@ use std::{
 use base64::Engine as _;
 use grapheqa_planner::mock_vlm::{Canned, MockVlm, chat};
 use grapheqa_planner::{
-    BackendError, BackendKind, HttpConfig, PlanError, Planner, PlannerConfig, ReplyError,
-    ResponseFormat, SetupError, fixture,
+    BackendError, BackendKind, EnvHeader, HeaderSetting, HttpConfig, PlanError, Planner,
+    PlannerConfig, ReplyError, ResponseFormat, SetupError, fixture,
     schema::{ActionSpace, plan_schema},
 };
 use grapheqa_proto::v1::{
@@ -591,21 +591,23 @@ async fn additional_properties_can_be_left_out_for_servers_that_reject_it() {
     );
 }
 
-/// Issue 20: `[planner.http] headers` and `header_envs` ride on every request (Azure's
-/// `api-key`, an organisation header); a missing variable or a bad CA bundle is a setup error
-/// naming what to fix.
+/// Issue 20: `[planner.http] headers`, written out or read from the environment, ride on every
+/// request (Azure's `api-key`, an organisation header); a missing variable or a bad CA bundle
+/// is a setup error naming what to fix.
 #[tokio::test]
 async fn extra_headers_reach_the_server_and_bad_settings_are_named() {
     let mock = MockVlm::start(vec![Canned::json(&chat(&valid(), "stop"))]).await;
     let mut config = config(&mock);
-    config
-        .http
-        .headers
-        .insert("OpenAI-Organization".into(), "org-robots".into());
-    config
-        .http
-        .header_envs
-        .insert("api-key".into(), "MOCK_API_KEY".into());
+    config.http.headers.insert(
+        "OpenAI-Organization".into(),
+        HeaderSetting::Text("org-robots".into()),
+    );
+    config.http.headers.insert(
+        "api-key".into(),
+        HeaderSetting::Env(EnvHeader {
+            env: "MOCK_API_KEY".into(),
+        }),
+    );
     planner(&config).plan(&request()).await.unwrap();
     let [sent] = &mock.requests()[..] else {
         panic!("one request expected")
@@ -613,10 +615,12 @@ async fn extra_headers_reach_the_server_and_bad_settings_are_named() {
     assert_eq!(sent.headers["openai-organization"], "org-robots");
     assert_eq!(sent.headers["api-key"], KEY);
 
-    config
-        .http
-        .header_envs
-        .insert("x-extra".into(), "UNSET_VAR".into());
+    config.http.headers.insert(
+        "x-extra".into(),
+        HeaderSetting::Env(EnvHeader {
+            env: "UNSET_VAR".into(),
+        }),
+    );
     let error = Planner::with_env(&config, &|name| {
         (name == "MOCK_API_KEY").then(|| KEY.to_owned())
     })

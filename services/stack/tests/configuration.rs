@@ -163,9 +163,19 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert_eq!(planner.config.openai.model, "gpt-4o");
     assert_eq!(planner.config.http.backoff_range_ms, [500, 20_000]);
     assert_eq!(planner.config.heuristic.confidences, [0.2, 0.6, 0.95]);
+    // Read from the environment as before.
+    use grapheqa_planner::{EnvHeader, HeaderSetting};
+    let headers = &planner.config.http.headers;
+    assert_eq!(
+        headers["api-key"],
+        HeaderSetting::Env(EnvHeader {
+            env: "AZURE_OPENAI_API_KEY".into()
+        })
+    );
     assert_moved(
         &planner.deprecations,
         &[
+            ("planner.http.header_envs", "planner.http.headers"),
             (
                 "planner.heuristic.unseen_confidence",
                 "planner.heuristic.confidences[0]",

@@ -126,13 +126,22 @@ pub const MOVED_KEYS: &[(&str, &str)] = &[
 /// Keys folded into another on a condition, beside [`MOVED_KEYS`]: `(old, new, how)`. Each
 /// keeps working for one release, with a warning, when the file's meaning survives the fold,
 /// and is an error naming both keys when it would not.
-pub const FOLDED_KEYS: &[(&str, &str, &str)] = &[(
-    OBJECT_MAX_DEPTH,
-    "mapping.depth_range_m[1]",
-    "only when equal to it: the map trusts one depth range",
-)];
+pub const FOLDED_KEYS: &[(&str, &str, &str)] = &[
+    (
+        OBJECT_MAX_DEPTH,
+        "mapping.depth_range_m[1]",
+        "only when equal to it: the map trusts one depth range",
+    ),
+    (
+        HEADER_ENVS,
+        HEADERS,
+        "each entry as `{ env = \"VAR\" }`; a name in both is an error",
+    ),
+];
 
 const OBJECT_MAX_DEPTH: &str = "mapping.scene_graph.object_max_depth_m";
+const HEADER_ENVS: &str = "planner.http.header_envs";
+const HEADERS: &str = "planner.http.headers";
 
 /// `new` without a pair index, and the index: `depth_range_m[1]` is `(depth_range_m, 1)`.
 fn split_index(new: &str) -> (&str, Option<usize>) {
@@ -249,7 +258,36 @@ pub fn migrate(tables: &mut Dict, defaults: &Dict) -> Result<Vec<Deprecation>, C
         });
     }
     moved.extend(fold_object_max_depth(tables, defaults)?);
+    moved.extend(fold_header_envs(tables)?);
     Ok(moved)
+}
+
+/// `[planner.http] header_envs` went into `headers`: each `name = "VAR"` becomes
+/// `name = { env = "VAR" }`, read and sent as before. A header named in both (header names
+/// ignore case) is an error naming both.
+fn fold_header_envs(tables: &mut Dict) -> Result<Option<Deprecation>, ConfigError> {
+    let Some(Value::Dict(_, envs)) = get_path(tables, HEADER_ENVS).cloned() else {
+        return Ok(None);
+    };
+    let mut headers = match get_path(tables, HEADERS) {
+        Some(Value::Dict(_, headers)) => headers.clone(),
+        _ => Dict::new(),
+    };
+    for (name, var) in envs {
+        if let Some(set) = headers.keys().find(|h| h.eq_ignore_ascii_case(&name)) {
+            return Err(ConfigError::Conflict {
+                old: format!("{HEADER_ENVS}.{name}"),
+                new: format!("{HEADERS}.{set}"),
+            });
+        }
+        headers.insert(name, Value::from(Dict::from([("env".to_owned(), var)])));
+    }
+    remove_path(tables, HEADER_ENVS);
+    insert_path(tables, HEADERS, Value::from(headers));
+    Ok(Some(Deprecation {
+        old: HEADER_ENVS.into(),
+        new: HEADERS.into(),
+    }))
 }
 
 /// The objects stage's own far bound went: the map trusts one depth range. An old value equal
@@ -454,5 +492,53 @@ mod tests {
         // Another service's load does not read it.
         let mut other = with(&[OBJECT_MAX_DEPTH]);
         assert!(migrate(&mut other, &Dict::new()).unwrap().is_empty());
+    }
+
+    /// Old `header_envs` entries become `{ env = "VAR" }` headers beside the written-out ones;
+    /// a name in both, in any case, is a conflict naming both.
+    #[test]
+    fn old_header_envs_become_env_headers() {
+        let mut old = Dict::new();
+        insert_path(
+            &mut old,
+            "planner.http.headers.OpenAI-Organization",
+            Value::from("org"),
+        );
+        insert_path(
+            &mut old,
+            "planner.http.header_envs.api-key",
+            Value::from("AZURE_KEY"),
+        );
+        let moved = migrate(&mut old, &Dict::new()).unwrap();
+        assert_eq!(
+            moved,
+            vec![Deprecation {
+                old: HEADER_ENVS.into(),
+                new: HEADERS.into()
+            }]
+        );
+        assert!(get_path(&old, HEADER_ENVS).is_none());
+        assert_eq!(
+            get_path(&old, "planner.http.headers.api-key.env"),
+            Some(&Value::from("AZURE_KEY"))
+        );
+        assert_eq!(
+            get_path(&old, "planner.http.headers.OpenAI-Organization"),
+            Some(&Value::from("org"))
+        );
+
+        let mut both = Dict::new();
+        insert_path(&mut both, "planner.http.headers.API-Key", Value::from("k"));
+        insert_path(
+            &mut both,
+            "planner.http.header_envs.api-key",
+            Value::from("AZURE_KEY"),
+        );
+        let error = migrate(&mut both, &Dict::new()).unwrap_err().to_string();
+        assert!(
+            error.contains("`planner.http.header_envs.api-key`")
+                && error.contains("`planner.http.headers.API-Key`"),
+            "{error}"
+        );
     }
 }
