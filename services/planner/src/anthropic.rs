@@ -31,6 +31,10 @@ struct ToolBody<'c> {
     input_schema: &'c RawValue,
 }
 
+/// The messages API version sent as `anthropic-version` unless `[planner.http] headers` names
+/// another.
+const API_VERSION: &str = "2023-06-01";
+
 /// The client of the Anthropic messages API.
 #[derive(Debug)]
 pub(crate) struct AnthropicClient {
@@ -51,10 +55,11 @@ impl AnthropicClient {
         if let Some(key) = ApiKey::from_env(&config.api_key_env, env)? {
             headers.insert(HeaderName::from_static("x-api-key"), key.header("")?);
         }
-        let version = HeaderValue::from_str(&config.api_version).map_err(|_| {
-            SetupError::Http("planner.anthropic.api_version is not a valid header value".into())
-        })?;
-        headers.insert(HeaderName::from_static("anthropic-version"), version);
+        // `[planner.http] headers` replace it, sent after these.
+        headers.insert(
+            HeaderName::from_static("anthropic-version"),
+            HeaderValue::from_static(API_VERSION),
+        );
         Ok(Self {
             http: HttpClient::new(http, env)?,
             config: config.clone(),

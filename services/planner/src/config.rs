@@ -222,8 +222,6 @@ pub struct AnthropicConfig {
     pub model: String,
     /// Environment variable holding the API key, sent as `x-api-key`.
     pub api_key_env: String,
-    /// The `anthropic-version` header.
-    pub api_version: String,
     /// Largest reply, tokens.
     pub max_output_tokens: u32,
 }
@@ -254,7 +252,8 @@ pub struct HttpConfig {
     pub ca_path: Option<PathBuf>,
     /// Extra headers sent with every request, name -> value: the text (`OpenAI-Organization =
     /// "org-123"`) or `{ env = "VAR" }`, read from the environment, sent marked sensitive and
-    /// never logged (Azure's `api-key = { env = "AZURE_OPENAI_API_KEY" }`).
+    /// never logged (Azure's `api-key = { env = "AZURE_OPENAI_API_KEY" }`). An entry replaces a
+    /// backend's own header of that name, such as Anthropic's `anthropic-version: 2023-06-01`.
     pub headers: BTreeMap<String, HeaderSetting>,
 }
 
@@ -357,7 +356,6 @@ impl Default for OpenAiConfig {
             vision: true,
             additional_properties: true,
             max_tokens_field: "max_completion_tokens".into(),
-            api_version: "2023-06-01".into(),
             max_output_tokens: 4096,
             temperature: None,
         }

@@ -11,7 +11,7 @@
 use base64::Engine as _;
 use grapheqa_planner::mock_vlm::{Canned, MockVlm};
 use grapheqa_planner::{
-    BackendKind, PlanError, Planner, PlannerConfig, ReplyError,
+    BackendKind, HeaderSetting, PlanError, Planner, PlannerConfig, ReplyError,
     schema::{ActionSpace, plan_schema},
 };
 use grapheqa_proto::v1::{EncodedImage, PlanRequest, SceneGraph};
@@ -19,7 +19,7 @@ use serde_json::{Value, json};
 
 const KEY: &str = "sk-ant-test-never-log-me";
 
-fn planner(mock: &MockVlm) -> Planner {
+fn config(mock: &MockVlm) -> PlannerConfig {
     let mut config = PlannerConfig {
         backend: BackendKind::Anthropic,
         ..PlannerConfig::default()
@@ -27,7 +27,15 @@ fn planner(mock: &MockVlm) -> Planner {
     config.anthropic.base_url = mock.base_url();
     config.anthropic.api_key_env = "MOCK_ANTHROPIC_KEY".into();
     config.http.backoff_range_ms[0] = 10;
-    Planner::with_env(&config, &|name| {
+    config
+}
+
+fn planner(mock: &MockVlm) -> Planner {
+    with_config(&config(mock))
+}
+
+fn with_config(config: &PlannerConfig) -> Planner {
+    Planner::with_env(config, &|name| {
         (name == "MOCK_ANTHROPIC_KEY").then(|| KEY.to_owned())
     })
     .unwrap()
@@ -125,6 +133,24 @@ async fn the_schema_is_a_forced_tool_and_images_are_base64_blocks() {
         (900, 120, 1)
     );
     assert_eq!(usage.model, "claude-mock");
+}
+
+/// `anthropic-version` is 2023-06-01 unless `[planner.http] headers` names another, in any
+/// case.
+#[tokio::test]
+async fn an_anthropic_version_header_replaces_the_default() {
+    let (_, object) = kettle();
+    let mock = MockVlm::start(vec![Canned::json(&tool_reply(&object, "tool_use"))]).await;
+    let mut config = config(&mock);
+    config.http.headers.insert(
+        "Anthropic-Version".into(),
+        HeaderSetting::Text("2099-01-01".into()),
+    );
+    with_config(&config).plan(&request()).await.unwrap();
+    let [sent] = &mock.requests()[..] else {
+        panic!("one request expected")
+    };
+    assert_eq!(sent.headers["anthropic-version"], "2099-01-01");
 }
 
 #[tokio::test]

@@ -163,7 +163,7 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert_eq!(planner.config.openai.model, "gpt-4o");
     assert_eq!(planner.config.http.backoff_range_ms, [500, 20_000]);
     assert_eq!(planner.config.heuristic.confidences, [0.2, 0.6, 0.95]);
-    // Read from the environment as before.
+    // Read from the environment as before, and the version it sent.
     use grapheqa_planner::{EnvHeader, HeaderSetting};
     let headers = &planner.config.http.headers;
     assert_eq!(
@@ -172,10 +172,18 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
             env: "AZURE_OPENAI_API_KEY".into()
         })
     );
+    assert_eq!(
+        headers["anthropic-version"],
+        HeaderSetting::Text("2023-06-01".into())
+    );
     assert_moved(
         &planner.deprecations,
         &[
             ("planner.http.header_envs", "planner.http.headers"),
+            (
+                "planner.anthropic.api_version",
+                "planner.http.headers.\"anthropic-version\"",
+            ),
             (
                 "planner.heuristic.unseen_confidence",
                 "planner.heuristic.confidences[0]",

@@ -137,11 +137,25 @@ pub const FOLDED_KEYS: &[(&str, &str, &str)] = &[
         HEADERS,
         "each entry as `{ env = \"VAR\" }`; a name in both is an error",
     ),
+    (
+        API_VERSION,
+        VERSION_HEADER,
+        "one header for every backend; beside an `anthropic-version` header it is an error",
+    ),
+    (
+        JUDGE_API_VERSION,
+        VERSION_HEADER,
+        "only when equal to `planner.anthropic.api_version` (each 2023-06-01 when unset): the \
+         judge has no HTTP block of its own",
+    ),
 ];
 
 const OBJECT_MAX_DEPTH: &str = "mapping.scene_graph.object_max_depth_m";
 const HEADER_ENVS: &str = "planner.http.header_envs";
 const HEADERS: &str = "planner.http.headers";
+const API_VERSION: &str = "planner.anthropic.api_version";
+const JUDGE_API_VERSION: &str = "planner.judge.anthropic.api_version";
+const VERSION_HEADER: &str = "planner.http.headers.\"anthropic-version\"";
 
 /// `new` without a pair index, and the index: `depth_range_m[1]` is `(depth_range_m, 1)`.
 fn split_index(new: &str) -> (&str, Option<usize>) {
@@ -259,6 +273,68 @@ pub fn migrate(tables: &mut Dict, defaults: &Dict) -> Result<Vec<Deprecation>, C
     }
     moved.extend(fold_object_max_depth(tables, defaults)?);
     moved.extend(fold_header_envs(tables)?);
+    moved.extend(fold_api_version(tables)?);
+    Ok(moved)
+}
+
+/// `[planner.anthropic] api_version` went: `anthropic-version` is a header like any other,
+/// 2023-06-01 unless `[planner.http] headers` names another, and an old value moves there. The
+/// judge's Anthropic model shares the planner's `[planner.http]`, so its old value must be the
+/// planner's (each 2023-06-01 when unset, as in the release that had them), or the file would
+/// change what one of them sends.
+fn fold_api_version(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
+    const DEFAULT: &str = "2023-06-01";
+    let planner = get_path(tables, API_VERSION).cloned();
+    let judge = get_path(tables, JUDGE_API_VERSION).cloned();
+    let Some(version) = planner.clone().or_else(|| judge.clone()) else {
+        return Ok(Vec::new());
+    };
+    let text = |value: Option<&Value>| {
+        value.map_or(DEFAULT.to_owned(), |v| {
+            v.as_str().map_or_else(|| format!("{v:?}"), str::to_owned)
+        })
+    };
+    if judge.is_some() && text(judge.as_ref()) != text(planner.as_ref()) {
+        return Err(ConfigError::Invalid {
+            key: JUDGE_API_VERSION.into(),
+            message: format!(
+                "is {:?} but `{API_VERSION}` is {:?}: the planner and its judge now send one \
+                 `anthropic-version` header, `{VERSION_HEADER}`; set it once",
+                text(judge.as_ref()),
+                text(planner.as_ref())
+            ),
+        });
+    }
+    let mut headers = match get_path(tables, HEADERS) {
+        Some(Value::Dict(_, headers)) => headers.clone(),
+        _ => Dict::new(),
+    };
+    let old = if planner.is_some() {
+        API_VERSION
+    } else {
+        JUDGE_API_VERSION
+    };
+    if let Some(set) = headers
+        .keys()
+        .find(|h| h.eq_ignore_ascii_case("anthropic-version"))
+    {
+        return Err(ConfigError::Conflict {
+            old: old.into(),
+            new: format!("{HEADERS}.\"{set}\""),
+        });
+    }
+    headers.insert("anthropic-version".to_owned(), version);
+    insert_path(tables, HEADERS, Value::from(headers));
+    let mut moved = Vec::new();
+    for (old, value) in [(API_VERSION, planner), (JUDGE_API_VERSION, judge)] {
+        if value.is_some() {
+            remove_path(tables, old);
+            moved.push(Deprecation {
+                old: old.into(),
+                new: VERSION_HEADER.into(),
+            });
+        }
+    }
     Ok(moved)
 }
 
@@ -538,6 +614,50 @@ mod tests {
         assert!(
             error.contains("`planner.http.header_envs.api-key`")
                 && error.contains("`planner.http.headers.API-Key`"),
+            "{error}"
+        );
+    }
+
+    /// An old `api_version` becomes the `anthropic-version` header; the judge's must be the
+    /// planner's (each the default when unset), and either beside the header is a conflict.
+    #[test]
+    fn an_old_api_version_becomes_the_anthropic_version_header() {
+        let version = "planner.http.headers.anthropic-version";
+        let mut old = Dict::new();
+        insert_path(&mut old, API_VERSION, Value::from("2024-01-01"));
+        insert_path(&mut old, JUDGE_API_VERSION, Value::from("2024-01-01"));
+        let moved = migrate(&mut old, &Dict::new()).unwrap();
+        assert_eq!(moved.len(), 2, "{moved:?}");
+        assert!(moved.iter().all(|d| d.new == VERSION_HEADER));
+        assert_eq!(get_path(&old, version), Some(&Value::from("2024-01-01")));
+        assert!(
+            get_path(&old, API_VERSION).is_none() && get_path(&old, JUDGE_API_VERSION).is_none()
+        );
+
+        // The judge's alone, at the default the planner's had.
+        let mut judge = Dict::new();
+        insert_path(&mut judge, JUDGE_API_VERSION, Value::from("2023-06-01"));
+        assert_eq!(migrate(&mut judge, &Dict::new()).unwrap().len(), 1);
+        assert_eq!(get_path(&judge, version), Some(&Value::from("2023-06-01")));
+
+        let mut differ = Dict::new();
+        insert_path(&mut differ, JUDGE_API_VERSION, Value::from("2024-01-01"));
+        let error = migrate(&mut differ, &Dict::new()).unwrap_err().to_string();
+        assert!(
+            error.contains(JUDGE_API_VERSION) && error.contains(API_VERSION),
+            "{error}"
+        );
+
+        let mut both = Dict::new();
+        insert_path(&mut both, API_VERSION, Value::from("2024-01-01"));
+        insert_path(
+            &mut both,
+            "planner.http.headers.Anthropic-Version",
+            Value::from("x"),
+        );
+        let error = migrate(&mut both, &Dict::new()).unwrap_err().to_string();
+        assert!(
+            error.contains(API_VERSION) && error.contains("Anthropic-Version"),
             "{error}"
         );
     }
