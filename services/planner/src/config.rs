@@ -53,12 +53,11 @@ pub struct JudgeConfig {
     /// of `[planner.judge.openai]` / `[planner.judge.anthropic]`, each over the planner's
     /// table of that backend key by key.
     pub backend: JudgeBackend,
-    /// OpenEQA's single-answer LLM-Match prompt (its `prompts/mmbench.txt`); with
-    /// `prompt_extra_answers_file`, replaces our `llm_match.txt` and judges as OpenEQA's
+    /// A directory holding OpenEQA's LLM-Match prompts as it names them, `mmbench.txt`
+    /// (single answer) and `mmbench-extra.txt` (further correct answers): open-eqa's
+    /// `prompts/`. Set, they replace our `llm_match.txt` and the judge grades as OpenEQA's
     /// scorer prompts. Unset: our prompt, reported as "LLM-Match (our prompt)".
-    pub prompt_file: Option<PathBuf>,
-    /// OpenEQA's prompt for questions with further correct answers (`prompts/mmbench-extra.txt`).
-    pub prompt_extra_answers_file: Option<PathBuf>,
+    pub openeqa_prompts_dir: Option<PathBuf>,
     /// `[planner.judge.openai]`: the judge's OpenAI-compatible model, over `[planner.openai]`
     /// key by key (a judge on the planner's server sets only `model`).
     #[schemars(extend("x-inherits" = "planner.openai"))]
@@ -87,8 +86,7 @@ impl Default for JudgeConfig {
     fn default() -> Self {
         Self {
             backend: JudgeBackend::Planner,
-            prompt_file: None,
-            prompt_extra_answers_file: None,
+            openeqa_prompts_dir: None,
             openai: OpenAiConfig::default(),
             anthropic: AnthropicConfig::default(),
         }
@@ -446,13 +444,6 @@ impl ServiceConfig for PlannerConfig {
         }
         if self.room_label_cache_entries == 0 {
             return Err(invalid("room_label_cache_entries", "must be at least 1"));
-        }
-        if self.judge.prompt_file.is_some() != self.judge.prompt_extra_answers_file.is_some() {
-            return Err(invalid(
-                "judge.prompt_file",
-                "give both prompt_file and prompt_extra_answers_file (OpenEQA's mmbench.txt and \
-                 mmbench-extra.txt), or neither",
-            ));
         }
         for (key, url) in [
             ("openai.base_url", &self.openai.base_url),

@@ -5,8 +5,8 @@
 //!
 //! The candidate is first cut as OpenEQA's scorer (`evaluate-predictions.py`) cuts it
 //! ([`openeqa_cut`]). By default a model reads our system prompt `prompts/llm_match.txt` and
-//! [`judge_user`] ([`JudgeRubric::OurPrompt`]); with `[planner.judge] prompt_file` and
-//! `prompt_extra_answers_file` (OpenEQA's `prompts/mmbench.txt` and `mmbench-extra.txt`) it
+//! [`judge_user`] ([`JudgeRubric::OurPrompt`]); with `[planner.judge] openeqa_prompts_dir`
+//! (OpenEQA's `prompts/`, holding `mmbench.txt` and `mmbench-extra.txt`) it
 //! reads OpenEQA's prompt instead, filled in as OpenEQA fills it ([`OpenEqaPrompt`]), and is
 //! called as OpenEQA calls it: free text under [`OPENEQA_SAMPLING`], the mark read by
 //! [`parse_openeqa_mark`]. With our prompt, replies follow [`judge_schema`], read by
@@ -129,12 +129,12 @@ pub struct OpenEqaPrompt {
 }
 
 impl OpenEqaPrompt {
-    /// Loads `mmbench.txt` and `mmbench-extra.txt` (any names), refusing fields OpenEQA's
-    /// scorer does not fill.
-    pub fn load(single: &Path, extra: &Path) -> Result<Self, SetupError> {
+    /// Loads `mmbench.txt` and `mmbench-extra.txt` from `dir` (open-eqa's `prompts/`), refusing
+    /// fields OpenEQA's scorer does not fill.
+    pub fn load(dir: &Path) -> Result<Self, SetupError> {
         Ok(Self {
-            single: Template::load(single)?,
-            extra: Template::load(extra)?,
+            single: Template::load(&dir.join("mmbench.txt"))?,
+            extra: Template::load(&dir.join("mmbench-extra.txt"))?,
         })
     }
 

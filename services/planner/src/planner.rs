@@ -163,10 +163,11 @@ impl Planner {
         if let Some(warning) = config.judge_warning() {
             tracing::warn!("{warning}");
         }
-        let judge_openeqa = match (&judge.prompt_file, &judge.prompt_extra_answers_file) {
-            (Some(single), Some(extra)) => Some(OpenEqaPrompt::load(single, extra)?),
-            _ => None,
-        };
+        let judge_openeqa = judge
+            .openeqa_prompts_dir
+            .as_deref()
+            .map(OpenEqaPrompt::load)
+            .transpose()?;
         Ok(Self {
             backend,
             prompts,

@@ -91,8 +91,8 @@ async fn the_judge_prompt_is_sent_and_the_mark_parsed() {
 
 /// Prompt files in OpenEQA's template form (Python `str.format` fields), written here.
 fn openeqa_prompts(dir: &std::path::Path) -> PlannerConfig {
-    let single = dir.join("single.txt");
-    let extra = dir.join("extra.txt");
+    let single = dir.join("mmbench.txt");
+    let extra = dir.join("mmbench-extra.txt");
     std::fs::write(
         &single,
         "\nGrade it {{1-5}}.\nQuestion: {question}\nAnswer: {answer}\nResponse: {prediction}\n",
@@ -104,8 +104,7 @@ fn openeqa_prompts(dir: &std::path::Path) -> PlannerConfig {
     )
     .unwrap();
     let mut config = PlannerConfig::default();
-    config.judge.prompt_file = Some(single);
-    config.judge.prompt_extra_answers_file = Some(extra);
+    config.judge.openeqa_prompts_dir = Some(dir.to_owned());
     config
 }
 
@@ -230,23 +229,22 @@ fn a_judge_that_is_the_planners_model_is_warned_about() {
 #[test]
 fn openeqa_prompt_files_are_checked_at_startup() {
     let dir = tempfile::tempdir().unwrap();
-    let mut config = openeqa_prompts(dir.path());
-    config.judge.prompt_extra_answers_file = None;
-    let error = config.validate().unwrap_err().to_string();
-    assert!(error.contains("planner.judge.prompt_file"), "{error}");
-
     let config = openeqa_prompts(dir.path());
-    std::fs::write(dir.path().join("extra.txt"), "Answer: {answer} {score}").unwrap();
+    std::fs::write(
+        dir.path().join("mmbench-extra.txt"),
+        "Answer: {answer} {score}",
+    )
+    .unwrap();
     match Planner::new(&config).unwrap_err() {
         SetupError::JudgePrompt { path, message } => {
             assert!(
-                path.ends_with("extra.txt") && message.contains("{score}"),
+                path.ends_with("mmbench-extra.txt") && message.contains("{score}"),
                 "{message}"
             );
         }
         other => panic!("unexpected {other:?}"),
     }
-    std::fs::remove_file(dir.path().join("extra.txt")).unwrap();
+    std::fs::remove_file(dir.path().join("mmbench-extra.txt")).unwrap();
     assert!(matches!(
         Planner::new(&config),
         Err(SetupError::Prompt { .. })

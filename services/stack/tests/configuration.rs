@@ -163,6 +163,10 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     assert_eq!(planner.config.openai.model, "gpt-4o");
     assert_eq!(planner.config.http.backoff_range_ms, [500, 20_000]);
     assert_eq!(planner.config.heuristic.confidences, [0.2, 0.6, 0.95]);
+    assert_eq!(
+        planner.config.judge.openeqa_prompts_dir,
+        Some(PathBuf::from("open-eqa/prompts"))
+    );
     // Read from the environment as before, and the version it sent.
     use grapheqa_planner::{EnvHeader, HeaderSetting};
     let headers = &planner.config.http.headers;
@@ -180,6 +184,14 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
         &planner.deprecations,
         &[
             ("planner.http.header_envs", "planner.http.headers"),
+            (
+                "planner.judge.prompt_file",
+                "planner.judge.openeqa_prompts_dir",
+            ),
+            (
+                "planner.judge.prompt_extra_answers_file",
+                "planner.judge.openeqa_prompts_dir",
+            ),
             (
                 "planner.anthropic.api_version",
                 "planner.http.headers.\"anthropic-version\"",

@@ -2,6 +2,8 @@
 //! old-style file into the new shape before it is read, keeping its meaning, and returns a
 //! [`Deprecation`] per old key it found. A file that sets an old key and its new one is an error.
 
+use std::path::{Path, PathBuf};
+
 use figment::value::{Dict, Value};
 
 use super::ConfigError;
@@ -148,6 +150,13 @@ pub const FOLDED_KEYS: &[(&str, &str, &str)] = &[
         "only when equal to `planner.anthropic.api_version` (each 2023-06-01 when unset): the \
          judge has no HTTP block of its own",
     ),
+    (
+        PROMPT_FILE,
+        PROMPTS_DIR,
+        "with `prompt_extra_answers_file`, when the two are `<dir>/mmbench.txt` and \
+         `<dir>/mmbench-extra.txt`: else an error naming both",
+    ),
+    (PROMPT_EXTRA, PROMPTS_DIR, "with `prompt_file`, as above"),
 ];
 
 const OBJECT_MAX_DEPTH: &str = "mapping.scene_graph.object_max_depth_m";
@@ -156,6 +165,9 @@ const HEADERS: &str = "planner.http.headers";
 const API_VERSION: &str = "planner.anthropic.api_version";
 const JUDGE_API_VERSION: &str = "planner.judge.anthropic.api_version";
 const VERSION_HEADER: &str = "planner.http.headers.\"anthropic-version\"";
+const PROMPT_FILE: &str = "planner.judge.prompt_file";
+const PROMPT_EXTRA: &str = "planner.judge.prompt_extra_answers_file";
+const PROMPTS_DIR: &str = "planner.judge.openeqa_prompts_dir";
 
 /// `new` without a pair index, and the index: `depth_range_m[1]` is `(depth_range_m, 1)`.
 fn split_index(new: &str) -> (&str, Option<usize>) {
@@ -274,7 +286,64 @@ pub fn migrate(tables: &mut Dict, defaults: &Dict) -> Result<Vec<Deprecation>, C
     moved.extend(fold_object_max_depth(tables, defaults)?);
     moved.extend(fold_header_envs(tables)?);
     moved.extend(fold_api_version(tables)?);
+    moved.extend(fold_judge_prompts(tables)?);
     Ok(moved)
+}
+
+/// OpenEQA's two judge prompt files became the directory holding them under OpenEQA's names:
+/// old paths `<dir>/mmbench.txt` and `<dir>/mmbench-extra.txt` become `<dir>`. Any other pair
+/// (or one file alone, refused before too) cannot be said as that directory, so it is an error
+/// naming both keys rather than a judge that silently reads other files.
+fn fold_judge_prompts(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
+    let single = get_path(tables, PROMPT_FILE).cloned();
+    let extra = get_path(tables, PROMPT_EXTRA).cloned();
+    if single.is_none() && extra.is_none() {
+        return Ok(Vec::new());
+    }
+    // The directory of `value` when its file is named `name`.
+    let dir = |value: &Option<Value>, name: &str| {
+        let path = Path::new(value.as_ref()?.as_str()?);
+        let parent = path.parent()?;
+        (path.file_name()? == name).then(|| {
+            if parent.as_os_str().is_empty() {
+                PathBuf::from(".")
+            } else {
+                parent.to_owned()
+            }
+        })
+    };
+    let Some(dir) = dir(&single, "mmbench.txt")
+        .filter(|d| dir(&extra, "mmbench-extra.txt").as_ref() == Some(d))
+    else {
+        return Err(ConfigError::Invalid {
+            key: PROMPT_FILE.into(),
+            message: format!(
+                "`{PROMPT_FILE}` and `{PROMPT_EXTRA}` are now `{PROMPTS_DIR}`, one directory \
+                 holding OpenEQA's `mmbench.txt` and `mmbench-extra.txt` under those names \
+                 (open-eqa's `prompts/`), and these are not both there: set `{PROMPTS_DIR}` \
+                 instead"
+            ),
+        });
+    };
+    if get_path(tables, PROMPTS_DIR).is_some() {
+        return Err(ConfigError::Conflict {
+            old: PROMPT_FILE.into(),
+            new: PROMPTS_DIR.into(),
+        });
+    }
+    remove_path(tables, PROMPT_FILE);
+    remove_path(tables, PROMPT_EXTRA);
+    insert_path(
+        tables,
+        PROMPTS_DIR,
+        Value::from(dir.to_string_lossy().into_owned()),
+    );
+    Ok([PROMPT_FILE, PROMPT_EXTRA]
+        .map(|old| Deprecation {
+            old: old.into(),
+            new: PROMPTS_DIR.into(),
+        })
+        .to_vec())
 }
 
 /// `[planner.anthropic] api_version` went: `anthropic-version` is a header like any other,
@@ -660,5 +729,47 @@ mod tests {
             error.contains(API_VERSION) && error.contains("Anthropic-Version"),
             "{error}"
         );
+    }
+
+    /// OpenEQA's two prompt files, under its names in one directory, become that directory;
+    /// other files are refused naming both keys.
+    #[test]
+    fn old_judge_prompt_files_become_their_directory_or_an_error() {
+        let old = |single: &str, extra: &str| {
+            let mut dict = Dict::new();
+            insert_path(&mut dict, PROMPT_FILE, Value::from(single));
+            insert_path(&mut dict, PROMPT_EXTRA, Value::from(extra));
+            dict
+        };
+        let mut file = old(
+            "open-eqa/prompts/mmbench.txt",
+            "open-eqa/prompts/mmbench-extra.txt",
+        );
+        let moved = migrate(&mut file, &Dict::new()).unwrap();
+        assert_eq!(moved.len(), 2, "{moved:?}");
+        assert_eq!(
+            get_path(&file, PROMPTS_DIR),
+            Some(&Value::from("open-eqa/prompts"))
+        );
+        assert!(get_path(&file, PROMPT_FILE).is_none() && get_path(&file, PROMPT_EXTRA).is_none());
+        let mut here = old("mmbench.txt", "mmbench-extra.txt");
+        migrate(&mut here, &Dict::new()).unwrap();
+        assert_eq!(get_path(&here, PROMPTS_DIR), Some(&Value::from(".")));
+
+        for (single, extra) in [
+            ("a/mmbench.txt", "b/mmbench-extra.txt"),
+            ("a/single.txt", "a/mmbench-extra.txt"),
+        ] {
+            let error = migrate(&mut old(single, extra), &Dict::new())
+                .unwrap_err()
+                .to_string();
+            assert!(
+                error.contains(PROMPT_FILE) && error.contains(PROMPT_EXTRA),
+                "{error}"
+            );
+        }
+        let mut alone = Dict::new();
+        insert_path(&mut alone, PROMPT_FILE, Value::from("a/mmbench.txt"));
+        assert!(migrate(&mut alone, &Dict::new()).is_err());
     }
 }
