@@ -4,7 +4,10 @@
 
 use std::path::{Path, PathBuf};
 
-use figment::value::{Dict, Value};
+use figment::{
+    error::Actual,
+    value::{Dict, Value},
+};
 
 use super::ConfigError;
 use crate::security::ClientSecurity;
@@ -407,6 +410,16 @@ fn fold_api_version(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> 
     Ok(moved)
 }
 
+/// A length as the file wrote it, `6` or `6.0`.
+fn metres(value: &Value) -> Option<f64> {
+    match value.to_actual() {
+        Actual::Float(f) => Some(f),
+        Actual::Signed(i) => Some(i as f64),
+        Actual::Unsigned(u) => Some(u as f64),
+        _ => None,
+    }
+}
+
 /// `[planner.http] header_envs` went into `headers`: each `name = "VAR"` becomes
 /// `name = { env = "VAR" }`, read and sent as before. A header named in both (header names
 /// ignore case) is an error naming both.
@@ -444,14 +457,14 @@ fn fold_object_max_depth(
     defaults: &Dict,
 ) -> Result<Option<Deprecation>, ConfigError> {
     const RANGE: &str = "mapping.depth_range_m";
-    let Some(old) = get_path(tables, OBJECT_MAX_DEPTH).and_then(Value::to_f64) else {
+    let Some(old) = get_path(tables, OBJECT_MAX_DEPTH).and_then(metres) else {
         return Ok(None);
     };
     let far = get_path(tables, RANGE)
         .or_else(|| get_path(defaults, RANGE))
         .and_then(Value::as_array)
         .and_then(|range| range.get(1))
-        .and_then(Value::to_f64);
+        .and_then(metres);
     let Some(far) = far else {
         return Ok(None);
     };
