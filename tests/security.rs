@@ -25,7 +25,7 @@ use grapheqa_proto::v1::{
 };
 use grapheqa_runtime::{
     ServerConfig, ServiceSet,
-    security::{ClientSecurity, ServerAuth, ServerTls, authorize},
+    security::{ClientSecurity, SecretSource, ServerAuth, ServerTls, authorize},
 };
 use grapheqa_stack::StackConfig;
 use grapheqa_tests::{Stack, TestServer, requests};
@@ -53,6 +53,12 @@ fn write_pki(dir: &Path) {
             .unwrap();
         std::fs::write(dir.join(format!("{name}.pem")), cert.pem()).unwrap();
         std::fs::write(dir.join(format!("{name}.key")), key.serialize_pem()).unwrap();
+        // The key before the chain, in one file.
+        std::fs::write(
+            dir.join(format!("{name}-identity.pem")),
+            key.serialize_pem() + &cert.pem(),
+        )
+        .unwrap();
     }
 }
 
@@ -62,13 +68,12 @@ async fn secured_server(dir: &Path) -> TestServer {
         record_dir: dir.join("episodes"),
         server: ServerConfig {
             tls: Some(ServerTls {
-                cert_path: dir.join("server.pem"),
-                key_path: dir.join("server.key"),
+                // One file holding the chain and the key: the reading picks each out.
+                identity: vec![dir.join("server-identity.pem")],
                 client_ca_path: Some(dir.join("ca.pem")),
             }),
             auth: Some(ServerAuth {
-                tokens_file: Some(dir.join("tokens")),
-                token_env: None,
+                tokens: vec![SecretSource::File(dir.join("tokens"))],
             }),
             ..ServerConfig::on_port(0)
         },
@@ -83,8 +88,10 @@ async fn secured_server(dir: &Path) -> TestServer {
 fn client_security(dir: &Path, with_cert: bool) -> ClientSecurity {
     ClientSecurity {
         ca_path: Some(dir.join("ca.pem")),
-        cert_path: with_cert.then(|| dir.join("client.pem")),
-        key_path: with_cert.then(|| dir.join("client.key")),
+        identity: match with_cert {
+            true => vec![dir.join("client.pem"), dir.join("client.key")],
+            false => Vec::new(),
+        },
         domain: Some("localhost".into()),
         ..Default::default()
     }
@@ -182,8 +189,7 @@ fn tokens_everywhere(dir: &Path) -> StackConfig {
     let tokens = dir.join("tokens");
     std::fs::write(&tokens, "stack-token\n").unwrap();
     let auth = Some(ServerAuth {
-        tokens_file: Some(tokens.clone()),
-        token_env: None,
+        tokens: vec![SecretSource::File(tokens.clone())],
     });
     let mut config = StackConfig::default();
     config.mapping.server.auth = auth.clone();
@@ -191,7 +197,7 @@ fn tokens_everywhere(dir: &Path) -> StackConfig {
     config.planner.server.auth = auth.clone();
     config.sim.server.auth = auth;
     for client in config.orchestrator.clients.all_mut() {
-        client.token_file = Some(tokens.clone());
+        client.token = Some(SecretSource::File(tokens.clone()));
     }
     config.orchestrator.record_dir = dir.join("episodes");
     // What these tests check is who may call whom, not the frames.
@@ -324,8 +330,7 @@ async fn sessions_are_bounded_and_scoped_per_token() {
     config.sessions.max_sessions = 4;
     config.sessions.max_sessions_per_client = Some(2);
     config.server.auth = Some(ServerAuth {
-        tokens_file: Some(dir.path().join("tokens")),
-        token_env: None,
+        tokens: vec![SecretSource::File(dir.path().join("tokens"))],
     });
     let set = ServiceSet::for_server(&config.server)
         .unwrap()

@@ -329,8 +329,8 @@ def test_mutual_tls_and_a_bearer_token_reach_the_orchestrator(tmp_path):
         # An orchestrator that requires a token dials only the environments it lists.
         (tmp_path / "grapheqa.toml").write_text(
             "[orchestrator.server.tls]\n"
-            f'cert_path = "{pki["server"]}"\nkey_path = "{pki["server_key"]}"\nclient_ca_path = "{pki["ca"]}"\n'
-            '[orchestrator.server.auth]\ntoken_env = "GRAPHEQA_TEST_TOKEN"\n'
+            f'identity = ["{pki["server"]}", "{pki["server_key"]}"]\nclient_ca_path = "{pki["ca"]}"\n'
+            '[orchestrator.server.auth]\ntokens = [{ env = "GRAPHEQA_TEST_TOKEN" }]\n'
             f'[orchestrator.external_environments]\nallowed_addresses = ["{environment.address}"]\n'
         )
         env = dict(os.environ, GRAPHEQA_TEST_TOKEN="s3cret", GRAPHEQA_ORCHESTRATOR__RECORD_DIR=str(tmp_path / "ep"))

@@ -4,7 +4,7 @@
 use std::{ops::RangeInclusive, path::PathBuf};
 
 use clap::Args;
-use grapheqa_runtime::security::ClientSecurity;
+use grapheqa_runtime::security::{ClientSecurity, SecretSource};
 use grapheqa_sim::{CameraConfig, HouseConfig};
 
 /// `--floor-z` and `--floors`: the `[sim.house]` storey keys as flags, shared by the commands
@@ -95,11 +95,9 @@ impl From<&ClientArgs> for ClientSecurity {
     fn from(args: &ClientArgs) -> Self {
         Self {
             ca_path: args.ca.clone(),
-            cert_path: args.cert.clone(),
-            key_path: args.key.clone(),
+            identity: args.cert.iter().chain(&args.key).cloned().collect(),
             domain: args.domain.clone(),
-            token_env: args.token_env.clone(),
-            token_file: None,
+            token: args.token_env.clone().map(SecretSource::Env),
             ..Self::default()
         }
     }

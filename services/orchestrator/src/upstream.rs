@@ -109,11 +109,10 @@ fn credentials(field: &str, security: &ClientSecurity) -> Result<CallCredentials
     let bearer = security.bearer().map_err(|error| UrlError {
         field: field.into(),
         // Where the token was to come from (never the token).
-        url: match (&security.token_env, &security.token_file) {
-            (Some(name), _) => format!("${name}"),
-            (None, Some(path)) => path.display().to_string(),
-            (None, None) => String::new(),
-        },
+        url: security
+            .token
+            .as_ref()
+            .map_or_else(String::new, ToString::to_string),
         reason: format!("no bearer token: {error}"),
     })?;
     Ok(CallCredentials::new(bearer))
@@ -309,7 +308,7 @@ impl Upstream {
 
 #[cfg(test)]
 mod tests {
-    use grapheqa_runtime::security::ServerAuth;
+    use grapheqa_runtime::security::{SecretSource, ServerAuth};
 
     use super::*;
 
@@ -330,7 +329,7 @@ mod tests {
     async fn a_service_token_that_cannot_be_read_names_its_own_table() {
         let mut config = OrchestratorConfig::default();
         config.clients.memory = ClientSecurity {
-            token_env: Some("GRAPHEQA_TEST_UNSET_MEMORY_TOKEN".into()),
+            token: Some(SecretSource::Env("GRAPHEQA_TEST_UNSET_MEMORY_TOKEN".into())),
             ..ClientSecurity::default()
         };
         let error = Upstream::connect_lazy(&config).unwrap_err();
@@ -343,8 +342,7 @@ mod tests {
         // An orchestrator that requires a token dials none by default...
         let mut config = OrchestratorConfig::default();
         config.server.auth = Some(ServerAuth {
-            tokens_file: None,
-            token_env: Some("GRAPHEQA_TOKEN".into()),
+            tokens: vec![SecretSource::Env("GRAPHEQA_TOKEN".into())],
         });
         let error = Upstream::connect_lazy(&config)
             .unwrap()

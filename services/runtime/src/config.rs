@@ -406,6 +406,26 @@ fn inherited_tables<C: ServiceConfig>(shared: &Dict, section: &Dict) -> Dict {
     dict
 }
 
+/// Whether `value` is a secret source, `{ env = "VAR" }` or `{ file = "path" }`.
+fn is_source(value: &Value) -> bool {
+    matches!(value, Value::Dict(_, d) if !d.is_empty() && d.keys().all(|k| k == "env" || k == "file"))
+}
+
+/// Removes from `lower` each secret source that `upper`, a layer over it, sets: a source is
+/// one value, which a layer replaces whole (a `{ file }` over an inherited `{ env }` is the
+/// file), where tables are merged key by key.
+fn drop_replaced(lower: &mut Dict, upper: &Dict) {
+    for (key, value) in upper {
+        if is_source(value) {
+            lower.remove(key);
+        } else if let (Value::Dict(_, upper), Some(Value::Dict(_, lower))) =
+            (value, lower.get_mut(key))
+        {
+            drop_replaced(lower, upper);
+        }
+    }
+}
+
 /// Every leaf of `dict` as a dotted key below `prefix`, with its value.
 fn leaves(dict: &Dict, prefix: &str, out: &mut Vec<(String, Value)>) {
     for (key, value) in dict {
@@ -471,9 +491,16 @@ pub fn load_reporting<C: ServiceConfig>(file: Option<&Path>) -> Result<Loaded<C>
         Ok(own) => Dict::from([(C::SECTION.to_owned(), own)]),
         Err(_) => Dict::new(),
     };
+    // This section's keys, and those of the shared tables it reads (`client.token_env`).
+    let reads = |key: &str| {
+        key.starts_with(&prefix)
+            || C::INHERITS
+                .iter()
+                .any(|(from, _)| key.split('.').next() == Some(*from))
+    };
     let deprecations = migrate(&mut tables, &defaults)?
         .into_iter()
-        .filter(|d| d.old.starts_with(&prefix) || d.new.starts_with(&prefix))
+        .filter(|d| reads(&d.old) || d.new.starts_with(&prefix))
         .collect();
 
     // The shared tables, checked on their own so an unknown key is named as `server.<key>`.
@@ -493,9 +520,11 @@ pub fn load_reporting<C: ServiceConfig>(file: Option<&Path>) -> Result<Loaded<C>
             .collect::<Vec<_>>()
             .join(", ")
     ));
+    let mut shared_below_env = shared_file.clone();
+    drop_replaced(&mut shared_below_env, &shared_env);
     let shared: SharedTables = Figment::from(Layer {
         metadata: file_metadata.clone(),
-        dict: shared_file.clone(),
+        dict: shared_below_env,
     })
     .merge(Layer {
         metadata: env_metadata.clone(),
@@ -510,18 +539,30 @@ pub fn load_reporting<C: ServiceConfig>(file: Option<&Path>) -> Result<Loaded<C>
         _ => Dict::new(),
     };
     let section_env = env_table(C::SECTION)?;
+    // The layers, lowest first; the last is `section_env`, read from the environment.
+    let mut layers = [
+        inherited_tables::<C>(&shared_file, &section_file),
+        inherited_tables::<C>(&shared_env, &section_env),
+        section_file.clone(),
+        section_env.clone(),
+    ];
+    for upper in 1..layers.len() {
+        let (lower, rest) = layers.split_at_mut(upper);
+        lower.iter_mut().for_each(|l| drop_replaced(l, &rest[0]));
+    }
+    let [inherited_file, inherited_env, own_file, _] = layers;
     let config: C = Figment::from(Serialized::defaults(C::default()))
         .merge(Layer {
             metadata: file_metadata.clone(),
-            dict: inherited_tables::<C>(&shared_file, &section_file),
+            dict: inherited_file,
         })
         .merge(Layer {
             metadata: env_metadata,
-            dict: inherited_tables::<C>(&shared_env, &section_env),
+            dict: inherited_env,
         })
         .merge(Layer {
             metadata: file_metadata,
-            dict: section_file.clone(),
+            dict: own_file,
         })
         .merge(Env::prefixed(&env_prefix(C::SECTION)).split("__"))
         .extract()
@@ -542,7 +583,7 @@ pub fn load_reporting<C: ServiceConfig>(file: Option<&Path>) -> Result<Loaded<C>
 )]
 mod tests {
     use super::*;
-    use crate::security::ClientSecurity;
+    use crate::security::{ClientSecurity, SecretSource};
 
     #[derive(Debug, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
     #[serde(deny_unknown_fields)]
@@ -735,21 +776,49 @@ mod tests {
     #[test]
     fn services_inherit_server_key_by_key_and_their_own_table_wins() {
         let config = load_in_jail(
-            "[server]\nmax_message_bytes = 33554432\n[server.auth]\ntoken_env = \"T\"\n\
-             [server.tls]\ncert_path = \"c.pem\"\nkey_path = \"k.pem\"\n\
-             [demo.server.auth]\ntokens_file = \"tokens\"\n[demo.server.tls]\nkey_path = \"own.pem\"\n",
+            "[server]\nmax_message_bytes = 33554432\n[server.auth]\ntokens = [{ env = \"T\" }]\n\
+             [server.tls]\nidentity = [\"c.pem\", \"k.pem\"]\n\
+             [demo.server.auth]\ntokens = [{ file = \"tokens\" }]\n\
+             [demo.server.tls]\nclient_ca_path = \"ca.pem\"\n",
             &[],
         )
         .unwrap();
         assert_eq!(config.server.addr, "0.0.0.0:50099".parse().unwrap());
         assert_eq!(config.server.max_message_bytes, 32 * 1024 * 1024);
+        // A list is one value: the service's own replaces the shared one.
         let auth = config.server.auth.unwrap();
-        assert_eq!(auth.token_env.as_deref(), Some("T"));
-        assert_eq!(auth.tokens_file, Some(PathBuf::from("tokens")));
+        assert_eq!(auth.tokens, vec![SecretSource::File("tokens".into())]);
         let tls = config.server.tls.unwrap();
         assert_eq!(
-            (tls.cert_path, tls.key_path),
-            (PathBuf::from("c.pem"), PathBuf::from("own.pem"))
+            (tls.identity, tls.client_ca_path),
+            (
+                vec![PathBuf::from("c.pem"), PathBuf::from("k.pem")],
+                Some(PathBuf::from("ca.pem"))
+            )
+        );
+    }
+
+    /// An old file's halves, a service's over the shared table's, mean what they did: every
+    /// token of both tables, and the shared certificate with the service's own key.
+    #[test]
+    fn old_security_keys_over_the_shared_ones_keep_their_meaning() {
+        let config = load_in_jail(
+            "[server.auth]\ntoken_env = \"T\"\n[server.tls]\ncert_path = \"c.pem\"\n\
+             key_path = \"k.pem\"\n[demo.server.auth]\ntokens_file = \"tokens\"\n\
+             [demo.server.tls]\nkey_path = \"own.pem\"\n",
+            &[],
+        )
+        .unwrap();
+        assert_eq!(
+            config.server.auth.unwrap().tokens,
+            vec![
+                SecretSource::File("tokens".into()),
+                SecretSource::Env("T".into())
+            ]
+        );
+        assert_eq!(
+            config.server.tls.unwrap().identity,
+            vec![PathBuf::from("c.pem"), PathBuf::from("own.pem")]
         );
     }
 
@@ -766,16 +835,17 @@ mod tests {
     #[test]
     fn client_tables_inherit_the_shared_client_and_override_it() {
         let config = load_in_jail(
-            "[client]\nca_path = \"ca.pem\"\ntoken_env = \"ALL\"\ncompression = \"none\"\n\
-             [demo.upstream.b]\ntoken_env = \"B\"\n",
+            "[client]\nca_path = \"ca.pem\"\ntoken = { env = \"ALL\" }\ncompression = \"none\"\n\
+             [demo.upstream.b]\ntoken = { file = \"b\" }\n",
             &[],
         )
         .unwrap();
         let (a, b) = (&config.upstream.a, &config.upstream.b);
         assert_eq!(a.ca_path, Some(PathBuf::from("ca.pem")));
-        assert_eq!(a.token_env.as_deref(), Some("ALL"));
+        assert_eq!(a.token, Some(SecretSource::Env("ALL".into())));
         assert_eq!(b.ca_path, Some(PathBuf::from("ca.pem")));
-        assert_eq!(b.token_env.as_deref(), Some("B"));
+        // A source is one value: the table's file replaces the inherited variable.
+        assert_eq!(b.token, Some(SecretSource::File("b".into())));
         assert_eq!(b.compression, crate::security::Compression::None);
         // Without `[client]` every table is the default.
         let config = load_in_jail("", &[]).unwrap();
@@ -852,22 +922,28 @@ mod tests {
     #[test]
     fn env_sets_the_shared_tables_below_the_services_own() {
         let config = load_in_jail(
-            "[demo.upstream.b]\ntoken_env = \"B\"\n",
+            "[demo.upstream.b]\ntoken = { file = \"b\" }\n",
             &[
                 ("GRAPHEQA_SERVER__MAX_MESSAGE_BYTES", "33554432"),
-                ("GRAPHEQA_SERVER__AUTH__TOKEN_ENV", "T"),
-                ("GRAPHEQA_CLIENT__TOKEN_ENV", "ALL"),
+                ("GRAPHEQA_SERVER__AUTH__TOKENS", "[{env=\"T\"}]"),
+                ("GRAPHEQA_CLIENT__TOKEN__ENV", "ALL"),
                 ("GRAPHEQA_DEMO__SERVER__MAX_MESSAGE_BYTES", "16777216"),
             ],
         )
         .unwrap();
         assert_eq!(config.server.max_message_bytes, 16 * 1024 * 1024);
         assert_eq!(
-            config.server.auth.and_then(|a| a.token_env).as_deref(),
-            Some("T")
+            config.server.auth.map(|a| a.tokens),
+            Some(vec![SecretSource::Env("T".into())])
         );
-        assert_eq!(config.upstream.a.token_env.as_deref(), Some("ALL"));
-        assert_eq!(config.upstream.b.token_env.as_deref(), Some("B"));
+        assert_eq!(
+            config.upstream.a.token,
+            Some(SecretSource::Env("ALL".into()))
+        );
+        assert_eq!(
+            config.upstream.b.token,
+            Some(SecretSource::File("b".into()))
+        );
     }
 
     #[test]
@@ -882,15 +958,12 @@ mod tests {
         };
         let mut old = dict(
             "[orchestrator.client]\nca_path = \"ca.pem\"\n\
-             [orchestrator.clients.mapping]\ntoken_env = \"M\"\n",
+             [orchestrator.clients.mapping]\ndomain = \"m\"\n",
         );
         let moved = migrate(&mut old, &Dict::new()).unwrap();
         assert_eq!(
             moved,
-            vec![Deprecation {
-                old: "orchestrator.client".into(),
-                new: "client".into()
-            }]
+            vec![Deprecation::moved("orchestrator.client", "client")]
         );
         assert!(moved[0].to_string().contains("use `client`"));
         assert!(get_path(&old, "orchestrator.client").is_none());
@@ -908,17 +981,16 @@ mod tests {
             .extract()
             .unwrap();
         assert_eq!(mapping.ca_path, None);
-        assert_eq!(mapping.token_env.as_deref(), Some("M"));
+        assert_eq!(mapping.domain.as_deref(), Some("m"));
 
-        let mut both =
-            dict("[client]\ntoken_env = \"A\"\n[orchestrator.client]\ntoken_env = \"B\"\n");
+        let mut both = dict("[client]\ndomain = \"a\"\n[orchestrator.client]\ndomain = \"b\"\n");
         let error = migrate(&mut both, &Dict::new()).unwrap_err().to_string();
         assert!(
             error.contains("`orchestrator.client`") && error.contains("`client`"),
             "{error}"
         );
         // A file without old keys moves nothing.
-        let mut new = dict("[client]\ntoken_env = \"A\"\n");
+        let mut new = dict("[client]\ntoken = { env = \"A\" }\n");
         assert!(migrate(&mut new, &Dict::new()).unwrap().is_empty());
     }
 
@@ -934,7 +1006,7 @@ mod tests {
         );
         assert!(!keys.contains(&"demo.server.max_message_bytes"), "{keys:?}");
         assert!(
-            keys.contains(&"demo.upstream.a.*") && !keys.contains(&"demo.upstream.a.token_env"),
+            keys.contains(&"demo.upstream.a.*") && !keys.contains(&"demo.upstream.a.token"),
             "{keys:?}"
         );
         // A table over another of its section is one row.
@@ -949,7 +1021,7 @@ mod tests {
         let shared: Vec<&str> = shared.iter().map(|r| r.key.as_str()).collect();
         assert!(shared.contains(&"server.max_message_bytes"), "{shared:?}");
         assert!(shared.contains(&"server.addr"), "{shared:?}");
-        assert!(shared.contains(&"server.auth.token_env"), "{shared:?}");
+        assert!(shared.contains(&"server.auth.tokens"), "{shared:?}");
         assert!(shared.contains(&"client.compression"), "{shared:?}");
     }
 

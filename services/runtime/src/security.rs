@@ -1,8 +1,8 @@
 //! TLS, mutual TLS and bearer tokens, for servers and for the clients that call them.
 //!
 //! Both are off by default: plaintext and no auth suit loopback and a pod network behind a
-//! mesh. Turn TLS on with certificate files, and auth with tokens from a file or an
-//! environment variable. Tokens are never logged (their `Debug` shows only a count), and a
+//! mesh. Turn TLS on with certificate files, and auth with tokens from files or environment
+//! variables ([`SecretSource`]). Tokens are never logged (their `Debug` shows only a count), and a
 //! request without a valid token is refused with `UNAUTHENTICATED` before it reaches a
 //! service, so it touches no state. `grpc.health.v1.Health` stays open for probes.
 
@@ -15,7 +15,7 @@ use std::{
 };
 
 use grapheqa_proto::Caller;
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize, de::Error as _};
 use subtle::{Choice, ConditionallySelectable as _, ConstantTimeEq as _};
 use tonic::{
     Status,
@@ -28,22 +28,82 @@ use tonic::{
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ServerTls {
-    /// PEM certificate chain of this server.
-    pub cert_path: PathBuf,
-    /// PEM private key of `cert_path`.
-    pub key_path: PathBuf,
+    /// PEM files read together holding this server's certificate chain and its private key:
+    /// `["server.crt", "server.key"]`, or one file holding both.
+    pub identity: Vec<PathBuf>,
     /// When set, clients must present a certificate signed by this PEM CA (mutual TLS).
     pub client_ca_path: Option<PathBuf>,
 }
 
-/// `[<service>.server.auth]`: accepted bearer tokens. At least one source must be set.
+/// `[<service>.server.auth]`: accepted bearer tokens. At least one token must be accepted.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ServerAuth {
-    /// A file with one accepted token per line (blank lines and `#` comments ignored).
-    pub tokens_file: Option<PathBuf>,
-    /// An environment variable holding one accepted token.
-    pub token_env: Option<String>,
+    /// Where the accepted tokens come from, `[{ env = "VAR" }, { file = "path" }]`: a variable
+    /// holds one token, a file one per line (blank lines and `#` comments ignored).
+    pub tokens: Vec<SecretSource>,
+}
+
+/// Where a secret is read from, so that it stays out of the configuration file:
+/// `{ env = "VAR" }` or `{ file = "path" }`.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[serde(rename_all = "lowercase", deny_unknown_fields)]
+pub enum SecretSource {
+    /// An environment variable holding it.
+    Env(String),
+    /// A file holding it, one per line (blank lines and `#` comments ignored).
+    File(PathBuf),
+}
+
+/// Read by hand rather than derived: serde's enum form would silently ignore a second key of
+/// `{ env = "A", file = "b" }` instead of refusing it.
+impl<'de> Deserialize<'de> for SecretSource {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        #[derive(Deserialize)]
+        #[serde(deny_unknown_fields)]
+        struct Fields {
+            env: Option<String>,
+            file: Option<PathBuf>,
+        }
+        match Fields::deserialize(deserializer)? {
+            Fields {
+                env: Some(env),
+                file: None,
+            } => Ok(Self::Env(env)),
+            Fields {
+                env: None,
+                file: Some(file),
+            } => Ok(Self::File(file)),
+            _ => Err(D::Error::custom(
+                "set exactly one of `env` and `file`: { env = \"VAR\" } or { file = \"path\" }",
+            )),
+        }
+    }
+}
+
+impl SecretSource {
+    /// The secrets it holds: the variable's value, or the file's lines, trimmed; blank lines
+    /// and `#` comments of a file are skipped.
+    fn read(&self) -> Result<Vec<String>, SecurityError> {
+        match self {
+            Self::Env(name) => Ok(vec![read_env(name)?.trim().to_owned()]),
+            Self::File(path) => {
+                let bytes = read(path)?;
+                let text = String::from_utf8_lossy(&bytes);
+                Ok(token_lines(&text).map(str::to_owned).collect())
+            }
+        }
+    }
+}
+
+impl std::fmt::Display for SecretSource {
+    /// Where it comes from (never the secret): `$VAR` or the path.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Env(name) => write!(f, "${name}"),
+            Self::File(path) => write!(f, "{}", path.display()),
+        }
+    }
 }
 
 /// How a client reaches a server: TLS roots, its own certificate for mutual TLS, a token.
@@ -52,15 +112,16 @@ pub struct ServerAuth {
 pub struct ClientSecurity {
     /// PEM CA that signed the servers' certificates; set it to use TLS (`https://` URLs).
     pub ca_path: Option<PathBuf>,
-    /// PEM certificate and key presented to servers that require mutual TLS.
-    pub cert_path: Option<PathBuf>,
-    pub key_path: Option<PathBuf>,
+    /// PEM files read together holding the certificate chain and private key presented to
+    /// servers that require mutual TLS: `["client.crt", "client.key"]`, or one file holding
+    /// both; empty presents none.
+    #[serde(default)]
+    pub identity: Vec<PathBuf>,
     /// Server name to verify instead of the URL's host.
     pub domain: Option<String>,
-    /// Environment variable holding the bearer token sent with every call.
-    pub token_env: Option<String>,
-    /// File whose first line is the bearer token (alternative to `token_env`).
-    pub token_file: Option<PathBuf>,
+    /// The bearer token sent with every call: `{ env = "VAR" }`, or `{ file = "path" }` whose
+    /// first line is the token.
+    pub token: Option<SecretSource>,
     /// `"gzip"` (default): frames sent to mapping and memory are gzip-compressed and every
     /// server is asked to gzip its responses (the environment's frames), so a frame costs a
     /// fraction of its raw ~3.3 MB on a slow link; `"none"` saves the CPU on a fast one.
@@ -106,10 +167,26 @@ fn read_env(name: &str) -> Result<String, SecurityError> {
     std::env::var(name).map_err(|_| SecurityError::MissingEnv(name.to_owned()))
 }
 
+/// The certificate chain and private key in `files`, read together: tonic picks the
+/// certificates and the key out of the PEM blocks, so any split between files works.
+fn read_identity(key: &str, files: &[PathBuf]) -> Result<Identity, SecurityError> {
+    if files.is_empty() {
+        return Err(SecurityError::Invalid(format!(
+            "{key} names no file: list the PEM certificate chain and its private key"
+        )));
+    }
+    let mut pem = Vec::new();
+    for file in files {
+        pem.extend(read(file)?);
+        pem.push(b'\n');
+    }
+    Ok(Identity::from_pem(&pem, &pem))
+}
+
 impl ServerTls {
     /// Loads the certificate files.
     pub fn load(&self) -> Result<ServerTlsConfig, SecurityError> {
-        let identity = Identity::from_pem(read(&self.cert_path)?, read(&self.key_path)?);
+        let identity = read_identity("server.tls.identity", &self.identity)?;
         let mut config = ServerTlsConfig::new().identity(identity);
         if let Some(ca) = &self.client_ca_path {
             config = config.client_ca_root(Certificate::from_pem(read(ca)?));
@@ -138,18 +215,13 @@ impl ServerAuth {
     /// Loads the accepted tokens; refuses an empty set, which would lock everyone out.
     pub fn load(&self) -> Result<Tokens, SecurityError> {
         let mut tokens = Vec::new();
-        if let Some(path) = &self.tokens_file {
-            let bytes = read(path)?;
-            let text = String::from_utf8_lossy(&bytes);
-            tokens.extend(token_lines(&text).map(|t| t.as_bytes().to_vec()));
-        }
-        if let Some(name) = &self.token_env {
-            tokens.push(read_env(name)?.trim().as_bytes().to_vec());
+        for source in &self.tokens {
+            tokens.extend(source.read()?.into_iter().map(String::into_bytes));
         }
         tokens.retain(|t| !t.is_empty());
         if tokens.is_empty() {
             return Err(SecurityError::Invalid(
-                "server.auth accepts no token: set tokens_file or token_env".into(),
+                "server.auth accepts no token: list a source in tokens".into(),
             ));
         }
         Ok(Tokens(Arc::new(tokens)))
@@ -258,16 +330,8 @@ impl ClientSecurity {
             .map_err(|e| SecurityError::Invalid(format!("invalid URL {url:?}: {e}")))?;
         if let Some(ca) = &self.ca_path {
             let mut tls = ClientTlsConfig::new().ca_certificate(Certificate::from_pem(read(ca)?));
-            match (&self.cert_path, &self.key_path) {
-                (Some(cert), Some(key)) => {
-                    tls = tls.identity(Identity::from_pem(read(cert)?, read(key)?));
-                }
-                (None, None) => {}
-                _ => {
-                    return Err(SecurityError::Invalid(
-                        "cert_path and key_path go together (mutual TLS)".into(),
-                    ));
-                }
+            if !self.identity.is_empty() {
+                tls = tls.identity(read_identity("client.identity", &self.identity)?);
             }
             if let Some(domain) = &self.domain {
                 tls = tls.domain_name(domain.clone());
@@ -279,16 +343,10 @@ impl ClientSecurity {
 
     /// The `authorization` value to send, if a token is configured.
     pub fn bearer(&self) -> Result<Option<AsciiMetadataValue>, SecurityError> {
-        let token = match (&self.token_env, &self.token_file) {
-            (Some(name), _) => read_env(name)?,
-            (None, Some(path)) => {
-                let bytes = read(path)?;
-                let text = String::from_utf8_lossy(&bytes);
-                token_lines(&text).next().unwrap_or_default().to_owned()
-            }
-            (None, None) => return Ok(None),
+        let Some(source) = &self.token else {
+            return Ok(None);
         };
-        let token = token.trim();
+        let token = source.read()?.into_iter().next().unwrap_or_default();
         if token.is_empty() {
             return Err(SecurityError::Invalid("the bearer token is empty".into()));
         }
@@ -352,8 +410,7 @@ mod tests {
         let path = dir.path().join("tokens");
         std::fs::write(&path, "# robots\n\n  alpha  \nbeta\n").unwrap();
         let auth = ServerAuth {
-            tokens_file: Some(path.clone()),
-            token_env: None,
+            tokens: vec![SecretSource::File(path.clone())],
         };
         let tokens = auth.load().unwrap();
         assert!(tokens.caller(Some(&header("Bearer alpha"))).is_some());
@@ -366,9 +423,36 @@ mod tests {
                 .contains("accepts no token")
         );
         let client = ClientSecurity {
-            token_file: Some(path),
+            token: Some(SecretSource::File(path)),
             ..Default::default()
         };
         assert!(client.bearer().is_err());
+    }
+
+    /// `{ env }` or `{ file }`, one of them: both, neither or another key is refused.
+    #[test]
+    fn a_secret_source_is_one_env_or_one_file() {
+        use figment::providers::{Format as _, Toml};
+        let parse = |text: &str| {
+            figment::Figment::from(Toml::string(text))
+                .extract::<ServerAuth>()
+                .map(|a| a.tokens)
+                .map_err(|e| e.to_string())
+        };
+        assert_eq!(
+            parse("tokens = [{ env = \"T\" }, { file = \"t\" }]").unwrap(),
+            vec![
+                SecretSource::Env("T".into()),
+                SecretSource::File("t".into())
+            ]
+        );
+        for refused in [
+            "tokens = [{ env = \"T\", file = \"t\" }]",
+            "tokens = [{}]",
+            "tokens = [{ path = \"t\" }]",
+        ] {
+            assert!(parse(refused).is_err(), "{refused}");
+        }
+        assert_eq!(SecretSource::Env("T".into()).to_string(), "$T");
     }
 }

@@ -25,7 +25,7 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
     let text = reference::markdown();
     for key in [
         "`server.max_message_bytes`",
-        "`client.token_env`",
+        "`client.token`",
         "`server.addr`",
         "`mapping.server.*`",
         "`orchestrator.clients.mapping.*`",
@@ -45,11 +45,11 @@ fn the_reference_holds_every_service_and_the_shared_tables_once() {
     assert!(!text.contains("`mapping.server.max_message_bytes`"));
     assert!(!text.contains("`mapping.server.addr`"));
     assert!(text.contains("`{ addr = \"0.0.0.0:50051\" }`"));
-    assert!(!text.contains("`orchestrator.clients.mapping.token_env`"));
+    assert!(!text.contains("`orchestrator.clients.mapping.token`"));
     assert!(!text.contains("`planner.judge.openai.model`"));
     assert!(!text.contains("`perception.execution_providers`"));
     assert!(!text.contains("`memory.siglip.intra_threads`"));
-    assert!(!text.contains("`orchestrator.external_environments.client.token_env`"));
+    assert!(!text.contains("`orchestrator.external_environments.client.token`"));
     assert!(text.contains("it does not inherit `[client]`"));
     assert!(!text.contains("`mapping.world.half_extent_m`"));
 }
@@ -65,8 +65,10 @@ fn fixture(name: &str) -> std::path::PathBuf {
 #[test]
 fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() {
     use grapheqa_runtime::config::load_reporting;
+    use grapheqa_runtime::security::SecretSource;
     use std::path::PathBuf;
 
+    let env = |name: &str| SecretSource::Env(name.into());
     let old = fixture("grapheqa-d562f49.toml");
     let orchestrator =
         load_reporting::<grapheqa_orchestrator::OrchestratorConfig>(Some(&old)).unwrap();
@@ -74,6 +76,11 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
         &orchestrator.deprecations,
         &[
             ("orchestrator.client", "client"),
+            ("orchestrator.client.token_env", "client.token"),
+            (
+                "orchestrator.clients.mapping.token_env",
+                "orchestrator.clients.mapping.token",
+            ),
             ("memory.top_k", "orchestrator.episode.top_k"),
             (
                 "sim.look_around_frames",
@@ -89,14 +96,11 @@ fn an_old_style_file_loads_with_a_warning_per_moved_key_and_keeps_its_meaning() 
     // What `[orchestrator.client]` meant: every service without its own table.
     for own in [&clients.memory, &clients.planner, &clients.environment] {
         assert_eq!(own.ca_path, Some(PathBuf::from("certs/ca.pem")));
-        assert_eq!(own.token_env.as_deref(), Some("GRAPHEQA_TOKEN"));
+        assert_eq!(own.token, Some(env("GRAPHEQA_TOKEN")));
     }
     // `[orchestrator.clients.mapping]` replaced it whole, and still does.
     assert_eq!(clients.mapping.ca_path, None);
-    assert_eq!(
-        clients.mapping.token_env.as_deref(),
-        Some("GRAPHEQA_MAPPING_TOKEN")
-    );
+    assert_eq!(clients.mapping.token, Some(env("GRAPHEQA_MAPPING_TOKEN")));
     assert_eq!(orchestrator.config.record_retention.max_episodes, 5000);
 
     let mapping = load_reporting::<grapheqa_mapping::MappingConfig>(Some(&old)).unwrap();
@@ -394,7 +398,7 @@ fn an_old_key_beside_its_new_one_is_a_conflict() {
 /// The new shape: `[server]` and `[client]` once, each service's table over them.
 #[test]
 fn a_new_style_file_gives_each_service_the_shared_tables_under_its_own() {
-    use grapheqa_runtime::config::load_reporting;
+    use grapheqa_runtime::{config::load_reporting, security::SecretSource};
     use std::path::PathBuf;
 
     let new = fixture("grapheqa-shared.toml");
@@ -406,18 +410,19 @@ fn a_new_style_file_gives_each_service_the_shared_tables_under_its_own() {
         .config;
     assert_eq!(mapping.server.addr, "0.0.0.0:50051".parse().unwrap());
     assert_eq!(planner.server.addr, "0.0.0.0:50053".parse().unwrap());
-    let tokens = |c: &grapheqa_runtime::ServerConfig| c.auth.clone().unwrap().tokens_file;
-    assert_eq!(
-        tokens(&mapping.server),
-        Some(PathBuf::from("/etc/grapheqa/tokens"))
-    );
+    let tokens = |c: &grapheqa_runtime::ServerConfig| c.auth.clone().unwrap().tokens;
+    let file = |path: &str| SecretSource::File(path.into());
+    assert_eq!(tokens(&mapping.server), [file("/etc/grapheqa/tokens")]);
     assert_eq!(
         tokens(&planner.server),
-        Some(PathBuf::from("/etc/grapheqa/planner-tokens"))
+        [file("/etc/grapheqa/planner-tokens")]
     );
     assert_eq!(
-        mapping.server.tls.unwrap().cert_path,
-        PathBuf::from("certs/server.pem")
+        mapping.server.tls.unwrap().identity,
+        [
+            PathBuf::from("certs/server.pem"),
+            PathBuf::from("certs/server.key")
+        ]
     );
     // `[sessions]` under each service's own table and its defaults.
     let memory = load_reporting::<grapheqa_memory::MemoryConfig>(Some(&new))
@@ -453,11 +458,9 @@ fn a_new_style_file_gives_each_service_the_shared_tables_under_its_own() {
         load_reporting::<grapheqa_orchestrator::OrchestratorConfig>(Some(&new)).unwrap();
     assert!(orchestrator.deprecations.is_empty());
     let clients = &orchestrator.config.clients;
-    assert_eq!(clients.memory.token_env.as_deref(), Some("GRAPHEQA_TOKEN"));
-    assert_eq!(
-        clients.planner.token_env.as_deref(),
-        Some("GRAPHEQA_PLANNER_TOKEN")
-    );
+    let env = |name: &str| Some(SecretSource::Env(name.into()));
+    assert_eq!(clients.memory.token, env("GRAPHEQA_TOKEN"));
+    assert_eq!(clients.planner.token, env("GRAPHEQA_PLANNER_TOKEN"));
     assert_eq!(clients.planner.ca_path, Some(PathBuf::from("certs/ca.pem")));
     // An address a request names is the client's choice: it never gets the shared token.
     assert_eq!(

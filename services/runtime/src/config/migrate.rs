@@ -12,6 +12,8 @@ use figment::{
 use super::ConfigError;
 use crate::security::ClientSecurity;
 
+mod security;
+
 /// A key of an old-style file that moved: it still works for one release, with a warning.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Deprecation {
@@ -19,6 +21,16 @@ pub struct Deprecation {
     pub old: String,
     /// Where it lives now: `client`.
     pub new: String,
+}
+
+impl Deprecation {
+    /// `old` moved to `new`, meaning what it did.
+    pub fn moved(old: impl Into<String>, new: impl Into<String>) -> Self {
+        Self {
+            old: old.into(),
+            new: new.into(),
+        }
+    }
 }
 
 impl std::fmt::Display for Deprecation {
@@ -160,6 +172,41 @@ pub const FOLDED_KEYS: &[(&str, &str, &str)] = &[
          `<dir>/mmbench-extra.txt`: else an error naming both",
     ),
     (PROMPT_EXTRA, PROMPTS_DIR, "with `prompt_file`, as above"),
+    (
+        "client.token_env",
+        "client.token",
+        "as `{ env = \"VAR\" }`; likewise in `[orchestrator.clients.<service>]` and \
+         `[orchestrator.external_environments.client]`",
+    ),
+    (
+        "client.token_file",
+        "client.token",
+        "as `{ file = \"path\" }`; beside `token_env`, which was read instead, it is an error",
+    ),
+    (
+        "server.auth.tokens_file",
+        "server.auth.tokens",
+        "as `{ file = \"path\" }`, first; likewise in `[<service>.server.auth]`, which keeps \
+         the shared table's old key it inherited",
+    ),
+    (
+        "server.auth.token_env",
+        "server.auth.tokens",
+        "as `{ env = \"VAR\" }`, after the file",
+    ),
+    (
+        "client.cert_path",
+        "client.identity",
+        "with `key_path` as `[cert_path, key_path]`; likewise in every client table",
+    ),
+    ("client.key_path", "client.identity", "as above"),
+    (
+        "server.tls.cert_path",
+        "server.tls.identity",
+        "with `key_path` as `[cert_path, key_path]`; likewise in `[<service>.server.tls]`, \
+         whose half is over the shared table's",
+    ),
+    ("server.tls.key_path", "server.tls.identity", "as above"),
 ];
 
 const OBJECT_MAX_DEPTH: &str = "mapping.scene_graph.object_max_depth_m";
@@ -225,7 +272,9 @@ pub(super) fn insert_path(dict: &mut Dict, path: &str, value: Value) {
 /// `[orchestrator.client]` replaced it whole, so they get its unset keys' defaults rather than
 /// inheriting the moved table.
 pub fn migrate(tables: &mut Dict, defaults: &Dict) -> Result<Vec<Deprecation>, ConfigError> {
-    let mut moved = Vec::new();
+    // Before the moves: `[orchestrator.client]`'s per-service tables get its defaults there,
+    // which would hide their own old keys' halves.
+    let mut moved = security::fold(tables)?;
     // The new keys this run wrote, each with the old key that wrote it: another old key may
     // land on one (the other half of a pair, or another service's copy of one setting).
     let mut written: Vec<(&str, &str)> = Vec::new();
@@ -281,10 +330,7 @@ pub fn migrate(tables: &mut Dict, defaults: &Dict) -> Result<Vec<Deprecation>, C
         if first.is_none() {
             written.push((key, old));
         }
-        moved.push(Deprecation {
-            old: old.into(),
-            new: new.into(),
-        });
+        moved.push(Deprecation::moved(old, new));
     }
     moved.extend(fold_object_max_depth(tables, defaults)?);
     moved.extend(fold_header_envs(tables)?);
@@ -342,10 +388,7 @@ fn fold_judge_prompts(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError
         Value::from(dir.to_string_lossy().into_owned()),
     );
     Ok([PROMPT_FILE, PROMPT_EXTRA]
-        .map(|old| Deprecation {
-            old: old.into(),
-            new: PROMPTS_DIR.into(),
-        })
+        .map(|old| Deprecation::moved(old, PROMPTS_DIR))
         .to_vec())
 }
 
@@ -401,10 +444,7 @@ fn fold_api_version(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> 
     for (old, value) in [(API_VERSION, planner), (JUDGE_API_VERSION, judge)] {
         if value.is_some() {
             remove_path(tables, old);
-            moved.push(Deprecation {
-                old: old.into(),
-                new: VERSION_HEADER.into(),
-            });
+            moved.push(Deprecation::moved(old, VERSION_HEADER));
         }
     }
     Ok(moved)
@@ -442,10 +482,7 @@ fn fold_header_envs(tables: &mut Dict) -> Result<Option<Deprecation>, ConfigErro
     }
     remove_path(tables, HEADER_ENVS);
     insert_path(tables, HEADERS, Value::from(headers));
-    Ok(Some(Deprecation {
-        old: HEADER_ENVS.into(),
-        new: HEADERS.into(),
-    }))
+    Ok(Some(Deprecation::moved(HEADER_ENVS, HEADERS)))
 }
 
 /// The objects stage's own far bound went: the map trusts one depth range. An old value equal
@@ -478,10 +515,10 @@ fn fold_object_max_depth(
         });
     }
     remove_path(tables, OBJECT_MAX_DEPTH);
-    Ok(Some(Deprecation {
-        old: OBJECT_MAX_DEPTH.into(),
-        new: format!("{RANGE}[1]"),
-    }))
+    Ok(Some(Deprecation::moved(
+        OBJECT_MAX_DEPTH,
+        format!("{RANGE}[1]"),
+    )))
 }
 
 /// `[orchestrator.clients.<service>]` tables beside `[orchestrator.client]` replaced it whole:
@@ -551,13 +588,7 @@ mod tests {
         for &(old, new) in MOVED_KEYS {
             let mut file = with(&[old]);
             let moved = migrate(&mut file, &pair_defaults()).unwrap();
-            assert_eq!(
-                moved,
-                vec![Deprecation {
-                    old: old.into(),
-                    new: new.into()
-                }]
-            );
+            assert_eq!(moved, vec![Deprecation::moved(old, new)]);
             assert!(moved[0].to_string().contains(&format!("use `{new}`")));
             assert!(get_path(&file, old).is_none(), "{old}");
             assert_eq!(value_of(&file, new), Some(Value::from(7)), "{new}");
@@ -630,10 +661,10 @@ mod tests {
         let mut same = with(&["mapping.tsdf.max_depth_m", OBJECT_MAX_DEPTH]);
         let moved = migrate(&mut same, &defaults).unwrap();
         assert!(
-            moved.contains(&Deprecation {
-                old: OBJECT_MAX_DEPTH.into(),
-                new: "mapping.depth_range_m[1]".into()
-            }),
+            moved.contains(&Deprecation::moved(
+                OBJECT_MAX_DEPTH,
+                "mapping.depth_range_m[1]"
+            )),
             "{moved:?}"
         );
         assert!(get_path(&same, OBJECT_MAX_DEPTH).is_none());
@@ -668,13 +699,7 @@ mod tests {
             Value::from("AZURE_KEY"),
         );
         let moved = migrate(&mut old, &Dict::new()).unwrap();
-        assert_eq!(
-            moved,
-            vec![Deprecation {
-                old: HEADER_ENVS.into(),
-                new: HEADERS.into()
-            }]
-        );
+        assert_eq!(moved, vec![Deprecation::moved(HEADER_ENVS, HEADERS)]);
         assert!(get_path(&old, HEADER_ENVS).is_none());
         assert_eq!(
             get_path(&old, "planner.http.headers.api-key.env"),
