@@ -145,10 +145,13 @@ pub enum BackendKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ResponseFormat {
-    /// `response_format: {type: "json_schema", json_schema: {name, strict, schema}}`: OpenAI,
-    /// Gemini's OpenAI endpoint, vLLM, llama.cpp's own `llama-server`, Ollama's `/v1`. With
-    /// `strict = true` the schema keeps to OpenAI's documented strict subset (no `maxLength`).
+    /// `response_format: {type: "json_schema", json_schema: {name, strict: true, schema}}`:
+    /// OpenAI, Gemini's OpenAI endpoint, vLLM, llama.cpp's own `llama-server`, Ollama's `/v1`.
+    /// The schema keeps to OpenAI's documented strict subset (no `maxLength`).
     JsonSchema,
+    /// As `json_schema` with `strict: false` and the whole schema (its `maxLength` too), for
+    /// servers that reject `strict: true`.
+    JsonSchemaNonstrict,
     /// `response_format: {type: "json_object", schema}`: llama-cpp-python's server, which
     /// turns the schema into a grammar (it rejects `json_schema`).
     JsonObjectSchema,
@@ -170,6 +173,7 @@ impl ResponseFormat {
     pub fn name(self) -> &'static str {
         match self {
             Self::JsonSchema => "json_schema",
+            Self::JsonSchemaNonstrict => "json_schema_nonstrict",
             Self::JsonObjectSchema => "json_object_schema",
             Self::GuidedJson => "guided_json",
             Self::StructuredOutputs => "structured_outputs",
@@ -193,8 +197,6 @@ pub struct OpenAiConfig {
     pub api_key_env: String,
     /// How the schema is sent: the server's constrained-decoding parameter ([`ResponseFormat`]).
     pub response_format: ResponseFormat,
-    /// `strict: true` in `json_schema` (OpenAI's constrained decoding); some servers reject it.
-    pub strict: bool,
     /// Whether the model reads images. `false` (text-only models) sends no image parts and tells
     /// the model it sees none; the `sg` variant is the natural way to run such a model.
     pub vision: bool,
@@ -350,7 +352,6 @@ impl Default for OpenAiConfig {
             model: "gpt-4o".into(),
             api_key_env: "OPENAI_API_KEY".into(),
             response_format: ResponseFormat::JsonSchema,
-            strict: true,
             vision: true,
             additional_properties: true,
             max_tokens_field: "max_completion_tokens".into(),

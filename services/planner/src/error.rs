@@ -32,8 +32,9 @@ pub enum BackendError {
     #[error(
         "the model server rejects planner.openai.response_format = \"{format}\" (HTTP {status}: \
          {message}); set planner.openai.response_format to the form this server takes: \
-         json_schema, json_object_schema (llama-cpp-python), guided_json or structured_outputs \
-         (vLLM), ollama_format (Ollama's /api), or json_object as the last resort"
+         json_schema, json_schema_nonstrict (one rejecting `strict: true`), json_object_schema \
+         (llama-cpp-python), guided_json or structured_outputs (vLLM), ollama_format (Ollama's \
+         /api), or json_object as the last resort"
     )]
     FormatRejected {
         format: &'static str,

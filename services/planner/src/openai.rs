@@ -114,7 +114,7 @@ impl OpenAiClient {
 
     /// Whether the schema must keep to OpenAI's strict subset (no `maxLength`).
     pub(crate) fn strict_subset(&self) -> bool {
-        self.config.response_format == ResponseFormat::JsonSchema && self.config.strict
+        self.config.response_format == ResponseFormat::JsonSchema
     }
 
     /// The request body for `conversation`.
@@ -187,11 +187,11 @@ impl OpenAiClient {
             return body;
         };
         match format {
-            ResponseFormat::JsonSchema => {
+            ResponseFormat::JsonSchema | ResponseFormat::JsonSchemaNonstrict => {
                 body.response_format = Some(FormatBody::JsonSchema {
                     json_schema: JsonSchemaBody {
                         name: conversation.schema_name,
-                        strict: self.config.strict,
+                        strict: format == ResponseFormat::JsonSchema,
                         schema,
                     },
                 });

@@ -62,10 +62,9 @@ fn config(mock: &MockVlm, format: ResponseFormat) -> PlannerConfig {
 }
 
 /// The one request `format` sends for a planning step without images.
-async fn sent(format: ResponseFormat, strict: bool) -> Value {
+async fn sent(format: ResponseFormat) -> Value {
     let mock = MockVlm::start(vec![Canned::json(&chat(&reply(), "stop"))]).await;
-    let mut config = config(&mock, format);
-    config.openai.strict = strict;
+    let config = config(&mock, format);
     let response = Planner::new(&config)
         .unwrap()
         .plan(&request(Vec::new()))
@@ -104,15 +103,15 @@ fn format_fields(body: &Value) -> Vec<&str> {
 #[tokio::test]
 async fn each_mode_puts_the_schema_where_its_server_reads_it() {
     let schema = plan_schema_value();
-    let body = sent(ResponseFormat::JsonObjectSchema, true).await;
+    let body = sent(ResponseFormat::JsonObjectSchema).await;
     assert_eq!(
         body["response_format"],
         json!({"type": "json_object", "schema": schema})
     );
-    let body = sent(ResponseFormat::GuidedJson, true).await;
+    let body = sent(ResponseFormat::GuidedJson).await;
     assert_eq!(body["guided_json"], schema);
     assert_eq!(format_fields(&body), ["guided_json"]);
-    let body = sent(ResponseFormat::StructuredOutputs, true).await;
+    let body = sent(ResponseFormat::StructuredOutputs).await;
     assert_eq!(body["structured_outputs"], json!({"json": schema}));
     assert_eq!(format_fields(&body), ["structured_outputs"]);
     // Grammar-based modes keep the length bounds, and the prompt carries no schema.
@@ -124,20 +123,20 @@ async fn each_mode_puts_the_schema_where_its_server_reads_it() {
             .contains("JSON Schema")
     );
 
-    // OpenAI's strict subset has no maxLength; without strict the bounds stay.
-    let strict = sent(ResponseFormat::JsonSchema, true).await;
+    // OpenAI's strict subset has no maxLength; `json_schema_nonstrict` keeps the bounds.
+    let strict = sent(ResponseFormat::JsonSchema).await;
     let strict_schema = &strict["response_format"]["json_schema"]["schema"];
     assert!(!strict_schema.to_string().contains("maxLength"));
     assert_eq!(
         strict_schema["properties"]["steps"]["maxItems"],
         schema["properties"]["steps"]["maxItems"]
     );
-    let loose = sent(ResponseFormat::JsonSchema, false).await;
+    let loose = sent(ResponseFormat::JsonSchemaNonstrict).await;
     assert_eq!(loose["response_format"]["json_schema"]["schema"], schema);
     assert_eq!(loose["response_format"]["json_schema"]["strict"], false);
 
     // The fallback: JSON mode, the schema in the system prompt.
-    let body = sent(ResponseFormat::JsonObject, true).await;
+    let body = sent(ResponseFormat::JsonObject).await;
     assert_eq!(body["response_format"], json!({"type": "json_object"}));
     assert!(
         body["messages"][0]["content"]

@@ -21,6 +21,8 @@ pub struct Deprecation {
     pub old: String,
     /// Where it lives now: `client`.
     pub new: String,
+    /// What the user should know beyond the new key: that the old value had no effect.
+    pub note: Option<String>,
 }
 
 impl Deprecation {
@@ -29,6 +31,7 @@ impl Deprecation {
         Self {
             old: old.into(),
             new: new.into(),
+            note: None,
         }
     }
 }
@@ -40,7 +43,11 @@ impl std::fmt::Display for Deprecation {
             "configuration key `{}` is deprecated and will be removed in the next release: \
              use `{}`",
             self.old, self.new
-        )
+        )?;
+        match &self.note {
+            Some(note) => write!(f, " ({note})"),
+            None => Ok(()),
+        }
     }
 }
 
@@ -207,6 +214,12 @@ pub const FOLDED_KEYS: &[(&str, &str, &str)] = &[
          whose half is over the shared table's",
     ),
     ("server.tls.key_path", "server.tls.identity", "as above"),
+    (
+        STRICT,
+        RESPONSE_FORMAT,
+        "`false` under `json_schema` as `\"json_schema_nonstrict\"`; it never applied to \
+         another format; likewise `planner.judge.openai.strict`",
+    ),
 ];
 
 const OBJECT_MAX_DEPTH: &str = "mapping.scene_graph.object_max_depth_m";
@@ -218,6 +231,8 @@ const VERSION_HEADER: &str = "planner.http.headers.\"anthropic-version\"";
 const PROMPT_FILE: &str = "planner.judge.prompt_file";
 const PROMPT_EXTRA: &str = "planner.judge.prompt_extra_answers_file";
 const PROMPTS_DIR: &str = "planner.judge.openeqa_prompts_dir";
+const STRICT: &str = "planner.openai.strict";
+const RESPONSE_FORMAT: &str = "planner.openai.response_format";
 
 /// `new` without a pair index, and the index: `depth_range_m[1]` is `(depth_range_m, 1)`.
 fn split_index(new: &str) -> (&str, Option<usize>) {
@@ -336,6 +351,88 @@ pub fn migrate(tables: &mut Dict, defaults: &Dict) -> Result<Vec<Deprecation>, C
     moved.extend(fold_header_envs(tables)?);
     moved.extend(fold_api_version(tables)?);
     moved.extend(fold_judge_prompts(tables)?);
+    moved.extend(fold_strict(tables)?);
+    Ok(moved)
+}
+
+/// `[planner.openai] strict` went into `response_format`: `strict = false` under
+/// `json_schema` (the default) is `"json_schema_nonstrict"`; under another format it had no
+/// effect. The judge's block inherits the planner's key by key, so its format in effect
+/// before (its own, else the planner's, with the strictness likewise) is written where the
+/// fold changed what it would inherit.
+fn fold_strict(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
+    const JUDGE: &str = "planner.judge.openai";
+    const PLANNER: &str = "planner.openai";
+    let text = |path: String| {
+        get_path(tables, &path)
+            .and_then(Value::as_str)
+            .map(str::to_owned)
+    };
+    let flag = |path: String| get_path(tables, &path).and_then(Value::to_bool);
+    let (planner_format, judge_format) = (
+        text(format!("{PLANNER}.response_format")),
+        text(format!("{JUDGE}.response_format")),
+    );
+    let (planner_strict, judge_strict) = (
+        flag(format!("{PLANNER}.strict")),
+        flag(format!("{JUDGE}.strict")),
+    );
+    if planner_strict.is_none() && judge_strict.is_none() {
+        return Ok(Vec::new());
+    }
+    // The format a block meant, from its format and strictness in effect.
+    let meant = |format: &str, strict: bool| match (format, strict) {
+        ("json_schema", false) => "json_schema_nonstrict".to_owned(),
+        (format, _) => format.to_owned(),
+    };
+    let planner_in_effect = planner_format.clone().unwrap_or("json_schema".into());
+    let judge_in_effect = judge_format.clone().unwrap_or(planner_in_effect.clone());
+    let planner_meant = meant(&planner_in_effect, planner_strict.unwrap_or(true));
+    let judge_meant = meant(
+        &judge_in_effect,
+        judge_strict.or(planner_strict).unwrap_or(true),
+    );
+    let mut moved = Vec::new();
+    for (block, format, strict, in_effect, means) in [
+        (
+            PLANNER,
+            &planner_format,
+            planner_strict,
+            &planner_in_effect,
+            &planner_meant,
+        ),
+        (
+            JUDGE,
+            &judge_format,
+            judge_strict,
+            &judge_in_effect,
+            &judge_meant,
+        ),
+    ] {
+        let (old, new) = (
+            format!("{block}.strict"),
+            format!("{block}.response_format"),
+        );
+        if strict.is_some() && format.as_deref() == Some("json_schema_nonstrict") {
+            return Err(ConfigError::Conflict { old, new });
+        }
+        if strict.is_some() {
+            remove_path(tables, &old);
+            moved.push(Deprecation {
+                note: (in_effect != "json_schema")
+                    .then(|| "it had no effect: it applies to `json_schema` only".to_owned()),
+                ..Deprecation::moved(old, new.clone())
+            });
+        }
+        // What the block now reads: its own format, else (the judge) the planner's new one.
+        let reads = match block {
+            PLANNER => planner_format.clone(),
+            _ => judge_format.clone().or(Some(planner_meant.clone())),
+        };
+        if reads.as_deref().unwrap_or("json_schema") != means {
+            insert_path(tables, &new, Value::from(means.clone()));
+        }
+    }
     Ok(moved)
 }
 
@@ -767,6 +864,90 @@ mod tests {
             error.contains(API_VERSION) && error.contains("Anthropic-Version"),
             "{error}"
         );
+    }
+
+    /// `strict = false` under `json_schema` becomes `json_schema_nonstrict`; under another
+    /// format it had no effect, and says so; beside `json_schema_nonstrict` it is a conflict.
+    #[test]
+    fn an_old_strict_becomes_the_response_format_it_meant() {
+        let format =
+            |dict: &Dict, block: &str| get_path(dict, &format!("{block}.response_format")).cloned();
+        let mut loose = Dict::new();
+        insert_path(&mut loose, STRICT, Value::from(false));
+        let moved = migrate(&mut loose, &Dict::new()).unwrap();
+        assert_eq!(moved, vec![Deprecation::moved(STRICT, RESPONSE_FORMAT)]);
+        assert_eq!(
+            format(&loose, "planner.openai"),
+            Some(Value::from("json_schema_nonstrict"))
+        );
+        assert!(get_path(&loose, STRICT).is_none());
+
+        let mut other = Dict::new();
+        insert_path(&mut other, STRICT, Value::from(false));
+        insert_path(&mut other, RESPONSE_FORMAT, Value::from("guided_json"));
+        let moved = migrate(&mut other, &Dict::new()).unwrap();
+        assert!(moved[0].to_string().contains("no effect"), "{moved:?}");
+        assert_eq!(
+            format(&other, "planner.openai"),
+            Some(Value::from("guided_json"))
+        );
+
+        let mut strict = Dict::new();
+        insert_path(&mut strict, STRICT, Value::from(true));
+        let moved = migrate(&mut strict, &Dict::new()).unwrap();
+        assert_eq!((moved.len(), moved[0].note.as_ref()), (1, None));
+        assert_eq!(format(&strict, "planner.openai"), None);
+
+        let mut both = Dict::new();
+        insert_path(&mut both, STRICT, Value::from(false));
+        insert_path(
+            &mut both,
+            RESPONSE_FORMAT,
+            Value::from("json_schema_nonstrict"),
+        );
+        let error = migrate(&mut both, &Dict::new()).unwrap_err().to_string();
+        assert!(
+            error.contains(STRICT) && error.contains(RESPONSE_FORMAT),
+            "{error}"
+        );
+    }
+
+    /// The judge's block inherits the planner's: the format each meant, its own or inherited
+    /// strictness with its own or inherited format, is what each reads after the fold.
+    #[test]
+    fn the_judges_old_strict_keeps_what_it_meant() {
+        let judge = "planner.judge.openai";
+        let format = |dict: &Dict| get_path(dict, &format!("{judge}.response_format")).cloned();
+        // Its own `json_schema` under the planner's `strict = false`: non-strict, as it was.
+        let mut own_format = Dict::new();
+        insert_path(&mut own_format, STRICT, Value::from(false));
+        insert_path(
+            &mut own_format,
+            &format!("{judge}.response_format"),
+            Value::from("json_schema"),
+        );
+        migrate(&mut own_format, &Dict::new()).unwrap();
+        assert_eq!(
+            format(&own_format),
+            Some(Value::from("json_schema_nonstrict"))
+        );
+        // Its own `strict = true` under a non-strict planner: strict, no longer inherited.
+        let mut own_strict = Dict::new();
+        insert_path(&mut own_strict, STRICT, Value::from(false));
+        insert_path(
+            &mut own_strict,
+            &format!("{judge}.strict"),
+            Value::from(true),
+        );
+        let moved = migrate(&mut own_strict, &Dict::new()).unwrap();
+        assert_eq!(moved.len(), 2, "{moved:?}");
+        assert_eq!(format(&own_strict), Some(Value::from("json_schema")));
+        assert!(get_path(&own_strict, &format!("{judge}.strict")).is_none());
+        // Nothing of its own: it inherits the planner's new format.
+        let mut inherits = Dict::new();
+        insert_path(&mut inherits, STRICT, Value::from(false));
+        migrate(&mut inherits, &Dict::new()).unwrap();
+        assert_eq!(format(&inherits), None);
     }
 
     /// OpenEQA's two prompt files, under its names in one directory, become that directory;
