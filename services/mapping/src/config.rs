@@ -75,14 +75,14 @@ pub struct FrontierConfig {
     /// of its cluster's centre, metres. Default 1.0.
     pub cluster_radius_m: f32,
     /// Frontiers closer than this to a larger kept one are dropped, metres (reference 1.0).
+    /// Kept frontiers are therefore this far apart, and a new one within it of an old one
+    /// keeps the old id.
     pub merge_distance_m: f32,
     /// Frontiers nearer the agent than the first or farther than the second are dropped,
     /// metres (reference [1.0, 10.0]).
     pub agent_distance_range_m: [f32; 2],
     /// At most this many frontiers, largest first (reference samples 10).
     pub max_count: usize,
-    /// A new frontier within this distance of an old one keeps the old id, metres. Default 1.0.
-    pub match_distance_m: f32,
     /// Unexplored area behind a frontier is counted within this radius of it, metres. Default 2.0.
     pub area_radius_m: f32,
 }
@@ -164,7 +164,6 @@ impl Default for FrontierConfig {
             merge_distance_m: 1.0,
             agent_distance_range_m: [1.0, 10.0],
             max_count: 10,
-            match_distance_m: 1.0,
             area_radius_m: 2.0,
         }
     }

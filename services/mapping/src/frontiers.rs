@@ -52,7 +52,8 @@ impl FrontierLayer {
     }
 
     /// Recomputes the frontiers of `grid` seen from `agent_m`; a new frontier within
-    /// `match_distance_m` of an old one takes its id (closest pairs first).
+    /// `merge_distance_m` of an old one takes its id (closest pairs first): kept frontiers are
+    /// that far apart, so the distance that tells two of them apart also tells one that moved.
     pub fn update_frontiers(
         &mut self,
         grid: &OccupancyGrid,
@@ -64,7 +65,7 @@ impl FrontierLayer {
         for (new_index, new) in found.iter().enumerate() {
             for (old_index, old) in self.frontiers.iter().enumerate() {
                 let distance = new.position_m.distance(old.position_m);
-                if distance <= config.match_distance_m {
+                if distance <= config.merge_distance_m {
                     pairs.push((distance, new_index, old_index));
                 }
             }

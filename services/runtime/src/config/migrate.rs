@@ -220,6 +220,12 @@ pub const FOLDED_KEYS: &[(&str, &str, &str)] = &[
         "`false` under `json_schema` as `\"json_schema_nonstrict\"`; it never applied to \
          another format; likewise `planner.judge.openai.strict`",
     ),
+    (
+        MATCH_DISTANCE,
+        MERGE_DISTANCE,
+        "only when equal to it: kept frontiers are that far apart, and a new one keeps the id \
+         of an old one that near",
+    ),
 ];
 
 const OBJECT_MAX_DEPTH: &str = "mapping.scene_graph.object_max_depth_m";
@@ -233,6 +239,8 @@ const PROMPT_EXTRA: &str = "planner.judge.prompt_extra_answers_file";
 const PROMPTS_DIR: &str = "planner.judge.openeqa_prompts_dir";
 const STRICT: &str = "planner.openai.strict";
 const RESPONSE_FORMAT: &str = "planner.openai.response_format";
+const MATCH_DISTANCE: &str = "mapping.frontiers.match_distance_m";
+const MERGE_DISTANCE: &str = "mapping.frontiers.merge_distance_m";
 
 /// `new` without a pair index, and the index: `depth_range_m[1]` is `(depth_range_m, 1)`.
 fn split_index(new: &str) -> (&str, Option<usize>) {
@@ -352,6 +360,7 @@ pub fn migrate(tables: &mut Dict, defaults: &Dict) -> Result<Vec<Deprecation>, C
     moved.extend(fold_api_version(tables)?);
     moved.extend(fold_judge_prompts(tables)?);
     moved.extend(fold_strict(tables)?);
+    moved.extend(fold_match_distance(tables, defaults)?);
     Ok(moved)
 }
 
@@ -434,6 +443,38 @@ fn fold_strict(tables: &mut Dict) -> Result<Vec<Deprecation>, ConfigError> {
         }
     }
     Ok(moved)
+}
+
+/// A new frontier kept the id of an old one within `match_distance_m`; kept frontiers are
+/// `merge_distance_m` apart, so that is the one distance now. An old value equal to the merge
+/// distance in effect means what it did; another is refused naming both. A load without
+/// mapping's defaults does not read it and leaves it.
+fn fold_match_distance(
+    tables: &mut Dict,
+    defaults: &Dict,
+) -> Result<Option<Deprecation>, ConfigError> {
+    let Some(old) = get_path(tables, MATCH_DISTANCE).and_then(metres) else {
+        return Ok(None);
+    };
+    let Some(merge) = get_path(tables, MERGE_DISTANCE)
+        .or_else(|| get_path(defaults, MERGE_DISTANCE))
+        .and_then(metres)
+    else {
+        return Ok(None);
+    };
+    // Both are read into `f32`.
+    if old as f32 != merge as f32 {
+        return Err(ConfigError::Invalid {
+            key: MATCH_DISTANCE.into(),
+            message: format!(
+                "is {old} but `{MERGE_DISTANCE}` is {merge}: a new frontier now keeps the id of \
+                 an old one within the merge distance; remove `{MATCH_DISTANCE}` and set \
+                 `{MERGE_DISTANCE}`"
+            ),
+        });
+    }
+    remove_path(tables, MATCH_DISTANCE);
+    Ok(Some(Deprecation::moved(MATCH_DISTANCE, MERGE_DISTANCE)))
 }
 
 /// OpenEQA's two judge prompt files became the directory holding them under OpenEQA's names:
@@ -948,6 +989,39 @@ mod tests {
         insert_path(&mut inherits, STRICT, Value::from(false));
         migrate(&mut inherits, &Dict::new()).unwrap();
         assert_eq!(format(&inherits), None);
+    }
+
+    /// The old frontier match distance folds into the merge distance when it equals the one in
+    /// effect, and is refused, naming both keys, when it does not.
+    #[test]
+    fn an_old_match_distance_folds_only_when_it_is_the_merge_distance() {
+        let mut defaults = Dict::new();
+        insert_path(&mut defaults, MERGE_DISTANCE, Value::from(1.0_f32));
+        let mut same = Dict::new();
+        insert_path(&mut same, MATCH_DISTANCE, Value::from(1));
+        let moved = migrate(&mut same, &defaults).unwrap();
+        assert_eq!(
+            moved,
+            vec![Deprecation::moved(MATCH_DISTANCE, MERGE_DISTANCE)]
+        );
+        assert!(get_path(&same, MATCH_DISTANCE).is_none());
+        // Against the file's merge distance, read as the `f32` both are.
+        let mut own = Dict::new();
+        insert_path(&mut own, MATCH_DISTANCE, Value::from(0.3));
+        insert_path(&mut own, MERGE_DISTANCE, Value::from(0.3_f32));
+        assert_eq!(migrate(&mut own, &defaults).unwrap().len(), 1);
+
+        let mut differ = Dict::new();
+        insert_path(&mut differ, MATCH_DISTANCE, Value::from(2.0));
+        let error = migrate(&mut differ, &defaults).unwrap_err().to_string();
+        assert!(
+            error.contains(MATCH_DISTANCE) && error.contains(MERGE_DISTANCE),
+            "{error}"
+        );
+        // Another service's load does not read it.
+        let mut other = Dict::new();
+        insert_path(&mut other, MATCH_DISTANCE, Value::from(2.0));
+        assert!(migrate(&mut other, &Dict::new()).unwrap().is_empty());
     }
 
     /// OpenEQA's two prompt files, under its names in one directory, become that directory;
