@@ -1,7 +1,8 @@
-# A local model server for the planner, no API key: llama-cpp-python serving SmolLM2-135M-Instruct
-# (deploy/docker/local-model.Dockerfile, built as scripts/local-llm.sh builds it), with the
-# planner and the orchestrator reading the config `scripts/local-llm.sh config` writes for it
-# (deploy/k8s/overlays/local-model/grapheqa.toml, shared with the Kubernetes overlay):
+# A local model server for the planner, no API key: llama.cpp's server (xllamacpp) serving
+# SmolLM2-135M-Instruct (deploy/docker/local-model.Dockerfile, installed as scripts/local-llm.sh
+# installs it), with the planner and the orchestrator reading the config `scripts/local-llm.sh
+# config` writes for it (deploy/k8s/overlays/local-model/grapheqa.toml, shared with the
+# Kubernetes overlay):
 #
 #   docker compose -f deploy/compose.yaml -f deploy/compose.local-model.yaml up --build
 #

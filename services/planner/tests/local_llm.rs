@@ -1,5 +1,5 @@
-//! The planner against a real model server: llama-cpp-python's OpenAI-compatible server with
-//! SmolLM2-135M-Instruct, started by `scripts/local-llm.sh start`, whose planner config is named
+//! The planner against a real model server: llama.cpp's OpenAI-compatible server (PyPI's
+//! prebuilt `xllamacpp`) with SmolLM2-135M-Instruct, started by `scripts/local-llm.sh start`, whose planner config is named
 //! by `GRAPHEQA_LOCAL_LLM_CONFIG`. Ignored by default (it needs the server); `.ci/run` runs it:
 //!
 //!     GRAPHEQA_LOCAL_LLM_CONFIG="$(scripts/local-llm.sh start)" \

@@ -1,5 +1,5 @@
 # The services of base with a local model server for the planner instead of a model API:
-# llama-cpp-python serving SmolLM2-135M-Instruct (deploy/docker/local-model.Dockerfile), and
+# llama.cpp's server (xllamacpp) serving SmolLM2-135M-Instruct (deploy/docker/local-model.Dockerfile), and
 # grapheqa.toml = base's grapheqa.toml + `scripts/local-llm.sh config --base-url
 # http://local-model:8080/v1` (deploy/check.sh fails when it is not; the command that rewrites
 # it is in check.sh), so the planner and the orchestrator read the settings the script writes.

@@ -1,4 +1,4 @@
-# llama-cpp-python's OpenAI-compatible server on port 8080: Deployment and Service. One replica
+# llama.cpp's OpenAI-compatible server (xllamacpp) on port 8080: Deployment and Service. One replica
 # holds the model (~100 MB) and an 8192-token context; scale the planner, not this, for more
 # episodes in flight only when the CPUs here keep up.
 apiVersion: apps/v1
@@ -37,19 +37,22 @@ spec:
                 resourceFieldRef:
                   containerName: local-model
                   resource: limits.cpu
-          # TCP: the port opens once the model is loaded, and a probe never waits behind a
-          # generation (minutes on a CPU).
+          # llama-server's /health: 503 until the model is loaded, then 200, answered beside a
+          # generation in flight (which takes minutes on a CPU).
           startupProbe:
-            tcpSocket:
+            httpGet:
+              path: /health
               port: http
             periodSeconds: 5
             failureThreshold: 60
           readinessProbe:
-            tcpSocket:
+            httpGet:
+              path: /health
               port: http
             periodSeconds: 10
           livenessProbe:
-            tcpSocket:
+            httpGet:
+              path: /health
               port: http
             periodSeconds: 20
           resources:
