@@ -53,6 +53,12 @@ fn own_or_inherited(tables: &Dict, path: &str, parent: Option<&str>, key: &str) 
         .cloned()
 }
 
+/// Whether the file sets one of `keys` in the table at `path` itself.
+fn sets_any(tables: &Dict, path: &str, keys: &[&str]) -> bool {
+    keys.iter()
+        .any(|k| get_path(tables, &format!("{path}.{k}")).is_some())
+}
+
 /// `{ <kind> = value }`, a secret source.
 fn source(kind: &str, value: Value) -> Value {
     Value::from(Dict::from([(kind.to_owned(), value)]))
@@ -141,10 +147,7 @@ fn fold_client_tokens(tables: &mut Dict, old: &Dict) -> Result<Vec<Deprecation>,
 fn fold_server_tokens(tables: &mut Dict, old: &Dict) -> Result<Vec<Deprecation>, ConfigError> {
     let mut moved = Vec::new();
     for (path, parent) in server_tables(old, "auth") {
-        let own_old = ["tokens_file", "token_env"]
-            .iter()
-            .any(|k| get_path(old, &format!("{path}.{k}")).is_some());
-        if !own_old {
+        if !sets_any(old, &path, &["tokens_file", "token_env"]) {
             continue;
         }
         let sources: Vec<Value> = [("tokens_file", "file"), ("token_env", "env")]
@@ -177,10 +180,7 @@ fn fold_identities(tables: &mut Dict, old: &Dict) -> Result<Vec<Deprecation>, Co
     paths.extend(server_tables(old, "tls"));
     let mut moved = Vec::new();
     for (path, parent) in paths {
-        let own_old = ["cert_path", "key_path"]
-            .iter()
-            .any(|k| get_path(old, &format!("{path}.{k}")).is_some());
-        if !own_old {
+        if !sets_any(old, &path, &["cert_path", "key_path"]) {
             continue;
         }
         let pair = ["cert_path", "key_path"]
