@@ -1,4 +1,5 @@
-//! The gRPC contracts of GraphEQA-rs: package `grapheqa.v1`, generated from `proto/grapheqa/v1`.
+//! The gRPC contracts of GraphEQA-rs: package `grapheqa.v1`, generated from `proto/grapheqa/v1`
+//! into the committed `src/generated/` by `cargo run -p grapheqa-proto-codegen --features generate`.
 //!
 //! Entry points: the message and service types in [`v1`] (with serde in the canonical protobuf
 //! JSON mapping), the one error model [`ServiceError`] (a code, a message and a typed
@@ -28,13 +29,12 @@ pub use error::{ERROR_DOMAIN, ErrorCode, ErrorDetail, ServiceError, quoted};
     clippy::pedantic
 )]
 pub mod v1 {
-    tonic::include_proto!("grapheqa.v1");
-    include!(concat!(env!("OUT_DIR"), "/grapheqa.v1.serde.rs"));
+    include!("generated/grapheqa.v1.rs");
+    include!("generated/grapheqa.v1.serde.rs");
 }
 
 /// The encoded `FileDescriptorSet` of every `grapheqa.v1` file, for server reflection.
-pub const FILE_DESCRIPTOR_SET: &[u8] =
-    include_bytes!(concat!(env!("OUT_DIR"), "/grapheqa_descriptor.bin"));
+pub const FILE_DESCRIPTOR_SET: &[u8] = include_bytes!("generated/grapheqa_descriptor.bin");
 
 /// Largest encoded message a server or client accepts or sends: 16 MiB, so full-resolution
 /// RGB-D-semantic frames (640×480 RGB + f32 depth + u32 ids ≈ 3.4 MB) and scene-graph
@@ -103,7 +103,24 @@ impl_message_limits!(
 
 #[cfg(test)]
 mod tests {
+    use std::path::Path;
+
+    use grapheqa_proto_codegen as codegen;
+
     use super::v1;
+
+    #[test]
+    fn the_generated_code_is_made_from_these_proto_files() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let files = codegen::proto_files(root).unwrap();
+        assert!(files.len() >= 9, "{files:?}");
+        assert_eq!(
+            codegen::checksum(&files).unwrap(),
+            include_str!("generated/proto.crc32").trim(),
+            "a .proto changed since src/generated/ was made: \
+             cargo run -p grapheqa-proto-codegen --features generate"
+        );
+    }
 
     #[test]
     fn messages_round_trip_through_canonical_json() {
