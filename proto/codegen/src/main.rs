@@ -5,7 +5,10 @@
 //!
 //!     cargo run -p grapheqa-proto-codegen --features generate
 
-#![allow(clippy::print_stdout, reason = "a developer command says what it wrote")]
+#![allow(
+    clippy::print_stdout,
+    reason = "a developer command says what it wrote"
+)]
 
 use std::{error::Error, fs, path::Path};
 

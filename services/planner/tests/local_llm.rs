@@ -73,53 +73,44 @@ async fn plans_labels_and_judgements_come_from_the_real_server() {
     let _ = tracing_subscriber::fmt().with_test_writer().try_init();
     let planner = Planner::new(&config()).unwrap();
     let graph = graph();
-    // The largest and the smallest answer enum: each call is a minute or more on a CI
-    // machine's CPU, so a middle one would add time and no case.
-    let questions = [
-        (
-            "How many chairs are in the dining room?",
-            vec!["2", "3", "4", "5"],
-        ),
-        ("Is there a car in the house?", vec!["Yes", "No"]),
-    ];
-    for (step, (question, choices)) in questions.iter().enumerate() {
-        let choices: Vec<String> = choices.iter().map(|c| (*c).to_owned()).collect();
-        let request = PlanRequest {
-            question: (*question).into(),
-            choices: choices.clone(),
-            scene_graph: Some(graph.clone()),
-            step: u32::try_from(step).unwrap(),
-            ..Default::default()
-        };
-        let response = planner.plan(&request).await.unwrap();
-        report(
-            &format!("Plan {question}"),
-            response.usage.as_ref().unwrap(),
-            1,
-        );
-        // What the server chose, checked apart from the planner's validation: every id and
-        // letter is one the schema offered, and each object lies in the room chosen with it.
-        let space = ActionSpace::new(&graph, &choices).unwrap();
-        let decision = response.decision.unwrap();
-        eprintln!("  reply: {}", response.raw_response.replace('\n', " "));
-        assert!(
-            space.answer_letters.contains(&decision.answer),
-            "{decision:?}"
-        );
-        assert!(
-            (0.0..=1.0).contains(&decision.confidence_level),
-            "{decision:?}"
-        );
-        assert!(
-            (1..=MAX_STEPS).contains(&decision.steps.len()),
-            "{decision:?}"
-        );
-        for step in &decision.steps {
-            match step.step.as_ref().unwrap() {
-                Step::GotoFrontier(s) => assert!(space.frontier_ids.contains(&s.frontier_id)),
-                Step::GotoObject(s) => {
-                    assert_eq!(space.room_of(&s.object_id), Some(s.room_id.as_str()));
-                }
+    // One planning call: it is a minute or more on a CI machine's CPU (a 3,500-token prompt at
+    // ~80 tokens/s); answer enums of other sizes are the mock-server tests' cases.
+    let question = "How many chairs are in the dining room?";
+    let choices: Vec<String> = ["2", "3", "4", "5"].map(String::from).to_vec();
+    let request = PlanRequest {
+        question: question.into(),
+        choices: choices.clone(),
+        scene_graph: Some(graph.clone()),
+        ..Default::default()
+    };
+    let response = planner.plan(&request).await.unwrap();
+    report(
+        &format!("Plan {question}"),
+        response.usage.as_ref().unwrap(),
+        1,
+    );
+    // What the server chose, checked apart from the planner's validation: every id and letter
+    // is one the schema offered, and each object lies in the room chosen with it.
+    let space = ActionSpace::new(&graph, &choices).unwrap();
+    let decision = response.decision.unwrap();
+    eprintln!("  reply: {}", response.raw_response.replace('\n', " "));
+    assert!(
+        space.answer_letters.contains(&decision.answer),
+        "{decision:?}"
+    );
+    assert!(
+        (0.0..=1.0).contains(&decision.confidence_level),
+        "{decision:?}"
+    );
+    assert!(
+        (1..=MAX_STEPS).contains(&decision.steps.len()),
+        "{decision:?}"
+    );
+    for step in &decision.steps {
+        match step.step.as_ref().unwrap() {
+            Step::GotoFrontier(s) => assert!(space.frontier_ids.contains(&s.frontier_id)),
+            Step::GotoObject(s) => {
+                assert_eq!(space.room_of(&s.object_id), Some(s.room_id.as_str()));
             }
         }
     }
