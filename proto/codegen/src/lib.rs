@@ -1,7 +1,7 @@
 //! What grapheqa-proto's committed `src/generated/` was made from: the `.proto` files of
 //! `proto/grapheqa/v1` and their CRC-32, which `src/generated/proto.crc32` records. Generating
 //! in a build script compiled protox, prost-build, tonic-build and two versions of prettyplease
-//! on every clean build (a seventh of a clean test build's CPU); grapheqa-proto's tests compare
+//! on every clean build (about a tenth of a clean test build's CPU); grapheqa-proto's tests compare
 //! the checksum instead, so an edited `.proto` without regenerated code fails them.
 
 use std::{

@@ -1,7 +1,8 @@
-//! Regenerates grapheqa-proto's `src/generated/` from `proto/grapheqa/v1/*.proto` with protox (pure Rust, no
-//! `protoc`): the messages, servers and clients (tonic-prost-build), their canonical protobuf
-//! JSON (pbjson-build), the encoded descriptor set for server reflection, and the checksum
-//! of the inputs that the crate's tests compare. Run after editing a `.proto`:
+//! Regenerates grapheqa-proto's `src/generated/` from `proto/grapheqa/v1/*.proto` with protox
+//! (pure Rust, no `protoc`): the messages, servers and clients (tonic-prost-build), their
+//! canonical protobuf JSON for records and other languages (pbjson-build), the encoded
+//! descriptor set for server reflection, and the checksum of the inputs that grapheqa-proto's
+//! tests compare. Run after editing a `.proto`:
 //!
 //!     cargo run -p grapheqa-proto-codegen --features generate
 
