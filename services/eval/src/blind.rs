@@ -15,6 +15,7 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::path::Path;
+use std::sync::LazyLock;
 
 use anyhow::Context as _;
 
@@ -55,16 +56,20 @@ fn letter(index: usize) -> String {
 /// colour names, so "where is the red bottle" learns from "where is the blue bottle"; its
 /// category.
 fn wordings(spec: &EpisodeSpec) -> [String; 3] {
+    // The colour names as they appear between spaces, longest first ("dark blue" before
+    // "blue"), made once: this runs for every question of every training and test house.
+    static COLOURS: LazyLock<Vec<String>> = LazyLock::new(|| {
+        let mut colours: Vec<String> = ColourName::ALL
+            .iter()
+            .map(|c| format!(" {} ", normalise(c.label())))
+            .collect();
+        colours.sort_by_key(|c| std::cmp::Reverse(c.len()));
+        colours
+    });
     let text = normalise(&spec.question);
-    let mut colours: Vec<String> = ColourName::ALL
-        .iter()
-        .map(|c| normalise(c.label()))
-        .collect();
-    // "dark blue" before "blue".
-    colours.sort_by_key(|c| std::cmp::Reverse(c.len()));
     let mut plain = format!(" {text} ");
-    for colour in &colours {
-        plain = plain.replace(&format!(" {colour} "), " ");
+    for colour in COLOURS.iter() {
+        plain = plain.replace(colour.as_str(), " ");
     }
     let plain = plain.split_whitespace().collect::<Vec<_>>().join(" ");
     [text, plain, format!("category {}", spec.category)]
