@@ -120,7 +120,7 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
     let mut client = stack.client().await;
     let seed = 3;
     let house = House::generate(seed);
-    let census = Census::of(&HouseConfig::default());
+    let census = Census::of(&HouseConfig::default(), &QuestionConfig::default());
     let generated = generate_questions(&house, &census, &QuestionConfig::default());
     let question = generated
         .questions
@@ -215,7 +215,7 @@ async fn heuristic_episodes_finish_in_order_and_leave_a_complete_record() {
 /// generator shows up as a mismatch of the named question. How often the baseline answers the
 /// generated questions right is measured by `grapheqa eval`, not here, and this question with
 /// two others at 640×480 by `grapheqa bench episodes`.
-const EASY_QUESTION: (u64, usize, &str) = (2, 5, "Is there a monitor in the office?");
+const EASY_QUESTION: (u64, usize, &str) = (1, 7, "Is there a table in the kitchen?");
 
 /// End to end, a generated question is answered right: the simulator's frames through
 /// mapping and memory to the graph the heuristic reads its answer from, scored against the
@@ -229,7 +229,7 @@ async fn the_heuristic_baseline_answers_an_easy_generated_question_right() {
     let house = House::generate(seed);
     let generated = generate_questions(
         &house,
-        &Census::of(&HouseConfig::default()),
+        &Census::of(&HouseConfig::default(), &QuestionConfig::default()),
         &QuestionConfig::default(),
     );
     let question = &generated.questions[index];

@@ -439,6 +439,42 @@ mod tests {
         }
     }
 
+    /// The generator against its adversary: a frequency guesser fitted on 100 other houses
+    /// stays near chance on disjoint blocks of 50 houses (one storey) and 25 (two storeys).
+    /// The bounds are three standard errors of ~500 questions overall and ~100 per category;
+    /// before the per-wording balance the guesser scored +30 on counts. The committed
+    /// 200-house summaries (`bench/results/blind-synth-4000-4199*.md`, fitted on 1,000
+    /// houses) hold the finer bound.
+    #[tokio::test]
+    async fn the_fitted_guesser_scores_near_chance_on_held_out_blocks() {
+        let one = grapheqa_sim::HouseConfig::default();
+        let two = grapheqa_sim::HouseConfig {
+            floors: 2,
+            ..one.clone()
+        };
+        let cases = [
+            (&one, 1000..=1099, vec![2000..=2049, 3000..=3049]),
+            (&two, 1000..=1049, vec![5000..=5024]),
+        ];
+        for (house, train, blocks) in cases {
+            let train = crate::datasets::synthetic(train, house);
+            for block in blocks {
+                let test = crate::datasets::synthetic(block.clone(), house);
+                let rows = rows(&test, &lines(Some(&train), &test).await.unwrap());
+                for (category, row) in &rows {
+                    let bound = if category == "all" { 7.0 } else { 15.0 };
+                    let gap = row.pct(FITTED_PLANNER) - row.chance_pct();
+                    assert!(
+                        gap <= bound,
+                        "{} storeys, houses {block:?}, {category}: fitted − chance {gap:+.1}\n{}",
+                        house.floors,
+                        markdown(&rows)
+                    );
+                }
+            }
+        }
+    }
+
     /// Fitting on the houses it is tested on is refused, naming a shared house.
     #[tokio::test]
     async fn training_on_a_test_house_is_refused() {

@@ -440,14 +440,22 @@ mod tests {
 
     #[test]
     fn synthetic_questions_describe_the_configured_house() {
-        let eight = HouseConfig::with_rooms(8);
-        let specs = load("synth:5..5", &eight).unwrap();
+        // Two storeys (a committed census: another configuration would count its own).
+        let two = HouseConfig {
+            floors: 2,
+            ..HouseConfig::default()
+        };
+        let specs = load("synth:5..5", &two).unwrap();
         let expected = generate_questions(
-            &House::generate_with(5, &eight),
-            &Census::of(&eight),
+            &House::generate_storey(5, 0, &two),
+            &Census::of(&two, &QuestionConfig::default()),
             &QuestionConfig::default(),
         );
-        let asked: Vec<&str> = specs.iter().map(|s| s.question.as_str()).collect();
+        let asked: Vec<&str> = specs
+            .iter()
+            .filter(|s| s.floor == 0)
+            .map(|s| s.question.as_str())
+            .collect();
         let generated: Vec<&str> = expected
             .questions
             .iter()

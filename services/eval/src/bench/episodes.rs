@@ -92,17 +92,17 @@ pub fn groups() -> Vec<Group> {
             seeds: 0..=2,
             cases: vec![
                 Case {
-                    id: "synth-2-9",
-                    question: "What color is the office chair in the office?",
+                    id: "synth-2-0",
+                    question: "What color is the coffee table in the living room?",
                     check: Check::RightAndConfident,
                 },
                 Case {
-                    id: "synth-2-5",
-                    question: "Is there a monitor in the office?",
+                    id: "synth-1-7",
+                    question: "Is there a table in the kitchen?",
                     check: Check::RightAndConfident,
                 },
                 Case {
-                    id: "synth-0-3",
+                    id: "synth-1-4",
                     question: "Where is the bottle?",
                     check: Check::RightAndConfident,
                 },
@@ -119,14 +119,14 @@ pub fn groups() -> Vec<Group> {
             cases: vec![
                 // The raised ground floor (stairs included) answered as at z = 0.
                 Case {
-                    id: "synth-2-1",
-                    question: "Is there a trash can in the office?",
+                    id: "synth-2-4",
+                    question: "Where is the lamp?",
                     check: Check::RightAndWalks,
                 },
                 // The storey above, at 4.3 m: its map is navigable.
                 Case {
                     id: "synth-2-f1-0",
-                    question: "What color is the microwave?",
+                    question: "What color is the clock?",
                     check: Check::Walks,
                 },
             ],

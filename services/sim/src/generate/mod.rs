@@ -262,7 +262,6 @@ fn overlap(a: &Box3, b: &Box3, tolerance: f32) -> bool {
 
 /// FNV-1a, 64 bits: a fingerprint of generated output that stays the same across Rust
 /// releases (std's `DefaultHasher` promises no such thing).
-#[cfg(test)]
 pub(crate) fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
         (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)

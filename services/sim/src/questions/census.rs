@@ -1,47 +1,58 @@
-//! How often the generator's rooms hold each category, counted over reference houses built
-//! with the settings the simulator serves. Existence and location questions are kept with the
-//! chance that makes their answers independent of the words they are asked in, so even a
-//! prior that knew the recipes would only guess.
+//! How often each question the generator can ask has each answer, counted over reference
+//! houses built with the settings the simulator serves. A question is kept with the chance that
+//! makes every answer it offers right equally often *for its own words* ("How many cushions are
+//! there in the living room?", "Where is the red bottle?"), after every filter that depends on
+//! the rest of the house, so a guesser that learned each wording's answers on other houses
+//! scores chance. Answers a wording rarely has are not offered: a living room almost always
+//! holds cushions, so its cushion count offers one to three, and a question without two
+//! answers common enough to balance is not asked.
 //!
-//! Counting takes 200 houses, so the census of the configurations the project asks questions
-//! in (the default house and its two-storey building, `--floors 2`) is committed as data
-//! (`census/*.json`) and read back when the configuration matches; any other configuration is
-//! counted. The test `the_committed_censuses_are_the_generators` recounts them and compares
-//! the bytes; after a change to the generator, rewrite them with
-//! `GRAPHEQA_BLESS=1 cargo test -p grapheqa-sim committed_censuses`.
+//! A census drawn from 400 storeys missed its shares by a third (a trash can in the kitchen 53
+//! times against 60 in the bathroom; 60 against 45 in the next 400), which a guesser fitted on
+//! other houses reads; so it counts 4,000 storeys, minutes of rendering. The censuses of the
+//! configurations the project asks questions in (the default house and its two-storey
+//! building, `--floors 2`, at any floor height, with the default visibility pass) are
+//! committed as data (`census/*.json`) and read back when the configuration matches; any other
+//! configuration is counted. Each file holds a hash of the questions of its first
+//! [`PROBE_STOREYS`] reference storeys, which `the_committed_censuses_are_the_generators`
+//! recomputes in seconds, so a change to the generator fails there; rewrite the files with
+//! `GRAPHEQA_BLESS=1 cargo test --release -p grapheqa-sim committed_censuses`.
 
 use std::collections::BTreeMap;
 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::catalog::{Category, RoomType};
+use super::{Draft, QuestionConfig, drafts};
 use crate::generate::HouseConfig;
 use crate::house::House;
 
-/// Reference houses counted: a room type seen in a third of them still has ~70 rooms, enough
-/// to know a 50 % presence to ±6 points.
-const REFERENCE_HOUSES: u64 = 200;
+/// Reference storeys counted.
+const REFERENCE_STOREYS: u64 = 4000;
+
+/// Reference storeys whose questions the committed file's `probe` hashes.
+const PROBE_STOREYS: u64 = 40;
 
 /// The first reference seed, far from the seeds benchmarks use.
 const REFERENCE_SEED: u64 = 1 << 40;
 
-/// Room types a location answer is drawn from hold the category at least this share as often
-/// as the room type that holds it most (a chair in a bathroom is no fair answer).
-const LOCATION_SHARE: f64 = 0.25;
+/// Reference questions an answer needs to be offered: fewer, and the chance that balances it
+/// is too noisy to hide it (at 150 its share is known to ±8 %).
+const MIN_TALLY: u32 = 150;
 
-/// Room and category counts of the reference houses.
+/// Per question as worded, how often each answer it offers was right in the reference houses,
+/// counting the reference questions that could offer them all (none ruled out as a
+/// distractor by its house).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Census {
-    /// Rooms counted, per type.
-    rooms: BTreeMap<RoomType, u32>,
-    /// Per room type, the rooms that hold at least one object of a category.
-    holding: BTreeMap<RoomType, BTreeMap<Category, u32>>,
+    /// The FNV-1a hash of the drafts of the first [`PROBE_STOREYS`] reference storeys.
+    probe: String,
+    questions: BTreeMap<String, BTreeMap<String, u32>>,
 }
 
-/// The committed censuses: (configuration, its census as [`Census::to_json`] writes it, the
-/// file's name under `census/`).
+/// The committed censuses: (house configuration, its census as [`Census::to_json`] writes
+/// it, the file's name under `census/`), all with the default [`QuestionConfig`].
 fn committed() -> [(HouseConfig, &'static str, &'static str); 2] {
     [
         (
@@ -60,118 +71,138 @@ fn committed() -> [(HouseConfig, &'static str, &'static str); 2] {
     ]
 }
 
+/// The answers to offer for a wording whose answers were right `counts` times: the `k` most
+/// common for the `k` (at least two) that keeps the most questions once each is kept as
+/// often as the least common (`k` times its count; the larger `k` on a tie), each counted
+/// at least [`MIN_TALLY`] times; none when no two are.
+fn offered(counts: &BTreeMap<&str, u32>) -> Vec<String> {
+    let mut by_count: Vec<(&str, u32)> = counts.iter().map(|(a, n)| (*a, *n)).collect();
+    by_count.sort_by_key(|&(a, n)| (std::cmp::Reverse(n), a));
+    let best = (2..=by_count.len())
+        .filter(|&k| by_count[k - 1].1 >= MIN_TALLY)
+        .max_by_key(|&k| (k as u64 * u64::from(by_count[k - 1].1), k));
+    best.map(|k| by_count[..k].iter().map(|(a, _)| (*a).to_owned()).collect())
+        .unwrap_or_default()
+}
+
+/// The drafts of the first `storeys` reference storeys of `house`, storey by storey (all the
+/// storeys of a building, then the next building's).
+fn reference_drafts(
+    house: &HouseConfig,
+    questions: &QuestionConfig,
+    storeys: u64,
+) -> Vec<Vec<Draft>> {
+    let floors = u64::from(house.floors.max(1));
+    (0..storeys)
+        .into_par_iter()
+        .map(|i| {
+            let (seed, floor) = (REFERENCE_SEED + i / floors, (i % floors) as u32);
+            drafts(&House::generate_storey(seed, floor, house), questions)
+        })
+        .collect()
+}
+
+/// The hash that stands for what the generator asks of some storeys: every draft's label,
+/// words, answer and ruled-out answers.
+fn probe(storeys: &[Vec<Draft>]) -> String {
+    let mut text = String::new();
+    for d in storeys.iter().flatten() {
+        text += &format!(
+            "{}\t{}\t{}\t{}\n",
+            d.label,
+            d.question,
+            d.answer,
+            d.taken.join("|")
+        );
+    }
+    format!("{:016x}", crate::generate::fnv1a(text.as_bytes()))
+}
+
 impl Census {
-    /// The census of houses generated with `config`: the committed one when `config` is one
-    /// of theirs, else counted (200 houses, seconds).
-    pub fn of(config: &HouseConfig) -> Self {
-        committed()
-            .into_iter()
-            .find(|(c, _, _)| c == config)
-            .and_then(|(_, json, _)| serde_json::from_str(json).ok())
-            .unwrap_or_else(|| Self::count(config))
+    /// The census of storeys generated with `house` and asked with `questions`: the committed
+    /// one when the configuration is one of theirs, else counted (400 storeys, a minute).
+    pub fn of(house: &HouseConfig, questions: &QuestionConfig) -> Self {
+        Self::committed(house, questions).unwrap_or_else(|| {
+            tracing::info!(
+                "counting the question census of this house configuration \
+                 ({REFERENCE_STOREYS} storeys; the default's and --floors 2's are committed)"
+            );
+            Self::count(house, questions)
+        })
     }
 
-    /// The census as committed: pretty JSON, keys in the vocabulary's order, a final newline.
+    /// The committed census of `house` and `questions`, if there is one. The ground floor's
+    /// height moves every storey up or down and asks the same questions.
+    fn committed(house: &HouseConfig, questions: &QuestionConfig) -> Option<Self> {
+        let level = HouseConfig {
+            floor_z_m: HouseConfig::default().floor_z_m,
+            ..house.clone()
+        };
+        // How many questions a house asks does not change what it could ask.
+        let asked = QuestionConfig {
+            per_house: QuestionConfig::default().per_house,
+            ..questions.clone()
+        };
+        committed()
+            .into_iter()
+            .filter(|_| asked == QuestionConfig::default())
+            .find(|(c, _, _)| *c == level)
+            .and_then(|(_, json, _)| serde_json::from_str(json).ok())
+    }
+
+    /// The census as committed: pretty JSON, keys sorted, a final newline.
     pub fn to_json(&self) -> String {
         let mut json = serde_json::to_string_pretty(self).unwrap_or_default();
         json.push('\n');
         json
     }
 
-    /// Counts the reference houses of `config`.
-    fn count(config: &HouseConfig) -> Self {
-        let houses: Vec<House> = (REFERENCE_SEED..REFERENCE_SEED + REFERENCE_HOUSES)
-            .into_par_iter()
-            .map(|seed| House::generate_with(seed, config))
+    /// Counts the drafts of the reference storeys: first which answers each wording offers,
+    /// then how often each is right among the drafts that can offer them all.
+    fn count(house: &HouseConfig, questions: &QuestionConfig) -> Self {
+        let storeys = reference_drafts(house, questions, REFERENCE_STOREYS);
+        let probe = probe(&storeys[..PROBE_STOREYS as usize]);
+        let drafts: Vec<Draft> = storeys.into_iter().flatten().collect();
+        let mut all: BTreeMap<&str, BTreeMap<&str, u32>> = BTreeMap::new();
+        for d in &drafts {
+            *all.entry(&d.question)
+                .or_default()
+                .entry(&d.answer)
+                .or_default() += 1;
+        }
+        let options: BTreeMap<&str, Vec<String>> = all
+            .iter()
+            .map(|(q, counts)| (*q, offered(counts)))
+            .filter(|(_, o)| !o.is_empty())
             .collect();
-        let mut census = Self {
-            rooms: BTreeMap::new(),
-            holding: BTreeMap::new(),
-        };
-        for house in &houses {
-            for room in &house.rooms {
-                *census.rooms.entry(room.room_type).or_default() += 1;
-                let mut held: Vec<Category> =
-                    house.objects_in(room.id).map(|o| o.category).collect();
-                held.sort();
-                held.dedup();
-                let holding = census.holding.entry(room.room_type).or_default();
-                for category in held {
-                    *holding.entry(category).or_default() += 1;
-                }
+        let mut questions: BTreeMap<String, BTreeMap<String, u32>> = options
+            .iter()
+            .map(|(q, o)| ((*q).to_owned(), o.iter().map(|a| (a.clone(), 0)).collect()))
+            .collect();
+        for d in &drafts {
+            if let Some(answers) = questions.get_mut(&d.question)
+                && !d.taken.iter().any(|t| answers.contains_key(t))
+                && let Some(n) = answers.get_mut(&d.answer)
+            {
+                *n += 1;
             }
         }
-        census
+        questions.retain(|_, answers| answers.values().all(|&n| n >= MIN_TALLY));
+        Self { probe, questions }
     }
 
-    fn holding(&self, room_type: RoomType, category: Category) -> u32 {
-        self.holding
-            .get(&room_type)
-            .and_then(|held| held.get(&category))
-            .copied()
-            .unwrap_or(0)
-    }
-
-    /// The share of rooms of `room_type` that hold a `category`.
-    fn presence(&self, room_type: RoomType, category: Category) -> f64 {
-        match self.rooms.get(&room_type) {
-            Some(&n) if n > 0 => f64::from(self.holding(room_type, category)) / f64::from(n),
-            _ => 0.0,
+    /// Whether to ask `draft`: the chance to keep it (the least common answer's count over
+    /// its answer's) and the answers its wording offers; `None` when the wording is not
+    /// balanced, its answer is not offered or its house rules an offered answer out.
+    pub(super) fn balance(&self, draft: &Draft) -> Option<(f64, Vec<&str>)> {
+        let answers = self.questions.get(&draft.question)?;
+        let n = *answers.get(&draft.answer)?;
+        if draft.taken.iter().any(|t| answers.contains_key(t)) {
+            return None;
         }
-    }
-
-    /// The chance to keep an existence question about `category` in `room_type` whose answer
-    /// is `present`, so that yes and no are equally likely for every pair (zero when the pair
-    /// is always or never so).
-    pub(super) fn keep_existence(
-        &self,
-        room_type: RoomType,
-        category: Category,
-        present: bool,
-    ) -> f64 {
-        let p = self.presence(room_type, category);
-        if p <= 0.0 || p >= 1.0 {
-            return 0.0;
-        }
-        let keep = if present {
-            (1.0 - p) / p
-        } else {
-            p / (1.0 - p)
-        };
-        keep.min(1.0)
-    }
-
-    /// The room types a `category` is asked to be found in: those that hold it often enough.
-    pub(super) fn location_types(&self, category: Category) -> Vec<RoomType> {
-        let most = RoomType::ALL
-            .iter()
-            .map(|&t| self.holding(t, category))
-            .max()
-            .unwrap_or(0);
-        RoomType::ALL
-            .iter()
-            .copied()
-            .filter(|&t| {
-                t.contents().contains(&category)
-                    && most > 0
-                    && f64::from(self.holding(t, category)) >= LOCATION_SHARE * f64::from(most)
-            })
-            .collect()
-    }
-
-    /// The chance to keep a location question whose answer is `room_type`, so that every room
-    /// type of [`Self::location_types`] is the answer equally often for `category`.
-    pub(super) fn keep_location(&self, room_type: RoomType, category: Category) -> f64 {
-        let types = self.location_types(category);
-        if !types.contains(&room_type) {
-            return 0.0;
-        }
-        let least = types
-            .iter()
-            .map(|&t| self.holding(t, category))
-            .min()
-            .unwrap_or(0);
-        f64::from(least) / f64::from(self.holding(room_type, category))
+        let least = answers.values().copied().min()?;
+        let options = answers.keys().map(String::as_str).collect();
+        Some((f64::from(least) / f64::from(n), options))
     }
 }
 
@@ -179,40 +210,61 @@ impl Census {
 mod tests {
     use super::*;
 
-    /// A change to the generator that moves a count fails here, not as shifted question
-    /// balances far away; `GRAPHEQA_BLESS=1` rewrites the files from the recount instead.
+    /// A change to the generator that moves what it asks fails here (the first storeys'
+    /// drafts hash otherwise), not as shifted question balances far away;
+    /// `GRAPHEQA_BLESS=1` recounts the files instead (minutes: use `--release`).
     #[test]
     fn the_committed_censuses_are_the_generators() {
         let bless = std::env::var_os("GRAPHEQA_BLESS").is_some_and(|v| v == "1");
+        let questions = QuestionConfig::default();
         for (config, json, file) in committed() {
-            let counted = Census::count(&config).to_json();
             if bless {
                 let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
                     .join("src/questions/census")
                     .join(file);
+                let counted = Census::count(&config, &questions).to_json();
                 std::fs::write(&path, &counted).expect("writes the census");
-            } else {
-                assert!(
-                    counted == json,
-                    "census/{file} is not the census of {config:?}; if the generator changed \
-                     on purpose, rewrite it with \
-                     `GRAPHEQA_BLESS=1 cargo test -p grapheqa-sim committed_censuses`"
-                );
+                continue;
             }
-            assert_eq!(
-                Census::of(&config),
-                serde_json::from_str::<Census>(&counted).expect("reads back"),
-                "{file}"
+            let census: Census = serde_json::from_str(json).expect("reads the committed census");
+            let probe = probe(&reference_drafts(&config, &questions, PROBE_STOREYS));
+            assert!(
+                census.probe == probe,
+                "census/{file} was not counted by this generator (probe {probe}, file {}); if \
+                 the generator changed on purpose, rewrite it with \
+                 `GRAPHEQA_BLESS=1 cargo test --release -p grapheqa-sim committed_censuses`",
+                census.probe
             );
+            assert_eq!(census.to_json(), json, "{file} is as to_json writes it");
+            assert_eq!(Census::committed(&config, &questions), Some(census));
         }
     }
 
-    /// Only a matching configuration takes a committed census: four-room houses have no
-    /// census of their own on disk, and theirs is not the default's.
+    /// Only a matching configuration takes a committed census (four-room houses have none on
+    /// disk), at any ground-floor height.
     #[test]
-    fn another_configuration_is_counted() {
-        let four = Census::of(&HouseConfig::with_rooms(4));
-        assert_ne!(four, Census::of(&HouseConfig::default()));
-        assert_ne!(four.rooms, Census::of(&HouseConfig::default()).rooms);
+    fn only_a_matching_configuration_takes_a_committed_census() {
+        let questions = QuestionConfig::default();
+        let default = HouseConfig::default();
+        assert!(Census::committed(&HouseConfig::with_rooms(4), &questions).is_none());
+        let narrow = QuestionConfig {
+            min_visible_pixels: 1,
+            ..QuestionConfig::default()
+        };
+        assert!(Census::committed(&default, &narrow).is_none());
+        let fewer = QuestionConfig {
+            per_house: 3,
+            ..QuestionConfig::default()
+        };
+        assert!(Census::committed(&default, &fewer).is_some());
+        let raised = HouseConfig {
+            floor_z_m: 1.3,
+            ..default.clone()
+        };
+        assert_eq!(
+            Census::committed(&raised, &questions),
+            Census::committed(&default, &questions)
+        );
+        assert!(Census::committed(&default, &questions).is_some());
     }
 }

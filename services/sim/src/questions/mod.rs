@@ -82,17 +82,6 @@ fn colour_askable(category: Category) -> bool {
     category.colours().len() > 1 && !matches!(category, Category::Plant | Category::Door)
 }
 
-/// How often an object of `category` is on or open, as the house generator draws states
-/// (doors: 333 of 359 open over houses 100..199, most doors standing open on the room tree).
-fn yes_share(category: Category) -> f64 {
-    match category {
-        Category::Refrigerator => 0.3,
-        Category::Cabinet => 0.35,
-        Category::Door => 333.0 / 359.0,
-        _ => 0.5,
-    }
-}
-
 /// Categories counted in count questions.
 const COUNTABLE: &[Category] = &[
     Category::Chair,
@@ -160,87 +149,55 @@ pub(crate) fn visible_pixels(house: &House, camera: &CameraConfig) -> BTreeMap<u
     best
 }
 
-/// The largest count asked: every count question offers `None`, `One`, `Two` and `Three`.
+/// The largest count asked; the census decides which counts up to it each question offers.
 const MAX_COUNT: usize = 3;
 
-/// How often each count is drawn, so that each is asked equally often: the inverse of how
-/// often a house offers a count question with that answer (measured over houses 50..149:
-/// always for none and one, 95 % for two, 39 % for three).
-const COUNT_DRAW_WEIGHTS: [f64; MAX_COUNT + 1] = [1.0, 1.0, 1.05, 2.5];
+/// HM-EQA's five categories, as its `label` column spells them, in the order the generator
+/// draws from them.
+const LABELS: [&str; 5] = ["identification", "count", "existence", "state", "location"];
 
-struct Asker<'a> {
-    house: &'a House,
-    census: &'a Census,
-    visible: BTreeSet<u32>,
-    rng: ChaCha8Rng,
-}
-
-/// A question before its choices are shuffled: the right answer and the distractors offered.
-struct Draft {
+/// A question a storey could ask, with its answer, before any is kept: what the census counts
+/// over reference houses and the generator draws from. Its distractors come from the census.
+pub(crate) struct Draft {
     label: &'static str,
     question: String,
     answer: String,
-    wrong: Vec<String>,
-    /// The value the draw balances over (0 yes / 1 no; the count), for pools drawn stratified.
-    stratum: usize,
+    /// Answers this house rules out as distractors: the room types holding another object the
+    /// name could be taken for ("In the kitchen" for the red chair beside a blue one there).
+    taken: Vec<String>,
 }
 
-/// Yes and no drawn equally often.
-const YES_NO: [f64; 2] = [1.0, 1.0];
-
-/// One category's candidates. A stratified pool is drawn value first (yes or no, the count),
-/// uniformly and whatever the house offers, so its answers carry no prior; a draw whose value
-/// the house lacks is lost rather than retried, since a retry would favour common values.
-struct Pool {
-    drafts: Vec<Draft>,
-    /// How often each stratum is drawn (empty: the pool is drawn in order).
-    weights: &'static [f64],
-    draws_left: usize,
+impl Draft {
+    fn new(label: &'static str, question: String, answer: impl Into<String>) -> Self {
+        Self {
+            label,
+            question,
+            answer: answer.into(),
+            taken: Vec::new(),
+        }
+    }
 }
 
-impl Pool {
-    fn plain(drafts: Vec<Draft>) -> Self {
-        Self {
-            drafts,
-            weights: &[],
-            draws_left: usize::MAX,
-        }
-    }
+/// Every question `house` could ask about what the coverage route's views show well enough
+/// (`config`'s visibility pass), in a fixed order.
+pub(crate) fn drafts(house: &House, config: &QuestionConfig) -> Vec<Draft> {
+    let visible = visible_pixels(house, &config.visibility_camera)
+        .into_iter()
+        .filter(|&(_, n)| n >= config.min_visible_pixels)
+        .map(|(id, _)| id)
+        .collect();
+    let asker = Asker { house, visible };
+    let mut out = asker.identification();
+    out.extend(asker.count());
+    out.extend(asker.existence());
+    out.extend(asker.state());
+    out.extend(asker.location());
+    out
+}
 
-    fn stratified(drafts: Vec<Draft>, weights: &'static [f64], draws: usize) -> Self {
-        Self {
-            drafts,
-            weights,
-            draws_left: draws,
-        }
-    }
-
-    fn open(&self) -> bool {
-        self.draws_left > 0 && !self.drafts.is_empty()
-    }
-
-    /// The next candidate not asked yet, or none when this draw's value is missing.
-    fn draw(&mut self, rng: &mut ChaCha8Rng, asked: &BTreeSet<String>) -> Option<Draft> {
-        self.drafts.retain(|d| !asked.contains(&d.question));
-        if !self.open() {
-            return None;
-        }
-        self.draws_left -= 1;
-        let stratum = if self.weights.is_empty() {
-            0
-        } else {
-            let mut x = rng.random_range(0.0..self.weights.iter().sum::<f64>());
-            self.weights
-                .iter()
-                .position(|&w| {
-                    x -= w;
-                    x < 0.0
-                })
-                .unwrap_or(self.weights.len() - 1)
-        };
-        let i = self.drafts.iter().rposition(|d| d.stratum == stratum)?;
-        Some(self.drafts.remove(i))
-    }
+struct Asker<'a> {
+    house: &'a House,
+    visible: BTreeSet<u32>,
 }
 
 /// `n` of `items` in random order (all of them when there are fewer).
@@ -258,6 +215,10 @@ fn article(category: Category) -> &'static str {
     } else {
         "a"
     }
+}
+
+fn yes_no(yes: bool) -> &'static str {
+    if yes { "Yes" } else { "No" }
 }
 
 impl Asker<'_> {
@@ -285,53 +246,23 @@ impl Asker<'_> {
         self.visible.contains(&o.id)
     }
 
-    fn yes_no(&self, label: &'static str, question: String, yes: bool) -> Draft {
-        let (answer, wrong) = if yes { ("Yes", "No") } else { ("No", "Yes") };
-        Draft {
-            label,
-            question,
-            answer: answer.into(),
-            wrong: vec![wrong.into()],
-            stratum: usize::from(!yes),
-        }
-    }
-
-    /// Up to three other colours this category comes in, a random subset: every colour of
-    /// the category is drawn equally often, so given the options each is equally likely the
-    /// answer. Near colours are offered whenever the category has them (blue and dark blue
-    /// couches, white and silver fridges).
-    fn colour_distractors(&mut self, category: Category, answer: ColourName) -> Vec<String> {
-        let others = category
-            .colours()
-            .iter()
-            .copied()
-            .filter(|&c| c != answer)
-            .collect();
-        pick(&mut self.rng, others, 3)
-            .into_iter()
-            .map(|c| capitalised(c.label()))
-            .collect()
-    }
-
-    fn identification(&mut self) -> Vec<Draft> {
+    /// The colour of a named object, and what rests on a support when everything on it is
+    /// one category and seen.
+    fn identification(&self) -> Vec<Draft> {
         let mut out = Vec::new();
         for o in &self.house.objects {
             if !self.seen(o) || !colour_askable(o.category) {
                 continue;
             }
             if let Some(name) = self.refer(o) {
-                let wrong = self.colour_distractors(o.category, o.colour);
-                out.push(Draft {
-                    label: "identification",
-                    question: format!("What color is {name}?"),
-                    answer: capitalised(o.colour.label()),
-                    wrong,
-                    stratum: 0,
-                });
+                let answer = capitalised(o.colour.label());
+                out.push(Draft::new(
+                    "identification",
+                    format!("What color is {name}?"),
+                    answer,
+                ));
             }
         }
-        // What rests on a support, when everything on it is one category and seen; the
-        // distractors are other things that rest on that kind of furniture.
         for support in &self.house.objects {
             let on: Vec<&Object> = self
                 .house
@@ -346,32 +277,19 @@ impl Asker<'_> {
             let (Some(name), Some(&kind)) = (self.refer(support), kinds.iter().next()) else {
                 continue;
             };
-            let others: Vec<Category> = Category::ALL
-                .iter()
-                .copied()
-                .filter(|&c| c != kind && c.rests_on().contains(&support.category))
-                .collect();
-            if others.is_empty() {
-                continue;
-            }
-            let wrong = pick(&mut self.rng, others, 3)
-                .into_iter()
-                .map(|c| capitalised(&format!("{} {c}", article(c))))
-                .collect();
-            out.push(Draft {
-                label: "identification",
-                question: format!("What is on {name}?"),
-                answer: capitalised(&format!("{} {kind}", article(kind))),
-                wrong,
-                stratum: 0,
-            });
+            let answer = capitalised(&format!("{} {kind}", article(kind)));
+            out.push(Draft::new(
+                "identification",
+                format!("What is on {name}?"),
+                answer,
+            ));
         }
         out
     }
 
-    /// Counts up to three of what the room type may hold (zero included), each offered with
-    /// the other three values.
-    fn count(&mut self) -> Vec<Draft> {
+    /// Counts up to [`MAX_COUNT`] of what the room type may hold (zero included), when every
+    /// one is seen and nothing of a kindred name is there.
+    fn count(&self) -> Vec<Draft> {
         let mut out = Vec::new();
         for room in &self.house.rooms {
             if !self.room_type_unique(room.room_type) {
@@ -393,29 +311,19 @@ impl Asker<'_> {
                 if n > MAX_COUNT || kin_here || !plausible || !here.iter().all(|o| self.seen(o)) {
                     continue;
                 }
-                let wrong = (0..=MAX_COUNT)
-                    .filter(|&k| k != n)
-                    .map(|k| NUMBER_WORDS[k].to_owned())
-                    .collect();
-                out.push(Draft {
-                    label: "count",
-                    question: format!(
-                        "How many {} are there in the {}?",
-                        category.plural(),
-                        room.room_type
-                    ),
-                    answer: NUMBER_WORDS[n].into(),
-                    wrong,
-                    stratum: n,
-                });
+                let question = format!(
+                    "How many {} are there in the {}?",
+                    category.plural(),
+                    room.room_type
+                );
+                out.push(Draft::new("count", question, NUMBER_WORDS[n]));
             }
         }
         out
     }
 
-    /// Whether a room holds something its type may or may not hold (staples left out), kept
-    /// with the chance that makes yes and no equally likely for that room type and category.
-    fn existence(&mut self) -> Vec<Draft> {
+    /// Whether a room holds something its type may or may not hold (staples left out).
+    fn existence(&self) -> Vec<Draft> {
         let mut out = Vec::new();
         for room in &self.house.rooms {
             if !self.room_type_unique(room.room_type) {
@@ -439,24 +347,19 @@ impl Asker<'_> {
                 if present && !seen {
                     continue;
                 }
-                let keep = self
-                    .census
-                    .keep_existence(room.room_type, category, present);
-                if self.rng.random::<f64>() >= keep {
-                    continue;
-                }
                 let question = format!(
                     "Is there {} {category} in the {}?",
                     article(category),
                     room.room_type
                 );
-                out.push(self.yes_no("existence", question, present));
+                out.push(Draft::new("existence", question, yes_no(present)));
             }
         }
         out
     }
 
-    fn state(&mut self) -> Vec<Draft> {
+    /// Whether a named lamp, appliance or door is on or open.
+    fn state(&self) -> Vec<Draft> {
         let mut out = Vec::new();
         for o in &self.house.objects {
             let Some(state) = o.state else { continue };
@@ -498,17 +401,14 @@ impl Asker<'_> {
                 ObjectState::Open | ObjectState::Closed => format!("Is {name} open?"),
             };
             let yes = matches!(state, ObjectState::On | ObjectState::Open);
-            // Kept with the chance that makes yes and no equally likely for the category.
-            let p = yes_share(o.category);
-            let keep = if yes { (1.0 - p) / p } else { p / (1.0 - p) };
-            if self.rng.random::<f64>() < keep {
-                out.push(self.yes_no("state", question, yes));
-            }
+            out.push(Draft::new("state", question, yes_no(yes)));
         }
         out
     }
 
-    fn location(&mut self) -> Vec<Draft> {
+    /// The room type of an object named by its category, or by its colour when that tells it
+    /// from every other of its kind.
+    fn location(&self) -> Vec<Draft> {
         let mut out = Vec::new();
         for o in &self.house.objects {
             if !self.seen(o) || matches!(o.category, Category::Door | Category::Window) {
@@ -536,64 +436,54 @@ impl Asker<'_> {
                 continue;
             };
             let here = self.room_type(o);
-            // Every room type that often holds one is the answer equally often.
-            if self.rng.random::<f64>() >= self.census.keep_location(here, o.category) {
-                continue;
-            }
-            // Room types that often hold one of these but in this house do not.
-            let others: Vec<RoomType> = self
-                .census
-                .location_types(o.category)
-                .into_iter()
+            let taken: BTreeSet<String> = self
+                .house
+                .objects
+                .iter()
+                .filter(same_kind)
+                .map(|p| self.room_type(p))
                 .filter(|&t| t != here)
-                .filter(|&t| {
-                    !self
-                        .house
-                        .objects
-                        .iter()
-                        .any(|p| kin(p.category, o.category) && self.room_type(p) == t)
-                })
-                .collect();
-            if others.len() < 2 {
-                continue;
-            }
-            let wrong = pick(&mut self.rng, others, 3)
-                .into_iter()
                 .map(|t| format!("In the {t}"))
                 .collect();
             out.push(Draft {
-                label: "location",
-                question: format!("Where is {name}?"),
-                answer: format!("In the {here}"),
-                wrong,
-                stratum: 0,
+                taken: taken.into_iter().collect(),
+                ..Draft::new(
+                    "location",
+                    format!("Where is {name}?"),
+                    format!("In the {here}"),
+                )
             });
         }
         out
     }
+}
 
-    /// Lays out a draft as HM-EQA does: padded to four choices, the answer at a random
-    /// position.
-    fn finish(&mut self, draft: Draft) -> Option<EqaQuestion> {
-        let mut choices: Vec<String> = vec![draft.answer.clone()];
-        choices.extend(draft.wrong);
-        while choices.len() < 4 {
-            choices.push(PADDING_CHOICE.into());
-        }
-        for i in (1..choices.len()).rev() {
-            choices.swap(i, self.rng.random_range(0..=i));
-        }
-        let index = choices.iter().position(|c| *c == draft.answer)?;
-        Some(EqaQuestion {
-            scene: self.house.scene_name(),
-            floor: self.house.floor,
-            question_formatted: format_question(&draft.question, &choices),
-            question: draft.question,
-            choices,
-            answer: char::from(b'A' + index as u8).to_string(),
-            label: draft.label.into(),
-        })
+/// Lays out a question as HM-EQA does: padded to four choices, the answer at a random
+/// position.
+fn finish(
+    house: &House,
+    rng: &mut ChaCha8Rng,
+    draft: Draft,
+    wrong: Vec<String>,
+) -> Option<EqaQuestion> {
+    let mut choices: Vec<String> = vec![draft.answer.clone()];
+    choices.extend(wrong);
+    while choices.len() < 4 {
+        choices.push(PADDING_CHOICE.into());
     }
+    for i in (1..choices.len()).rev() {
+        choices.swap(i, rng.random_range(0..=i));
+    }
+    let index = choices.iter().position(|c| *c == draft.answer)?;
+    Some(EqaQuestion {
+        scene: house.scene_name(),
+        floor: house.floor,
+        question_formatted: format_question(&draft.question, &choices),
+        question: draft.question,
+        choices,
+        answer: char::from(b'A' + index as u8).to_string(),
+        label: draft.label.into(),
+    })
 }
 
 /// Storeys generated at once by [`storey_questions`]: enough to keep every core busy, few
@@ -611,7 +501,7 @@ pub fn storey_questions(
     house: &HouseConfig,
     config: &QuestionConfig,
 ) -> impl Iterator<Item = (House, HouseQuestions)> + use<> {
-    let census = Census::of(house);
+    let census = Census::of(house, config);
     let (house, config) = (house.clone(), config.clone());
     let floors = house.floors;
     let storeys: Vec<(u64, u32)> = seeds
@@ -630,58 +520,61 @@ pub fn storey_questions(
     })
 }
 
-/// Questions for `house`: candidates of each category, then drawn round-robin across the five
-/// categories so each is represented, deterministically from the house seed. Count, existence
-/// and state are drawn stratified (see [`Pool`]), each with a share of the questions;
-/// existence and location are balanced by the `census` of houses built like this one.
+/// Questions for `house`, deterministically from the house seed: of its [`drafts`], each kept
+/// with the chance the `census` of houses built like this one gives its answer, so that every
+/// option of every wording is right equally often, and offered with the census's distractors;
+/// then drawn round-robin, first up to a fifth of the questions from each category, the rest
+/// from location and identification (HM-EQA's largest categories are location and existence;
+/// existence, state and count run out first here).
 pub fn generate_questions(
     house: &House,
     census: &Census,
     config: &QuestionConfig,
 ) -> HouseQuestions {
-    let visible = visible_pixels(house, &config.visibility_camera)
-        .into_iter()
-        .filter(|&(_, n)| n >= config.min_visible_pixels)
-        .map(|(id, _)| id)
-        .collect();
-    let mut asker = Asker {
-        house,
-        census,
-        visible,
-        // Each storey draws its own questions (the ground floor's are those of the house).
-        rng: ChaCha8Rng::seed_from_u64(house.seed ^ 0x5EED ^ (u64::from(house.floor) << 32)),
-    };
-    let share = config.per_house.div_ceil(5);
-    let mut pools = [
-        Pool::plain(asker.identification()),
-        Pool::stratified(asker.count(), &COUNT_DRAW_WEIGHTS, share),
-        Pool::stratified(asker.existence(), &YES_NO, share),
-        Pool::stratified(asker.state(), &YES_NO, share),
-        Pool::plain(asker.location()),
-    ];
+    // Each storey draws its own questions (the ground floor's are those of the house).
+    let mut rng = ChaCha8Rng::seed_from_u64(house.seed ^ 0x5EED ^ (u64::from(house.floor) << 32));
+    let mut pools: [Vec<(Draft, Vec<String>)>; LABELS.len()] = Default::default();
+    for draft in drafts(house, config) {
+        let Some((keep, options)) = census.balance(&draft) else {
+            continue;
+        };
+        if rng.random::<f64>() >= keep {
+            continue;
+        }
+        let others = options
+            .into_iter()
+            .filter(|o| *o != draft.answer)
+            .map(str::to_owned)
+            .collect();
+        let wrong = pick(&mut rng, others, 3);
+        if let Some(pool) = LABELS.iter().position(|l| *l == draft.label) {
+            pools[pool].push((draft, wrong));
+        }
+    }
     for pool in &mut pools {
-        for i in (1..pool.drafts.len()).rev() {
-            pool.drafts.swap(i, asker.rng.random_range(0..=i));
+        for i in (1..pool.len()).rev() {
+            pool.swap(i, rng.random_range(0..=i));
         }
     }
-    let mut questions: Vec<EqaQuestion> = Vec::new();
-    let mut asked = BTreeSet::new();
-    while questions.len() < config.per_house && pools.iter().any(Pool::open) {
-        for pool in &mut pools {
-            if questions.len() >= config.per_house {
-                break;
-            }
-            let Some(draft) = pool.draw(&mut asker.rng, &asked) else {
-                continue;
-            };
-            let text = draft.question.clone();
-            if let Some(q) = asker.finish(draft) {
-                asked.insert(text);
-                questions.push(q);
+    let share = config.per_house.div_ceil(LABELS.len());
+    let fillers = ["location", "identification"];
+    let mut drawn = Vec::new();
+    for round in 0.. {
+        let before = drawn.len();
+        for (label, pool) in LABELS.iter().zip(&mut pools) {
+            if drawn.len() < config.per_house && (round < share || fillers.contains(label)) {
+                drawn.extend(pool.pop());
             }
         }
+        if drawn.len() == before {
+            break;
+        }
     }
-    let yaw = asker.rng.random_range(0..4) as f32 * std::f32::consts::FRAC_PI_2;
+    let questions = drawn
+        .into_iter()
+        .filter_map(|(draft, wrong)| finish(house, &mut rng, draft, wrong))
+        .collect();
+    let yaw = rng.random_range(0..4) as f32 * std::f32::consts::FRAC_PI_2;
     let start = playable_start(house, yaw).unwrap_or_else(|| {
         // No pose of the route is playable (no room has free floor): the house's origin, as
         // before; `every_start_of_a_thousand_houses_passes_the_environments_check` guards

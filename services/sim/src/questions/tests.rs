@@ -5,7 +5,7 @@ use crate::generate::HouseConfig;
 /// The census of default houses (the committed one), read once for all tests.
 fn census() -> &'static Census {
     static CENSUS: std::sync::OnceLock<Census> = std::sync::OnceLock::new();
-    CENSUS.get_or_init(|| Census::of(&HouseConfig::default()))
+    CENSUS.get_or_init(|| Census::of(&HouseConfig::default(), &QuestionConfig::default()))
 }
 
 /// Resolves a name as the questions use them, independently of the generator: it must
@@ -178,15 +178,16 @@ fn questions_are_deterministic_and_round_trip_through_the_hm_eqa_loader() {
 }
 
 /// The files `grapheqa sim questions --seeds 3..3` writes since the questions were balanced
-/// against blind priors: a change to houses, visibility, wording or draws shows here.
+/// per wording against a fitted guesser: a change to houses, visibility, wording or draws shows
+/// here.
 #[test]
 fn the_questions_of_seed_3_are_pinned() {
     let generated = generate_questions(&House::generate(3), census(), &QuestionConfig::default());
     let questions = write_questions(&generated.questions);
     let poses = write_start_poses(&[generated.start]);
     let fnv1a = crate::generate::fnv1a;
-    assert_eq!(fnv1a(questions.as_bytes()), 0x9526_a7d8_9476_4df4);
-    assert_eq!(fnv1a(poses.as_bytes()), 0x2354_a4d2_b3cc_af29);
+    assert_eq!(fnv1a(questions.as_bytes()), 0x12a3_7487_a384_0996);
+    assert_eq!(fnv1a(poses.as_bytes()), 0xce26_1e38_16de_7682);
 }
 
 #[test]
@@ -259,7 +260,8 @@ fn the_questions_of_fifty_houses_give_a_blind_prior_nothing() {
         .collect();
     answers_are_equally_likely_at_every_position(&houses);
     yes_no_answers_are_balanced_and_absent_targets_are_plausible_for_the_room(&houses);
-    count_answers_are_uniform_over_values_and_over_their_rank_among_the_options(&houses);
+    count_answers_are_uniform_over_their_rank_among_the_options(&houses);
+    a_wording_offers_the_same_options_in_every_house(&houses);
     colour_options_are_colours_the_object_comes_in_near_ones_included(&houses);
 }
 
@@ -323,27 +325,68 @@ fn yes_no_answers_are_balanced_and_absent_targets_are_plausible_for_the_room(hou
     }
 }
 
-fn count_answers_are_uniform_over_values_and_over_their_rank_among_the_options(houses: &Generated) {
+fn count_answers_are_uniform_over_their_rank_among_the_options(houses: &Generated) {
     let questions = of_label(houses, "count");
-    for value in 0..=MAX_COUNT {
-        let s = share(&questions, |q| count_of(q.answer_text().unwrap()) == value);
-        assert!(
-            (s - 0.25).abs() < tolerance(0.25, questions.len()),
-            "count {value}: {s:.2}"
-        );
-    }
-    // Rank of the right count among the offered ones: the smallest, second, ... largest.
+    // Rank of the right count among the offered ones (the smallest, second, ...): each rank
+    // of the k offered is right a k-th of the time.
+    let real = |q: &EqaQuestion| -> Vec<usize> {
+        let mut counts: Vec<usize> = q
+            .choices
+            .iter()
+            .filter(|c| *c != PADDING_CHOICE)
+            .map(|c| count_of(c))
+            .collect();
+        counts.sort_unstable();
+        counts
+    };
     for rank in 0..4 {
+        let expected: f64 = questions
+            .iter()
+            .map(|q| {
+                if rank < real(q).len() {
+                    1.0 / real(q).len() as f64
+                } else {
+                    0.0
+                }
+            })
+            .sum::<f64>()
+            / questions.len() as f64;
         let s = share(&questions, |q| {
-            let n = count_of(q.answer_text().unwrap());
-            q.choices.iter().filter(|c| count_of(c) < n).count() == rank
+            real(q)
+                .iter()
+                .position(|&n| n == count_of(q.answer_text().unwrap()))
+                == Some(rank)
         });
         assert!(
-            (s - 0.25).abs() < tolerance(0.25, questions.len()),
-            "rank {rank}: {s:.2}"
+            (s - expected).abs() < tolerance(expected, questions.len()),
+            "rank {rank}: {s:.2} against {expected:.2}"
         );
     }
     assert!(questions.iter().any(|q| q.answer_text() == Some("None")));
+}
+
+/// What a question offers comes from its words alone (the census's answers for them), never
+/// from the house: counts and yes/no questions offer the same options every time.
+fn a_wording_offers_the_same_options_in_every_house(houses: &Generated) {
+    let mut offered: BTreeMap<&str, BTreeSet<&str>> = BTreeMap::new();
+    for (_, questions) in houses {
+        for q in questions
+            .iter()
+            .filter(|q| q.label != "identification" && q.label != "location")
+        {
+            let options: BTreeSet<&str> = q
+                .choices
+                .iter()
+                .map(String::as_str)
+                .filter(|c| *c != PADDING_CHOICE)
+                .collect();
+            let first = offered
+                .entry(&q.question)
+                .or_insert_with(|| options.clone());
+            assert_eq!(*first, options, "{}", q.question);
+        }
+    }
+    assert!(offered.len() >= 20, "{}", offered.len());
 }
 
 fn colour_options_are_colours_the_object_comes_in_near_ones_included(houses: &Generated) {
