@@ -120,7 +120,8 @@ fn probe(storeys: &[Vec<Draft>]) -> String {
 
 impl Census {
     /// The census of storeys generated with `house` and asked with `questions`: the committed
-    /// one when the configuration is one of theirs, else counted (400 storeys, a minute).
+    /// one when the configuration is one of theirs, else counted ([`REFERENCE_STOREYS`]
+    /// storeys: about five minutes on two cores).
     pub fn of(house: &HouseConfig, questions: &QuestionConfig) -> Self {
         Self::committed(house, questions).unwrap_or_else(|| {
             tracing::info!(
@@ -175,20 +176,23 @@ impl Census {
             .map(|(q, counts)| (*q, offered(counts)))
             .filter(|(_, o)| !o.is_empty())
             .collect();
-        let mut questions: BTreeMap<String, BTreeMap<String, u32>> = options
+        let mut tallies: BTreeMap<String, BTreeMap<String, u32>> = options
             .iter()
             .map(|(q, o)| ((*q).to_owned(), o.iter().map(|a| (a.clone(), 0)).collect()))
             .collect();
         for d in &drafts {
-            if let Some(answers) = questions.get_mut(&d.question)
+            if let Some(answers) = tallies.get_mut(&d.question)
                 && !d.taken.iter().any(|t| answers.contains_key(t))
                 && let Some(n) = answers.get_mut(&d.answer)
             {
                 *n += 1;
             }
         }
-        questions.retain(|_, answers| answers.values().all(|&n| n >= MIN_TALLY));
-        Self { probe, questions }
+        tallies.retain(|_, answers| answers.values().all(|&n| n >= MIN_TALLY));
+        Self {
+            probe,
+            questions: tallies,
+        }
     }
 
     /// Whether to ask `draft`: the chance to keep it (the least common answer's count over
